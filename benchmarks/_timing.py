@@ -1,0 +1,36 @@
+"""Helpers shared by the benchmark scripts: whole-process timing and the result table."""
+
+from __future__ import annotations
+
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+
+
+def vib_command() -> list[str]:
+    """The installed ``vib`` script, or ``python -m vibcli`` when it is not on PATH."""
+    exe = shutil.which("vib")
+    return [exe] if exe else [sys.executable, "-m", "vibcli"]
+
+
+def median_wall_time(commands: dict[str, list[str]], runs: int = 10) -> dict[str, float]:
+    """Median wall time (s) of each command over ``runs`` interleaved runs (one warm-up each)."""
+    times: dict[str, list[float]] = {name: [] for name in commands}
+    for cmd in commands.values():
+        subprocess.run(cmd, stdout=subprocess.DEVNULL, check=True)
+    for _ in range(runs):
+        for name, cmd in commands.items():
+            t0 = time.perf_counter()
+            subprocess.run(cmd, stdout=subprocess.DEVNULL, check=True)
+            times[name].append(time.perf_counter() - t0)
+    return {name: statistics.median(t) for name, t in times.items()}
+
+
+def print_table(rows: list[tuple[str, float, str, float, str]]) -> None:
+    """Rows of (what, figure, baseline name, baseline figure, unit); prints figure/baseline."""
+    print(f"{'benchmark':<44} {'figure':>10} {'baseline':<32} {'baseline':>10} {'ratio':>7}")
+    for what, fig, base_name, base, unit in rows:
+        print(f"{what:<44} {fig:>9.4g}{unit:<1} {base_name:<32} {base:>9.4g}{unit:<1} "
+              f"{fig / base:>7.2f}")

@@ -1,0 +1,19 @@
+"""Run every benchmark and print one table: each figure beside its baseline and the ratio.
+
+    python benchmarks/run_all.py
+"""
+
+from __future__ import annotations
+
+import startup
+from _timing import print_table
+
+
+def main() -> None:
+    rows = []
+    rows += startup.main()
+    print_table(rows)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,334 @@
+"""YAML → validated System: the input schema, symbols and error locations.
+
+The schema (README "The YAML format"):
+
+* ``name``, ``description``: text.
+* ``masses`` (translational) or ``inertias`` (torsional): ``name: value``.
+* ``springs`` (or ``shafts``): ``name: {between: [body, body], k: value}``,
+  a body being a mass name or ``ground``.
+* or the matrix form ``dofs``, ``mass_matrix``, ``stiffness_matrix``.
+* ``reference``: numeric values of the symbols ``m`` (``J``) and ``k``.
+* ``initial``: ``displacement`` and ``velocity``, ``name: number``.
+
+A value is a number in SI units or a multiple of a symbol: ``m``, ``2m``,
+``0.5 m``, ``3*k``, ``k/2``.  Errors name the file, the line and the key.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from fractions import Fraction
+from typing import Any
+
+from ._errors import InputError, ModelError
+from ._model import (
+    EXACT_MAX_DOF,
+    GROUND,
+    TORSIONAL,
+    TRANSLATIONAL,
+    Spring,
+    System,
+    default_system,
+    matrix_system,
+    network_system,
+)
+from ._yamlio import Document, parse_yaml, read_text
+
+__all__ = ["load_system", "system_from_text"]
+
+_NUM = r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
+_NUMBER_RE = re.compile(rf"^\s*({_NUM})\s*$")
+_UNSIGNED = r"(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
+_SYMBOL_RE = re.compile(
+    rf"^\s*([+-])?\s*(?:({_UNSIGNED})\s*\*?\s*)?([A-Za-z]+)(?:\s*/\s*({_UNSIGNED}))?\s*$"
+)
+_NAME_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_\-]*$")
+
+TOP_KEYS = (
+    "name", "description", "masses", "inertias", "springs", "shafts",
+    "dofs", "mass_matrix", "stiffness_matrix", "reference", "initial",
+)
+SPRING_KEYS = ("between", "k")
+INITIAL_KEYS = ("displacement", "velocity")
+
+
+def _dotted(path: tuple[Any, ...]) -> str:
+    return ".".join(str(p) for p in path)
+
+
+class _Err(Exception):
+    """A schema error at a key path (converted to InputError with the line)."""
+
+    def __init__(self, path: tuple[Any, ...], message: str) -> None:
+        super().__init__(message)
+        self.path = path
+        self.message = message
+
+
+def _type_name(v: Any) -> str:
+    if v is None:
+        return "nothing (null)"
+    if isinstance(v, bool):
+        return f"'{str(v).lower()}'"
+    if isinstance(v, dict):
+        return "a mapping"
+    if isinstance(v, list):
+        return "a list"
+    return f"'{v}'"
+
+
+def _check_keys(value: Any, path: tuple[Any, ...], allowed: tuple[str, ...], what: str) -> dict:
+    if not isinstance(value, dict):
+        raise _Err(path, f"{what} must be a mapping, got {_type_name(value)}")
+    for key in value:
+        if key not in allowed:
+            import difflib
+
+            close = difflib.get_close_matches(str(key), allowed, n=1, cutoff=0.6)
+            hint = f"; did you mean '{close[0]}'?" if close else f" (valid: {', '.join(allowed)})"
+            raise _Err((*path, key), f"unknown key '{key}'{hint}")
+    return value
+
+
+def _finite(value: Fraction, path: tuple[Any, ...], text: str) -> float:
+    try:
+        f = float(value)
+    except OverflowError:
+        f = math.inf
+    if not math.isfinite(f):
+        raise _Err(path, f"{text} is not a finite number")
+    return f
+
+
+def _quantity(value: Any, path: tuple[Any, ...], symbol: str | None) -> tuple[Fraction, bool]:
+    """Parse a number or symbol multiple.  Returns ``(coefficient, uses_symbol)``."""
+    what = f"a number or a multiple of {symbol} (e.g. 2{symbol})" if symbol else "a number"
+    if isinstance(value, bool) or not isinstance(value, (int, float, str)):
+        raise _Err(path, f"expected {what}, got {_type_name(value)}")
+    if isinstance(value, int):
+        coef = Fraction(value)
+        _finite(coef, path, str(value))
+        return coef, False
+    if isinstance(value, float):
+        if not math.isfinite(value):
+            raise _Err(path, f"{value} is not a finite number")
+        return Fraction(repr(value)), False
+    m = _NUMBER_RE.match(value)
+    if m:
+        coef = Fraction(m.group(1))
+        _finite(coef, path, value)
+        return coef, False
+    m = _SYMBOL_RE.match(value)
+    if m and symbol and m.group(3) == symbol:
+        coef = Fraction(m.group(2)) if m.group(2) else Fraction(1)
+        if m.group(1) == "-":
+            coef = -coef
+        if m.group(4):
+            div = Fraction(m.group(4))
+            if div == 0:
+                raise _Err(path, f"'{value}' divides by zero")
+            coef /= div
+        _finite(coef, path, value)
+        return coef, True
+    raise _Err(path, f"expected {what}, got '{value}'")
+
+
+def _name(key: Any, path: tuple[Any, ...], what: str) -> str:
+    if not isinstance(key, str) or not _NAME_RE.match(key):
+        raise _Err(path, f"{what} name '{key}' must start with a letter and use letters, digits, _ or -")
+    return key
+
+
+class _Values:
+    """Collects quantities; exact (Fraction) for small systems, float otherwise."""
+
+    def __init__(self, exact: bool, ref: dict[str, Fraction]) -> None:
+        self.exact = exact
+        self.ref = ref
+        self.symbolic = False
+
+    def get(self, value: Any, path: tuple[Any, ...], symbol: str | None) -> float | Fraction:
+        coef, sym = _quantity(value, path, symbol)
+        if sym:
+            self.symbolic = True
+            coef = coef * self.ref[symbol]
+        return coef if self.exact else float(coef)
+
+
+def _reference(doc: dict, mass_symbol: str) -> tuple[dict[str, Fraction], bool]:
+    ref = {mass_symbol: Fraction(1), "k": Fraction(1)}
+    if "reference" not in doc:
+        return ref, False
+    block = _check_keys(doc["reference"], ("reference",), (mass_symbol, "k"), "reference")
+    for key, value in block.items():
+        v, _ = _quantity(value, ("reference", key), None)
+        if v <= 0:
+            raise _Err(("reference", key), f"must be positive, got {value}")
+        ref[key] = v
+    return ref, True
+
+
+def _initial(doc: dict) -> tuple[dict[str, float] | None, dict[str, float] | None]:
+    if "initial" not in doc:
+        return None, None
+    block = _check_keys(doc["initial"], ("initial",), INITIAL_KEYS, "initial")
+    out: list[dict[str, float] | None] = []
+    for key in INITIAL_KEYS:
+        if key not in block or block[key] is None:
+            out.append(None)
+            continue
+        values = block[key]
+        if not isinstance(values, dict):
+            raise _Err(("initial", key), f"must map DOF names to numbers, got {_type_name(values)}")
+        out.append(
+            {str(n): float(_quantity(v, ("initial", key, n), None)[0]) for n, v in values.items()}
+        )
+    return out[0], out[1]
+
+
+def _network(doc: dict, name: str) -> System:
+    torsional = "inertias" in doc
+    units = TORSIONAL if torsional else TRANSLATIONAL
+    msec, ssec = ("inertias", "shafts") if torsional else ("masses", "springs")
+    for wrong in ("springs", "shafts", "dofs", "mass_matrix", "stiffness_matrix", "masses"):
+        if wrong in doc and wrong not in (msec, ssec):
+            raise _Err((wrong,), f"'{wrong}' cannot be combined with '{msec}'")
+    raw_masses = doc[msec]
+    if raw_masses is None or raw_masses == {}:
+        raise _Err((msec,), f"the system has no {msec}")
+    if not isinstance(raw_masses, dict):
+        raise _Err((msec,), f"must map names to values, got {_type_name(raw_masses)}")
+    ref, has_ref = _reference(doc, units.mass_symbol)
+    values = _Values(len(raw_masses) <= EXACT_MAX_DOF, ref)
+    masses: dict[str, float | Fraction] = {}
+    for key, v in raw_masses.items():
+        n = _name(key, (msec, key), "mass" if not torsional else "inertia")
+        if n == GROUND:
+            raise _Err((msec, key), f"'{GROUND}' is reserved for the fixed support; rename this body")
+        masses[n] = values.get(v, (msec, key), units.mass_symbol)
+    raw_springs = doc.get(ssec)
+    if raw_springs is None:
+        raise _Err((ssec,) if ssec in doc else (), f"the system has no {ssec}")
+    if not isinstance(raw_springs, dict):
+        raise _Err((ssec,), f"must map names to {{between: [body, body], k: value}}, got "
+                   f"{_type_name(raw_springs)}")
+    springs: list[Spring] = []
+    for key, spec in raw_springs.items():
+        path = (ssec, key)
+        sname = _name(key, path, "spring")
+        spec = _check_keys(spec, path, SPRING_KEYS, f"spring '{sname}'")
+        for required in SPRING_KEYS:
+            if required not in spec:
+                raise _Err(path, f"spring '{sname}' needs '{required}'")
+        between = spec["between"]
+        if not (isinstance(between, list) and len(between) == 2
+                and all(isinstance(b, str) for b in between)):
+            raise _Err((*path, "between"), f"must be a list of two body names, got {_type_name(between)}")
+        k = values.get(spec["k"], (*path, "k"), "k")
+        springs.append(Spring(sname, (between[0], between[1]), k))
+    if not springs:
+        raise _Err((ssec,), f"the system has no {ssec}")
+    disp, vel = _initial(doc)
+    use_ref = has_ref or values.symbolic
+    return network_system(
+        name,
+        masses,
+        springs,
+        units=units,
+        reference_mass=ref[units.mass_symbol] if use_ref else None,
+        reference_stiffness=ref["k"] if use_ref else None,
+        reference_source="reference" if has_ref else "default reference",
+        initial_displacement=disp,
+        initial_velocity=vel,
+    )
+
+
+def _matrix(doc: dict, name: str) -> System:
+    for key in ("dofs", "mass_matrix", "stiffness_matrix"):
+        if key not in doc:
+            raise _Err((), "the matrix form needs 'dofs', 'mass_matrix' and 'stiffness_matrix'; "
+                       f"'{key}' is missing")
+    dofs = doc["dofs"]
+    if not isinstance(dofs, list) or not dofs:
+        raise _Err(("dofs",), f"must be a list of DOF names, got {_type_name(dofs)}")
+    names = [_name(d, ("dofs", i), "DOF") for i, d in enumerate(dofs)]
+    ref, has_ref = _reference(doc, "m")
+    values = _Values(len(names) <= EXACT_MAX_DOF, ref)
+    mats = []
+    for key, symbol in (("mass_matrix", "m"), ("stiffness_matrix", "k")):
+        rows = doc[key]
+        if not isinstance(rows, list) or not all(isinstance(r, list) for r in rows):
+            raise _Err((key,), f"must be a list of rows (a list of lists), got {_type_name(rows)}")
+        mats.append([[values.get(v, (key, i, j), symbol) for j, v in enumerate(r)]
+                     for i, r in enumerate(rows)])
+    disp, vel = _initial(doc)
+    use_ref = has_ref or values.symbolic
+    return matrix_system(
+        name,
+        names,
+        mats[0],
+        mats[1],
+        reference_mass=ref["m"] if use_ref else None,
+        reference_stiffness=ref["k"] if use_ref else None,
+        reference_source="reference" if has_ref else "default reference",
+        initial_displacement=disp,
+        initial_velocity=vel,
+    )
+
+
+def _system(document: Document) -> System:
+    doc = document.data
+    if doc is None:
+        raise _Err((), "the file is empty; expected a mapping with 'masses' and 'springs'")
+    if not isinstance(doc, dict):
+        raise _Err((), f"the top level must be a mapping (name, masses, springs, ...), got "
+                   f"{_type_name(doc) if isinstance(doc, (dict, list)) else 'a single value'}")
+    _check_keys(doc, (), TOP_KEYS, "the top level")
+    name = doc.get("name", "")
+    if not isinstance(name, (str, int, float)) or isinstance(name, bool):
+        raise _Err(("name",), f"must be text, got {_type_name(name)}")
+    name = str(name) or document.source
+    if "masses" in doc or "inertias" in doc:
+        if "masses" in doc and "inertias" in doc:
+            raise _Err(("inertias",), "give 'masses' or 'inertias', not both")
+        return _network(doc, name)
+    if "dofs" in doc or "mass_matrix" in doc or "stiffness_matrix" in doc:
+        return _matrix(doc, name)
+    raise _Err((), "no system: give 'masses' and 'springs', 'inertias' and 'shafts', "
+               "or 'dofs', 'mass_matrix' and 'stiffness_matrix'")
+
+
+def _where(document: Document, path: tuple[Any, ...]) -> str:
+    line = document.line(path)
+    return f"{document.source}:{line}" if line else document.source
+
+
+def system_from_text(text: str, source: str = "<string>") -> System:
+    """Parse and validate a YAML system description.
+
+    Raises
+    ------
+    InputError
+        With ``"<source>:<line>: <key>: <what is wrong>"``.
+    """
+    document = parse_yaml(text, source)
+    try:
+        return _system(document)
+    except _Err as e:
+        key = f" {_dotted(e.path)}:" if e.path else ""
+        raise InputError(f"{_where(document, e.path)}:{key} {e.message}") from None
+    except ModelError as e:
+        path = tuple(e.key.split(".")) if e.key else ()
+        path = tuple(int(p) if p.isdigit() else p for p in path)
+        raise InputError(f"{_where(document, path)}: {e}") from None
+
+
+def load_system(path: str | None) -> System:
+    """Load a system from a YAML file (``"-"``: stdin); ``None`` gives the built-in default."""
+    if path is None:
+        return default_system()
+    text, source = read_text(path)
+    return system_from_text(text, source)
+
+

@@ -1,0 +1,433 @@
+"""The lumped model: a validated system of DOFs with mass and stiffness matrices.
+
+A :class:`System` is what every analysis takes.  It is built either from a
+network of point masses (or discs) and springs (:func:`network_system`) or
+from matrices (:func:`matrix_system`); both validate and raise
+:class:`~vibcli._errors.ModelError` naming the offending entry.
+
+Units are SI throughout: translational systems use kg, N/m and m; torsional
+systems kg·m², N·m/rad and rad.  Values may be given as
+:class:`fractions.Fraction`; when every value is exact and the system is small
+the exact ratios ``M/m`` and ``K/k`` are kept so the characteristic polynomial
+can be printed with exact coefficients.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+
+from ._errors import ModelError
+
+__all__ = [
+    "GROUND",
+    "EXACT_MAX_DOF",
+    "Units",
+    "TRANSLATIONAL",
+    "TORSIONAL",
+    "MATRIX",
+    "Spring",
+    "System",
+    "network_system",
+    "matrix_system",
+    "default_system",
+]
+
+GROUND = "ground"
+#: Largest system for which exact (Fraction) matrices and polynomials are kept.
+EXACT_MAX_DOF = 12
+
+Number = float | Fraction
+
+
+@dataclass(frozen=True)
+class Units:
+    """Unit names of one kind of system."""
+
+    kind: str
+    mass: str
+    stiffness: str
+    coordinate: str
+    mass_symbol: str
+
+
+TRANSLATIONAL = Units("translational", "kg", "N/m", "m", "m")
+TORSIONAL = Units("torsional", "kg·m²", "N·m/rad", "rad", "J")
+MATRIX = Units("matrix", "SI", "SI", "SI", "m")  # units follow the user's coordinates
+
+
+@dataclass(frozen=True)
+class Spring:
+    """A linear spring between two bodies (a DOF name or ``"ground"``).
+
+    ``k`` is in N/m (translational) or N·m/rad (torsional).
+    """
+
+    name: str
+    bodies: tuple[str, str]
+    k: Number
+
+
+@dataclass(frozen=True, eq=False)
+class System:
+    """A validated linear undamped lumped system ``M ẍ + K x = 0``.
+
+    Attributes
+    ----------
+    name : str
+    units : Units
+    dofs : tuple of str, length n
+        Coordinate names, in file order.
+    mass_matrix : ndarray, shape (n, n)
+        Symmetric positive definite, kg (or kg·m²).
+    stiffness_matrix : ndarray, shape (n, n)
+        Symmetric positive semi-definite, N/m (or N·m/rad).
+    reference_mass, reference_stiffness : float
+        The symbols m (or J) and k; ω₀ = √(k/m).
+    reference_source : str
+        How the reference values were chosen, for the output.
+    rigid_body_shapes : ndarray, shape (n, r), or None
+        Rigid-body modes known from the topology (one per spring network that
+        does not touch ground); ``None`` when unknown (matrix form).
+    exact_mass_ratio, exact_stiffness_ratio : tuple of tuple of Fraction, or None
+        ``M/m`` and ``K/k`` exactly, when every input was exact and n ≤ 12.
+    initial_displacement, initial_velocity : ndarray, shape (n,), or None
+        Initial conditions given in the input (m and m/s, or rad and rad/s).
+    """
+
+    name: str
+    units: Units
+    dofs: tuple[str, ...]
+    mass_matrix: np.ndarray
+    stiffness_matrix: np.ndarray
+    reference_mass: float
+    reference_stiffness: float
+    reference_source: str
+    rigid_body_shapes: np.ndarray | None = None
+    exact_mass_ratio: tuple[tuple[Fraction, ...], ...] | None = None
+    exact_stiffness_ratio: tuple[tuple[Fraction, ...], ...] | None = None
+    initial_displacement: np.ndarray | None = None
+    initial_velocity: np.ndarray | None = None
+
+    @property
+    def n(self) -> int:
+        """Number of degrees of freedom."""
+        return len(self.dofs)
+
+    @property
+    def omega0(self) -> float:
+        """Reference frequency ω₀ = √(k/m) in rad/s."""
+        return math.sqrt(self.reference_stiffness / self.reference_mass)
+
+
+def _check_value(value: Number, key: str, what: str, *, allow_zero: bool = False) -> None:
+    v = float(value)
+    if not math.isfinite(v):
+        raise ModelError(f"{what} must be finite, got {v}", key)
+    if v < 0 or (v == 0 and not allow_zero):
+        raise ModelError(f"{what} must be positive, got {_num(value)}", key)
+
+
+def _num(value: Number) -> str:
+    return str(value) if isinstance(value, Fraction) else repr(float(value))
+
+
+def _exact(values: Sequence[Number]) -> bool:
+    return all(isinstance(v, Fraction) for v in values)
+
+
+def _check_reference(reference_mass: Number, reference_stiffness: Number) -> None:
+    _check_value(reference_mass, "reference.m", "reference mass")
+    _check_value(reference_stiffness, "reference.k", "reference stiffness")
+
+
+def _components(n: int, pairs: Sequence[tuple[int, int]]) -> list[int]:
+    """Union-find roots of n nodes plus ground (index n)."""
+    parent = list(range(n + 1))
+
+    def find(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    for a, b in pairs:
+        ra, rb = find(a), find(b)
+        if ra != rb:
+            parent[max(ra, rb)] = min(ra, rb)
+    return [find(i) for i in range(n + 1)]
+
+
+def network_system(
+    name: str,
+    masses: Mapping[str, Number],
+    springs: Sequence[Spring],
+    *,
+    units: Units = TRANSLATIONAL,
+    reference_mass: Number | None = None,
+    reference_stiffness: Number | None = None,
+    reference_source: str = "reference",
+    initial_displacement: Mapping[str, float] | None = None,
+    initial_velocity: Mapping[str, float] | None = None,
+) -> System:
+    """Assemble and validate a network of point masses (or discs) and springs.
+
+    Parameters
+    ----------
+    name : str
+    masses : mapping of str to number
+        DOF name to mass in kg (or inertia in kg·m²), in file order.
+    springs : sequence of Spring
+        Each joins two distinct bodies; several springs on one pair add up.
+    units : Units
+        ``TRANSLATIONAL`` or ``TORSIONAL``.
+    reference_mass, reference_stiffness : number, optional
+        The symbols m (J) and k.  When omitted, the first mass and the first
+        spring are used and ``reference_source`` says so.
+    reference_source : str
+        How the given reference values were chosen (shown in the output).
+    initial_displacement, initial_velocity : mapping of str to float, optional
+        Per-DOF initial conditions; DOFs not named start at 0.
+
+    Returns
+    -------
+    System
+
+    Raises
+    ------
+    ModelError
+        No masses, a non-positive or non-finite value, a spring naming an
+        unknown body or the same body twice, a mass attached to no spring.
+    """
+    if not masses:
+        raise ModelError("the system has no masses", "masses")
+    dofs = tuple(masses)
+    index = {d: i for i, d in enumerate(dofs)}
+    section = "inertias" if units is TORSIONAL else "masses"
+    spring_section = "shafts" if units is TORSIONAL else "springs"
+    if GROUND in index:
+        raise ModelError(f"'{GROUND}' is reserved for the fixed support", f"{section}.{GROUND}")
+    for d, m in masses.items():
+        _check_value(m, f"{section}.{d}", "mass" if units is not TORSIONAL else "inertia")
+    pairs: list[tuple[int, int]] = []
+    for s in springs:
+        key = f"{spring_section}.{s.name}"
+        _check_value(s.k, f"{key}.k", "stiffness")
+        a, b = s.bodies
+        for body in (a, b):
+            if body != GROUND and body not in index:
+                valid = ", ".join([GROUND, *dofs])
+                raise ModelError(f"unknown body '{body}' (valid: {valid})", f"{key}.between")
+        if a == b:
+            raise ModelError(f"a spring cannot join '{a}' to itself", f"{key}.between")
+        pairs.append((index.get(a, len(dofs)), index.get(b, len(dofs))))
+    n = len(dofs)
+    attached = np.zeros(n + 1, dtype=bool)
+    if pairs:
+        attached[np.asarray(pairs).ravel()] = True
+    if not attached[:n].all():
+        lonely = dofs[int(np.argmin(attached[:n]))]
+        raise ModelError(f"'{lonely}' is attached to no spring", f"{section}.{lonely}")
+
+    if reference_mass is None or reference_stiffness is None:
+        first_spring = springs[0]
+        source = (
+            f"first {'inertia' if units is TORSIONAL else 'mass'} {dofs[0]} and "
+            f"first {'shaft' if units is TORSIONAL else 'spring'} {first_spring.name}"
+        )
+        reference_mass = masses[dofs[0]] if reference_mass is None else reference_mass
+        if reference_stiffness is None:
+            reference_stiffness = first_spring.k
+    else:
+        source = reference_source
+    _check_reference(reference_mass, reference_stiffness)
+
+    mass_values = [masses[d] for d in dofs]
+    M = np.diag(np.array([float(m) for m in mass_values]))
+    K = np.zeros((n + 1, n + 1))
+    if pairs:
+        ij = np.asarray(pairs)
+        k = np.array([float(s.k) for s in springs])
+        i, j = ij[:, 0], ij[:, 1]
+        np.add.at(K, (i, i), k)
+        np.add.at(K, (j, j), k)
+        np.add.at(K, (i, j), -k)
+        np.add.at(K, (j, i), -k)
+    K = K[:n, :n]
+
+    exact_m = exact_k = None
+    if n <= EXACT_MAX_DOF and _exact([*mass_values, *(s.k for s in springs)]) and _exact(
+        [reference_mass, reference_stiffness]
+    ):
+        m_ref, k_ref = Fraction(reference_mass), Fraction(reference_stiffness)
+        zero = Fraction(0)
+        exact_m = tuple(
+            tuple(mass_values[r] / m_ref if r == c else zero for c in range(n)) for r in range(n)
+        )
+        kk = [[zero] * (n + 1) for _ in range(n + 1)]
+        for s, (a, b) in zip(springs, pairs):
+            ks = s.k / k_ref
+            kk[a][a] += ks
+            kk[b][b] += ks
+            kk[a][b] -= ks
+            kk[b][a] -= ks
+        exact_k = tuple(tuple(row[:n]) for row in kk[:n])
+
+    roots = _components(n, pairs)
+    free_roots = sorted({r for r in roots[:n] if r != roots[n]})
+    rigid = np.zeros((n, len(free_roots)))
+    for col, r in enumerate(free_roots):
+        rigid[[i for i in range(n) if roots[i] == r], col] = 1.0
+
+    return System(
+        name=name,
+        units=units,
+        dofs=dofs,
+        mass_matrix=M,
+        stiffness_matrix=K,
+        reference_mass=float(reference_mass),
+        reference_stiffness=float(reference_stiffness),
+        reference_source=source,
+        rigid_body_shapes=rigid,
+        exact_mass_ratio=exact_m,
+        exact_stiffness_ratio=exact_k,
+        initial_displacement=_initial(initial_displacement, dofs, "initial.displacement"),
+        initial_velocity=_initial(initial_velocity, dofs, "initial.velocity"),
+    )
+
+
+def _initial(values: Mapping[str, float] | None, dofs: Sequence[str], key: str) -> np.ndarray | None:
+    if values is None:
+        return None
+    out = np.zeros(len(dofs))
+    index = {d: i for i, d in enumerate(dofs)}
+    for name, v in values.items():
+        if name not in index:
+            raise ModelError(f"unknown DOF '{name}' (valid: {', '.join(dofs)})", f"{key}.{name}")
+        if not math.isfinite(float(v)):
+            raise ModelError(f"must be finite, got {float(v)}", f"{key}.{name}")
+        out[index[name]] = float(v)
+    return out
+
+
+def _as_matrix(rows: Sequence[Sequence[Number]], n: int, key: str) -> np.ndarray:
+    if len(rows) != n or any(len(r) != n for r in rows):
+        shape = f"{len(rows)} rows of lengths {sorted({len(r) for r in rows})}"
+        raise ModelError(f"must be {n}×{n} to match dofs, got {shape}", key)
+    a = np.array([[float(v) for v in r] for r in rows], dtype=float)
+    if not np.isfinite(a).all():
+        raise ModelError("entries must be finite", key)
+    scale = float(np.abs(a).max()) if a.size else 0.0
+    if not np.allclose(a, a.T, rtol=0, atol=1e-12 * scale):
+        r, c = np.unravel_index(int(np.argmax(np.abs(a - a.T))), a.shape)
+        raise ModelError(
+            f"must be symmetric: entry [{r}][{c}] = {a[r, c]:g} but [{c}][{r}] = {a[c, r]:g}", key
+        )
+    return a
+
+
+def matrix_system(
+    name: str,
+    dofs: Sequence[str],
+    mass_matrix: Sequence[Sequence[Number]],
+    stiffness_matrix: Sequence[Sequence[Number]],
+    *,
+    reference_mass: Number | None = None,
+    reference_stiffness: Number | None = None,
+    reference_source: str = "reference",
+    initial_displacement: Mapping[str, float] | None = None,
+    initial_velocity: Mapping[str, float] | None = None,
+) -> System:
+    """Validate a system given by its matrices.
+
+    Parameters
+    ----------
+    dofs : sequence of str, length n
+    mass_matrix : (n, n) nested sequence
+        Symmetric positive definite.
+    stiffness_matrix : (n, n) nested sequence
+        Symmetric positive semi-definite.
+    reference_mass, reference_stiffness : number, optional
+        Default: the first diagonal entries of M and of K (the first positive one).
+
+    Raises
+    ------
+    ModelError
+        Wrong shapes, non-symmetric, M not positive definite, K indefinite.
+    """
+    dofs = tuple(dofs)
+    n = len(dofs)
+    if n == 0:
+        raise ModelError("the system has no degrees of freedom", "dofs")
+    if len(set(dofs)) != n:
+        dup = next(d for d in dofs if dofs.count(d) > 1)
+        raise ModelError(f"DOF '{dup}' is listed twice", "dofs")
+    M = _as_matrix(mass_matrix, n, "mass_matrix")
+    K = _as_matrix(stiffness_matrix, n, "stiffness_matrix")
+    try:
+        np.linalg.cholesky(M)
+    except np.linalg.LinAlgError:
+        raise ModelError("must be positive definite", "mass_matrix") from None
+    k_eigs = np.linalg.eigvalsh(K)
+    if k_eigs[0] < -1e-10 * max(abs(k_eigs[-1]), 1e-300):
+        raise ModelError(
+            f"must be positive semi-definite (has eigenvalue {k_eigs[0]:.6g})", "stiffness_matrix"
+        )
+
+    m_flat = [mass_matrix[i][j] for i in range(n) for j in range(n)]
+    k_flat = [stiffness_matrix[i][j] for i in range(n) for j in range(n)]
+    if reference_mass is None or reference_stiffness is None:
+        source = "first diagonal entries of mass_matrix and stiffness_matrix"
+        if reference_mass is None:
+            reference_mass = mass_matrix[0][0]
+        if reference_stiffness is None:
+            positive = [stiffness_matrix[i][i] for i in range(n) if float(stiffness_matrix[i][i]) > 0]
+            reference_stiffness = positive[0] if positive else Fraction(1)
+    else:
+        source = reference_source
+    _check_reference(reference_mass, reference_stiffness)
+
+    exact_m = exact_k = None
+    if n <= EXACT_MAX_DOF and _exact([*m_flat, *k_flat, reference_mass, reference_stiffness]):
+        m_ref, k_ref = Fraction(reference_mass), Fraction(reference_stiffness)
+        exact_m = tuple(tuple(mass_matrix[i][j] / m_ref for j in range(n)) for i in range(n))
+        exact_k = tuple(tuple(stiffness_matrix[i][j] / k_ref for j in range(n)) for i in range(n))
+        if any(exact_m[i][j] != exact_m[j][i] or exact_k[i][j] != exact_k[j][i]
+               for i in range(n) for j in range(n)):
+            exact_m = exact_k = None  # symmetric only to rounding: no exact form
+
+    return System(
+        name=name,
+        units=MATRIX,
+        dofs=dofs,
+        mass_matrix=M,
+        stiffness_matrix=K,
+        reference_mass=float(reference_mass),
+        reference_stiffness=float(reference_stiffness),
+        reference_source=source,
+        rigid_body_shapes=None,
+        exact_mass_ratio=exact_m,
+        exact_stiffness_ratio=exact_k,
+        initial_displacement=_initial(initial_displacement, dofs, "initial.displacement"),
+        initial_velocity=_initial(initial_velocity, dofs, "initial.velocity"),
+    )
+
+
+def default_system() -> System:
+    """The built-in default: the two-mass chain ground–k–m–k–m with m = 1 kg, k = 1 N/m.
+
+    Its initial conditions are unset (later subcommands choose their own).
+    """
+    one = Fraction(1)
+    return network_system(
+        "Two-mass chain ground–k–m–k–m (built-in default)",
+        {"m1": one, "m2": one},
+        [Spring("k1", (GROUND, "m1"), one), Spring("k2", ("m1", "m2"), one)],
+        reference_mass=one,
+        reference_stiffness=one,
+        reference_source="reference",
+    )

@@ -1,0 +1,177 @@
+"""Results → neutral records: JSON objects, CSV rows and display strings.
+
+Nothing here prints; the CLI hands a :class:`Report` to one emitter.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any
+
+import numpy as np
+
+from ._modal import ModalResult
+from ._model import System
+
+__all__ = [
+    "Report",
+    "format_number",
+    "format_coefficient",
+    "format_polynomial",
+    "omega0_text",
+    "modes_report",
+]
+
+_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+@dataclass(frozen=True)
+class Report:
+    """What one command prints, in every format.
+
+    ``data`` is the JSON object; ``header``/``rows`` the CSV table;
+    ``render`` draws the human table on a rich console (called only for
+    ``--format table``).
+    """
+
+    data: dict[str, Any]
+    header: Sequence[str]
+    rows: Sequence[Sequence[Any]]
+    render: Callable[[Any], None]
+    warnings: Sequence[str] = field(default_factory=tuple)
+
+
+def format_number(x: float, digits: int = 4) -> str:
+    """``digits`` significant figures, trailing zeros dropped; ``∞`` for inf."""
+    if math.isinf(x):
+        return "∞" if x > 0 else "-∞"
+    if x == 0:
+        return "0"
+    return f"{x:.{digits}g}"
+
+
+def format_coefficient(c: Fraction | float, digits: int = 6) -> str:
+    """An exact Fraction as ``p`` or ``p/q``; a float to ``digits`` figures."""
+    if isinstance(c, Fraction):
+        return str(c.numerator) if c.denominator == 1 else f"{c.numerator}/{c.denominator}"
+    return format_number(float(c), digits)
+
+
+def format_polynomial(coefficients: Sequence[Fraction | float], variable: str = "(ω/ω₀)",
+                      digits: int = 6) -> str:
+    """``[1, -3, 1]`` → ``(ω/ω₀)⁴ - 3(ω/ω₀)² + 1 = 0`` (coefficients of λ = (ω/ω₀)²)."""
+    n = len(coefficients) - 1
+    terms: list[str] = []
+    for i, c in enumerate(coefficients):
+        power = 2 * (n - i)
+        if c == 0:
+            continue
+        negative = c < 0
+        mag = -c if negative else c
+        text = format_coefficient(mag, digits)
+        if power:
+            var = variable + (str(power).translate(_SUPERSCRIPT) if power > 1 else "")
+            if text == "1":
+                text = var
+            elif "/" in text or "e" in text:
+                text = f"({text}){var}"
+            else:
+                text = f"{text}{var}"
+        sign = "-" if negative else "+"
+        terms.append(("-" if negative else "") + text if not terms else f" {sign} {text}")
+    return ("".join(terms) or "0") + " = 0"
+
+
+def _unit(unit: str) -> str:
+    return "" if unit == "SI" else f" {unit}"
+
+
+def omega0_text(system: System, digits: int = 4) -> str:
+    """``ω₀ = √(k/m) = 1 rad/s, from the reference m = 1 kg, k = 1 N/m``."""
+    u = system.units
+    sym = u.mass_symbol
+    values = (f"{sym} = {format_number(system.reference_mass, 6)}{_unit(u.mass)}, "
+              f"k = {format_number(system.reference_stiffness, 6)}{_unit(u.stiffness)}")
+    head = f"ω₀ = √(k/{sym}) = {format_number(system.omega0, digits)} rad/s"
+    if system.reference_source in ("reference", "default reference"):
+        return f"{head}, from the {system.reference_source} {values}"
+    return f"{head}, from {values} ({system.reference_source})"
+
+
+def _json_float(x: float) -> float | None:
+    return float(x) if math.isfinite(x) else None
+
+
+def _json_coefficient(c: Fraction | float) -> int | float:
+    if isinstance(c, Fraction) and c.denominator == 1:
+        return int(c)
+    return float(c)
+
+
+def _matrix_data(a: np.ndarray) -> list[list[float]]:
+    return [[float(v) for v in row] for row in a]
+
+
+def modes_report(result: ModalResult, *, matrices: bool = False, source: str = "",
+                 digits: int = 4) -> Report:
+    """The report of ``vib modes``.
+
+    JSON keys: ``name``, ``source``, ``kind``, ``units``, ``dofs``,
+    ``omega0_rad_s``, ``omega0_source``, ``normalization``,
+    ``characteristic_polynomial`` (numbers), ``characteristic_polynomial_exact``
+    (strings, or null), ``characteristic_variable``, ``modes`` (``mode``,
+    ``omega_rad_s``, ``f_hz``, ``period_s`` (null when rigid), ``ratio``,
+    ``shape``, ``reference_dof``, ``modal_mass``, ``residual``), ``notes``,
+    ``warnings`` and, with ``matrices``, ``mass_matrix`` and ``stiffness_matrix``.
+    """
+    s = result.system
+    poly = result.characteristic_polynomial
+    exact = poly is not None and all(isinstance(c, Fraction) for c in poly)
+    modes = []
+    for j in range(s.n):
+        modes.append({
+            "mode": j + 1,
+            "omega_rad_s": float(result.omega_n[j]),
+            "f_hz": float(result.f_hz[j]),
+            "period_s": _json_float(float(result.period_s[j])),
+            "ratio": float(result.ratio[j]),
+            "shape": [float(v) for v in result.mode_shapes[:, j]],
+            "reference_dof": s.dofs[int(result.reference_dof[j])],
+            "modal_mass": float(result.modal_mass[j]),
+            "residual": float(result.residuals[j]),
+        })
+    data: dict[str, Any] = {
+        "name": s.name,
+        "source": source,
+        "kind": s.units.kind,
+        "units": {"mass": s.units.mass, "stiffness": s.units.stiffness,
+                  "coordinate": s.units.coordinate},
+        "dofs": list(s.dofs),
+        "omega0_rad_s": s.omega0,
+        "omega0_source": s.reference_source,
+        "reference": {s.units.mass_symbol: s.reference_mass, "k": s.reference_stiffness},
+        "normalization": result.normalization,
+        "characteristic_variable": "(omega/omega0)^2",
+        "characteristic_polynomial": None if poly is None else [_json_coefficient(c) for c in poly],
+        "characteristic_polynomial_exact": [format_coefficient(c) for c in poly] if exact else None,
+        "modes": modes,
+        "notes": list(result.notes),
+        "warnings": list(result.warnings),
+    }
+    if matrices:
+        data["mass_matrix"] = _matrix_data(s.mass_matrix)
+        data["stiffness_matrix"] = _matrix_data(s.stiffness_matrix)
+
+    header = ["mode", "omega_rad_s", "f_hz", "period_s", "ratio", *(f"shape_{d}" for d in s.dofs)]
+    rows = [[m["mode"], m["omega_rad_s"], m["f_hz"], m["period_s"], m["ratio"], *m["shape"]]
+            for m in modes]
+
+    def render(console: Any) -> None:
+        from ._table import render_modes
+
+        render_modes(console, result, data, matrices=matrices, digits=digits)
+
+    return Report(data, header, rows, render, tuple(result.warnings))

@@ -1,0 +1,87 @@
+"""Human-readable tables (rich): imported only for ``--format table``."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from rich import box
+from rich.table import Table
+
+from ._modal import ModalResult
+from ._report import format_number, format_polynomial, omega0_text
+
+__all__ = ["render_modes", "render_matrix"]
+
+_SHAPE_COLUMNS = 8  # DOFs shown as columns of the mode table; more go to a separate table
+
+
+def render_matrix(console: Any, title: str, a: np.ndarray, names: tuple[str, ...]) -> None:
+    """Print a labelled matrix with 6 significant figures."""
+    console.print(title, highlight=False)
+    table = Table(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False)
+    table.add_column("")
+    for n in names:
+        table.add_column(n, justify="right")
+    for name, row in zip(names, a):
+        table.add_row(name, *(format_number(float(v), 6) for v in row))
+    console.print(table)
+
+
+def render_modes(console: Any, result: ModalResult, data: dict, *, matrices: bool,
+                 digits: int) -> None:
+    """The ``vib modes`` table: header lines, one row per mode, notes."""
+    s = result.system
+    console.print(f"[bold]{s.name}[/bold]", highlight=False)
+    console.print(f"{s.n} DOF, {s.units.kind}. {omega0_text(s, digits)}", highlight=False)
+    poly = result.characteristic_polynomial
+    if poly is not None:
+        console.print(f"Characteristic equation det(K/k - (ω/ω₀)²·M/{s.units.mass_symbol}) = 0:",
+                      highlight=False)
+        console.print(f"  {format_polynomial(poly)}", highlight=False)
+    else:
+        console.print(f"Characteristic polynomial not shown for {s.n} > 12 DOF "
+                      "(its coefficients are ill-conditioned; the frequencies are not).",
+                      highlight=False)
+    inline = s.n <= _SHAPE_COLUMNS
+    table = Table(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False)
+    for title in ("Mode", "ω (rad/s)", "f (Hz)", "T (s)", "ω/ω₀"):
+        table.add_column(title, justify="right")
+    if inline:
+        for d in s.dofs:
+            table.add_column(d, justify="right")
+    for j in range(s.n):
+        cells = [str(j + 1), format_number(float(result.omega_n[j]), digits),
+                 format_number(float(result.f_hz[j]), digits),
+                 format_number(float(result.period_s[j]), digits),
+                 format_number(float(result.ratio[j]), digits)]
+        if inline:
+            cells += [format_number(float(v), digits) for v in result.mode_shapes[:, j]]
+        table.add_row(*cells)
+    console.print(table)
+    if not inline:
+        for start in range(0, s.n, _SHAPE_COLUMNS):
+            stop = min(start + _SHAPE_COLUMNS, s.n)
+            console.print(f"Mode shapes, modes {start + 1}-{stop}", highlight=False)
+            shapes = Table(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False)
+            shapes.add_column("DOF")
+            for j in range(start, stop):
+                shapes.add_column(f"mode {j + 1}", justify="right")
+            for i, d in enumerate(s.dofs):
+                shapes.add_row(d, *(format_number(float(result.mode_shapes[i, j]), digits)
+                                    for j in range(start, stop)))
+            console.print(shapes)
+    last = s.dofs[-1]
+    explanation = {
+        "last": f"Mode shapes normalized so that {last} = 1: each entry is the amplitude ratio "
+                f"A_i/A_{last}.",
+        "max": "Mode shapes normalized so that the largest component is 1.",
+        "mass": f"Mode shapes mass-normalized: φᵀMφ = 1 {s.units.mass}.",
+    }[result.normalization]
+    console.print(explanation, highlight=False)
+    for note in result.notes:
+        console.print(f"Note: {note}", highlight=False)
+    if matrices:
+        u = s.units
+        render_matrix(console, f"Mass matrix M ({u.mass})", s.mass_matrix, s.dofs)
+        render_matrix(console, f"Stiffness matrix K ({u.stiffness})", s.stiffness_matrix, s.dofs)
