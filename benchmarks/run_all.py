@@ -5,6 +5,7 @@
 
 from __future__ import annotations
 
+import csv_writer
 import startup
 from _timing import print_table
 
@@ -12,6 +13,7 @@ from _timing import print_table
 def main() -> None:
     rows = []
     rows += startup.main()
+    rows += csv_writer.main()
     print_table(rows)
 
 

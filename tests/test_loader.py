@@ -121,8 +121,8 @@ def test_matrix_form_with_symbols():
 
 def test_initial_conditions():
     s = load(CHAIN + "initial: {displacement: {m2: 1.0}, velocity: {m1: -0.5}}\n")
-    np.testing.assert_array_equal(s.initial_displacement, [0.0, 1.0])
-    np.testing.assert_array_equal(s.initial_velocity, [-0.5, 0.0])
+    assert s.initial_displacement == {"m2": 1.0}
+    assert s.initial_velocity == {"m1": -0.5}
 
 
 def test_large_system_keeps_floats_not_fractions():

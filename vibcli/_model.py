@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 
 import numpy as np
@@ -95,8 +95,9 @@ class System:
         does not touch ground); ``None`` when unknown (matrix form).
     exact_mass_ratio, exact_stiffness_ratio : tuple of tuple of Fraction, or None
         ``M/m`` and ``K/k`` exactly, when every input was exact and n ≤ 12.
-    initial_displacement, initial_velocity : ndarray, shape (n,), or None
-        Initial conditions given in the input (m and m/s, or rad and rad/s).
+    initial_displacement, initial_velocity : dict of str to float
+        Initial conditions named in the input (m and m/s, or rad and rad/s);
+        a DOF not named is left to the analysis' default.
     """
 
     name: str
@@ -110,8 +111,8 @@ class System:
     rigid_body_shapes: np.ndarray | None = None
     exact_mass_ratio: tuple[tuple[Fraction, ...], ...] | None = None
     exact_stiffness_ratio: tuple[tuple[Fraction, ...], ...] | None = None
-    initial_displacement: np.ndarray | None = None
-    initial_velocity: np.ndarray | None = None
+    initial_displacement: Mapping[str, float] = field(default_factory=dict)
+    initial_velocity: Mapping[str, float] = field(default_factory=dict)
 
     @property
     def n(self) -> int:
@@ -191,7 +192,7 @@ def network_system(
     reference_source : str
         How the given reference values were chosen (shown in the output).
     initial_displacement, initial_velocity : mapping of str to float, optional
-        Per-DOF initial conditions; DOFs not named start at 0.
+        Per-DOF initial conditions; DOFs not named are left to the analysis.
 
     Returns
     -------
@@ -300,17 +301,14 @@ def network_system(
     )
 
 
-def _initial(values: Mapping[str, float] | None, dofs: Sequence[str], key: str) -> np.ndarray | None:
-    if values is None:
-        return None
-    out = np.zeros(len(dofs))
-    index = {d: i for i, d in enumerate(dofs)}
-    for name, v in values.items():
-        if name not in index:
+def _initial(values: Mapping[str, float] | None, dofs: Sequence[str], key: str) -> dict[str, float]:
+    out: dict[str, float] = {}
+    for name, v in (values or {}).items():
+        if name not in dofs:
             raise ModelError(f"unknown DOF '{name}' (valid: {', '.join(dofs)})", f"{key}.{name}")
         if not math.isfinite(float(v)):
             raise ModelError(f"must be finite, got {float(v)}", f"{key}.{name}")
-        out[index[name]] = float(v)
+        out[name] = float(v)
     return out
 
 

@@ -175,3 +175,132 @@ def modes_report(result: ModalResult, *, matrices: bool = False, source: str = "
         render_modes(console, result, data, matrices=matrices, digits=digits)
 
     return Report(data, header, rows, render, tuple(result.warnings))
+
+
+# -- response: the closed-form solution ---------------------------------------------------
+
+def _signed_terms(terms: list[tuple[float, str]], digits: int) -> str:
+    """``[(0.447, "sin(...)"), (-0.447, "sin(...)")]`` → ``0.447·sin(...) - 0.447·sin(...)``."""
+    out = ""
+    for value, factor in terms:
+        mag = format_number(abs(value), digits)
+        text = f"{mag}{factor}" if factor == "t" else (f"{mag}·{factor}" if factor else mag)
+        if not out:
+            out = f"-{text}" if value < 0 else text
+        else:
+            out += f" - {text}" if value < 0 else f" + {text}"
+    return out or "0"
+
+
+def solution_formulas(solution: Any, digits: int = 4) -> list[str]:
+    """``xᵢ(t) = Σ Aᵢⱼ·sin(ωⱼt + φⱼ) (+ offset + drift·t)`` per DOF, with numbers."""
+    A, w, ph = solution.amplitudes, solution.omega_n, solution.phases
+    scale = max(float(np.abs(A).max(initial=0)), float(np.abs(solution.offset).max(initial=0)),
+                float(np.abs(solution.drift).max(initial=0)), 1e-300)
+    lines = []
+    for i in range(len(solution.dofs)):
+        terms: list[tuple[float, str]] = []
+        for j in range(len(w)):
+            if solution.rigid[j]:
+                continue
+            if abs(A[i, j]) > 1e-12 * scale:
+                p = ph[j]
+                phase = "" if p == 0 else (f" + {format_number(p, digits)}" if p > 0
+                                           else f" - {format_number(-p, digits)}")
+                terms.append((float(A[i, j]), f"sin({format_number(w[j], digits)}t{phase})"))
+        offset, drift = float(solution.offset[i].sum()), float(solution.drift[i].sum())
+        if abs(offset) > 1e-12 * scale:
+            terms.append((offset, ""))
+        if abs(drift) > 1e-12 * scale:
+            terms.append((drift, "t"))
+        lines.append(f"x{i + 1}(t) = {_signed_terms(terms, digits)}")
+    return lines
+
+
+def _vector(values: np.ndarray) -> list[float]:
+    return [float(v) for v in values]
+
+
+def solution_report(solution: Any, system: System, *, source: str = "", digits: int = 4) -> Report:
+    """The report of ``vib response --solution``.
+
+    JSON keys: ``name``, ``source``, ``dofs``, ``units``, ``initial_displacement``,
+    ``initial_velocity``, ``modes`` (``mode``, ``omega_rad_s``, ``rigid``,
+    ``phase_rad``, ``amplitudes`` per DOF, ``offset``, ``drift``), ``formulas``.
+    CSV: one row per DOF and mode: ``dof,mode,omega_rad_s,amplitude,phase_rad,offset,drift``.
+    """
+    modes = []
+    for j in range(len(solution.omega_n)):
+        modes.append({
+            "mode": j + 1,
+            "omega_rad_s": float(solution.omega_n[j]),
+            "rigid": bool(solution.rigid[j]),
+            "phase_rad": float(solution.phases[j]),
+            "amplitudes": _vector(solution.amplitudes[:, j]),
+            "offset": _vector(solution.offset[:, j]),
+            "drift": _vector(solution.drift[:, j]),
+        })
+    formulas = solution_formulas(solution, digits)
+    data = {
+        "name": system.name,
+        "source": source,
+        "dofs": list(system.dofs),
+        "units": {"coordinate": system.units.coordinate, "time": "s"},
+        "initial_displacement": _vector(solution.initial_displacement),
+        "initial_velocity": _vector(solution.initial_velocity),
+        "modes": modes,
+        "formulas": solution_formulas(solution, 6),
+    }
+    header = ["dof", "mode", "omega_rad_s", "amplitude", "phase_rad", "offset", "drift"]
+    rows = [[d, m["mode"], m["omega_rad_s"], m["amplitudes"][i], m["phase_rad"], m["offset"][i],
+             m["drift"][i]] for i, d in enumerate(system.dofs) for m in modes]
+
+    def render(console: Any) -> None:
+        from ._table import render_solution
+
+        render_solution(console, solution, system, formulas, digits)
+
+    return Report(data, header, rows, render)
+
+
+# -- spectrum: the peaks --------------------------------------------------------------------
+
+def peaks_report(spectrum: Any, peaks: Sequence[Any], system: System, omega_n: np.ndarray,
+                 x0: np.ndarray, v0: np.ndarray, *, source: str = "", digits: int = 4) -> Report:
+    """The report of ``vib spectrum``: the refined peaks, matched to the natural frequencies.
+
+    JSON keys: ``name``, ``source``, ``dofs``, ``window``, ``samples``, ``dt_s``,
+    ``fft_length``, ``resolution_hz``, ``initial_displacement``, ``initial_velocity``,
+    ``natural_frequencies_rad_s``, ``peaks`` (``dof``, ``f_hz``, ``omega_rad_s``,
+    ``amplitude``, ``mode``, ``omega_n_rad_s``, ``relative_difference``).
+    """
+    peak_data = [{
+        "dof": p.dof, "f_hz": p.f_hz, "omega_rad_s": p.omega_rad_s, "amplitude": p.amplitude,
+        "mode": p.mode, "omega_n_rad_s": _json_float(p.omega_n),
+        "relative_difference": _json_float(p.relative_difference),
+    } for p in peaks]
+    data = {
+        "name": system.name,
+        "source": source,
+        "dofs": list(system.dofs),
+        "window": spectrum.window,
+        "samples": spectrum.samples,
+        "dt_s": spectrum.dt,
+        "fft_length": spectrum.fft_length,
+        "resolution_hz": spectrum.resolution_hz,
+        "initial_displacement": _vector(x0),
+        "initial_velocity": _vector(v0),
+        "natural_frequencies_rad_s": _vector(omega_n),
+        "peaks": peak_data,
+    }
+    header = ["dof", "f_hz", "omega_rad_s", "amplitude", "mode", "omega_n_rad_s",
+              "relative_difference"]
+    rows = [[p["dof"], p["f_hz"], p["omega_rad_s"], p["amplitude"], p["mode"],
+             p["omega_n_rad_s"], p["relative_difference"]] for p in peak_data]
+
+    def render(console: Any) -> None:
+        from ._table import render_peaks
+
+        render_peaks(console, spectrum, peaks, system, digits)
+
+    return Report(data, header, rows, render)

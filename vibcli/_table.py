@@ -85,3 +85,54 @@ def render_modes(console: Any, result: ModalResult, data: dict, *, matrices: boo
         u = s.units
         render_matrix(console, f"Mass matrix M ({u.mass})", s.mass_matrix, s.dofs)
         render_matrix(console, f"Stiffness matrix K ({u.stiffness})", s.stiffness_matrix, s.dofs)
+
+
+def _plain_table(*columns: str) -> Table:
+    table = Table(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False)
+    for title in columns:
+        table.add_column(title, justify="right")
+    return table
+
+
+def render_solution(console: Any, solution: Any, system: Any, formulas: list[str],
+                    digits: int) -> None:
+    """``vib response --solution``: per-mode amplitudes and phases, then xᵢ(t)."""
+    u = system.units.coordinate
+    fmt = lambda v: format_number(float(v), digits)  # noqa: E731
+    console.print(f"[bold]{system.name}[/bold]: free vibration", highlight=False)
+    console.print(f"x(0) = ({', '.join(fmt(v) for v in solution.initial_displacement)}) {u}, "
+                  f"ẋ(0) = ({', '.join(fmt(v) for v in solution.initial_velocity)}) {u}/s",
+                  highlight=False)
+    legend = ", ".join(f"x{i + 1} = {d}" for i, d in enumerate(system.dofs))
+    console.print(f"Coordinates: {legend}", highlight=False)
+    table = _plain_table("Mode", "ω (rad/s)", "φ (rad)", *(f"A {d} ({u})" for d in system.dofs))
+    for j, w in enumerate(solution.omega_n):
+        if solution.rigid[j]:
+            cells = [str(j + 1), "0", "rigid", *(
+                f"{fmt(solution.offset[i, j])} + {fmt(solution.drift[i, j])}t"
+                for i in range(len(system.dofs)))]
+        else:
+            cells = [str(j + 1), fmt(w), fmt(solution.phases[j]),
+                     *(fmt(a) for a in solution.amplitudes[:, j])]
+        table.add_row(*cells)
+    console.print(table)
+    for line in formulas:
+        console.print(line, highlight=False)
+
+
+def render_peaks(console: Any, spectrum: Any, peaks: list, system: Any, digits: int) -> None:
+    """``vib spectrum``: the spectral peaks of each DOF against the natural frequencies."""
+    fmt = lambda v: format_number(float(v), digits)  # noqa: E731
+    console.print(f"[bold]{system.name}[/bold]: amplitude spectrum", highlight=False)
+    console.print(f"{spectrum.samples} samples, dt = {fmt(spectrum.dt)} s, "
+                  f"{spectrum.window} window, FFT length {spectrum.fft_length}, "
+                  f"resolution {fmt(spectrum.resolution_hz)} Hz", highlight=False)
+    table = _plain_table("DOF", "f (Hz)", "ω (rad/s)", f"amplitude ({system.units.coordinate})",
+                         "mode", "ωₙ (rad/s)", "difference")
+    for p in peaks:
+        table.add_row(p.dof, fmt(p.f_hz), fmt(p.omega_rad_s), fmt(p.amplitude),
+                      str(p.mode) if p.mode else "-", fmt(p.omega_n) if p.mode else "-",
+                      f"{p.relative_difference * 100:+.2g} %" if p.mode else "-")
+    console.print(table)
+    if not peaks:
+        console.print("No peaks found.", highlight=False)

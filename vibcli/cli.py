@@ -6,6 +6,7 @@ and exit 1, in ``_VibGroup.invoke``; option errors exit 2.
 
 from __future__ import annotations
 
+import re
 import sys
 from collections.abc import Callable
 from typing import Any
@@ -49,6 +50,10 @@ class _VibGroup(click.Group):
             sys.exit(130)
         except BrokenPipeError:
             _quiet_broken_pipe()
+        except OSError as e:  # e.g. a full disk while writing -o FILE (no partial file is left)
+            where = f" {e.filename}:" if e.filename else ""
+            click.echo(f"Error:{where} {e.strerror or e}", err=True)
+            sys.exit(1)
         if not standalone_mode:
             return rv
         sys.exit(rv if isinstance(rv, int) else 0)
@@ -81,6 +86,145 @@ def digits_option(f: Callable) -> Callable:
     """``--digits N`` significant figures in tables."""
     return click.option("--digits", type=click.IntRange(1, 17), default=4, show_default=True,
                         help="Significant figures in the table (csv/json carry full precision).")(f)
+
+
+_INDEXED_IC = re.compile(r"^--([xv])(\d+)(?:=(.*))?$")
+
+
+class _InitialConditionCommand(click.Command):
+    """Accepts ``--xN VALUE`` / ``--vN VALUE`` for any N by rewriting them to ``--x N=VALUE``."""
+
+    def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
+        out: list[str] = []
+        i = 0
+        while i < len(args):
+            arg = args[i]
+            if arg == "--":
+                out += args[i:]
+                break
+            m = _INDEXED_IC.match(arg)
+            if m:
+                kind, index, value = m.groups()
+                if value is None:
+                    if i + 1 >= len(args):
+                        raise click.UsageError(f"Option '--{kind}{index}' requires a value.", ctx)
+                    i += 1
+                    value = args[i]
+                out += [f"--{kind}", f"{index}={value}"]
+            else:
+                out.append(arg)
+            i += 1
+        return super().parse_args(ctx, out)
+
+
+def initial_condition_options(f: Callable) -> Callable:
+    """``--x NAME=VALUE`` / ``--v NAME=VALUE`` (and ``--xN`` / ``--vN`` VALUE)."""
+    f = click.option("--v", "velocities", multiple=True, metavar="DOF=VALUE",
+                     help="Initial velocity of one DOF (m/s or rad/s), by name or 1-based index; "
+                          "also --vN VALUE.")(f)
+    return click.option("--x", "displacements", multiple=True, metavar="DOF=VALUE",
+                        help="Initial displacement of one DOF (m or rad), by name or 1-based "
+                             "index; also --xN VALUE. Unset DOFs start at 1, at rest.")(f)
+
+
+def time_grid_options(f: Callable) -> Callable:
+    """``--t-end``, ``--dt``, ``--samples``."""
+    f = click.option("--samples", type=int, default=None,
+                     help="Number of samples from 0 to --t-end inclusive (instead of --dt).")(f)
+    f = click.option("--dt", type=float, default=None, help="Sampling interval (s).")(f)
+    return click.option("--t-end", "t_end", type=float, default=None,
+                        help="Duration (s). Default: 20 periods of the slowest mode, sampled "
+                             "20 times per period of the fastest.")(f)
+
+
+def output_option(f: Callable) -> Callable:
+    """``-o FILE``: written atomically (never a partial file)."""
+    return click.option("-o", "--output", type=str, default=None, metavar="FILE",
+                        help="Write the CSV to FILE (atomically) instead of stdout.")(f)
+
+
+def _parse_conditions(values: tuple[str, ...], option: str, dofs: tuple[str, ...]) -> dict[str, float]:
+    out: dict[str, float] = {}
+    valid = f"valid: 1..{len(dofs)} or {', '.join(dofs)}"
+    for item in values:
+        key, sep, text = item.partition("=")
+        if not sep:
+            raise click.BadParameter(f"'{item}' is not DOF=VALUE", param_hint=f"'--{option}'")
+        if key.isdigit():
+            index = int(key)
+            if not 1 <= index <= len(dofs):
+                raise click.BadParameter(f"no DOF {index} ({valid})", param_hint=f"'--{option}{key}'")
+            name = dofs[index - 1]
+        elif key in dofs:
+            name = key
+        else:
+            raise click.BadParameter(f"unknown DOF '{key}' ({valid})", param_hint=f"'--{option}'")
+        try:
+            value = float(text)
+        except ValueError:
+            raise click.BadParameter(f"'{text}' is not a number",
+                                     param_hint=f"'--{option} {key}'") from None
+        if value != value or value in (float("inf"), float("-inf")):
+            raise click.BadParameter(f"'{text}' is not finite", param_hint=f"'--{option} {key}'")
+        out[name] = value
+    return out
+
+
+def _check_grid_options(t_end: float | None, dt: float | None, samples: int | None) -> None:
+    if dt is not None and samples is not None:
+        raise click.UsageError("give --dt or --samples, not both")
+    for name, value in (("--t-end", t_end), ("--dt", dt)):
+        if value is not None and not (value > 0 and value != float("inf")):
+            raise click.BadParameter(f"must be a positive number, got {value}", param_hint=f"'{name}'")
+    if samples is not None and samples < 2:
+        raise click.BadParameter(f"must be at least 2, got {samples}", param_hint="'--samples'")
+
+
+def _check_output(output: str | None, system: str | None) -> None:
+    from ._output import check_output_path
+
+    problem = check_output_path(output, [system])
+    if problem:
+        raise click.BadParameter(problem, param_hint="'-o'")
+
+
+def _source(system: str | None) -> str:
+    return "built-in default" if system is None else ("<stdin>" if system == "-" else system)
+
+
+class _Prepared:
+    """What response and spectrum share: the system, its modes, the initial state, the grid."""
+
+    def __init__(self, system: str | None, displacements: tuple[str, ...],
+                 velocities: tuple[str, ...], t_end: float | None, dt: float | None,
+                 samples: int | None) -> None:
+        from ._loader import load_system
+        from ._modal import modal_analysis
+        from ._response import free_vibration, initial_state, time_grid
+
+        _check_grid_options(t_end, dt, samples)
+        self.model = load_system(system)
+        dofs = self.model.dofs
+        x = _parse_conditions(displacements, "x", dofs)
+        v = _parse_conditions(velocities, "v", dofs)
+        self.modal = modal_analysis(self.model)
+        self.x0, self.v0 = initial_state(dofs, self.model.initial_displacement,
+                                         self.model.initial_velocity, x, v)
+        self.solution = free_vibration(self.modal, self.x0, self.v0)
+        self.grid = time_grid(self.modal, t_end, dt, samples)
+
+
+def _progress(total: int, enabled: bool):
+    """A rich progress bar on stderr for long writes, or None."""
+    if not enabled:
+        return None
+    from rich.console import Console
+    from rich.progress import Progress
+
+    bar = Progress(console=Console(stderr=True), transient=True)
+    task = bar.add_task("writing", total=total)
+    bar.start()
+    return bar, task
 
 
 # -- commands ------------------------------------------------------------------------------
@@ -125,5 +269,137 @@ def modes(system: str | None, fmt: str, normalize: str, matrices: bool, digits: 
 
     model = load_system(system)
     result = modal_analysis(model, normalization=normalize)
-    source = "built-in default" if system is None else ("<stdin>" if system == "-" else system)
-    emit(modes_report(result, matrices=matrices, source=source, digits=digits), fmt)
+    emit(modes_report(result, matrices=matrices, source=_source(system), digits=digits), fmt)
+
+
+_LONG_RUN = 200_000  # samples above which a terminal gets a progress bar
+
+
+@main.command(cls=_InitialConditionCommand, context_settings=_CONTEXT)
+@system_argument
+@initial_condition_options
+@time_grid_options
+@click.option("--velocity", is_flag=True, help="Append velocity columns v_<dof>.")
+@click.option("--acceleration", is_flag=True, help="Append acceleration columns a_<dof>.")
+@click.option("--solution", is_flag=True,
+              help="Print the closed-form solution (amplitudes, phases, x_i(t)) instead of samples.")
+@click.option("--format", "fmt", type=click.Choice(FORMATS), default=None,
+              help="Samples: csv (the default). --solution: table (default), csv or json.")
+@output_option
+@digits_option
+def response(system: str | None, displacements: tuple[str, ...], velocities: tuple[str, ...],
+             t_end: float | None, dt: float | None, samples: int | None, velocity: bool,
+             acceleration: bool, solution: bool, fmt: str | None, output: str | None,
+             digits: int) -> None:
+    """Exact free vibration from initial conditions, by modal superposition.
+
+    Writes CSV: a header, then one row per sample: t (s), one displacement column per DOF
+    in file order, then v_<dof> and a_<dof> columns if asked. Every value is the shortest
+    text that reads back as the same float64. Initial conditions come from the file's
+    `initial` block; where it is silent every DOF starts at 1 (m or rad), at rest.
+
+    \b
+    Example:
+      vib response --x1 0 > response.csv      # default chain; m1 at 0, m2 at 1, at rest
+      vib response system.yaml --x2 0.01 --v1 -0.2 --t-end 60 --dt 0.01 -o response.csv
+      vib response --x1 0 --solution          # x1(t) = 0.4472·sin(0.618t + 1.571) - ...
+    """
+    from ._emit import emit
+    from ._output import open_output, write_csv
+    from ._report import solution_report
+
+    if solution and output:
+        raise click.UsageError("--solution prints the closed form; -o is for samples")
+    if not solution and fmt not in (None, "csv"):
+        raise click.BadParameter("samples are written as csv; table and json go with --solution",
+                                 param_hint="'--format'")
+    _check_output(output, system)
+    prep = _Prepared(system, displacements, velocities, t_end, dt, samples)
+    if solution:
+        emit(solution_report(prep.solution, prep.model, source=_source(system), digits=digits),
+             fmt or "table")
+        return
+    dofs = prep.model.dofs
+    header = ["t", *dofs]
+    header += [f"v_{d}" for d in dofs] if velocity else []
+    header += [f"a_{d}" for d in dofs] if acceleration else []
+    def blocks():
+        import numpy as np
+
+        for t in prep.grid.blocks():
+            r = prep.solution.evaluate(t)
+            parts = [r.t[:, None], r.displacement]
+            if velocity:
+                parts.append(r.velocity)
+            if acceleration:
+                parts.append(r.acceleration)
+            yield np.hstack(parts)
+
+    bar = _progress(prep.grid.samples, prep.grid.samples >= _LONG_RUN and sys.stderr.isatty())
+    try:
+        with open_output(output) as stream:
+            write_csv(stream, header, blocks(),
+                      None if bar is None else (lambda n: bar[0].advance(bar[1], n)))
+    finally:
+        if bar is not None:
+            bar[0].stop()
+
+
+@main.command(cls=_InitialConditionCommand, context_settings=_CONTEXT)
+@system_argument
+@initial_condition_options
+@time_grid_options
+@click.option("--window", type=click.Choice(["hann", "rect"]), default="hann", show_default=True,
+              help="hann (default) keeps leakage low so close or weak modes stay visible; "
+                   "rect is exact only for whole numbers of periods.")
+@click.option("--pad", type=click.IntRange(1, 64), default=1, show_default=True,
+              help="Zero padding: the FFT length is PAD times the number of samples.")
+@click.option("--min-height", type=click.FloatRange(0, 1), default=0.05, show_default=True,
+              help="Report peaks above this fraction of the DOF's largest amplitude.")
+@format_option
+@click.option("-o", "--output", type=str, default=None, metavar="FILE",
+              help="Write the spectrum CSV to FILE (atomically); stdout gets the peaks.")
+@digits_option
+def spectrum(system: str | None, displacements: tuple[str, ...], velocities: tuple[str, ...],
+             t_end: float | None, dt: float | None, samples: int | None, window: str, pad: int,
+             min_height: float, fmt: str, output: str | None, digits: int) -> None:
+    """One-sided FFT amplitude spectrum of the free response, and its peaks.
+
+    The spectrum is scaled so a sinusoid of amplitude A shows a peak of height A. Each
+    peak is refined between bins and matched to the nearest natural frequency.
+    -o FILE gets the spectrum CSV (f_hz, omega_rad_s, one amplitude column per DOF);
+    stdout gets the peaks (table or json), or with --format csv and no -o the spectrum CSV.
+
+    \b
+    Example:
+      vib spectrum --x1 0 -o spectrum.csv      # peaks at 0.618 and 1.618 rad/s
+      vib spectrum system.yaml --window hann --t-end 500
+    """
+    from ._emit import emit
+    from ._output import open_output, write_csv
+    from ._report import peaks_report
+    from ._spectrum import amplitude_spectrum, find_peaks
+
+    _check_output(output, system)
+    prep = _Prepared(system, displacements, velocities, t_end, dt, samples)
+    if prep.grid.samples < 4:
+        raise click.BadParameter("a spectrum needs at least 4 samples", param_hint="'--samples'")
+    response = prep.solution.evaluate(prep.grid.times())
+    spec = amplitude_spectrum(response.displacement, prep.grid.dt, window, pad)
+    dofs = prep.model.dofs
+    header = ["f_hz", "omega_rad_s", *dofs]
+
+    def table():
+        import numpy as np
+
+        yield np.column_stack([spec.f_hz, spec.omega_rad_s, spec.amplitude])
+
+    if output or fmt == "csv":
+        with open_output(output) as stream:
+            write_csv(stream, header, table())
+        if not output:
+            return
+    peaks = find_peaks(spec, dofs, prep.modal.omega_n, min_height)
+    if fmt != "csv":
+        emit(peaks_report(spec, peaks, prep.model, prep.modal.omega_n, prep.x0, prep.v0,
+                          source=_source(system), digits=digits), fmt)

@@ -1,0 +1,179 @@
+"""`vib response` and `vib spectrum` through CliRunner: output, options, errors, files."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from conftest import EXAMPLES
+
+W1, W2 = (math.sqrt(5) - 1) / 2, (math.sqrt(5) + 1) / 2
+
+
+def rows(text: str) -> tuple[list[str], np.ndarray]:
+    table = list(csv.reader(io.StringIO(text)))
+    return table[0], np.array(table[1:], dtype=float)
+
+
+def test_response_csv_is_the_closed_form(run):
+    r = run("response", "--x1", "0")
+    assert r.exit_code == 0 and r.stderr == ""
+    header, data = rows(r.stdout)
+    assert header == ["t", "m1", "m2"]
+    assert r.stdout.splitlines()[1] == "0.0,0.0,1.0"  # x(0) = (0, 1) exactly
+    t = data[:, 0]
+    np.testing.assert_allclose(data[:, 1], (np.cos(W1 * t) - np.cos(W2 * t)) / math.sqrt(5),
+                               rtol=0, atol=1e-13)
+    # default grid: ≥ 20 periods of mode 1, ≥ 20 samples per period of mode 2
+    assert t[-1] >= 20 * 2 * math.pi / W1 and t[1] <= 2 * math.pi / W2 / 20
+
+
+def test_csv_values_round_trip_full_precision(run):
+    from vibcli import default_system, modal_analysis
+    from vibcli._response import free_vibration
+
+    r = run("response", "--x", "m1=0.25", "--v2", "-0.5", "--t-end", "5", "--dt", "0.5")
+    _, data = rows(r.stdout)
+    sol = free_vibration(modal_analysis(default_system()), np.array([0.25, 1.0]),
+                         np.array([0.0, -0.5]))
+    np.testing.assert_array_equal(data[:, 1:], sol.evaluate(data[:, 0]).displacement)
+    assert len(data) == 11
+
+
+def test_velocity_and_acceleration_columns(run):
+    r = run("response", "--x1", "0", "--velocity", "--acceleration", "--samples", "50")
+    header, data = rows(r.stdout)
+    assert header == ["t", "m1", "m2", "v_m1", "v_m2", "a_m1", "a_m2"]
+    K = np.array([[2.0, -1.0], [-1.0, 1.0]])
+    np.testing.assert_allclose(data[:, 5:7], -(data[:, 1:3] @ K.T), rtol=0, atol=1e-13)  # M = I
+    t = data[:, 0]
+    v2 = -((5 + math.sqrt(5)) * W1 * np.sin(W1 * t) + (5 - math.sqrt(5)) * W2 * np.sin(W2 * t)) / 10
+    np.testing.assert_allclose(data[:, 4], v2, rtol=0, atol=1e-13)
+
+
+def test_initial_block_of_the_file_is_used(run):
+    r = run("response", str(EXAMPLES / "two_dof.yaml"), "--samples", "3")
+    assert r.stdout.splitlines()[1] == "0.0,0.0,1.0"
+
+
+def test_solution_table_json_csv(run):
+    table = run("response", "--x1", "0", "--solution").stdout
+    assert "x1(t) = 0.4472·sin(0.618t + 1.571) - 0.4472·sin(1.618t + 1.571)" in table
+    assert "x2(t) = 0.7236·sin(0.618t + 1.571) + 0.2764·sin(1.618t + 1.571)" in table
+    data = json.loads(run("response", "--x1", "0", "--solution", "--format", "json").stdout)
+    assert data["initial_displacement"] == [0.0, 1.0]
+    m1, m2 = data["modes"]
+    assert m1["omega_rad_s"] == pytest.approx(W1, rel=1e-14)
+    assert m1["phase_rad"] == pytest.approx(math.pi / 2, rel=1e-14)
+    assert m2["amplitudes"] == pytest.approx([-1 / math.sqrt(5), (5 - math.sqrt(5)) / 10], rel=1e-13)
+    csv_text = run("response", "--x1", "0", "--solution", "--format", "csv").stdout
+    assert csv_text.splitlines()[0] == "dof,mode,omega_rad_s,amplitude,phase_rad,offset,drift"
+
+
+def test_output_file_is_written_and_stdout_stays_empty(run, tmp_path):
+    out = tmp_path / "r.csv"
+    r = run("response", "--x1", "0", "--samples", "10", "-o", str(out))
+    assert r.exit_code == 0 and r.stdout == ""
+    assert out.read_text().splitlines()[:2] == ["t,m1,m2", "0.0,0.0,1.0"]
+    assert [p.name for p in tmp_path.iterdir()] == ["r.csv"]
+
+
+def test_failure_mid_write_leaves_no_partial_file(run, tmp_path, monkeypatch):
+    from vibcli import _output
+
+    out = tmp_path / "r.csv"
+    out.write_text("previous\n")
+    calls = {"n": 0}
+    real = _output.format_rows
+
+    def failing(block):
+        calls["n"] += 1
+        if calls["n"] == 2:
+            raise OSError(28, "No space left on device")
+        return real(block)
+
+    monkeypatch.setattr(_output, "format_rows", failing)
+    r = run("response", "--samples", "200000", "-o", str(out))
+    assert (r.exit_code, r.stderr) == (1, "Error: No space left on device\n")
+    assert out.read_text() == "previous\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["r.csv"]
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--x3", "0"], "Error: Invalid value for '--x3': no DOF 3 (valid: 1..2 or m1, m2)"),
+    (["--x", "m9=0"], "Error: Invalid value for '--x': unknown DOF 'm9' (valid: 1..2 or m1, m2)"),
+    (["--v1", "fast"], "Error: Invalid value for '--v 1': 'fast' is not a number"),
+    (["--x", "m1"], "Error: Invalid value for '--x': 'm1' is not DOF=VALUE"),
+    (["--dt", "-0.1"], "Error: Invalid value for '--dt': must be a positive number, got -0.1"),
+    (["--dt", "0"], "Error: Invalid value for '--dt': must be a positive number, got 0.0"),
+    (["--dt", "0.1", "--samples", "10"], "Error: give --dt or --samples, not both"),
+    (["--samples", "1"], "Error: Invalid value for '--samples': must be at least 2, got 1"),
+    (["--format", "json"], "Error: Invalid value for '--format': samples are written as csv; "
+                           "table and json go with --solution"),
+    (["-o", "/nonexistent/dir/r.csv"], "Error: Invalid value for '-o': directory "
+                                       "'/nonexistent/dir' does not exist"),
+    (["--x1"], "Error: Option '--x1' requires a value."),
+])
+def test_response_usage_errors(run, args, message):
+    r = run("response", *args)
+    assert r.exit_code == 2 and r.stdout == ""
+    assert r.stderr == f"{message} (see 'vib response --help')\n"
+
+
+def test_output_onto_the_input_file_is_refused(run, tmp_path):
+    src = tmp_path / "s.yaml"
+    src.write_text((EXAMPLES / "two_dof.yaml").read_text())
+    before = src.read_bytes()
+    r = run("response", str(src), "-o", str(src))
+    assert r.exit_code == 2 and "is the input file; refusing to overwrite it" in r.stderr
+    assert src.read_bytes() == before
+
+
+def test_spectrum_peaks_table_and_json(run):
+    r = run("spectrum", "--x1", "0")
+    assert r.exit_code == 0
+    assert "hann window" in r.stdout
+    data = json.loads(run("spectrum", "--x1", "0", "--format", "json").stdout)
+    peaks = [(p["dof"], p["mode"]) for p in data["peaks"]]
+    assert peaks == [("m1", 1), ("m1", 2), ("m2", 1), ("m2", 2)]
+    for p in data["peaks"]:
+        assert abs(p["omega_rad_s"] / (W1 if p["mode"] == 1 else W2) - 1) < 5e-3
+        assert p["relative_difference"] == pytest.approx(
+            p["omega_rad_s"] / p["omega_n_rad_s"] - 1, rel=1e-9, abs=1e-15)
+
+
+def test_spectrum_csv_to_file_and_stdout(run, tmp_path):
+    out = tmp_path / "s.csv"
+    r = run("spectrum", "--x1", "0", "-o", str(out), "--window", "rect")
+    assert r.exit_code == 0 and "rect window" in r.stdout
+    header, data = rows(out.read_text())
+    assert header == ["f_hz", "omega_rad_s", "m1", "m2"]
+    np.testing.assert_allclose(data[:, 1], 2 * np.pi * data[:, 0], rtol=1e-15)
+    assert data[0, 0] == 0.0 and np.all(np.diff(data[:, 0]) > 0)
+    r = run("spectrum", "--format", "csv", "--samples", "64")
+    header, data = rows(r.stdout)
+    assert header == ["f_hz", "omega_rad_s", "m1", "m2"] and len(data) == 33
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--window", "blackman"], "Error: Invalid value for '--window': 'blackman' is not one of "
+                               "'hann', 'rect'."),
+    (["--pad", "0"], "Error: Invalid value for '--pad': 0 is not in the range 1<=x<=64."),
+    (["--x", "nope=1"], "Error: Invalid value for '--x': unknown DOF 'nope' (valid: 1..2 or m1, m2)"),
+])
+def test_spectrum_usage_errors(run, args, message):
+    r = run("spectrum", *args)
+    assert (r.exit_code, r.stdout, r.stderr) == (2, "", f"{message} (see 'vib spectrum --help')\n")
+
+
+def test_broken_pipe_exits_quietly():
+    proc = subprocess.run(f"{sys.executable} -m vibcli response --samples 2000000 | head -n 2",
+                          shell=True, capture_output=True, text=True, timeout=120)
+    assert proc.stdout.splitlines() == ["t,m1,m2", "0.0,1.0,1.0"]
+    assert proc.stderr == ""

@@ -1,0 +1,172 @@
+"""Free response against the closed form, the equations of motion, energy and solve_ivp."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from conftest import chain
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.integrate import solve_ivp
+
+from vibcli import Spring, VibError, default_system, matrix_system, modal_analysis, network_system
+from vibcli._response import default_time_grid, free_vibration, initial_state, time_grid
+
+W1, W2 = (math.sqrt(5) - 1) / 2, (math.sqrt(5) + 1) / 2
+
+
+def default_solution(x0=(0.0, 1.0), v0=(0.0, 0.0)):
+    modal = modal_analysis(default_system())
+    return modal, free_vibration(modal, np.array(x0), np.array(v0))
+
+
+def test_default_system_matches_the_closed_form():
+    modal, sol = default_solution()
+    t = np.concatenate([default_time_grid(modal).times(), [1e3, 12345.678]])
+    r = sol.evaluate(t)
+    x1 = (np.cos(W1 * t) - np.cos(W2 * t)) / math.sqrt(5)
+    x2 = ((5 + math.sqrt(5)) * np.cos(W1 * t) + (5 - math.sqrt(5)) * np.cos(W2 * t)) / 10
+    np.testing.assert_allclose(r.displacement[:, 0], x1, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(r.displacement[:, 1], x2, rtol=0, atol=1e-12)
+    v1 = (-W1 * np.sin(W1 * t) + W2 * np.sin(W2 * t)) / math.sqrt(5)
+    np.testing.assert_allclose(r.velocity[:, 0], v1, rtol=0, atol=1e-12)
+
+
+def test_notes_amplitudes_and_phases():
+    # x1 = 0.447 sin(0.618t + π/2) − 0.447 sin(1.618t + π/2): A = ±1/√5
+    _, sol = default_solution()
+    np.testing.assert_allclose(sol.amplitudes[0], [1 / math.sqrt(5), -1 / math.sqrt(5)], rtol=1e-14)
+    np.testing.assert_allclose(sol.amplitudes[1], [(5 + math.sqrt(5)) / 10, (5 - math.sqrt(5)) / 10],
+                               rtol=1e-14)
+    np.testing.assert_allclose(sol.phases, [math.pi / 2, math.pi / 2], rtol=1e-15)
+
+
+@st.composite
+def systems_and_states(draw):
+    n = draw(st.integers(1, 6))
+    seed = draw(st.integers(0, 2**32 - 1))
+    rng = np.random.default_rng(seed)
+    names = [f"d{i}" for i in range(n)]
+    free = draw(st.booleans())
+    springs = [Spring(f"s{i}", (names[i], names[i + 1]), float(rng.uniform(0.5, 50)))
+               for i in range(n - 1)]
+    if not free or n == 1:
+        springs.append(Spring("g", ("ground", names[0]), float(rng.uniform(0.5, 50))))
+    system = network_system("r", {nm: float(rng.uniform(0.2, 5)) for nm in names}, springs)
+    return system, rng.normal(size=n), rng.normal(size=n)
+
+
+def representation_sum(sol, t):
+    """x(t) rebuilt from the printed form Σ A sin(ωt + φ) + offset + drift·t."""
+    x = np.sin(np.multiply.outer(t, sol.omega_n) + sol.phases) @ sol.amplitudes.T
+    return x + sol.offset.sum(axis=1) + np.multiply.outer(t, sol.drift.sum(axis=1))
+
+
+@settings(max_examples=60, deadline=None)
+@given(systems_and_states())
+def test_invariants_on_random_systems(case):
+    system, x0, v0 = case
+    modal = modal_analysis(system)
+    sol = free_vibration(modal, x0, v0)
+    t = np.linspace(0, 30, 301)
+    r = sol.evaluate(t)
+    M, K = system.mass_matrix, system.stiffness_matrix
+    # initial conditions reproduced exactly at t = 0
+    np.testing.assert_array_equal(r.displacement[0], x0)
+    np.testing.assert_array_equal(r.velocity[0], v0)
+    # energy ½ẋᵀMẋ + ½xᵀKx is constant
+    energy = 0.5 * np.einsum("ti,ij,tj->t", r.velocity, M, r.velocity) \
+        + 0.5 * np.einsum("ti,ij,tj->t", r.displacement, K, r.displacement)
+    np.testing.assert_allclose(energy, energy[0], rtol=1e-9, atol=1e-12 * max(energy[0], 1))
+    # the equation of motion M ẍ + K x = 0
+    residual = r.acceleration @ M.T + r.displacement @ K.T
+    scale = np.abs(r.displacement @ K.T).max() + np.abs(r.acceleration @ M.T).max() + 1e-300
+    assert np.abs(residual).max() <= 1e-10 * scale
+    # the printed representation gives the same motion
+    np.testing.assert_allclose(representation_sum(sol, t), r.displacement, rtol=0,
+                               atol=1e-10 * (np.abs(r.displacement).max() + 1))
+    # momentum of a free system: M-weighted mean velocity is constant
+    if modal.rigid_body_modes:
+        p = r.velocity @ M.diagonal()
+        np.testing.assert_allclose(p, p[0], rtol=0, atol=1e-10 * (np.abs(r.velocity).max() + 1))
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_agrees_with_solve_ivp_at_tight_tolerance(seed):
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(2, 7))
+    a = rng.normal(size=(n, n))
+    b = rng.normal(size=(n, n))
+    M = a @ a.T + n * np.eye(n)
+    K = b @ b.T + 0.5 * np.eye(n)
+    system = matrix_system("r", [f"q{i}" for i in range(n)], M.tolist(), K.tolist())
+    x0, v0 = rng.normal(size=n), rng.normal(size=n)
+    sol = free_vibration(modal_analysis(system), x0, v0)
+    t = np.linspace(0, 20, 201)
+    minv_k = np.linalg.solve(M, K)
+
+    def rhs(_, y):
+        return np.concatenate([y[n:], -minv_k @ y[:n]])
+
+    ode = solve_ivp(rhs, (0, 20), np.concatenate([x0, v0]), t_eval=t, rtol=1e-12, atol=1e-14,
+                    method="DOP853")
+    r = sol.evaluate(t)
+    scale = np.abs(ode.y).max()
+    np.testing.assert_allclose(r.displacement, ode.y[:n].T, rtol=0, atol=1e-8 * scale)
+    np.testing.assert_allclose(r.velocity, ode.y[n:].T, rtol=0, atol=1e-8 * scale)
+
+
+def test_free_pair_translates_and_vibrates():
+    system = network_system("pair", {"a": 1.0, "b": 3.0}, [Spring("k", ("a", "b"), 12.0)])
+    modal = modal_analysis(system)
+    sol = free_vibration(modal, np.array([0.0, 0.0]), np.array([1.0, 0.0]))
+    t = np.linspace(0, 10, 101)
+    r = sol.evaluate(t)
+    v_cm = 1.0 / 4.0  # momentum 1 kg·m/s over 4 kg
+    x_cm = (r.displacement @ [1.0, 3.0]) / 4.0
+    np.testing.assert_allclose(x_cm, v_cm * t, atol=1e-14)
+    w = math.sqrt(12.0 * 4.0 / 3.0)
+    relative = r.displacement[:, 0] - r.displacement[:, 1]  # (1 − 0)/w sin ωt
+    np.testing.assert_allclose(relative, np.sin(w * t) / w, atol=1e-14)
+
+
+def test_initial_state_precedence():
+    x0, v0 = initial_state(("a", "b", "c"), {"b": 0.5}, {"c": 2.0}, {"a": 0.0}, {"c": -1.0})
+    np.testing.assert_array_equal(x0, [0.0, 0.5, 1.0])
+    np.testing.assert_array_equal(v0, [0.0, 0.0, -1.0])
+    with pytest.raises(VibError, match="unknown DOF 'z'"):
+        initial_state(("a",), {}, {}, {"z": 1.0})
+
+
+def test_default_time_grid_resolves_every_mode():
+    for system in (default_system(), chain(7, "fixed-fixed", 2.0, 30.0)):
+        modal = modal_analysis(system)
+        grid = default_time_grid(modal)
+        assert grid.t_end >= 20 * 2 * math.pi / modal.omega_n.min() * (1 - 1e-12)
+        assert grid.dt <= 2 * math.pi / modal.omega_n.max() / 20 * (1 + 1e-12)
+
+
+def test_time_grid_options():
+    modal = modal_analysis(default_system())
+    g = time_grid(modal, t_end=10.0, dt=0.1)
+    assert g.samples == 101 and g.t_end == pytest.approx(10.0)
+    g = time_grid(modal, t_end=10.0, samples=11)
+    np.testing.assert_allclose(g.times(), np.linspace(0, 10, 11), rtol=1e-15)
+    g = time_grid(modal, t_end=1.0, dt=0.3)
+    np.testing.assert_allclose(g.times(), [0, 0.3, 0.6, 0.9], rtol=1e-15)
+    with pytest.raises(VibError, match="not both"):
+        time_grid(modal, t_end=1.0, dt=0.1, samples=5)
+    with pytest.raises(VibError, match="positive"):
+        time_grid(modal, dt=-1.0)
+    with pytest.raises(VibError, match="longer than"):
+        time_grid(modal, t_end=1.0, dt=2.0)
+
+
+def test_blocks_equal_one_evaluation():
+    modal, sol = default_solution((0.3, -0.2), (0.1, 0.0))
+    grid = time_grid(modal, t_end=100.0, samples=1001)
+    whole = sol.evaluate(grid.times()).displacement
+    parts = np.vstack([sol.evaluate(t).displacement for t in grid.blocks(size=97)])
+    np.testing.assert_array_equal(parts, whole)

@@ -1,0 +1,249 @@
+"""Exact free vibration by modal superposition: no ODE integrator, no step-size error.
+
+For M ẍ + K x = 0 with mass-normalized shapes Φ (ΦᵀMΦ = I), the modal
+coordinates q = ΦᵀM x obey q̈ⱼ + ωⱼ² qⱼ = 0, so
+
+    xᵢ(t) = Σⱼ Aᵢⱼ sin(ωⱼ t + φⱼ)            (elastic modes)
+          + Σᵣ Φᵢᵣ (qᵣ(0) + q̇ᵣ(0) t)        (rigid-body modes, ω = 0)
+
+with Aᵢⱼ = Φᵢⱼ Cⱼ, Cⱼ = √(qⱼ(0)² + (q̇ⱼ(0)/ωⱼ)²) ≥ 0 and
+φⱼ = atan2(qⱼ(0), q̇ⱼ(0)/ωⱼ).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._errors import VibError
+from ._modal import ModalResult
+
+__all__ = [
+    "ModalSolution",
+    "TimeResponse",
+    "TimeGrid",
+    "initial_state",
+    "free_vibration",
+    "default_time_grid",
+    "time_grid",
+]
+
+
+def initial_state(
+    system_dofs: tuple[str, ...],
+    file_displacement: Mapping[str, float],
+    file_velocity: Mapping[str, float],
+    displacement: Mapping[str, float] | None = None,
+    velocity: Mapping[str, float] | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Initial displacement and velocity, shape (n,) each.
+
+    Every DOF starts displaced by one unit (1 m or 1 rad) and at rest; the
+    input file's ``initial`` entries override that, and ``displacement`` /
+    ``velocity`` (e.g. from the command line) override both, entry by entry.
+    """
+    index = {d: i for i, d in enumerate(system_dofs)}
+    x0 = np.ones(len(system_dofs))
+    v0 = np.zeros(len(system_dofs))
+    for target, *sources in ((x0, file_displacement, displacement), (v0, file_velocity, velocity)):
+        for source in sources:
+            for name, value in (source or {}).items():
+                if name not in index:
+                    raise VibError(f"unknown DOF '{name}' (valid: {', '.join(system_dofs)})")
+                target[index[name]] = float(value)
+    return x0, v0
+
+
+@dataclass(frozen=True, eq=False)
+class TimeResponse:
+    """Samples of the response.
+
+    Attributes
+    ----------
+    t : ndarray, shape (N,)
+        Time in s.
+    displacement, velocity, acceleration : ndarray, shape (N, n)
+        In m, m/s, m/s² (rad, rad/s, rad/s² for torsional systems), DOFs in
+        file order.
+    """
+
+    t: np.ndarray
+    displacement: np.ndarray
+    velocity: np.ndarray
+    acceleration: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class ModalSolution:
+    """The closed-form free response of one system from one initial state.
+
+    Attributes
+    ----------
+    dofs : tuple of str, length n
+    omega_n : ndarray, shape (m,)
+        Natural frequencies in rad/s (0 for rigid-body modes), ascending.
+    shapes : ndarray, shape (n, m)
+        Mass-normalized mode shapes (ΦᵀMΦ = I).
+    modal_displacement, modal_velocity : ndarray, shape (m,)
+        qⱼ(0) = φⱼᵀM x(0) and q̇ⱼ(0) = φⱼᵀM ẋ(0).
+    initial_displacement, initial_velocity : ndarray, shape (n,)
+        x(0) in m (rad) and ẋ(0) in m/s (rad/s).
+    """
+
+    dofs: tuple[str, ...]
+    omega_n: np.ndarray
+    shapes: np.ndarray
+    modal_displacement: np.ndarray
+    modal_velocity: np.ndarray
+    initial_displacement: np.ndarray
+    initial_velocity: np.ndarray
+
+    @property
+    def rigid(self) -> np.ndarray:
+        """Boolean mask of the rigid-body modes, shape (m,)."""
+        return self.omega_n == 0.0
+
+    @property
+    def _sin_coefficient(self) -> np.ndarray:
+        w = np.where(self.rigid, 1.0, self.omega_n)
+        return np.where(self.rigid, 0.0, self.modal_velocity / w)
+
+    @property
+    def amplitudes(self) -> np.ndarray:
+        """Aᵢⱼ = Φᵢⱼ Cⱼ, shape (n, m), m or rad; 0 in rigid-body columns."""
+        c = np.where(self.rigid, 0.0, np.hypot(self.modal_displacement, self._sin_coefficient))
+        return self.shapes * c
+
+    @property
+    def phases(self) -> np.ndarray:
+        """φⱼ in rad, in (-π, π], shape (m,); 0 for rigid-body and unexcited modes."""
+        b = self._sin_coefficient
+        a = self.modal_displacement
+        c = np.hypot(a, b)
+        a = np.where(np.abs(a) <= 1e-12 * c, 0.0, a)  # rounding noise: no sign flip to -π
+        b = np.where(np.abs(b) <= 1e-12 * c, 0.0, b)
+        return np.where(self.rigid | (c == 0), 0.0, np.arctan2(a, b))
+
+    @property
+    def offset(self) -> np.ndarray:
+        """Rigid-body displacement Φᵢᵣ qᵣ(0), shape (n, m), m; 0 in elastic columns."""
+        return np.where(self.rigid, self.shapes * self.modal_displacement, 0.0)
+
+    @property
+    def drift(self) -> np.ndarray:
+        """Rigid-body velocity Φᵢᵣ q̇ᵣ(0), shape (n, m), m/s; 0 in elastic columns."""
+        return np.where(self.rigid, self.shapes * self.modal_velocity, 0.0)
+
+    def evaluate(self, t: np.ndarray) -> TimeResponse:
+        """Displacement, velocity and acceleration at times ``t`` (s), shape (N,).
+
+        Evaluated as x(t) = x(0) + Φ[(cos ωt − 1) q(0) + (sin ωt / ω) q̇(0)] (with
+        cos ωt − 1 = −2 sin²(ωt/2), and q̇(0)·t for rigid-body modes), so that
+        x(0) and ẋ(0) are reproduced exactly at t = 0.
+        """
+        t = np.asarray(t, dtype=float)
+        w = self.omega_n
+        q0, qd0 = self.modal_displacement, self.modal_velocity
+        rigid = self.rigid
+        wt = np.multiply.outer(t, w)  # (N, m)
+        s = np.sin(wt)
+        half = np.sin(0.5 * wt)
+        cm1 = -2.0 * half * half  # cos ωt − 1, without cancellation
+        safe_w = np.where(rigid, 1.0, w)
+        sin_over_w = np.where(rigid, t[:, None], s / safe_w)  # → t for ω = 0
+        phi_t = self.shapes.T
+        dq = cm1 * q0 + sin_over_w * qd0  # q(t) − q(0)
+        x = self.initial_displacement + dq @ phi_t
+        dv = -s * w * q0 + cm1 * qd0  # q̇(t) − q̇(0)
+        v = self.initial_velocity + dv @ phi_t
+        a = -(w**2 * (q0 + dq)) @ phi_t
+        return TimeResponse(t, x, v, a)
+
+
+
+def free_vibration(modal: ModalResult, x0: np.ndarray, v0: np.ndarray) -> ModalSolution:
+    """The exact free response from initial displacement ``x0`` and velocity ``v0``.
+
+    Parameters
+    ----------
+    modal : ModalResult
+        Any normalization; the shapes are mass-normalized here.
+    x0, v0 : ndarray, shape (n,)
+        In m and m/s (rad, rad/s).
+    """
+    M = modal.system.mass_matrix
+    phi = modal.mode_shapes / np.sqrt(modal.modal_mass)
+    x0 = np.array(x0, dtype=float)
+    v0 = np.array(v0, dtype=float)
+    return ModalSolution(modal.system.dofs, modal.omega_n.copy(), phi, phi.T @ (M @ x0),
+                         phi.T @ (M @ v0), x0, v0)
+
+
+@dataclass(frozen=True)
+class TimeGrid:
+    """Uniform sample times t_k = k·dt, k = 0 … samples − 1 (s)."""
+
+    dt: float
+    samples: int
+
+    @property
+    def t_end(self) -> float:
+        return self.dt * (self.samples - 1)
+
+    def times(self) -> np.ndarray:
+        """Sample times, shape (samples,), in s."""
+        return np.arange(self.samples) * self.dt
+
+    def blocks(self, size: int = 65536) -> Iterator[np.ndarray]:
+        """The sample times in consecutive blocks of ``size``: constant memory for long runs."""
+        for start in range(0, self.samples, size):
+            yield np.arange(start, min(start + size, self.samples)) * self.dt
+
+
+#: Default coverage: periods of the slowest elastic mode, samples per period of the fastest.
+DEFAULT_PERIODS = 20
+DEFAULT_SAMPLES_PER_PERIOD = 20
+
+
+def default_time_grid(modal: ModalResult) -> TimeGrid:
+    """At least 20 periods of the slowest elastic mode, ≥ 20 samples per period of the fastest.
+
+    A system with only rigid-body modes gets 10 s at 100 samples per second.
+    """
+    elastic = modal.omega_n[modal.omega_n > 0]
+    if elastic.size == 0:
+        return TimeGrid(0.01, 1001)
+    t_end = DEFAULT_PERIODS * 2 * math.pi / float(elastic.min())
+    dt = 2 * math.pi / float(elastic.max()) / DEFAULT_SAMPLES_PER_PERIOD
+    return TimeGrid(dt, math.ceil(t_end / dt - 1e-9) + 1)
+
+
+def time_grid(modal: ModalResult, t_end: float | None = None, dt: float | None = None,
+              samples: int | None = None) -> TimeGrid:
+    """The sample grid from ``t_end`` and ``dt`` or ``samples`` (defaults as above).
+
+    With ``samples``, the grid runs from 0 to ``t_end`` inclusive; with ``dt``,
+    it steps by ``dt`` up to the last sample not beyond ``t_end``.  With only
+    ``t_end``, the default sampling interval is kept.
+    """
+    if dt is not None and samples is not None:
+        raise VibError("give --dt or --samples, not both")
+    for name, value in (("t-end", t_end), ("dt", dt)):
+        if value is not None and not (math.isfinite(value) and value > 0):
+            raise VibError(f"--{name} must be a positive number, got {value}")
+    if samples is not None and samples < 2:
+        raise VibError(f"--samples must be at least 2, got {samples}")
+    default = default_time_grid(modal)
+    if t_end is None:
+        if samples is not None:
+            return TimeGrid(default.t_end / (samples - 1), samples)
+        t_end = default.t_end
+    if samples is not None:
+        return TimeGrid(t_end / (samples - 1), samples)
+    step = default.dt if dt is None else dt
+    if step > t_end:
+        raise VibError(f"--dt {step:g} s is longer than --t-end {t_end:g} s")
+    return TimeGrid(step, math.floor(t_end / step * (1 + 1e-12)) + 1)
