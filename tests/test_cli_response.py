@@ -177,3 +177,21 @@ def test_broken_pipe_exits_quietly():
                           shell=True, capture_output=True, text=True, timeout=120)
     assert proc.stdout.splitlines() == ["t,m1,m2", "0.0,1.0,1.0"]
     assert proc.stderr == ""
+
+
+def test_progress_bar_goes_to_a_terminal_stderr_only(run, monkeypatch):
+    import vibcli.cli as cli
+
+    shown = []
+    real = cli._progress
+
+    def spy(total, enabled):
+        shown.append((total, enabled))
+        return real(total, enabled)
+
+    monkeypatch.setattr(cli, "_progress", spy)
+    monkeypatch.setattr(cli, "_stderr_is_terminal", lambda: True)
+    r = run("response", "--samples", "300000")
+    assert r.exit_code == 0 and shown == [(300000, True)]
+    assert len(r.stdout.splitlines()) == 300001  # the CSV is whole; the bar never enters it
+    assert "\x1b" not in r.stdout

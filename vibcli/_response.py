@@ -6,8 +6,8 @@ coordinates q = ΦᵀM x obey q̈ⱼ + ωⱼ² qⱼ = 0, so
     xᵢ(t) = Σⱼ Aᵢⱼ sin(ωⱼ t + φⱼ)            (elastic modes)
           + Σᵣ Φᵢᵣ (qᵣ(0) + q̇ᵣ(0) t)        (rigid-body modes, ω = 0)
 
-with Aᵢⱼ = Φᵢⱼ Cⱼ, Cⱼ = √(qⱼ(0)² + (q̇ⱼ(0)/ωⱼ)²) ≥ 0 and
-φⱼ = atan2(qⱼ(0), q̇ⱼ(0)/ωⱼ).
+with Aᵢⱼ = Φᵢⱼ Cⱼ, |Cⱼ| = √(qⱼ(0)² + (q̇ⱼ(0)/ωⱼ)²) and the phase φⱼ taken in
+(−π/2, π/2] (the sign of Cⱼ carries the rest), as one writes them by hand.
 """
 
 from __future__ import annotations
@@ -111,21 +111,28 @@ class ModalSolution:
         w = np.where(self.rigid, 1.0, self.omega_n)
         return np.where(self.rigid, 0.0, self.modal_velocity / w)
 
-    @property
-    def amplitudes(self) -> np.ndarray:
-        """Aᵢⱼ = Φᵢⱼ Cⱼ, shape (n, m), m or rad; 0 in rigid-body columns."""
-        c = np.where(self.rigid, 0.0, np.hypot(self.modal_displacement, self._sin_coefficient))
-        return self.shapes * c
-
-    @property
-    def phases(self) -> np.ndarray:
-        """φⱼ in rad, in (-π, π], shape (m,); 0 for rigid-body and unexcited modes."""
+    def _polar(self) -> tuple[np.ndarray, np.ndarray]:
+        """(Cⱼ, φⱼ) with qⱼ(t) = Cⱼ sin(ωⱼt + φⱼ), φⱼ ∈ (−π/2, π/2] (Cⱼ may be negative)."""
         b = self._sin_coefficient
         a = self.modal_displacement
         c = np.hypot(a, b)
-        a = np.where(np.abs(a) <= 1e-12 * c, 0.0, a)  # rounding noise: no sign flip to -π
+        a = np.where(np.abs(a) <= 1e-12 * c, 0.0, a)  # rounding noise: no spurious phase
         b = np.where(np.abs(b) <= 1e-12 * c, 0.0, b)
-        return np.where(self.rigid | (c == 0), 0.0, np.arctan2(a, b))
+        phase = np.where(self.rigid | (c == 0), 0.0, np.arctan2(a, b))
+        flip = (phase > np.pi / 2) | (phase <= -np.pi / 2)
+        phase = np.where(flip, phase - np.pi * np.sign(phase), phase)
+        c = np.where(self.rigid, 0.0, np.where(flip, -c, c))
+        return c, phase
+
+    @property
+    def amplitudes(self) -> np.ndarray:
+        """Aᵢⱼ = Φᵢⱼ Cⱼ, shape (n, m), m or rad; 0 in rigid-body columns."""
+        return self.shapes * self._polar()[0]
+
+    @property
+    def phases(self) -> np.ndarray:
+        """φⱼ in rad, in (−π/2, π/2], shape (m,); 0 for rigid-body and unexcited modes."""
+        return self._polar()[1]
 
     @property
     def offset(self) -> np.ndarray:

@@ -214,6 +214,10 @@ class _Prepared:
         self.grid = time_grid(self.modal, t_end, dt, samples)
 
 
+def _stderr_is_terminal() -> bool:
+    return sys.stderr.isatty()
+
+
 def _progress(total: int, enabled: bool):
     """A rich progress bar on stderr for long writes, or None."""
     if not enabled:
@@ -335,7 +339,7 @@ def response(system: str | None, displacements: tuple[str, ...], velocities: tup
                 parts.append(r.acceleration)
             yield np.hstack(parts)
 
-    bar = _progress(prep.grid.samples, prep.grid.samples >= _LONG_RUN and sys.stderr.isatty())
+    bar = _progress(prep.grid.samples, prep.grid.samples >= _LONG_RUN and _stderr_is_terminal())
     try:
         with open_output(output) as stream:
             write_csv(stream, header, blocks(),
