@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import random
 from fractions import Fraction
 
@@ -70,7 +71,7 @@ def test_exact_polynomial_from_yaml_fractions_and_roots():
 
 def test_inexact_inputs_give_float_polynomial_with_the_eigenvalues_as_roots():
     s = chain(4, "fixed-free", 1.0, 1.0)
-    s = type(s)(**{**s.__dict__, "exact_mass_ratio": None, "exact_stiffness_ratio": None})
+    s = dataclasses.replace(s, exact_mass_ratio=None, exact_stiffness_ratio=None)
     r = modal_analysis(s)
     poly = np.array(r.characteristic_polynomial, dtype=float)
     K, M = s.stiffness_matrix, s.mass_matrix

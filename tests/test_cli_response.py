@@ -31,7 +31,7 @@ def test_response_csv_is_the_closed_form(run):
     np.testing.assert_allclose(data[:, 1], (np.cos(W1 * t) - np.cos(W2 * t)) / math.sqrt(5),
                                rtol=0, atol=1e-13)
     # default grid: ≥ 20 periods of mode 1, ≥ 20 samples per period of mode 2
-    assert t[-1] >= 20 * 2 * math.pi / W1 and t[1] <= 2 * math.pi / W2 / 20
+    assert t[-1] >= 20 * 2 * math.pi / W1 * (1 - 1e-12) and t[1] <= 2 * math.pi / W2 / 20 * (1 + 1e-12)
 
 
 def test_csv_values_round_trip_full_precision(run):

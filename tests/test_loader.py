@@ -116,7 +116,7 @@ def test_matrix_form_with_symbols():
         """)
     np.testing.assert_array_equal(s.mass_matrix, [[8, 0], [0, 4]])
     np.testing.assert_array_equal(s.stiffness_matrix, [[48, -16], [-16, 16]])
-    assert s.omega0 == 2.0 and s.rigid_body_shapes is None
+    assert s.omega0 == 2.0 and s.rigid_body_shapes.shape == (2, 0)
 
 
 def test_initial_conditions():

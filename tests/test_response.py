@@ -24,14 +24,16 @@ def default_solution(x0=(0.0, 1.0), v0=(0.0, 0.0)):
 
 def test_default_system_matches_the_closed_form():
     modal, sol = default_solution()
-    t = np.concatenate([default_time_grid(modal).times(), [1e3, 12345.678]])
-    r = sol.evaluate(t)
-    x1 = (np.cos(W1 * t) - np.cos(W2 * t)) / math.sqrt(5)
-    x2 = ((5 + math.sqrt(5)) * np.cos(W1 * t) + (5 - math.sqrt(5)) * np.cos(W2 * t)) / 10
-    np.testing.assert_allclose(r.displacement[:, 0], x1, rtol=0, atol=1e-12)
-    np.testing.assert_allclose(r.displacement[:, 1], x2, rtol=0, atol=1e-12)
-    v1 = (-W1 * np.sin(W1 * t) + W2 * np.sin(W2 * t)) / math.sqrt(5)
-    np.testing.assert_allclose(r.velocity[:, 0], v1, rtol=0, atol=1e-12)
+    # long times too: there a 1-ulp difference in ω (of the oracle's float W1 as much as
+    # ours) moves the phase by t·1e-16, hence the looser tolerance
+    for t, atol in ((default_time_grid(modal).times(), 1e-12), (np.array([1e3, 12345.678]), 1e-11)):
+        r = sol.evaluate(t)
+        x1 = (np.cos(W1 * t) - np.cos(W2 * t)) / math.sqrt(5)
+        x2 = ((5 + math.sqrt(5)) * np.cos(W1 * t) + (5 - math.sqrt(5)) * np.cos(W2 * t)) / 10
+        np.testing.assert_allclose(r.displacement[:, 0], x1, rtol=0, atol=atol)
+        np.testing.assert_allclose(r.displacement[:, 1], x2, rtol=0, atol=atol)
+        v1 = (-W1 * np.sin(W1 * t) + W2 * np.sin(W2 * t)) / math.sqrt(5)
+        np.testing.assert_allclose(r.velocity[:, 0], v1, rtol=0, atol=atol)
 
 
 def test_notes_amplitudes_and_phases():

@@ -16,7 +16,10 @@ from ._charpoly import exact_characteristic_polynomial, numeric_characteristic_p
 from ._errors import VibError
 from ._model import EXACT_MAX_DOF, System
 
-__all__ = ["NORMALIZATIONS", "RESIDUAL_TOL", "ModalResult", "modal_analysis", "normalize_shapes"]
+__all__ = [
+    "NORMALIZATIONS", "RESIDUAL_TOL", "ACCURACY_TOL", "DENSE_MAX", "ModalResult", "modal_analysis",
+    "normalize_shapes",
+]
 
 NORMALIZATIONS = ("last", "max", "mass")
 #: Relative residual ‖Kφ − ω²Mφ‖∞ / ((‖K‖∞ + ω²‖M‖∞)‖φ‖∞) above which a mode is flagged.
@@ -31,25 +34,33 @@ _ROUNDING_NODE = 1e-12
 class ModalResult:
     """Natural frequencies and mode shapes, modes in ascending frequency.
 
+    ``m`` is the number of modes computed: all ``n`` by default, fewer with ``count``.
+
     Attributes
     ----------
     system : System
-    omega_n : ndarray, shape (n,)
+    omega_n : ndarray, shape (m,)
         Natural frequencies in rad/s; rigid-body modes are exactly 0.0.
-    mode_shapes : ndarray, shape (n, n)
+    mode_shapes : ndarray, shape (n, m)
         Column j is the shape of mode j (components in ``system.dofs`` order).
     normalization : str
         ``"last"``, ``"max"`` or ``"mass"``.
-    reference_dof : ndarray of int, shape (n,)
+    reference_dof : ndarray of int, shape (m,)
         For ``last``/``max``: the DOF scaled to 1 in each mode (for ``mass``:
         the DOF whose sign is made positive).
     rigid_body_modes : int
         How many leading modes are rigid-body modes (ω = 0).
-    residuals : ndarray, shape (n,)
+    residuals : ndarray, shape (m,)
         ‖Kφ − ω²Mφ‖∞ / ((‖K‖∞ + ω²‖M‖∞)‖φ‖∞) per mode.
+    accuracy : ndarray, shape (m,)
+        Estimated relative error of each ω² (0 for rigid-body modes known from
+        the topology): (‖r‖ + 4eps·‖(|K| + ω²|M|)|φ|‖) / ω² in the M⁻¹-norm
+        plus 4eps·|φ|ᵀ|M||φ| (φ mass-normalized, r = Kφ − ω²Mφ).
     characteristic_polynomial : tuple of (Fraction or float), or None
         Coefficients of det(K/k − λM/m) in descending powers of λ = (ω/ω₀)²;
-        Fractions when exact, None for n > 12.
+        Fractions when exact, None for n > 12 or a partial set of modes.
+    method : str
+        ``"dense"`` (LAPACK, all modes) or ``"sparse"`` (ARPACK shift-invert).
     notes, warnings : tuple of str
         Remarks on the result (warnings: results that may be inaccurate).
     """
@@ -61,50 +72,92 @@ class ModalResult:
     reference_dof: np.ndarray
     rigid_body_modes: int
     residuals: np.ndarray
+    accuracy: np.ndarray
     characteristic_polynomial: tuple[Fraction | float, ...] | None
+    method: str = "dense"
     notes: tuple[str, ...] = ()
     warnings: tuple[str, ...] = ()
 
     @property
     def f_hz(self) -> np.ndarray:
-        """Natural frequencies in Hz, shape (n,)."""
+        """Natural frequencies in Hz, shape (m,)."""
         return self.omega_n / (2 * np.pi)
 
     @property
     def period_s(self) -> np.ndarray:
-        """Periods in s, shape (n,); ``inf`` for rigid-body modes."""
+        """Periods in s, shape (m,); ``inf`` for rigid-body modes."""
         with np.errstate(divide="ignore"):
             return 2 * np.pi / self.omega_n
 
     @property
     def ratio(self) -> np.ndarray:
-        """ω/ω₀, shape (n,)."""
+        """ω/ω₀, shape (m,)."""
         return self.omega_n / self.system.omega0
 
     @property
     def modal_mass(self) -> np.ndarray:
-        """φⱼᵀ M φⱼ per mode, shape (n,), in kg (kg·m²) for the chosen normalization."""
+        """φⱼᵀ M φⱼ per mode, shape (m,), in kg (kg·m²) for the chosen normalization."""
         phi = self.mode_shapes
-        return np.einsum("ij,ij->j", phi, self.system.mass_matrix @ phi)
+        return np.einsum("ij,ij->j", phi, self.system.mass_times(phi))
 
 
-def _eigen(system: System) -> tuple[np.ndarray, np.ndarray]:
-    """Eigenvalues ω² (ascending) and M-orthonormal eigenvectors (columns)."""
-    M, K = system.mass_matrix, system.stiffness_matrix
-    diag = np.diag(M)
-    if np.count_nonzero(M - np.diag(diag)) == 0:
-        d = np.sqrt(diag)
+#: Largest system solved densely by default; larger ones get the lowest DEFAULT_COUNT modes.
+DENSE_MAX = 3000
+DEFAULT_COUNT = 20
+#: Estimated relative error of ω² above which a mode is flagged.
+ACCURACY_TOL = 1e-6
+
+
+def _eigen_dense(system: System) -> tuple[np.ndarray, np.ndarray]:
+    """All eigenvalues ω² (ascending) and M-orthonormal eigenvectors (columns)."""
+    K = system.stiffness_matrix
+    if system.mass_diagonal is not None:
+        d = np.sqrt(system.mass_diagonal)
         lam, v = np.linalg.eigh(K / np.outer(d, d))
         return lam, v / d[:, None]
-    L = np.linalg.cholesky(M)
+    L = np.linalg.cholesky(system.mass_matrix)
     Linv = np.linalg.inv(L)
     C = Linv @ K @ Linv.T
     lam, v = np.linalg.eigh((C + C.T) / 2)
     return lam, Linv.T @ v
 
 
+def _eigen_sparse(system: System, count: int) -> tuple[np.ndarray, np.ndarray]:
+    """The ``count`` lowest eigenpairs by shift-invert Lanczos (scipy's ARPACK)."""
+    import scipy.sparse as sp
+    from scipy.sparse.linalg import eigsh
+
+    n = system.n
+    if system.dense_stiffness is not None:
+        K = sp.csc_matrix(system.dense_stiffness)
+    else:
+        i, j = system.spring_nodes[:, 0], system.spring_nodes[:, 1]
+        k = system.spring_k
+        rows = np.concatenate([i, j, i, j])
+        cols = np.concatenate([i, j, j, i])
+        vals = np.concatenate([k, k, -k, -k])
+        keep = (rows < n) & (cols < n)
+        K = sp.csc_matrix((vals[keep], (rows[keep], cols[keep])), shape=(n, n))
+    if system.mass_diagonal is not None:
+        M = sp.diags(system.mass_diagonal, format="csc")
+        ratio = K.diagonal() / system.mass_diagonal
+    else:
+        M = sp.csc_matrix(system.dense_mass)
+        ratio = K.diagonal() / M.diagonal()
+    free = system.rigid_body_shapes is None or system.rigid_body_shapes.shape[1] > 0
+    sigma = -1e-9 * float(ratio.max()) if free else 0.0
+    rng = np.random.default_rng(0)  # a fixed start vector: the same answer every run
+    lam, v = eigsh(K, k=count, M=M, sigma=sigma, which="LM", v0=rng.standard_normal(n))
+    order = np.argsort(lam)
+    lam, v = lam[order], v[:, order]
+    # Rayleigh quotients on the original problem: error quadratic in the vector's.
+    lam = np.einsum("ij,ij->j", v, system.stiffness_times(v)) / np.einsum("ij,ij->j", v, system.mass_times(v))
+    order = np.argsort(lam)
+    return lam[order], v[:, order]
+
+
 def normalize_shapes(
-    shapes: np.ndarray, mass_matrix: np.ndarray, normalization: str = "last"
+    shapes: np.ndarray, mass: np.ndarray, normalization: str = "last"
 ) -> tuple[np.ndarray, np.ndarray, list[int]]:
     """Scale mode-shape columns.
 
@@ -112,7 +165,8 @@ def normalize_shapes(
     ----------
     shapes : ndarray, shape (n, m)
         Mode shapes as columns.
-    mass_matrix : ndarray, shape (n, n)
+    mass : ndarray, shape (n,) or (n, n)
+        The mass matrix, or its diagonal.
     normalization : {"last", "max", "mass"}
         ``last``: the last DOF is 1 (the amplitude ratios of the lecture notes);
         where the last DOF sits at a node the largest component is used instead.
@@ -145,23 +199,51 @@ def normalize_shapes(
             fallback = [int(j) for j in np.flatnonzero(at_node)]
     scale = phi[ref, np.arange(m)]
     if normalization == "mass":
-        modal = np.einsum("ij,ij->j", phi, mass_matrix @ phi)
-        scale = np.sign(scale) * np.sqrt(modal)
+        m_phi = (mass * phi.T).T if mass.ndim == 1 else mass @ phi
+        scale = np.sign(scale) * np.sqrt(np.einsum("ij,ij->j", phi, m_phi))
     # Components that are zero to rounding are nodes: print them as 0, not 1e-16.
     phi[mags <= _ROUNDING_NODE * peak] = 0.0
     return phi / scale + 0.0, ref, fallback  # + 0.0 turns -0.0 into 0.0
 
 
-def _residuals(system: System, omega_sq: np.ndarray, phi: np.ndarray) -> np.ndarray:
-    M, K = system.mass_matrix, system.stiffness_matrix
-    r = K @ phi - (M @ phi) * omega_sq
-    k_norm = np.abs(K).sum(axis=1).max()
-    m_norm = np.abs(M).sum(axis=1).max()
-    denom = (k_norm + omega_sq * m_norm) * np.abs(phi).max(axis=0)
-    return np.abs(r).max(axis=0) / np.where(denom > 0, denom, 1.0)
+def _inverse_mass_norm(system: System, r: np.ndarray) -> np.ndarray:
+    """‖rⱼ‖ in the M⁻¹-norm, √(rⱼᵀM⁻¹rⱼ), per column."""
+    if system.mass_diagonal is not None:
+        return np.sqrt(np.einsum("ij,ij->j", r, r / system.mass_diagonal[:, None]))
+    return np.sqrt(np.abs(np.einsum("ij,ij->j", r, np.linalg.solve(system.dense_mass, r))))
 
 
-def modal_analysis(system: System, normalization: str = "last") -> ModalResult:
+def _checks(system: System, omega_sq: np.ndarray, phi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Normwise residuals and estimated relative errors of ω², per mode (see ModalResult).
+
+    The error estimate adds the residual bound |Δω²| ≤ ‖r‖_{M⁻¹}, the rounding
+    of r itself (eps·‖(|K| + ω²|M|)|φ|‖_{M⁻¹}) and the cancellation in φᵀMφ
+    (eps·|φ|ᵀ|M||φ| / φᵀMφ, large when M is nearly singular).
+    """
+    quad_m = np.einsum("ij,ij->j", phi, system.mass_times(phi))
+    unit = phi / np.sqrt(quad_m)
+    r = system.stiffness_times(unit) - system.mass_times(unit) * omega_sq
+    ones = np.ones((system.n, 1))
+    k_norm = float(system.abs_stiffness_times(ones).max())
+    dense_m = system.dense_mass
+    abs_m = system.mass_times if dense_m is None else (lambda v: np.abs(dense_m) @ v)
+    m_norm = float(abs_m(ones).max())
+    denom = (k_norm + omega_sq * m_norm) * np.abs(unit).max(axis=0)
+    residuals = np.abs(r).max(axis=0) / np.where(denom > 0, denom, 1.0)
+    scale = system.abs_stiffness_times(unit) + abs_m(np.abs(unit)) * omega_sq
+    cancel_m = np.einsum("ij,ij->j", np.abs(unit), abs_m(np.abs(unit)))  # φᵀMφ = 1 for unit
+    error = (_inverse_mass_norm(system, r) + _ROUNDING * _inverse_mass_norm(system, scale)
+             + _ROUNDING * cancel_m * omega_sq)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        accuracy = np.where(omega_sq > 0, error / omega_sq, np.where(error > 0, np.inf, 0.0))
+    return residuals, accuracy
+
+
+_EPS = float(np.finfo(float).eps)
+_ROUNDING = 4 * _EPS  # a few roundings per product
+
+
+def modal_analysis(system: System, normalization: str = "last", count: int | None = None) -> ModalResult:
     """Natural frequencies and mode shapes of an undamped system.
 
     Parameters
@@ -169,6 +251,9 @@ def modal_analysis(system: System, normalization: str = "last") -> ModalResult:
     system : System
     normalization : {"last", "max", "mass"}
         See :func:`normalize_shapes`.
+    count : int, optional
+        Compute only the ``count`` lowest modes (sparse shift-invert Lanczos for
+        large systems).  Default: all modes up to 3000 DOF, the lowest 20 above.
 
     Returns
     -------
@@ -176,54 +261,88 @@ def modal_analysis(system: System, normalization: str = "last") -> ModalResult:
         Modes ascend by frequency.  Rigid-body modes get ω = 0.0 exactly; for
         spring networks their shapes are the rigid translations (rotations) of
         each free sub-system.  Repeated frequencies get M-orthogonal shapes.
+        Modes whose residual exceeds 1e-8, or whose ω² is estimated to be
+        accurate to worse than 1e-6 relative, are listed in ``warnings``.
     """
     if normalization not in NORMALIZATIONS:
         raise VibError(f"unknown normalization '{normalization}' (valid: {', '.join(NORMALIZATIONS)})")
-    lam, phi = _eigen(system)
     n = system.n
-    scale = max(float(np.abs(lam).max()), np.finfo(float).tiny)
     notes: list[str] = []
     warnings: list[str] = []
+    if count is not None and not 1 <= count <= n:
+        raise VibError(f"--count must be between 1 and {n} (the number of DOFs), got {count}")
+    if count is None and n > DENSE_MAX:
+        count = DEFAULT_COUNT
+        notes.append(f"{n} DOF: only the lowest {count} modes were computed (use --count K)")
+    sparse = count is not None and n > 200 and count < n // 2
+    if sparse:
+        lam, phi = _eigen_sparse(system, count)
+    else:
+        lam, phi = _eigen_dense(system)
+        if count is not None:
+            lam, phi = lam[:count], phi[:, :count]
+        # Rayleigh quotients: second-order accurate in φ's error.
+        lam = (np.einsum("ij,ij->j", phi, system.stiffness_times(phi))
+               / np.einsum("ij,ij->j", phi, system.mass_times(phi)))
+        order = np.argsort(lam, kind="stable")
+        lam, phi = lam[order], phi[:, order]
+    m = len(lam)
+    scale = max(float(np.abs(lam).max()), np.finfo(float).tiny)
     if system.rigid_body_shapes is not None:
-        r = system.rigid_body_shapes.shape[1]
+        r = min(system.rigid_body_shapes.shape[1], m)
         if r:
             # The rigid shapes are known exactly; make the elastic shapes exactly
             # M-orthogonal to them (eigh leaves O(eps·‖K‖/ω²) of them in low modes).
-            rigid = system.rigid_body_shapes
-            m_rigid = system.mass_matrix @ rigid
+            rigid = system.rigid_body_shapes[:, :r]
+            m_rigid = system.mass_times(rigid)
             phi = phi.copy()
             phi[:, r:] -= rigid @ ((m_rigid.T @ phi[:, r:]) / np.einsum("ij,ij->j", rigid, m_rigid)[:, None])
             phi[:, :r] = rigid
     else:
-        r = int(np.count_nonzero(lam <= 1e3 * n * np.finfo(float).eps * scale))
+        r = int(np.count_nonzero(lam <= 1e3 * n * _EPS * scale))
     lam = lam.copy()
     lam[:r] = 0.0
-    if r < n and lam[r] < 0:
-        raise VibError("the stiffness matrix is indefinite (negative ω²)")
+    noise = lam < 0
+    if noise.any():
+        worst = float(lam.min())
+        if worst < -1e3 * n * _EPS * scale:
+            raise VibError(f"the stiffness matrix is indefinite (ω² = {worst:.3g})")
+        lam[noise] = 0.0
+        warnings.append(
+            f"{int(noise.sum())} mode(s) have ω² below the numerical resolution of this system "
+            f"(|ω²| < {-worst:.2g}); reported as ω = 0")
     omega = np.sqrt(lam)
     if r:
         notes.append(
             f"{r} rigid-body mode{'s' if r > 1 else ''} (ω = 0): the system is not fully restrained"
         )
 
-    shapes, ref, fallback = normalize_shapes(phi, system.mass_matrix, normalization)
+    shapes, ref, fallback = normalize_shapes(
+        phi, system.mass_diagonal if system.mass_diagonal is not None else system.dense_mass,
+        normalization)
     for j in fallback:
         notes.append(
             f"mode {j + 1}: {system.dofs[-1]} sits at a node; normalized to its largest "
             f"component {system.dofs[ref[j]]} = 1"
         )
-    residuals = _residuals(system, lam, shapes)
-    bad = np.flatnonzero(residuals > RESIDUAL_TOL)
-    for j in bad:
-        warnings.append(
-            f"mode {j + 1}: residual {residuals[j]:.1e} exceeds {RESIDUAL_TOL:.0e}; "
-            "the system is ill-conditioned and this mode may be inaccurate"
-        )
+    residuals, accuracy = _checks(system, lam, shapes)
+    if system.rigid_body_shapes is not None:
+        accuracy[:r] = 0.0  # rigid shapes from the topology: exact
+    for j in range(m):
+        if residuals[j] > RESIDUAL_TOL:
+            warnings.append(
+                f"mode {j + 1}: residual {residuals[j]:.1e} exceeds {RESIDUAL_TOL:.0e}; "
+                "this mode may be inaccurate")
+        elif accuracy[j] > ACCURACY_TOL and not noise[j]:
+            warnings.append(
+                f"mode {j + 1}: ω² is uncertain to about {min(accuracy[j], 1):.0e} relative; "
+                "the system is too ill-conditioned for double precision (values spanning many "
+                "orders of magnitude, or a nearly singular mass matrix)")
 
     poly: tuple[Fraction | float, ...] | None = None
     if system.exact_mass_ratio is not None and system.exact_stiffness_ratio is not None:
         poly = exact_characteristic_polynomial(system.exact_mass_ratio, system.exact_stiffness_ratio)
-    elif n <= EXACT_MAX_DOF:
+    elif n <= EXACT_MAX_DOF and m == n:
         poly = numeric_characteristic_polynomial(
             lam / system.omega0**2, system.mass_matrix / system.reference_mass
         )
@@ -235,7 +354,9 @@ def modal_analysis(system: System, normalization: str = "last") -> ModalResult:
         reference_dof=ref,
         rigid_body_modes=r,
         residuals=residuals,
+        accuracy=accuracy,
         characteristic_polynomial=poly,
+        method="sparse" if sparse else "dense",
         notes=tuple(notes),
         warnings=tuple(warnings),
     )

@@ -18,6 +18,7 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
+from functools import cached_property
 
 import numpy as np
 
@@ -76,23 +77,34 @@ class Spring:
 class System:
     """A validated linear undamped lumped system ``M ẍ + K x = 0``.
 
+    A network system stores its point masses and springs as arrays (so that
+    long chains never need a dense n×n matrix); a matrix-form system stores
+    its matrices.  ``mass_matrix`` and ``stiffness_matrix`` give the dense
+    matrices either way (built on first use), :meth:`stiffness_times` applies
+    K without forming it.
+
     Attributes
     ----------
     name : str
     units : Units
     dofs : tuple of str, length n
         Coordinate names, in file order.
-    mass_matrix : ndarray, shape (n, n)
-        Symmetric positive definite, kg (or kg·m²).
-    stiffness_matrix : ndarray, shape (n, n)
-        Symmetric positive semi-definite, N/m (or N·m/rad).
     reference_mass, reference_stiffness : float
         The symbols m (or J) and k; ω₀ = √(k/m).
     reference_source : str
         How the reference values were chosen, for the output.
+    mass_diagonal : ndarray, shape (n,), or None
+        The masses (kg or kg·m²) when M is diagonal.
+    spring_nodes : ndarray of int, shape (s, 2), or None
+        The two ends of each spring as DOF indices, ``n`` standing for ground.
+    spring_k : ndarray, shape (s,), or None
+        Spring stiffnesses, N/m (or N·m/rad).
+    dense_mass, dense_stiffness : ndarray, shape (n, n), or None
+        The matrices of a matrix-form system.
     rigid_body_shapes : ndarray, shape (n, r), or None
-        Rigid-body modes known from the topology (one per spring network that
-        does not touch ground); ``None`` when unknown (matrix form).
+        Rigid-body modes: from the topology for networks (one per spring
+        network that does not touch ground, exact), the null space of K for the
+        matrix form (M-orthogonal); ``None`` when unknown.
     exact_mass_ratio, exact_stiffness_ratio : tuple of tuple of Fraction, or None
         ``M/m`` and ``K/k`` exactly, when every input was exact and n ≤ 12.
     initial_displacement, initial_velocity : dict of str to float
@@ -103,11 +115,14 @@ class System:
     name: str
     units: Units
     dofs: tuple[str, ...]
-    mass_matrix: np.ndarray
-    stiffness_matrix: np.ndarray
     reference_mass: float
     reference_stiffness: float
     reference_source: str
+    mass_diagonal: np.ndarray | None = None
+    spring_nodes: np.ndarray | None = None
+    spring_k: np.ndarray | None = None
+    dense_mass: np.ndarray | None = None
+    dense_stiffness: np.ndarray | None = None
     rigid_body_shapes: np.ndarray | None = None
     exact_mass_ratio: tuple[tuple[Fraction, ...], ...] | None = None
     exact_stiffness_ratio: tuple[tuple[Fraction, ...], ...] | None = None
@@ -123,6 +138,64 @@ class System:
     def omega0(self) -> float:
         """Reference frequency ω₀ = √(k/m) in rad/s."""
         return math.sqrt(self.reference_stiffness / self.reference_mass)
+
+    @cached_property
+    def mass_matrix(self) -> np.ndarray:
+        """M, shape (n, n), kg (kg·m²)."""
+        if self.dense_mass is not None:
+            return self.dense_mass
+        return np.diag(self.mass_diagonal)
+
+    @cached_property
+    def stiffness_matrix(self) -> np.ndarray:
+        """K, shape (n, n), N/m (N·m/rad)."""
+        if self.dense_stiffness is not None:
+            return self.dense_stiffness
+        n = self.n
+        K = np.zeros((n + 1, n + 1))
+        i, j = self.spring_nodes[:, 0], self.spring_nodes[:, 1]
+        k = self.spring_k
+        np.add.at(K, (i, i), k)
+        np.add.at(K, (j, j), k)
+        np.add.at(K, (i, j), -k)
+        np.add.at(K, (j, i), -k)
+        return K[:n, :n]
+
+    def _spring_sum(self, values: np.ndarray, sign: float) -> np.ndarray:
+        """Σ over springs of ±values at both ends (ground dropped); values shape (s, m)."""
+        n = self.n
+        i, j = self.spring_nodes[:, 0], self.spring_nodes[:, 1]
+        out = np.empty((n, values.shape[1]))
+        for col in range(values.shape[1]):
+            v = values[:, col]
+            out[:, col] = (np.bincount(i, v, minlength=n + 1)
+                           + sign * np.bincount(j, v, minlength=n + 1))[:n]
+        return out
+
+    def stiffness_times(self, phi: np.ndarray) -> np.ndarray:
+        """K @ phi for phi of shape (n,) or (n, m), without forming K for networks."""
+        if self.dense_stiffness is not None:
+            return self.dense_stiffness @ phi
+        flat = phi.ndim == 1
+        p = phi[:, None] if flat else phi
+        padded = np.vstack([p, np.zeros((1, p.shape[1]))])
+        i, j = self.spring_nodes[:, 0], self.spring_nodes[:, 1]
+        out = self._spring_sum(self.spring_k[:, None] * (padded[i] - padded[j]), -1.0)
+        return out[:, 0] if flat else out
+
+    def abs_stiffness_times(self, phi: np.ndarray) -> np.ndarray:
+        """|K| @ |phi| (entrywise absolute values), phi shape (n, m): the scale of K @ phi."""
+        if self.dense_stiffness is not None:
+            return np.abs(self.dense_stiffness) @ np.abs(phi)
+        padded = np.vstack([np.abs(phi), np.zeros((1, phi.shape[1]))])
+        i, j = self.spring_nodes[:, 0], self.spring_nodes[:, 1]
+        return self._spring_sum(self.spring_k[:, None] * (padded[i] + padded[j]), 1.0)
+
+    def mass_times(self, phi: np.ndarray) -> np.ndarray:
+        """M @ phi for phi of shape (n,) or (n, m)."""
+        if self.mass_diagonal is not None:
+            return (self.mass_diagonal * phi.T).T
+        return self.dense_mass @ phi
 
 
 def _check_value(value: Number, key: str, what: str, *, allow_zero: bool = False) -> None:
@@ -248,17 +321,8 @@ def network_system(
     _check_reference(reference_mass, reference_stiffness)
 
     mass_values = [masses[d] for d in dofs]
-    M = np.diag(np.array([float(m) for m in mass_values]))
-    K = np.zeros((n + 1, n + 1))
-    if pairs:
-        ij = np.asarray(pairs)
-        k = np.array([float(s.k) for s in springs])
-        i, j = ij[:, 0], ij[:, 1]
-        np.add.at(K, (i, i), k)
-        np.add.at(K, (j, j), k)
-        np.add.at(K, (i, j), -k)
-        np.add.at(K, (j, i), -k)
-    K = K[:n, :n]
+    nodes = np.asarray(pairs, dtype=np.intp).reshape(-1, 2)
+    spring_k = np.array([float(s.k) for s in springs])
 
     exact_m = exact_k = None
     if n <= EXACT_MAX_DOF and _exact([*mass_values, *(s.k for s in springs)]) and _exact(
@@ -288,11 +352,12 @@ def network_system(
         name=name,
         units=units,
         dofs=dofs,
-        mass_matrix=M,
-        stiffness_matrix=K,
         reference_mass=float(reference_mass),
         reference_stiffness=float(reference_stiffness),
         reference_source=source,
+        mass_diagonal=np.array([float(m) for m in mass_values]),
+        spring_nodes=nodes,
+        spring_k=spring_k,
         rigid_body_shapes=rigid,
         exact_mass_ratio=exact_m,
         exact_stiffness_ratio=exact_k,
@@ -370,11 +435,17 @@ def matrix_system(
         np.linalg.cholesky(M)
     except np.linalg.LinAlgError:
         raise ModelError("must be positive definite", "mass_matrix") from None
-    k_eigs = np.linalg.eigvalsh(K)
+    k_eigs, k_vecs = np.linalg.eigh(K)
     if k_eigs[0] < -1e-10 * max(abs(k_eigs[-1]), 1e-300):
         raise ModelError(
             f"must be positive semi-definite (has eigenvalue {k_eigs[0]:.6g})", "stiffness_matrix"
         )
+    # Rigid-body modes: the null space of K, made M-orthogonal.
+    null = k_vecs[:, k_eigs <= 1e3 * n * np.finfo(float).eps * max(abs(k_eigs[-1]), 1e-300)]
+    if null.shape[1]:
+        gram = null.T @ M @ null
+        w, u = np.linalg.eigh((gram + gram.T) / 2)
+        null = null @ u
 
     m_flat = [mass_matrix[i][j] for i in range(n) for j in range(n)]
     k_flat = [stiffness_matrix[i][j] for i in range(n) for j in range(n)]
@@ -398,16 +469,18 @@ def matrix_system(
                for i in range(n) for j in range(n)):
             exact_m = exact_k = None  # symmetric only to rounding: no exact form
 
+    diagonal = np.diag(M).copy() if np.count_nonzero(M - np.diag(np.diag(M))) == 0 else None
     return System(
         name=name,
         units=MATRIX,
         dofs=dofs,
-        mass_matrix=M,
-        stiffness_matrix=K,
+        mass_diagonal=diagonal,
+        dense_mass=M,
+        dense_stiffness=K,
         reference_mass=float(reference_mass),
         reference_stiffness=float(reference_stiffness),
         reference_source=source,
-        rigid_body_shapes=None,
+        rigid_body_shapes=null,
         exact_mass_ratio=exact_m,
         exact_stiffness_ratio=exact_k,
         initial_displacement=_initial(initial_displacement, dofs, "initial.displacement"),

@@ -131,7 +131,7 @@ def modes_report(result: ModalResult, *, matrices: bool = False, source: str = "
     poly = result.characteristic_polynomial
     exact = poly is not None and all(isinstance(c, Fraction) for c in poly)
     modes = []
-    for j in range(s.n):
+    for j in range(len(result.omega_n)):
         modes.append({
             "mode": j + 1,
             "omega_rad_s": float(result.omega_n[j]),

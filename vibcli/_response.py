@@ -181,12 +181,15 @@ def free_vibration(modal: ModalResult, x0: np.ndarray, v0: np.ndarray) -> ModalS
     x0, v0 : ndarray, shape (n,)
         In m and m/s (rad, rad/s).
     """
-    M = modal.system.mass_matrix
+    system = modal.system
+    if modal.mode_shapes.shape[1] < system.n:
+        raise VibError("the free response needs every mode; this modal result holds only "
+                       f"{modal.mode_shapes.shape[1]} of {system.n}")
     phi = modal.mode_shapes / np.sqrt(modal.modal_mass)
     x0 = np.array(x0, dtype=float)
     v0 = np.array(v0, dtype=float)
-    return ModalSolution(modal.system.dofs, modal.omega_n.copy(), phi, phi.T @ (M @ x0),
-                         phi.T @ (M @ v0), x0, v0)
+    return ModalSolution(system.dofs, modal.omega_n.copy(), phi, phi.T @ system.mass_times(x0),
+                         phi.T @ system.mass_times(v0), x0, v0)
 
 
 @dataclass(frozen=True)

@@ -50,7 +50,8 @@ def render_modes(console: Any, result: ModalResult, data: dict, *, matrices: boo
     if inline:
         for d in s.dofs:
             table.add_column(d, justify="right")
-    for j in range(s.n):
+    count = len(result.omega_n)
+    for j in range(count):
         cells = [str(j + 1), format_number(float(result.omega_n[j]), digits),
                  format_number(float(result.f_hz[j]), digits),
                  format_number(float(result.period_s[j]), digits),
@@ -60,8 +61,8 @@ def render_modes(console: Any, result: ModalResult, data: dict, *, matrices: boo
         table.add_row(*cells)
     console.print(table)
     if not inline:
-        for start in range(0, s.n, _SHAPE_COLUMNS):
-            stop = min(start + _SHAPE_COLUMNS, s.n)
+        for start in range(0, count, _SHAPE_COLUMNS):
+            stop = min(start + _SHAPE_COLUMNS, count)
             console.print(f"Mode shapes, modes {start + 1}-{stop}", highlight=False)
             shapes = Table(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False)
             shapes.add_column("DOF")
