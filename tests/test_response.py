@@ -171,4 +171,19 @@ def test_blocks_equal_one_evaluation():
     grid = time_grid(modal, t_end=100.0, samples=1001)
     whole = sol.evaluate(grid.times()).displacement
     parts = np.vstack([sol.evaluate(t).displacement for t in grid.blocks(size=97)])
-    np.testing.assert_array_equal(parts, whole)
+    # two trigonometry paths: equal up to the rounding of the angle ωt (eps·ωt)
+    np.testing.assert_allclose(parts, whole, rtol=0, atol=1e-15 + 8e-16 * 100 * sol.omega_n.max())
+
+
+def test_uniform_grid_trigonometry_matches_direct_evaluation():
+    from vibcli._response import _sin_and_cos_minus_one
+
+    rng = np.random.default_rng(7)
+    w = rng.uniform(0.01, 50, size=13)
+    for n, t0, dt in ((256, 0.0, 0.01), (10_001, 3.7, 0.0123), (65_536, 1e4, 0.5)):
+        t = t0 + dt * np.arange(n)
+        s, cm1 = _sin_and_cos_minus_one(t, w)
+        wt = np.multiply.outer(t, w)
+        atol = 1e-15 + 8 * np.finfo(float).eps * np.abs(wt).max()  # the rounding of ωt itself
+        np.testing.assert_allclose(s, np.sin(wt), rtol=0, atol=atol)
+        np.testing.assert_allclose(cm1, np.cos(wt) - 1, rtol=0, atol=atol)

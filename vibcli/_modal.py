@@ -213,25 +213,30 @@ def _inverse_mass_norm(system: System, r: np.ndarray) -> np.ndarray:
     return np.sqrt(np.abs(np.einsum("ij,ij->j", r, np.linalg.solve(system.dense_mass, r))))
 
 
-def _checks(system: System, omega_sq: np.ndarray, phi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _checks(system: System, omega_sq: np.ndarray, phi: np.ndarray, k_phi: np.ndarray,
+            m_phi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Normwise residuals and estimated relative errors of ω², per mode (see ModalResult).
 
-    The error estimate adds the residual bound |Δω²| ≤ ‖r‖_{M⁻¹}, the rounding
-    of r itself (eps·‖(|K| + ω²|M|)|φ|‖_{M⁻¹}) and the cancellation in φᵀMφ
+    ``k_phi`` and ``m_phi`` are K·phi and M·phi.  The error estimate adds the
+    residual bound |Δω²| ≤ ‖r‖_{M⁻¹}, the rounding of r itself
+    (eps·‖(|K| + ω²|M|)|φ|‖_{M⁻¹}) and the cancellation in φᵀMφ
     (eps·|φ|ᵀ|M||φ| / φᵀMφ, large when M is nearly singular).
     """
-    quad_m = np.einsum("ij,ij->j", phi, system.mass_times(phi))
-    unit = phi / np.sqrt(quad_m)
-    r = system.stiffness_times(unit) - system.mass_times(unit) * omega_sq
+    quad_m = np.einsum("ij,ij->j", phi, m_phi)
+    inv = 1.0 / np.sqrt(quad_m)
+    unit = phi * inv
+    r = (k_phi - m_phi * omega_sq) * inv
     ones = np.ones((system.n, 1))
     k_norm = float(system.abs_stiffness_times(ones).max())
     dense_m = system.dense_mass
     abs_m = system.mass_times if dense_m is None else (lambda v: np.abs(dense_m) @ v)
     m_norm = float(abs_m(ones).max())
-    denom = (k_norm + omega_sq * m_norm) * np.abs(unit).max(axis=0)
+    abs_unit = np.abs(unit)
+    denom = (k_norm + omega_sq * m_norm) * abs_unit.max(axis=0)
     residuals = np.abs(r).max(axis=0) / np.where(denom > 0, denom, 1.0)
-    scale = system.abs_stiffness_times(unit) + abs_m(np.abs(unit)) * omega_sq
-    cancel_m = np.einsum("ij,ij->j", np.abs(unit), abs_m(np.abs(unit)))  # φᵀMφ = 1 for unit
+    m_abs = abs_m(abs_unit)
+    scale = system.abs_stiffness_times(unit) + m_abs * omega_sq
+    cancel_m = np.einsum("ij,ij->j", abs_unit, m_abs)  # φᵀMφ = 1 for unit
     error = (_inverse_mass_norm(system, r) + _ROUNDING * _inverse_mass_norm(system, scale)
              + _ROUNDING * cancel_m * omega_sq)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -281,11 +286,6 @@ def modal_analysis(system: System, normalization: str = "last", count: int | Non
         lam, phi = _eigen_dense(system)
         if count is not None:
             lam, phi = lam[:count], phi[:, :count]
-        # Rayleigh quotients: second-order accurate in φ's error.
-        lam = (np.einsum("ij,ij->j", phi, system.stiffness_times(phi))
-               / np.einsum("ij,ij->j", phi, system.mass_times(phi)))
-        order = np.argsort(lam, kind="stable")
-        lam, phi = lam[order], phi[:, order]
     m = len(lam)
     scale = max(float(np.abs(lam).max()), np.finfo(float).tiny)
     if system.rigid_body_shapes is not None:
@@ -325,7 +325,19 @@ def modal_analysis(system: System, normalization: str = "last", count: int | Non
             f"mode {j + 1}: {system.dofs[-1]} sits at a node; normalized to its largest "
             f"component {system.dofs[ref[j]]} = 1"
         )
-    residuals, accuracy = _checks(system, lam, shapes)
+    k_shapes = system.stiffness_times(shapes)
+    m_shapes = system.mass_times(shapes)
+    if not sparse:
+        # Rayleigh quotients: second-order accurate in the shapes' error.
+        rq = np.einsum("ij,ij->j", shapes, k_shapes) / np.einsum("ij,ij->j", shapes, m_shapes)
+        elastic = np.arange(m) >= r
+        lam = np.where(elastic & ~noise, np.maximum(rq, 0.0), lam)
+        order = np.argsort(lam, kind="stable")
+        if np.any(order != np.arange(m)):
+            lam, shapes, ref = lam[order], shapes[:, order], ref[order]
+            k_shapes, m_shapes, noise = k_shapes[:, order], m_shapes[:, order], noise[order]
+        omega = np.sqrt(lam)
+    residuals, accuracy = _checks(system, lam, shapes, k_shapes, m_shapes)
     if system.rigid_body_shapes is not None:
         accuracy[:r] = 0.0  # rigid shapes from the topology: exact
     for j in range(m):

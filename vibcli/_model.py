@@ -161,16 +161,25 @@ class System:
         np.add.at(K, (j, i), -k)
         return K[:n, :n]
 
+    @cached_property
+    def _spring_groups(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Both spring ends sorted by node: (order, group starts, node of each group)."""
+        ends = np.concatenate([self.spring_nodes[:, 0], self.spring_nodes[:, 1]])
+        order = np.argsort(ends, kind="stable")
+        ordered = ends[order]
+        starts = np.flatnonzero(np.r_[True, ordered[1:] != ordered[:-1]])
+        return order, starts, ordered[starts]
+
     def _spring_sum(self, values: np.ndarray, sign: float) -> np.ndarray:
-        """Σ over springs of ±values at both ends (ground dropped); values shape (s, m)."""
-        n = self.n
-        i, j = self.spring_nodes[:, 0], self.spring_nodes[:, 1]
-        out = np.empty((n, values.shape[1]))
-        for col in range(values.shape[1]):
-            v = values[:, col]
-            out[:, col] = (np.bincount(i, v, minlength=n + 1)
-                           + sign * np.bincount(j, v, minlength=n + 1))[:n]
-        return out
+        """Σ over springs of values at the first end and sign·values at the second, per node.
+
+        values : shape (s, m).  Returns shape (n, m) (the ground row dropped).
+        """
+        order, starts, nodes = self._spring_groups
+        stacked = np.concatenate([values, sign * values])[order]
+        out = np.zeros((self.n + 1, values.shape[1]))
+        out[nodes] = np.add.reduceat(stacked, starts, axis=0)
+        return out[: self.n]
 
     def stiffness_times(self, phi: np.ndarray) -> np.ndarray:
         """K @ phi for phi of shape (n,) or (n, m), without forming K for networks."""

@@ -67,13 +67,13 @@ class TimeResponse:
         Time in s.
     displacement, velocity, acceleration : ndarray, shape (N, n)
         In m, m/s, m/s² (rad, rad/s, rad/s² for torsional systems), DOFs in
-        file order.
+        file order; velocity and acceleration are None when not computed.
     """
 
     t: np.ndarray
     displacement: np.ndarray
-    velocity: np.ndarray
-    acceleration: np.ndarray
+    velocity: np.ndarray | None
+    acceleration: np.ndarray | None
 
 
 @dataclass(frozen=True, eq=False)
@@ -144,31 +144,68 @@ class ModalSolution:
         """Rigid-body velocity Φᵢᵣ q̇ᵣ(0), shape (n, m), m/s; 0 in elastic columns."""
         return np.where(self.rigid, self.shapes * self.modal_velocity, 0.0)
 
-    def evaluate(self, t: np.ndarray) -> TimeResponse:
-        """Displacement, velocity and acceleration at times ``t`` (s), shape (N,).
+    def evaluate(self, t: np.ndarray, derivatives: int = 2) -> TimeResponse:
+        """Displacement (and velocity, acceleration) at times ``t`` (s), shape (N,).
 
         Evaluated as x(t) = x(0) + Φ[(cos ωt − 1) q(0) + (sin ωt / ω) q̇(0)] (with
         cos ωt − 1 = −2 sin²(ωt/2), and q̇(0)·t for rigid-body modes), so that
-        x(0) and ẋ(0) are reproduced exactly at t = 0.
+        x(0) and ẋ(0) are reproduced exactly at t = 0.  ``derivatives`` = 0, 1
+        or 2 says whether velocity and acceleration are computed (else None).
         """
         t = np.asarray(t, dtype=float)
         w = self.omega_n
         q0, qd0 = self.modal_displacement, self.modal_velocity
         rigid = self.rigid
-        wt = np.multiply.outer(t, w)  # (N, m)
-        s = np.sin(wt)
-        half = np.sin(0.5 * wt)
-        cm1 = -2.0 * half * half  # cos ωt − 1, without cancellation
-        safe_w = np.where(rigid, 1.0, w)
-        sin_over_w = np.where(rigid, t[:, None], s / safe_w)  # → t for ω = 0
-        phi_t = self.shapes.T
-        dq = cm1 * q0 + sin_over_w * qd0  # q(t) − q(0)
-        x = self.initial_displacement + dq @ phi_t
-        dv = -s * w * q0 + cm1 * qd0  # q̇(t) − q̇(0)
-        v = self.initial_velocity + dv @ phi_t
-        a = -(w**2 * (q0 + dq)) @ phi_t
+        phi_t = self.shapes.T  # (m, n)
+        b = np.where(rigid, qd0, qd0 / np.where(rigid, 1.0, w))  # sin ωt/ω → t for ω = 0
+        s, cm1 = _sin_and_cos_minus_one(t, w)
+        s_x = s
+        if rigid.any():
+            s_x = s.copy()
+            s_x[:, rigid] = t[:, None]
+        x = self.initial_displacement + cm1 @ (q0[:, None] * phi_t) + s_x @ (b[:, None] * phi_t)
+        v = a = None
+        if derivatives >= 1:
+            v = (self.initial_velocity + s @ (-(w * q0)[:, None] * phi_t)
+                 + cm1 @ (qd0[:, None] * phi_t))
+        if derivatives >= 2:
+            w2 = w * w
+            cm1 += 1.0  # now cos ωt
+            a = -(cm1 @ ((w2 * q0)[:, None] * phi_t) + s @ ((w2 * b)[:, None] * phi_t))
         return TimeResponse(t, x, v, a)
 
+
+def _half_angle(x: np.ndarray) -> np.ndarray:
+    """cos x − 1 = −2 sin²(x/2): no cancellation for small x."""
+    h = np.sin(0.5 * x)
+    return -2.0 * h * h
+
+
+def _sin_and_cos_minus_one(t: np.ndarray, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """sin(ωt) and cos(ωt) − 1, shape (N, m), for times t (N,) and frequencies w (m,).
+
+    On a uniform grid t_k = t₀ + k·dt (k = jP + i) the angle-addition formulas
+    combine √N coarse angles ω(t₀ + jP·dt) with √N fine ones ω·i·dt, so only
+    O(√N·m) sines are evaluated instead of N·m; each value is still a sum of a
+    few correctly rounded terms (error a few ulp, not accumulated along t).
+    """
+    n = len(t)
+    dt = (t[-1] - t[0]) / (n - 1) if n > 1 else 0.0
+    uniform = n >= 256 and dt > 0 and np.allclose(t, t[0] + dt * np.arange(n), rtol=0,
+                                                  atol=1e-12 * max(abs(t[-1]), abs(dt)))
+    if not uniform:
+        wt = np.multiply.outer(t, w)
+        return np.sin(wt), _half_angle(wt)
+    p = int(np.ceil(np.sqrt(n)))
+    coarse = np.multiply.outer(t[0] + dt * p * np.arange((n + p - 1) // p), w)[:, None, :]
+    fine = np.multiply.outer(dt * np.arange(p), w)[None, :, :]
+    sa, a1 = np.sin(coarse), _half_angle(coarse)
+    sb, b1 = np.sin(fine), _half_angle(fine)
+    m = len(w)
+    # sin(a + b) = sin a cos b + cos a sin b;  cos(a + b) − 1 = A + B + AB − sin a sin b
+    s = (sa * (1.0 + b1) + (1.0 + a1) * sb).reshape(-1, m)[:n]
+    cm1 = (a1 + b1 + a1 * b1 - sa * sb).reshape(-1, m)[:n]
+    return s, cm1
 
 
 def free_vibration(modal: ModalResult, x0: np.ndarray, v0: np.ndarray) -> ModalSolution:

@@ -256,8 +256,12 @@ def main() -> None:
               help="Mode shape scaling: last DOF = 1 (amplitude ratios), largest component = 1, "
                    "or unit modal mass.")
 @click.option("--matrices", is_flag=True, help="Also print the mass and stiffness matrices.")
+@click.option("--count", type=click.IntRange(min=1), default=None, metavar="K",
+              help="Compute only the K lowest modes (sparse solver for large systems). "
+                   "Default: all modes up to 3000 DOF, the lowest 20 above.")
 @digits_option
-def modes(system: str | None, fmt: str, normalize: str, matrices: bool, digits: int) -> None:
+def modes(system: str | None, fmt: str, normalize: str, matrices: bool, count: int | None,
+          digits: int) -> None:
     """Natural frequencies (rad/s, Hz), ω/ω₀, mode shapes and the characteristic equation.
 
     \b
@@ -265,6 +269,7 @@ def modes(system: str | None, fmt: str, normalize: str, matrices: bool, digits: 
       vib modes                                   # built-in ground–k–m–k–m chain
       vib modes examples/two_dof.yaml --format csv
       vib modes examples/bounce_pitch.yaml --matrices
+      vib modes big_chain.yaml --count 10 --format csv
       vib modes system.yaml --format json | jq '.modes[0].omega_rad_s'
     """
     from ._loader import load_system
@@ -272,7 +277,13 @@ def modes(system: str | None, fmt: str, normalize: str, matrices: bool, digits: 
     from ._report import modes_report
 
     model = load_system(system)
-    result = modal_analysis(model, normalization=normalize)
+    if matrices and model.n > 200:
+        raise click.BadParameter(f"prints {model.n}×{model.n} matrices; limited to 200 DOF",
+                                 param_hint="'--matrices'")
+    if count is not None and count > model.n:
+        raise click.BadParameter(f"{count} is more than the {model.n} DOFs of this system",
+                                 param_hint="'--count'")
+    result = modal_analysis(model, normalization=normalize, count=count)
     emit(modes_report(result, matrices=matrices, source=_source(system), digits=digits), fmt)
 
 
@@ -331,7 +342,7 @@ def response(system: str | None, displacements: tuple[str, ...], velocities: tup
         import numpy as np
 
         for t in prep.grid.blocks():
-            r = prep.solution.evaluate(t)
+            r = prep.solution.evaluate(t, 2 if acceleration else int(velocity))
             parts = [r.t[:, None], r.displacement]
             if velocity:
                 parts.append(r.velocity)
@@ -388,7 +399,7 @@ def spectrum(system: str | None, displacements: tuple[str, ...], velocities: tup
     prep = _Prepared(system, displacements, velocities, t_end, dt, samples)
     if prep.grid.samples < 4:
         raise click.BadParameter("a spectrum needs at least 4 samples", param_hint="'--samples'")
-    response = prep.solution.evaluate(prep.grid.times())
+    response = prep.solution.evaluate(prep.grid.times(), derivatives=0)
     spec = amplitude_spectrum(response.displacement, prep.grid.dt, window, pad)
     dofs = prep.model.dofs
     header = ["f_hz", "omega_rad_s", *dofs]
