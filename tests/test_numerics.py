@@ -47,16 +47,28 @@ def test_masses_and_stiffnesses_spanning_1e9_to_1e_minus_9():
                                  r.mode_shapes[:, j]) < 1e-12
 
 
-def test_soft_mode_below_double_precision_is_flagged_not_silent():
-    # Two 1 kg masses joined by 1e9 N/m, held to ground by 1e-9 N/m: the soft spring is
-    # below the resolution of the stiffness matrix (1e9 + 1e-9 == 1e9 in float64).
+def test_soft_spring_below_the_resolution_of_the_stiffness_matrix():
+    # Two 1 kg masses joined by 1e9 N/m, held to ground by 1e-9 N/m: in the assembled K
+    # the soft spring is lost (1e9 + 1e-9 == 1e9 in float64), but K·φ is evaluated from
+    # the spring forces, so the Rayleigh quotient recovers the soft mode.
     s = network_system("stiff pair", {"a": 1.0, "b": 1.0},
                        [Spring("hard", ("a", "b"), 1e9), Spring("soft", ("ground", "a"), 1e-9)])
     r = modal_analysis(s)
-    assert r.warnings, "a wrong soft-mode frequency must not be printed silently"
-    assert "mode 1" in r.warnings[0] or "below the numerical resolution" in r.warnings[0]
+    hard, soft = mpmath.mpf("1e9"), mpmath.mpf("1e-9")
+    K = mpmath.matrix([[hard + soft, -hard], [-hard, hard]])
+    exact = sorted(float(e) for e in mpmath.eigsy(K, eigvals_only=True))
+    np.testing.assert_allclose(r.omega_n**2, exact, rtol=1e-9)
+    assert np.all(r.accuracy < ACCURACY_TOL) and not r.warnings
+
+
+def test_matrix_form_singular_to_rounding_reports_a_rigid_mode():
+    # The same lost spring inside a matrix-form system: K really is singular to rounding,
+    # the soft mode cannot be resolved, and vib must say so.
+    K = [[1e9 + 1e-9, -1e9], [-1e9, 1e9]]
+    r = modal_analysis(matrix_system("stiff pair", ["a", "b"], [[1.0, 0.0], [0.0, 1.0]], K))
     assert r.omega_n[1] == pytest.approx(math.sqrt(2e9), rel=1e-12)  # the stiff mode is right
-    assert np.all(np.isfinite(r.omega_n)) and np.all(r.omega_n >= 0)
+    assert r.omega_n[0] == 0.0  # K is singular to rounding: a rigid-body mode, and a note says so
+    assert any("rigid-body" in note for note in r.notes)
 
 
 def test_near_singular_mass_matrix():

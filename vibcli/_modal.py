@@ -54,8 +54,10 @@ class ModalResult:
         ‖Kφ − ω²Mφ‖∞ / ((‖K‖∞ + ω²‖M‖∞)‖φ‖∞) per mode.
     accuracy : ndarray, shape (m,)
         Estimated relative error of each ω² (0 for rigid-body modes known from
-        the topology): (‖r‖ + 4eps·‖(|K| + ω²|M|)|φ|‖) / ω² in the M⁻¹-norm
-        plus 4eps·|φ|ᵀ|M||φ| (φ mass-normalized, r = Kφ − ω²Mφ).
+        the topology): (min(‖r‖, 2‖r‖²/gap) + 4eps·‖S + ω²|M||φ|‖) / ω² in the
+        M⁻¹-norm (gap: to the nearest other computed ω²) plus
+        4eps·|φ|ᵀ|M||φ| (φ mass-normalized, r = Kφ − ω²Mφ, S the rounding scale
+        of Kφ: Σ kₛ|φ_a − φ_b| per node for networks, |K||φ| for matrices).
     characteristic_polynomial : tuple of (Fraction or float), or None
         Coefficients of det(K/k − λM/m) in descending powers of λ = (ω/ω₀)²;
         Fractions when exact, None for n > 12 or a partial set of modes.
@@ -218,8 +220,9 @@ def _checks(system: System, omega_sq: np.ndarray, phi: np.ndarray, k_phi: np.nda
     """Normwise residuals and estimated relative errors of ω², per mode (see ModalResult).
 
     ``k_phi`` and ``m_phi`` are K·phi and M·phi.  The error estimate adds the
-    residual bound |Δω²| ≤ ‖r‖_{M⁻¹}, the rounding of r itself
-    (eps·‖(|K| + ω²|M|)|φ|‖_{M⁻¹}) and the cancellation in φᵀMφ
+    residual bound |Δω²| ≤ min(‖r‖, 2‖r‖²/gap) in the M⁻¹-norm, the rounding of r itself
+    (eps·‖(S + ω²|M||φ|)‖_{M⁻¹}, S from ``System.stiffness_rounding_scale``) and the
+    cancellation in φᵀMφ
     (eps·|φ|ᵀ|M||φ| / φᵀMφ, large when M is nearly singular).
     """
     quad_m = np.einsum("ij,ij->j", phi, m_phi)
@@ -235,9 +238,22 @@ def _checks(system: System, omega_sq: np.ndarray, phi: np.ndarray, k_phi: np.nda
     denom = (k_norm + omega_sq * m_norm) * abs_unit.max(axis=0)
     residuals = np.abs(r).max(axis=0) / np.where(denom > 0, denom, 1.0)
     m_abs = abs_m(abs_unit)
-    scale = system.abs_stiffness_times(unit) + m_abs * omega_sq
+    scale = system.stiffness_rounding_scale(unit) + m_abs * omega_sq
     cancel_m = np.einsum("ij,ij->j", abs_unit, m_abs)  # φᵀMφ = 1 for unit
-    error = (_inverse_mass_norm(system, r) + _ROUNDING * _inverse_mass_norm(system, scale)
+    residual = _inverse_mass_norm(system, r)
+    # |Δω²| ≤ ‖r‖ always, and ≤ ‖r‖²/gap for a Rayleigh quotient (Kato–Temple), the gap
+    # being the distance to the nearest other computed ω² (unknown above the last one
+    # of a partial set, where the linear bound is kept).
+    gap = np.full(len(omega_sq), np.inf)
+    if len(omega_sq) > 1:
+        d = np.diff(omega_sq)
+        gap[:-1] = d
+        gap[1:] = np.minimum(gap[1:], d)
+    if len(omega_sq) < system.n:
+        gap[-1] = 0.0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        quadratic = np.where(gap > 0, residual**2 / (0.5 * gap), np.inf)
+    error = (np.minimum(residual, quadratic) + _ROUNDING * _inverse_mass_norm(system, scale)
              + _ROUNDING * cancel_m * omega_sq)
     with np.errstate(divide="ignore", invalid="ignore"):
         accuracy = np.where(omega_sq > 0, error / omega_sq, np.where(error > 0, np.inf, 0.0))

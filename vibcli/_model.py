@@ -200,6 +200,20 @@ class System:
         i, j = self.spring_nodes[:, 0], self.spring_nodes[:, 1]
         return self._spring_sum(self.spring_k[:, None] * (padded[i] + padded[j]), 1.0)
 
+    def stiffness_rounding_scale(self, phi: np.ndarray) -> np.ndarray:
+        """The magnitude that bounds the rounding error of :meth:`stiffness_times`, shape (n, m).
+
+        For a network Kφ is summed from spring forces kₛ(φ_a − φ_b), each with a
+        relative rounding error of a few eps: the scale is Σₛ kₛ|φ_a − φ_b| at each
+        node (small for smooth low modes, where |K||φ| would be large).  For
+        matrices it is |K||φ|.
+        """
+        if self.dense_stiffness is not None:
+            return np.abs(self.dense_stiffness) @ np.abs(phi)
+        padded = np.vstack([phi, np.zeros((1, phi.shape[1]))])
+        i, j = self.spring_nodes[:, 0], self.spring_nodes[:, 1]
+        return self._spring_sum(np.abs(self.spring_k[:, None] * (padded[i] - padded[j])), 1.0)
+
     def mass_times(self, phi: np.ndarray) -> np.ndarray:
         """M @ phi for phi of shape (n,) or (n, m)."""
         if self.mass_diagonal is not None:
