@@ -181,6 +181,13 @@ class System:
         out[nodes] = np.add.reduceat(stacked, starts, axis=0)
         return out[: self.n]
 
+    @property
+    def stiffness_diagonal(self) -> np.ndarray:
+        """The diagonal of K, shape (n,): the total stiffness at each DOF."""
+        if self.dense_stiffness is not None:
+            return np.diag(self.dense_stiffness).copy()
+        return self._spring_sum(self.spring_k[:, None], 1.0)[:, 0]
+
     def stiffness_times(self, phi: np.ndarray) -> np.ndarray:
         """K @ phi for phi of shape (n,) or (n, m), without forming K for networks."""
         if self.dense_stiffness is not None:

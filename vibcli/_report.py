@@ -304,3 +304,54 @@ def peaks_report(spectrum: Any, peaks: Sequence[Any], system: System, omega_n: n
         render_peaks(console, spectrum, peaks, system, digits)
 
     return Report(data, header, rows, render)
+
+
+# -- check: the validated system ------------------------------------------------------------
+
+_CHECK_MATRIX_MAX = 200  # larger systems are summarised, not printed
+
+
+def check_report(system: System, *, source: str = "") -> Report:
+    """The report of ``vib check``: what vib computes with, and warnings.
+
+    JSON keys: ``name``, ``source``, ``kind``, ``units``, ``dofs``, ``omega0_rad_s``,
+    ``omega0_source``, ``reference``, ``springs`` (count, or null for the matrix
+    form), ``rigid_body_modes``, ``initial_displacement``, ``initial_velocity``
+    (as given in the file), ``mass_matrix`` and ``stiffness_matrix`` (up to 200 DOF),
+    ``warnings``.  CSV: one row per DOF: ``dof,mass,stiffness_diagonal``.
+    """
+    rigid = 0 if system.rigid_body_shapes is None else system.rigid_body_shapes.shape[1]
+    warnings = []
+    if rigid:
+        warnings.append(f"{rigid} rigid-body mode{'s' if rigid > 1 else ''}: the system is not "
+                        "fully restrained (ω = 0)")
+    small = system.n <= _CHECK_MATRIX_MAX
+    data: dict[str, Any] = {
+        "name": system.name,
+        "source": source,
+        "kind": system.units.kind,
+        "units": {"mass": system.units.mass, "stiffness": system.units.stiffness,
+                  "coordinate": system.units.coordinate},
+        "dofs": list(system.dofs),
+        "omega0_rad_s": system.omega0,
+        "omega0_source": system.reference_source,
+        "reference": {system.units.mass_symbol: system.reference_mass, "k": system.reference_stiffness},
+        "springs": None if system.spring_k is None else int(len(system.spring_k)),
+        "rigid_body_modes": rigid,
+        "initial_displacement": dict(system.initial_displacement),
+        "initial_velocity": dict(system.initial_velocity),
+        "mass_matrix": _matrix_data(system.mass_matrix) if small else None,
+        "stiffness_matrix": _matrix_data(system.stiffness_matrix) if small else None,
+        "warnings": warnings,
+    }
+    mass = system.mass_diagonal if system.mass_diagonal is not None else np.diag(system.mass_matrix)
+    k_diag = system.stiffness_diagonal
+    header = ["dof", "mass", "stiffness_diagonal"]
+    rows = [[d, float(mass[i]), float(k_diag[i])] for i, d in enumerate(system.dofs)]
+
+    def render(console: Any) -> None:
+        from ._table import render_check
+
+        render_check(console, system, data)
+
+    return Report(data, header, rows, render, tuple(warnings))

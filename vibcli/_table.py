@@ -137,3 +137,24 @@ def render_peaks(console: Any, spectrum: Any, peaks: list, system: Any, digits: 
     console.print(table)
     if not peaks:
         console.print("No peaks found.", highlight=False)
+
+
+def render_check(console: Any, system: Any, data: dict) -> None:
+    """``vib check``: the DOFs, ω₀, the matrices and a verdict."""
+    u = system.units
+    console.print(f"[bold]{system.name}[/bold]", highlight=False)
+    count = data["springs"]
+    springs = "" if count is None else f", {count} spring{'s' if count != 1 else ''}"
+    console.print(f"{system.n} DOF, {u.kind}{springs}: {', '.join(system.dofs)}", highlight=False)
+    console.print(omega0_text(system), highlight=False)
+    if data["initial_displacement"] or data["initial_velocity"]:
+        console.print(f"Initial conditions in the file: displacement {data['initial_displacement']}, "
+                      f"velocity {data['initial_velocity']}", highlight=False)
+    if data["mass_matrix"] is not None:
+        render_matrix(console, f"Mass matrix M ({u.mass})", system.mass_matrix, system.dofs)
+        render_matrix(console, f"Stiffness matrix K ({u.stiffness})", system.stiffness_matrix,
+                      system.dofs)
+    else:
+        console.print(f"Matrices not printed for {system.n} > 200 DOF.", highlight=False)
+    console.print("OK: the system is valid." + (" (see the warnings)" if data["warnings"] else ""),
+                  highlight=False)

@@ -88,6 +88,29 @@ def digits_option(f: Callable) -> Callable:
                         help="Significant figures in the table (csv/json carry full precision).")(f)
 
 
+def _check_plot(ctx: click.Context, param: click.Parameter, value: str | None) -> str | None:
+    if value is None:
+        return None
+    from ._output import check_output_path
+    from ._plot import output_format
+
+    try:
+        output_format(value)
+    except VibError as e:
+        raise click.BadParameter(str(e), ctx=ctx, param=param) from None
+    problem = check_output_path(value, [ctx.params.get("system")])
+    if problem:
+        raise click.BadParameter(problem, ctx=ctx, param=param)
+    return value
+
+
+def plot_option(f: Callable) -> Callable:
+    """``--plot FILE``: a figure (.png, .svg or .pdf) beside the normal output."""
+    return click.option("--plot", type=str, default=None, metavar="FILE", callback=_check_plot,
+                        help="Also draw the result to FILE (.png, .svg or .pdf; needs matplotlib: "
+                             'pip install "vibcli[plot]").')(f)
+
+
 _INDEXED_IC = re.compile(r"^--([xv])(\d+)(?:=(.*))?$")
 
 
@@ -260,8 +283,9 @@ def main() -> None:
               help="Compute only the K lowest modes (sparse solver for large systems). "
                    "Default: all modes up to 3000 DOF, the lowest 20 above.")
 @digits_option
+@plot_option
 def modes(system: str | None, fmt: str, normalize: str, matrices: bool, count: int | None,
-          digits: int) -> None:
+          digits: int, plot: str | None) -> None:
     """Natural frequencies (rad/s, Hz), ω/ω₀, mode shapes and the characteristic equation.
 
     \b
@@ -270,6 +294,7 @@ def modes(system: str | None, fmt: str, normalize: str, matrices: bool, count: i
       vib modes examples/two_dof.yaml --format csv
       vib modes examples/bounce_pitch.yaml --matrices
       vib modes big_chain.yaml --count 10 --format csv
+      vib modes --plot modes.png
       vib modes system.yaml --format json | jq '.modes[0].omega_rad_s'
     """
     from ._loader import load_system
@@ -285,6 +310,11 @@ def modes(system: str | None, fmt: str, normalize: str, matrices: bool, count: i
                                  param_hint="'--count'")
     result = modal_analysis(model, normalization=normalize, count=count)
     emit(modes_report(result, matrices=matrices, source=_source(system), digits=digits), fmt)
+    if plot:
+        from ._plot import plot_modes, require_matplotlib
+
+        require_matplotlib()
+        plot_modes(result, plot)
 
 
 _LONG_RUN = 200_000  # samples above which a terminal gets a progress bar
@@ -302,10 +332,12 @@ _LONG_RUN = 200_000  # samples above which a terminal gets a progress bar
               help="Samples: csv (the default). --solution: table (default), csv or json.")
 @output_option
 @digits_option
+@plot_option
+@click.option("-q", "--quiet", is_flag=True, help="No progress bar, even on a terminal.")
 def response(system: str | None, displacements: tuple[str, ...], velocities: tuple[str, ...],
              t_end: float | None, dt: float | None, samples: int | None, velocity: bool,
              acceleration: bool, solution: bool, fmt: str | None, output: str | None,
-             digits: int) -> None:
+             digits: int, plot: str | None, quiet: bool) -> None:
     """Exact free vibration from initial conditions, by modal superposition.
 
     Writes CSV: a header, then one row per sample: t (s), one displacement column per DOF
@@ -318,9 +350,9 @@ def response(system: str | None, displacements: tuple[str, ...], velocities: tup
       vib response --x1 0 > response.csv      # default chain; m1 at 0, m2 at 1, at rest
       vib response system.yaml --x2 0.01 --v1 -0.2 --t-end 60 --dt 0.01 -o response.csv
       vib response --x1 0 --solution          # x1(t) = 0.4472·sin(0.618t + 1.571) - ...
+      vib response --x1 0 --plot response.png -o response.csv
     """
     from ._emit import emit
-    from ._output import open_output, write_csv
     from ._report import solution_report
 
     if solution and output:
@@ -330,14 +362,30 @@ def response(system: str | None, displacements: tuple[str, ...], velocities: tup
                                  param_hint="'--format'")
     _check_output(output, system)
     prep = _Prepared(system, displacements, velocities, t_end, dt, samples)
+    if plot:
+        from ._plot import plot_response, require_matplotlib
+
+        require_matplotlib()
     if solution:
         emit(solution_report(prep.solution, prep.model, source=_source(system), digits=digits),
              fmt or "table")
-        return
+    else:
+        _write_samples(prep, velocity, acceleration, output, quiet)
+    if plot:
+        plot_response(prep.solution.evaluate(prep.grid.times(), derivatives=0), prep.model.dofs,
+                      prep.model.units.coordinate, plot, title=f"{prep.model.name}: free vibration")
+
+
+def _write_samples(prep: _Prepared, velocity: bool, acceleration: bool, output: str | None,
+                   quiet: bool) -> None:
+    """Stream the response samples as CSV to ``output`` (atomically) or stdout."""
+    from ._output import open_output, write_csv
+
     dofs = prep.model.dofs
     header = ["t", *dofs]
     header += [f"v_{d}" for d in dofs] if velocity else []
     header += [f"a_{d}" for d in dofs] if acceleration else []
+
     def blocks():
         import numpy as np
 
@@ -350,7 +398,8 @@ def response(system: str | None, displacements: tuple[str, ...], velocities: tup
                 parts.append(r.acceleration)
             yield np.hstack(parts)
 
-    bar = _progress(prep.grid.samples, prep.grid.samples >= _LONG_RUN and _stderr_is_terminal())
+    bar = _progress(prep.grid.samples,
+                    not quiet and prep.grid.samples >= _LONG_RUN and _stderr_is_terminal())
     try:
         with open_output(output) as stream:
             write_csv(stream, header, blocks(),
@@ -375,9 +424,10 @@ def response(system: str | None, displacements: tuple[str, ...], velocities: tup
 @click.option("-o", "--output", type=str, default=None, metavar="FILE",
               help="Write the spectrum CSV to FILE (atomically); stdout gets the peaks.")
 @digits_option
+@plot_option
 def spectrum(system: str | None, displacements: tuple[str, ...], velocities: tuple[str, ...],
              t_end: float | None, dt: float | None, samples: int | None, window: str, pad: int,
-             min_height: float, fmt: str, output: str | None, digits: int) -> None:
+             min_height: float, fmt: str, output: str | None, digits: int, plot: str | None) -> None:
     """One-sided FFT amplitude spectrum of the free response, and its peaks.
 
     The spectrum is scaled so a sinusoid of amplitude A shows a peak of height A. Each
@@ -389,6 +439,7 @@ def spectrum(system: str | None, displacements: tuple[str, ...], velocities: tup
     Example:
       vib spectrum --x1 0 -o spectrum.csv      # peaks at 0.618 and 1.618 rad/s
       vib spectrum system.yaml --window hann --t-end 500
+      vib spectrum --x1 0 --pad 8 --plot spectrum.png
     """
     from ._emit import emit
     from ._output import open_output, write_csv
@@ -409,12 +460,70 @@ def spectrum(system: str | None, displacements: tuple[str, ...], velocities: tup
 
         yield np.column_stack([spec.f_hz, spec.omega_rad_s, spec.amplitude])
 
+    if plot:
+        from ._plot import plot_spectrum, require_matplotlib
+
+        require_matplotlib()
     if output or fmt == "csv":
         with open_output(output) as stream:
             write_csv(stream, header, table())
-        if not output:
-            return
     peaks = find_peaks(spec, dofs, prep.modal.omega_n, min_height)
     if fmt != "csv":
         emit(peaks_report(spec, peaks, prep.model, prep.modal.omega_n, prep.x0, prep.v0,
                           source=_source(system), digits=digits), fmt)
+    if plot:
+        plot_spectrum(spec, dofs, peaks, prep.modal.omega_n, prep.model.units.coordinate, plot,
+                      title=f"{prep.model.name}: amplitude spectrum ({window} window)")
+
+
+@main.command(context_settings=_CONTEXT)
+@click.argument("file", required=False, metavar="[FILE]")
+@click.option("--kind", type=click.Choice(["chain", "torsional", "matrix"]), default="chain",
+              show_default=True, help="chain: masses and springs; torsional: discs on a shaft; "
+                                      "matrix: mass and stiffness matrices.")
+@click.option("--dof", type=click.IntRange(1, 1000), default=2, show_default=True,
+              help="Number of degrees of freedom (matrix: at most 100).")
+@click.option("--force", is_flag=True, help="Overwrite FILE if it exists.")
+def init(file: str | None, kind: str, dof: int, force: bool) -> None:
+    """Write a commented template system (to FILE, or stdout) that vib modes runs as is.
+
+    \b
+    Example:
+      vib init system.yaml --dof 3 && vib modes system.yaml
+      vib init --kind torsional | vib modes -
+    """
+    from ._output import check_output_path, open_output
+    from ._templates import template
+
+    text = template(kind, dof)
+    if file and file != "-":
+        from pathlib import Path
+
+        if Path(file).exists() and not force:
+            raise click.BadParameter(f"'{file}' exists; use --force to overwrite it",
+                                     param_hint="'FILE'")
+        problem = check_output_path(file)
+        if problem:
+            raise click.BadParameter(problem, param_hint="'FILE'")
+    with open_output(file) as stream:
+        stream.write(text.encode("utf-8"))
+
+
+@main.command(context_settings=_CONTEXT)
+@system_argument
+@format_option
+def check(system: str | None, fmt: str) -> None:
+    """Validate a system file and show what vib will compute with: DOFs, ω₀, M and K.
+
+    Exit 0 when the file is valid (warnings, such as a rigid-body mode, go to stderr),
+    1 with a one-line message when it is not.
+
+    \b
+    Example:
+      vib check examples/free_free_pair.yaml
+      vib check system.yaml --format json
+    """
+    from ._loader import load_system
+    from ._report import check_report
+
+    emit(check_report(load_system(system), source=_source(system)), fmt)

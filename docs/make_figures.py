@@ -1,0 +1,44 @@
+"""Regenerate the README's figures in docs/ with the commands the README shows.
+
+    python docs/make_figures.py
+
+Runs, from the repository root:
+
+    vib modes --plot docs/modes.png
+    vib response --x1 0 --t-end 120 --plot docs/response.png -o <tmp>/response.csv
+    vib spectrum --x1 0 --pad 8 --plot docs/spectrum.png
+"""
+
+from __future__ import annotations
+
+import os
+import shlex
+import tempfile
+from pathlib import Path
+
+from click.testing import CliRunner
+
+from vibcli.cli import main as vib
+
+ROOT = Path(__file__).resolve().parent.parent
+COMMANDS = [
+    "vib modes --plot docs/modes.png",
+    "vib response --x1 0 --t-end 120 --plot docs/response.png -o {tmp}/response.csv",
+    "vib spectrum --x1 0 --pad 8 --plot docs/spectrum.png",
+]
+
+
+def main() -> None:
+    os.chdir(ROOT)
+    runner = CliRunner()
+    with tempfile.TemporaryDirectory() as tmp:
+        for command in COMMANDS:
+            args = shlex.split(command.format(tmp=tmp))[1:]
+            result = runner.invoke(vib, args, prog_name="vib", catch_exceptions=False)
+            if result.exit_code:
+                raise SystemExit(f"{command}: {result.stderr}")
+            print(command.format(tmp="<tmp>"))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,78 @@
+"""`vib init`, `vib check` and `--plot` through CliRunner."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+from conftest import EXAMPLES
+
+from vibcli import system_from_text
+
+
+def test_init_writes_a_template_that_vib_modes_runs(run, tmp_path):
+    path = tmp_path / "system.yaml"
+    r = run("init", str(path), "--dof", "3")
+    assert r.exit_code == 0 and r.stdout == ""
+    data = json.loads(run("modes", str(path), "--format", "json").stdout)
+    # the template is a fixed–free chain of equal masses and springs
+    s = system_from_text(path.read_text())
+    j = np.arange(1, 4)
+    expected = 2 * s.omega0 * np.sin((2 * j - 1) * np.pi / (2 * 7))
+    np.testing.assert_allclose([m["omega_rad_s"] for m in data["modes"]], expected, rtol=1e-12)
+
+
+def test_init_to_stdout_pipes_into_modes(run):
+    text = run("init", "--kind", "torsional", "--dof", "2").stdout
+    r = run("modes", "-", "--format", "csv", input=text)
+    assert r.exit_code == 0 and r.stdout.startswith("mode,omega_rad_s,f_hz")
+
+
+def test_init_refuses_to_overwrite(run, tmp_path):
+    path = tmp_path / "s.yaml"
+    path.write_text("mine\n")
+    r = run("init", str(path))
+    assert r.exit_code == 2 and r.stderr == (
+        f"Error: Invalid value for 'FILE': '{path}' exists; use --force to overwrite it "
+        "(see 'vib init --help')\n")
+    assert path.read_text() == "mine\n"
+    assert run("init", str(path), "--force").exit_code == 0 and path.read_text() != "mine\n"
+
+
+def test_check_prints_matrices_and_warns_about_rigid_modes(run):
+    r = run("check", str(EXAMPLES / "free_free_pair.yaml"), "--format", "json")
+    assert r.exit_code == 0
+    assert r.stderr == "Warning: 1 rigid-body mode: the system is not fully restrained (ω = 0)\n"
+    data = json.loads(r.stdout)
+    assert data["dofs"] == ["car1", "car2"] and data["springs"] == 1 and data["rigid_body_modes"] == 1
+    assert data["stiffness_matrix"] == [[6e5, -6e5], [-6e5, 6e5]]
+    assert data["omega0_rad_s"] == pytest.approx(math.sqrt(6e5 / 1500), rel=1e-15)
+    table = run("check", str(EXAMPLES / "two_dof.yaml")).stdout
+    assert "OK: the system is valid." in table and "Stiffness matrix K (N/m)" in table
+    rows = run("check", str(EXAMPLES / "two_dof.yaml"), "--format", "csv").stdout.splitlines()
+    assert rows == ["dof,mass,stiffness_diagonal", "m1,1.0,2.0", "m2,1.0,1.0"]
+
+
+def test_check_rejects_an_invalid_file(run, tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("masses: {a: -1}\nsprings: {s: {between: [ground, a], k: 1}}\n")
+    r = run("check", str(bad))
+    assert (r.exit_code, r.stdout) == (1, "")
+    assert r.stderr == f"Error: {bad}:1: masses.a: mass must be positive, got -1\n"
+
+
+@pytest.mark.parametrize("command", [["modes"], ["response", "--x1", "0", "--samples", "300"],
+                                     ["spectrum", "--x1", "0"]])
+def test_plot_option_writes_a_png_beside_the_normal_output(run, tmp_path, command):
+    png = tmp_path / "figure.png"
+    r = run(*command, "--plot", str(png))
+    assert r.exit_code == 0 and r.stdout  # the normal output is still there
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_plot_option_rejects_an_unknown_format_before_computing(run, tmp_path):
+    r = run("modes", "--plot", str(tmp_path / "f.jpg"))
+    assert r.exit_code == 2 and "valid: .png, .svg, .pdf" in r.stderr
+    assert list(tmp_path.iterdir()) == []
