@@ -38,3 +38,27 @@ def relative_residual(K: np.ndarray, M: np.ndarray, omega: float, phi: np.ndarra
     r = K @ phi - omega**2 * (M @ phi)
     scale = (np.linalg.norm(K, 2) + omega**2 * np.linalg.norm(M, 2)) * np.linalg.norm(phi)
     return float(np.linalg.norm(r) / scale)
+
+
+def vib(*args: str, input: str | None = None):
+    """``vib ARGS`` in-process, outside any fixture (for hypothesis and parametrized tables).
+
+    Exceptions are not caught: a traceback fails the test.  Returns the click Result.
+    """
+    return CliRunner().invoke(main, list(args), input=input, catch_exceptions=False, prog_name="vib")
+
+
+def assert_one_line_error(result, codes: int | tuple[int, ...], *fragments: str) -> str:
+    """Exit code in ``codes``, nothing on stdout, one ``Error: `` line on stderr holding ``fragments``.
+
+    Returns the line (without its newline).
+    """
+    codes = (codes,) if isinstance(codes, int) else codes
+    err = result.stderr
+    assert result.exit_code in codes, f"exit {result.exit_code}, stderr {err!r}"
+    assert result.stdout == "", f"stdout {result.stdout[:200]!r}"
+    assert err.endswith("\n") and err.count("\n") == 1 and len(err.splitlines()) == 1, repr(err)
+    assert err.startswith("Error: ") and "Traceback" not in err, repr(err)
+    for fragment in fragments:
+        assert fragment in err, f"expected {fragment!r} in {err!r}"
+    return err[:-1]

@@ -11,13 +11,18 @@ The schema (README "The YAML format"):
 * ``initial``: ``displacement`` and ``velocity``, ``name: number``.
 
 A value is a number in SI units or a multiple of a symbol: ``m``, ``2m``,
-``0.5 m``, ``3*k``, ``k/2``.  Errors name the file, the line and the key.
+``0.5 m``, ``3*k``, ``k/2``.  Errors name the file, the line and the key, and
+quote the input's text on one line (escaped) and at most some 60 characters of
+it.  Values beyond double precision are refused, and so are stiffness-to-mass
+ratios (ω²) beyond it.
 """
 
 from __future__ import annotations
 
+import datetime
 import math
 import re
+import sys
 from fractions import Fraction
 from typing import Any
 
@@ -25,15 +30,17 @@ from ._errors import InputError, ModelError
 from ._model import (
     EXACT_MAX_DOF,
     GROUND,
+    MATRIX,
     TORSIONAL,
     TRANSLATIONAL,
     Spring,
     System,
+    Units,
     default_system,
     matrix_system,
     network_system,
 )
-from ._yamlio import Document, parse_yaml, read_text
+from ._yamlio import Document, one_line, parse_yaml, read_text, shown
 
 __all__ = ["load_system", "system_from_text"]
 
@@ -44,6 +51,10 @@ _SYMBOL_RE = re.compile(
     rf"^\s*([+-])?\s*(?:({_UNSIGNED})\s*\*?\s*)?([A-Za-z]+)(?:\s*/\s*({_UNSIGNED}))?\s*$"
 )
 _NAME_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_\-]*$")
+#: Symbols of the format and what each stands for, for hints on a symbol used in the wrong place.
+_SYMBOLS = {"m": "mass", "J": "inertia", "k": "stiffness"}
+#: Longest message of the model (whose messages may quote many names) before it is cut.
+_MAX_MESSAGE = 500
 
 TOP_KEYS = (
     "name", "description", "masses", "inertias", "springs", "shafts",
@@ -54,7 +65,7 @@ INITIAL_KEYS = ("displacement", "velocity")
 
 
 def _dotted(path: tuple[Any, ...]) -> str:
-    return ".".join(str(p) for p in path)
+    return ".".join(shown(p) for p in path)
 
 
 class _Err(Exception):
@@ -70,12 +81,16 @@ def _type_name(v: Any) -> str:
     if v is None:
         return "nothing (null)"
     if isinstance(v, bool):
-        return f"'{str(v).lower()}'"
+        return f"a boolean ({str(v).lower()})"
     if isinstance(v, dict):
         return "a mapping"
     if isinstance(v, list):
-        return "a list"
-    return f"'{v}'"
+        return "a list" if v else "an empty list"
+    if isinstance(v, bytes):
+        return "binary data (!!binary)"
+    if isinstance(v, (datetime.date, datetime.datetime)):
+        return f"a date ({v.isoformat()})"
+    return f"'{shown(v)}'"
 
 
 def _check_keys(value: Any, path: tuple[Any, ...], allowed: tuple[str, ...], what: str) -> dict:
@@ -87,7 +102,7 @@ def _check_keys(value: Any, path: tuple[Any, ...], allowed: tuple[str, ...], wha
 
             close = difflib.get_close_matches(str(key), allowed, n=1, cutoff=0.6)
             hint = f"; did you mean '{close[0]}'?" if close else f" (valid: {', '.join(allowed)})"
-            raise _Err((*path, key), f"unknown key '{key}'{hint}")
+            raise _Err((*path, key), f"unknown key '{shown(key)}'{hint}")
     return value
 
 
@@ -97,8 +112,29 @@ def _finite(value: Fraction, path: tuple[Any, ...], text: str) -> float:
     except OverflowError:
         f = math.inf
     if not math.isfinite(f):
-        raise _Err(path, f"{text} is not a finite number")
+        raise _Err(path, f"{shown(text)} is not a finite number")
+    if f == 0 and value != 0:
+        raise _Err(path, f"{shown(text)} is too small for double precision (it would be 0)")
     return f
+
+
+def _decimal(text: str, path: tuple[Any, ...], what: str) -> Fraction:
+    """The exact value of a decimal literal such as ``"1.5e3"`` (``what``: the value as written).
+
+    A literal far outside the range of floats is refused before its exact value
+    is built: ``Fraction("1e999999999")`` would compute a billion-digit power of
+    ten, and ``int`` refuses literals of more than 4,300 digits.
+    """
+    approx = float(text)  # fast at any length: inf or 0 when out of range
+    if math.isinf(approx):
+        raise _Err(path, f"{shown(what)} is not a finite number")
+    if approx == 0:
+        if text.lower().partition("e")[0].strip("+-0."):
+            raise _Err(path, f"{shown(what)} is too small for double precision (it would be 0)")
+        return Fraction(0)
+    if len(text) > 100:  # a hundred digits are more than a float holds
+        return Fraction(approx)
+    return Fraction(text)
 
 
 def _quantity(value: Any, path: tuple[Any, ...], symbol: str | None) -> tuple[Fraction, bool]:
@@ -108,7 +144,7 @@ def _quantity(value: Any, path: tuple[Any, ...], symbol: str | None) -> tuple[Fr
         raise _Err(path, f"expected {what}, got {_type_name(value)}")
     if isinstance(value, int):
         coef = Fraction(value)
-        _finite(coef, path, str(value))
+        _finite(coef, path, str(value) if value.bit_length() < 200 else f"a {value.bit_length()}-bit integer")
         return coef, False
     if isinstance(value, float):
         if not math.isfinite(value):
@@ -116,27 +152,30 @@ def _quantity(value: Any, path: tuple[Any, ...], symbol: str | None) -> tuple[Fr
         return Fraction(repr(value)), False
     m = _NUMBER_RE.match(value)
     if m:
-        coef = Fraction(m.group(1))
-        _finite(coef, path, value)
-        return coef, False
+        return _decimal(m.group(1), path, value), False
     m = _SYMBOL_RE.match(value)
     if m and symbol and m.group(3) == symbol:
-        coef = Fraction(m.group(2)) if m.group(2) else Fraction(1)
+        coef = _decimal(m.group(2), path, value) if m.group(2) else Fraction(1)
         if m.group(1) == "-":
             coef = -coef
         if m.group(4):
-            div = Fraction(m.group(4))
+            div = _decimal(m.group(4), path, value)
             if div == 0:
-                raise _Err(path, f"'{value}' divides by zero")
+                raise _Err(path, f"'{shown(value)}' divides by zero")
             coef /= div
         _finite(coef, path, value)
         return coef, True
-    raise _Err(path, f"expected {what}, got '{value}'")
+    hint = ""
+    if m and m.group(3) in _SYMBOLS and m.group(3) != symbol:
+        used = _SYMBOLS[m.group(3)]
+        hint = f" ('{m.group(3)}' is the {used} symbol)" if symbol else " (give a plain number in SI units)"
+    raise _Err(path, f"expected {what}, got '{shown(value)}'{hint}")
 
 
 def _name(key: Any, path: tuple[Any, ...], what: str) -> str:
     if not isinstance(key, str) or not _NAME_RE.match(key):
-        raise _Err(path, f"{what} name '{key}' must start with a letter and use letters, digits, _ or -")
+        raise _Err(path, f"{what} name '{shown(key)}' must start with a letter and use letters, digits, "
+                   "_ or -")
     return key
 
 
@@ -153,6 +192,7 @@ class _Values:
         if sym:
             self.symbolic = True
             coef = coef * self.ref[symbol]
+            _finite(coef, path, f"{shown(value)} with {symbol} = {float(self.ref[symbol]):g}")
         return coef if self.exact else float(coef)
 
 
@@ -207,6 +247,8 @@ def _network(doc: dict, name: str) -> System:
         if n == GROUND:
             raise _Err((msec, key), f"'{GROUND}' is reserved for the fixed support; rename this body")
         masses[n] = values.get(v, (msec, key), units.mass_symbol)
+        if masses[n] <= 0:  # checked here too, to quote the value as written ("-2.5", not "-5/2")
+            raise _Err((msec, key), f"{'inertia' if torsional else 'mass'} must be positive, got {shown(v)}")
     raw_springs = doc.get(ssec)
     if raw_springs is None:
         raise _Err((ssec,) if ssec in doc else (), f"the system has no {ssec}")
@@ -222,16 +264,25 @@ def _network(doc: dict, name: str) -> System:
             if required not in spec:
                 raise _Err(path, f"spring '{sname}' needs '{required}'")
         between = spec["between"]
-        if not (isinstance(between, list) and len(between) == 2
-                and all(isinstance(b, str) for b in between)):
+        if not isinstance(between, list):
             raise _Err((*path, "between"), f"must be a list of two body names, got {_type_name(between)}")
+        if len(between) != 2:
+            listed = ", ".join(shown(b, 20) for b in between[:4]) + (", ..." if len(between) > 4 else "")
+            raise _Err((*path, "between"), f"must name two bodies, got {len(between)}"
+                       + (f": [{listed}]" if between else ""))
+        for i, b in enumerate(between):
+            if not isinstance(b, str):
+                raise _Err((*path, "between", i),
+                           f"must be a body name (a mass or ground), got {_type_name(b)}")
         k = values.get(spec["k"], (*path, "k"), "k")
+        if k <= 0:
+            raise _Err((*path, "k"), f"stiffness must be positive, got {shown(spec['k'])}")
         springs.append(Spring(sname, (between[0], between[1]), k))
     if not springs:
         raise _Err((ssec,), f"the system has no {ssec}")
     disp, vel = _initial(doc)
     use_ref = has_ref or values.symbolic
-    return network_system(
+    system = network_system(
         name,
         masses,
         springs,
@@ -242,6 +293,16 @@ def _network(doc: dict, name: str) -> System:
         initial_displacement=disp,
         initial_velocity=vel,
     )
+    attached = dict.fromkeys(masses, 0.0)
+    for spring in springs:
+        for body in spring.bodies:
+            if body != GROUND:
+                attached[body] += float(spring.k)
+    for dof, k in attached.items():
+        _check_scale(k, float(masses[dof]), (msec, dof), units, "k/m (its springs over its mass)")
+    _check_scale(system.reference_stiffness, system.reference_mass,
+                 ("reference",) if has_ref else (msec, system.dofs[0]), units, "ω₀² = k/m")
+    return system
 
 
 def _matrix(doc: dict, name: str) -> System:
@@ -249,6 +310,10 @@ def _matrix(doc: dict, name: str) -> System:
         if key not in doc:
             raise _Err((), "the matrix form needs 'dofs', 'mass_matrix' and 'stiffness_matrix'; "
                        f"'{key}' is missing")
+    for wrong in ("masses", "inertias", "springs", "shafts"):
+        if wrong in doc:
+            raise _Err((wrong,), f"'{wrong}' cannot be combined with the matrix form "
+                       "('dofs', 'mass_matrix', 'stiffness_matrix')")
     dofs = doc["dofs"]
     if not isinstance(dofs, list) or not dofs:
         raise _Err(("dofs",), f"must be a list of DOF names, got {_type_name(dofs)}")
@@ -264,7 +329,7 @@ def _matrix(doc: dict, name: str) -> System:
                      for i, r in enumerate(rows)])
     disp, vel = _initial(doc)
     use_ref = has_ref or values.symbolic
-    return matrix_system(
+    system = matrix_system(
         name,
         names,
         mats[0],
@@ -275,6 +340,27 @@ def _matrix(doc: dict, name: str) -> System:
         initial_displacement=disp,
         initial_velocity=vel,
     )
+    for i, (m_row, k_row) in enumerate(zip(mats[0], mats[1])):
+        k = sum(abs(float(v)) for v in k_row)
+        if k > 0:  # a row of zeros is a rigid-body DOF
+            _check_scale(k, float(m_row[i]), ("stiffness_matrix", i), MATRIX, f"Σ|K[{i}][j]| / M[{i}][{i}]")
+    _check_scale(system.reference_stiffness, system.reference_mass,
+                 ("reference",) if has_ref else ("mass_matrix",), MATRIX, "ω₀² = k/m")
+    return system
+
+
+def _check_scale(k: float, m: float, path: tuple[Any, ...], units: Units, what: str) -> None:
+    """Refuse a stiffness-to-mass ratio (an ω²) outside the range of double precision.
+
+    Such a ratio makes ω₀ or a natural frequency ∞ or 0, and then the analysis
+    divides by zero: m = 1e-310 kg (a subnormal) on k = 1 N/m, or k = 1e300 N/m
+    on m = 1e-300 kg.
+    """
+    ratio = k / m
+    if not sys.float_info.min <= ratio < math.inf:
+        ku, mu = ("", "") if units is MATRIX else (f" {units.stiffness}", f" {units.mass}")
+        raise _Err(path, f"{what} = ({k:g}{ku})/({m:g}{mu}) {'overflows' if ratio > 1 else 'underflows'} "
+                   "double precision; rescale the units")
 
 
 def _system(document: Document) -> System:
@@ -289,6 +375,9 @@ def _system(document: Document) -> System:
     if not isinstance(name, (str, int, float)) or isinstance(name, bool):
         raise _Err(("name",), f"must be text, got {_type_name(name)}")
     name = str(name) or document.source
+    description = doc.get("description", "")
+    if not isinstance(description, (str, int, float)) or isinstance(description, bool):
+        raise _Err(("description",), f"must be text, got {_type_name(description)}")
     if "masses" in doc or "inertias" in doc:
         if "masses" in doc and "inertias" in doc:
             raise _Err(("inertias",), "give 'masses' or 'inertias', not both")
@@ -321,7 +410,10 @@ def system_from_text(text: str, source: str = "<string>") -> System:
     except ModelError as e:
         path = tuple(e.key.split(".")) if e.key else ()
         path = tuple(int(p) if p.isdigit() else p for p in path)
-        raise InputError(f"{_where(document, path)}: {e}") from None
+        message = one_line(str(e))  # the model quotes names as given, line breaks and all
+        if len(message) > _MAX_MESSAGE:
+            message = f"{message[:_MAX_MESSAGE]}… ({len(message):,} characters)"
+        raise InputError(f"{_where(document, path)}: {message}") from None
 
 
 def load_system(path: str | None) -> System:

@@ -4,11 +4,18 @@ The document is *composed* into nodes by PyYAML (libyaml's C parser when
 available) and converted to plain Python data here, so that every value's
 line is known, duplicate keys are errors (PyYAML keeps the last silently),
 and alias expansion ("billion laughs") is measured before anything is built.
+
+The nodes are composed in Python from the parser's events, one nesting level
+at a time, so that nesting is refused at ``_MAX_DEPTH`` levels with its line:
+libyaml's own composer recurses in C and crashes the interpreter (a
+segmentation fault, no message) on some 50,000 nested brackets.
 """
 
 from __future__ import annotations
 
+import math
 import sys
+import unicodedata
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -17,7 +24,7 @@ import yaml
 
 from ._errors import InputError
 
-__all__ = ["MAX_BYTES", "MAX_ALIAS_NODES", "Document", "read_text", "parse_yaml"]
+__all__ = ["MAX_BYTES", "MAX_ALIAS_NODES", "Document", "read_text", "parse_yaml", "shown", "one_line"]
 
 #: Largest input accepted, in bytes.
 MAX_BYTES = 64 * 1024 * 1024
@@ -25,8 +32,76 @@ MAX_BYTES = 64 * 1024 * 1024
 MAX_ALIAS_NODES = 100_000
 _MAX_DEPTH = 64
 
-_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _constructor = yaml.constructor.SafeConstructor()
+#: Longest user text quoted in a message (the rest is elided).
+_SHOWN = 60
+
+
+class _TooDeep(Exception):
+    """Raised by the composer at ``_MAX_DEPTH`` nesting levels; carries the mark."""
+
+    def __init__(self, mark: yaml.Mark) -> None:
+        super().__init__(mark)
+        self.mark = mark
+
+
+class _DepthLimitedComposer(yaml.composer.Composer):
+    """PyYAML's Python composer, refusing to nest deeper than ``_MAX_DEPTH``."""
+
+    _depth = 0
+
+    def compose_node(self, parent: yaml.Node | None, index: Any) -> yaml.Node:
+        self._depth += 1
+        try:
+            if self._depth > _MAX_DEPTH + 1:
+                raise _TooDeep(self.peek_event().start_mark)
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+
+if hasattr(yaml, "CSafeLoader"):
+
+    class _Loader(_DepthLimitedComposer, yaml.cyaml.CParser, yaml.resolver.Resolver):
+        """libyaml's C parser (events) and PyYAML's composer and resolver (no constructor)."""
+
+        def __init__(self, stream: str) -> None:
+            yaml.cyaml.CParser.__init__(self, stream)
+            _DepthLimitedComposer.__init__(self)
+            yaml.resolver.Resolver.__init__(self)
+
+else:  # pragma: no cover - PyYAML without libyaml
+
+    class _Loader(yaml.reader.Reader, yaml.scanner.Scanner, yaml.parser.Parser,  # type: ignore[no-redef]
+                  _DepthLimitedComposer, yaml.resolver.Resolver):
+        """PyYAML's pure-Python parser, composer and resolver (no constructor)."""
+
+        def __init__(self, stream: str) -> None:
+            yaml.reader.Reader.__init__(self, stream)
+            yaml.scanner.Scanner.__init__(self)
+            yaml.parser.Parser.__init__(self)
+            _DepthLimitedComposer.__init__(self)
+            yaml.resolver.Resolver.__init__(self)
+
+
+def one_line(text: str) -> str:
+    r"""``text`` with line breaks and other control or invisible characters escaped.
+
+    Messages quote names and values from the input: a key ``"a\nb"`` must not
+    split a message over two lines (nor a ``\r`` move the cursor).
+    """
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii") for c in text)
+
+
+def shown(value: Any, limit: int = _SHOWN) -> str:
+    """``value`` as text for a message: one line, at most ``limit`` characters."""
+    text = one_line(str(value))
+    if len(text) > limit:
+        text = f"{text[:limit]}… ({len(text):,} characters)"
+    return text
+
 
 Path_ = tuple[Any, ...]
 
@@ -48,13 +123,17 @@ class Document:
 
 
 def read_text(path: str) -> tuple[str, str]:
-    """Read a UTF-8 file (``"-"``: stdin).  Returns ``(text, display_name)``."""
+    """Read a UTF-8 file (``"-"``: stdin).  Returns ``(text, display_name)``.
+
+    Refused: a directory, a missing or unreadable file, more than ``MAX_BYTES``,
+    UTF-16 (by its byte-order mark), NUL bytes (binary), invalid UTF-8.
+    """
     if path == "-":
         raw = sys.stdin.buffer.read(MAX_BYTES + 1)
         name = "<stdin>"
     else:
         p = Path(path)
-        name = path
+        name = one_line(path)
         if p.is_dir():
             raise InputError(f"{name}: is a directory, not a YAML file")
         try:
@@ -66,6 +145,8 @@ def read_text(path: str) -> tuple[str, str]:
             raise InputError(f"{name}: cannot read: {e.strerror or e}") from None
     if len(raw) > MAX_BYTES:
         raise InputError(f"{name}: larger than {MAX_BYTES // 2**20} MiB; not read")
+    if raw.startswith((b"\xff\xfe", b"\xfe\xff")):
+        raise InputError(f"{name}: UTF-16 text; save the file as UTF-8")
     if b"\x00" in raw:
         raise InputError(f"{name}: binary file (contains NUL bytes), not YAML text")
     try:
@@ -81,7 +162,7 @@ def _count(node: yaml.Node, memo: dict[int, int], active: set[int], depth: int, 
     if key in memo:
         return memo[key]
     if key in active:
-        raise InputError(f"{source}:{node.start_mark.line + 1}: recursive alias")
+        raise InputError(f"{source}:{node.start_mark.line + 1}: recursive alias (a node inside itself)")
     if depth > _MAX_DEPTH:
         raise InputError(f"{source}:{node.start_mark.line + 1}: nested deeper than {_MAX_DEPTH} levels")
     active.add(key)
@@ -98,13 +179,34 @@ def _count(node: yaml.Node, memo: dict[int, int], active: set[int], depth: int, 
     return total
 
 
+def _scalar(node: yaml.ScalarNode, path: Path_, source: str) -> Any:
+    """The Python value of a scalar node; a value its tag cannot read is an error."""
+    where = f"{source}:{node.start_mark.line + 1}:" + (f" {_dotted(path)}:" if path else "")
+    kind = node.tag.rpartition(":")[2] if node.tag.startswith("tag:yaml.org,2002:") else node.tag
+    try:
+        value = _constructor.construct_object(node, deep=True)
+    except yaml.YAMLError as e:
+        raise InputError(f"{where} {shown(e.problem or e, 200)}") from None
+    except (ValueError, TypeError, KeyError, AttributeError, OverflowError):
+        # PyYAML's constructors raise these on e.g. "!!float abc", "2001-13-45",
+        # "0b_" or an integer of more than 4,300 digits (Python's limit).
+        digits = node.value.lstrip("+-").replace("_", "")
+        if kind == "int" and digits.isdigit() and len(digits) > 4300:
+            raise InputError(f"{where} an integer of {len(digits):,} digits is too large") from None
+        raise InputError(f"{where} '{shown(node.value)}' is not a valid {kind}") from None
+    if isinstance(value, float) and math.isinf(value) and "inf" not in node.value.lower():
+        raise InputError(f"{where} {shown(node.value)} is not a finite number")  # 1.0e+400: float() gives inf
+    return value
+
+
+def _dotted(path: Path_) -> str:
+    return ".".join(shown(p) for p in path)
+
+
 def _build(node: yaml.Node, path: Path_, lines: dict[Path_, int], source: str) -> Any:
     lines.setdefault(path, node.start_mark.line + 1)
     if isinstance(node, yaml.ScalarNode):
-        try:
-            return _constructor.construct_object(node, deep=True)
-        except yaml.YAMLError as e:
-            raise InputError(f"{source}:{node.start_mark.line + 1}: {e.problem or e}") from None
+        return _scalar(node, path, source)
     if isinstance(node, yaml.SequenceNode):
         return [_build(c, (*path, i), lines, source) for i, c in enumerate(node.value)]
     out: dict[Any, Any] = {}
@@ -115,12 +217,12 @@ def _build(node: yaml.Node, path: Path_, lines: dict[Path_, int], source: str) -
             raise InputError(f"{source}:{line}: a key must be a plain name, not a list or mapping")
         if knode.tag == "tag:yaml.org,2002:merge":
             raise InputError(f"{source}:{line}: merge keys ('<<') are not supported")
-        key = _build(knode, (*path, "<key>"), {}, source)
+        key = _scalar(knode, path, source)
         if not isinstance(key, str):
-            key = str(key)
+            key = knode.value  # as written: "null", not "None"
         if key in out:
-            where = ".".join(str(p) for p in (*path, key))
-            raise InputError(f"{source}:{line}: duplicate key '{where}' (first at line {first[key]})")
+            raise InputError(f"{source}:{line}: duplicate key '{_dotted((*path, key))}' "
+                             f"(first at line {first[key]})")
         first[key] = line
         lines[(*path, key)] = line
         out[key] = _build(vnode, (*path, key), lines, source)
@@ -133,25 +235,42 @@ def parse_yaml(text: str, source: str) -> Document:
     Raises
     ------
     InputError
-        Syntax errors (with the line), several documents, duplicate keys,
-        alias bombs, excessive nesting.
+        Syntax errors (with the line), several documents, duplicate keys or
+        anchors, control characters, values their tag cannot read
+        (``!!float abc``, ``2024-13-45``), alias bombs, excessive nesting.
     """
     try:
         root = yaml.compose(text, Loader=_Loader)
+    except _TooDeep as e:
+        raise InputError(f"{source}:{e.mark.line + 1}: nested deeper than {_MAX_DEPTH} levels") from None
+    except yaml.reader.ReaderError as e:
+        if not isinstance(e.character, int):
+            raise InputError(f"{source}: YAML error: {shown(e.reason, 200)}") from None
+        at = text.find(chr(e.character))
+        where = f"{source}:{text[:at].count(chr(10)) + 1}" if at >= 0 else source
+        what = "control character" if unicodedata.category(chr(e.character)) == "Cc" else "character"
+        raise InputError(f"{where}: {what} U+{e.character:04X} is not allowed in YAML text") from None
     except yaml.MarkedYAMLError as e:
         mark = e.problem_mark or e.context_mark
         line = f":{mark.line + 1}" if mark is not None else ""
         what = e.problem or e.context or "syntax error"
-        if mark is not None and mark.line < len(text.splitlines()):
-            row = text.splitlines()[mark.line]
-            if "\t" in row[: mark.column + 1]:
-                what = "tab character; YAML indents with spaces"
-        if what.startswith("but found another document"):
+        notes = [f"column {mark.column + 1}"] if mark is not None else []
+        context = e.context or ""
+        rows = text.splitlines()
+        if mark is not None and mark.line < len(rows) and "\t" in rows[mark.line][: mark.column + 1]:
+            what = "tab character; YAML indents with spaces"
+        elif what.startswith("but found another document"):
             what = "several YAML documents ('---'); give one system per file"
-        col = f" (column {mark.column + 1})" if mark is not None else ""
-        raise InputError(f"{source}{line}: YAML syntax error: {what}{col}") from None
+        elif context.startswith("found duplicate anchor") and e.context_mark is not None:
+            anchor = context.partition(";")[0].removeprefix("found duplicate anchor").strip()
+            what = f"duplicate anchor {anchor}".rstrip()
+            notes.append(f"first at line {e.context_mark.line + 1}")
+        elif context and e.context_mark is not None and mark is not None and e.context_mark.line != mark.line:
+            notes.append(f"{context} at line {e.context_mark.line + 1}")  # e.g. an unclosed quote or '{'
+        tail = f" ({'; '.join(notes)})" if notes else ""
+        raise InputError(f"{source}{line}: YAML syntax error: {shown(what, 200)}{tail}") from None
     except yaml.YAMLError as e:
-        raise InputError(f"{source}: YAML error: {str(e).splitlines()[0]}") from None
+        raise InputError(f"{source}: YAML error: {shown(str(e).splitlines()[0], 200)}") from None
     except RecursionError:
         raise InputError(f"{source}: nested too deeply") from None
     if root is None:

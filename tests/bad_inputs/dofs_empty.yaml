@@ -1,0 +1,4 @@
+# broken: no dofs
+dofs: []
+mass_matrix: []
+stiffness_matrix: []

@@ -1,0 +1,8 @@
+# broken: a mass with a unit mapping
+name: Two-mass chain
+masses:
+  m1: 1.0
+  m2: {value: 1.0, unit: kg}
+springs:
+  k1: {between: [ground, m1], k: 100}
+  k2: {between: [m1, m2], k: 100}

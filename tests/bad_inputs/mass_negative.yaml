@@ -1,0 +1,8 @@
+# broken: negative mass
+name: Two-mass chain
+masses:
+  m1: 1.0
+  m2: -2.5
+springs:
+  k1: {between: [ground, m1], k: 100}
+  k2: {between: [m1, m2], k: 100}

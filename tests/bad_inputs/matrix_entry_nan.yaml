@@ -1,0 +1,9 @@
+# broken: NaN in a matrix
+name: Bounce and pitch
+dofs: [x, theta]
+mass_matrix:
+  - [1000, 0]
+  - [0, 810]
+stiffness_matrix:
+  - [40000, 15000]
+  - [15000, .nan]

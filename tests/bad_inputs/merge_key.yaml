@@ -1,0 +1,9 @@
+# broken: a merge key '<<'
+defaults: &d {k: 100}
+name: Two-mass chain
+masses:
+  m1: 1.0
+  m2: 1.0
+springs:
+  k1: {<<: *d, between: [ground, m1]}
+  k2: {between: [m1, m2], k: 100}

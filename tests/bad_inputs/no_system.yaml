@@ -1,0 +1,2 @@
+# broken: neither masses nor matrices
+name: Nothing here

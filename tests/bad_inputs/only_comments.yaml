@@ -1,0 +1,2 @@
+# broken: nothing but comments
+# masses and springs will go here

@@ -1,0 +1,8 @@
+# broken: a spring without between
+name: Two-mass chain
+masses:
+  m1: 1.0
+  m2: 1.0
+springs:
+  k1: {between: [ground, m1], k: 100}
+  k2: {k: 100}

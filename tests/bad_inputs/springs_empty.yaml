@@ -1,0 +1,4 @@
+# broken: an empty springs section
+masses:
+  m1: 1.0
+springs: {}

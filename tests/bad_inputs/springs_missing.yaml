@@ -1,0 +1,3 @@
+# broken: no springs section
+masses:
+  m1: 1.0

@@ -1,0 +1,8 @@
+# broken: m/0
+name: Two-mass chain
+masses:
+  m1: 1.0
+  m2: m/0
+springs:
+  k1: {between: [ground, m1], k: 100}
+  k2: {between: [m1, m2], k: 100}

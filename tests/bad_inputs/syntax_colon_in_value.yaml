@@ -1,0 +1,8 @@
+# broken: a second ': ' on one line
+name: chain: two masses
+masses:
+  m1: 1.0
+  m2: 1.0
+springs:
+  k1: {between: [ground, m1], k: 100}
+  k2: {between: [m1, m2], k: 100}

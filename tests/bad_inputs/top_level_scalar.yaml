@@ -1,0 +1,2 @@
+# broken: a number at the top
+42

@@ -1,0 +1,2 @@
+# broken: text at the top
+ground-k-m-k-m

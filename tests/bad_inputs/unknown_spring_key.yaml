@@ -1,0 +1,8 @@
+# broken: 'betwen' for 'between'
+name: Two-mass chain
+masses:
+  m1: 1.0
+  m2: 1.0
+springs:
+  k1: {between: [ground, m1], k: 100}
+  k2: {betwen: [m1, m2], k: 100}
