@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 import statistics
 import subprocess
@@ -15,15 +16,24 @@ def vib_command() -> list[str]:
     return [exe] if exe else [sys.executable, "-m", "vibcli"]
 
 
+def _user_environment() -> dict[str, str]:
+    """The environment a user's shell has: bytecode caching on (a developer setting such as
+    PYTHONDONTWRITEBYTECODE would make every run recompile vibcli and skew start-up)."""
+    env = dict(os.environ)
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
+    return env
+
+
 def median_wall_time(commands: dict[str, list[str]], runs: int = 10) -> dict[str, float]:
     """Median wall time (s) of each command over ``runs`` interleaved runs (one warm-up each)."""
     times: dict[str, list[float]] = {name: [] for name in commands}
+    env = _user_environment()
     for cmd in commands.values():
-        subprocess.run(cmd, stdout=subprocess.DEVNULL, check=True)
+        subprocess.run(cmd, stdout=subprocess.DEVNULL, check=True, env=env)
     for _ in range(runs):
         for name, cmd in commands.items():
             t0 = time.perf_counter()
-            subprocess.run(cmd, stdout=subprocess.DEVNULL, check=True)
+            subprocess.run(cmd, stdout=subprocess.DEVNULL, check=True, env=env)
             times[name].append(time.perf_counter() - t0)
     return {name: statistics.median(t) for name, t in times.items()}
 

@@ -33,12 +33,16 @@ def _best_of(fn, runs: int = 3) -> float:
 
 
 def peak_rss_mb(cmd: list[str]) -> float:
-    """Peak resident memory (MB) of one run of ``cmd``, measured by a fresh parent."""
+    """Peak resident memory (MB) of one run of ``cmd``, measured by a small fresh parent.
+
+    (RUSAGE_CHILDREN of a tiny parent: ru_maxrss survives exec, so it must not be this
+    process, whose own peak is large.)
+    """
     probe = ("import resource, subprocess, sys; subprocess.run(sys.argv[1:], check=True, "
              "stdout=subprocess.DEVNULL); "
              "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
-    out = subprocess.run([sys.executable, "-c", probe, *cmd], capture_output=True, text=True,
-                         check=True)
+    out = subprocess.run(["/bin/sh", "-c", 'exec "$0" "$@"', sys.executable, "-c", probe, *cmd],
+                         capture_output=True, text=True, check=True)
     return int(out.stdout.strip()) / 1024
 
 

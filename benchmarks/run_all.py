@@ -6,6 +6,8 @@
 from __future__ import annotations
 
 import csv_writer
+import large
+import response
 import startup
 from _timing import print_table
 
@@ -14,6 +16,8 @@ def main() -> None:
     rows = []
     rows += startup.main()
     rows += csv_writer.main()
+    rows += response.main()
+    rows += large.main()
     print_table(rows)
 
 

@@ -24,7 +24,9 @@ import math
 import re
 import sys
 from fractions import Fraction
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
 
 from ._errors import InputError, ModelError
 from ._model import (
@@ -40,7 +42,10 @@ from ._model import (
     matrix_system,
     network_system,
 )
-from ._yamlio import Document, one_line, parse_yaml, read_text, shown
+from ._text import one_line, shown
+
+if TYPE_CHECKING:  # the YAML reader (and PyYAML) is imported only when a file is read
+    from ._yamlio import Document
 
 __all__ = ["load_system", "system_from_text"]
 
@@ -188,6 +193,16 @@ class _Values:
         self.symbolic = False
 
     def get(self, value: Any, path: tuple[Any, ...], symbol: str | None) -> float | Fraction:
+        if not self.exact:  # fast path for plain numbers of large systems
+            kind = type(value)
+            if kind is float and 0 < abs(value) < math.inf:
+                return value
+            if kind is int and 0 < abs(value) < 2**53:
+                return float(value)
+            if kind is str and _NUMBER_RE.match(value):
+                f = float(value)
+                if 0 < abs(f) < math.inf:
+                    return f
         coef, sym = _quantity(value, path, symbol)
         if sym:
             self.symbolic = True
@@ -259,12 +274,16 @@ def _network(doc: dict, name: str) -> System:
     for key, spec in raw_springs.items():
         path = (ssec, key)
         sname = _name(key, path, "spring")
-        spec = _check_keys(spec, path, SPRING_KEYS, f"spring '{sname}'")
-        for required in SPRING_KEYS:
-            if required not in spec:
-                raise _Err(path, f"spring '{sname}' needs '{required}'")
+        if not (type(spec) is dict and len(spec) == 2 and "between" in spec and "k" in spec):
+            spec = _check_keys(spec, path, SPRING_KEYS, f"spring '{sname}'")
+            for required in SPRING_KEYS:
+                if required not in spec:
+                    raise _Err(path, f"spring '{sname}' needs '{required}'")
         between = spec["between"]
-        if not isinstance(between, list):
+        if type(between) is list and len(between) == 2 and type(between[0]) is str \
+                and type(between[1]) is str:
+            pass  # the usual case
+        elif not isinstance(between, list):
             raise _Err((*path, "between"), f"must be a list of two body names, got {_type_name(between)}")
         if len(between) != 2:
             listed = ", ".join(shown(b, 20) for b in between[:4]) + (", ..." if len(between) > 4 else "")
@@ -293,13 +312,13 @@ def _network(doc: dict, name: str) -> System:
         initial_displacement=disp,
         initial_velocity=vel,
     )
-    attached = dict.fromkeys(masses, 0.0)
-    for spring in springs:
-        for body in spring.bodies:
-            if body != GROUND:
-                attached[body] += float(spring.k)
-    for dof, k in attached.items():
-        _check_scale(k, float(masses[dof]), (msec, dof), units, "k/m (its springs over its mass)")
+    with np.errstate(divide="ignore", over="ignore"):
+        ratio = system.stiffness_diagonal / system.mass_diagonal
+    outside = ~((ratio >= sys.float_info.min) & (ratio < math.inf))
+    for i in np.flatnonzero(outside)[:1]:  # name the first offender
+        dof = system.dofs[i]
+        _check_scale(float(system.stiffness_diagonal[i]), float(masses[dof]), (msec, dof), units,
+                     "k/m (its springs over its mass)")
     _check_scale(system.reference_stiffness, system.reference_mass,
                  ("reference",) if has_ref else (msec, system.dofs[0]), units, "ω₀² = k/m")
     return system
@@ -401,6 +420,8 @@ def system_from_text(text: str, source: str = "<string>") -> System:
     InputError
         With ``"<source>:<line>: <key>: <what is wrong>"``.
     """
+    from ._yamlio import parse_yaml
+
     document = parse_yaml(text, source)
     try:
         return _system(document)
@@ -420,6 +441,8 @@ def load_system(path: str | None) -> System:
     """Load a system from a YAML file (``"-"``: stdin); ``None`` gives the built-in default."""
     if path is None:
         return default_system()
+    from ._yamlio import read_text
+
     text, source = read_text(path)
     return system_from_text(text, source)
 

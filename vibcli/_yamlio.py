@@ -23,6 +23,8 @@ from typing import Any
 import yaml
 
 from ._errors import InputError
+from ._fastyaml import parse_plain
+from ._text import one_line, shown
 
 __all__ = ["MAX_BYTES", "MAX_ALIAS_NODES", "Document", "read_text", "parse_yaml", "shown", "one_line"]
 
@@ -33,8 +35,6 @@ MAX_ALIAS_NODES = 100_000
 _MAX_DEPTH = 64
 
 _constructor = yaml.constructor.SafeConstructor()
-#: Longest user text quoted in a message (the rest is elided).
-_SHOWN = 60
 
 
 class _TooDeep(Exception):
@@ -82,25 +82,6 @@ else:  # pragma: no cover - PyYAML without libyaml
             yaml.parser.Parser.__init__(self)
             _DepthLimitedComposer.__init__(self)
             yaml.resolver.Resolver.__init__(self)
-
-
-def one_line(text: str) -> str:
-    r"""``text`` with line breaks and other control or invisible characters escaped.
-
-    Messages quote names and values from the input: a key ``"a\nb"`` must not
-    split a message over two lines (nor a ``\r`` move the cursor).
-    """
-    if text.isprintable():
-        return text
-    return "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii") for c in text)
-
-
-def shown(value: Any, limit: int = _SHOWN) -> str:
-    """``value`` as text for a message: one line, at most ``limit`` characters."""
-    text = one_line(str(value))
-    if len(text) > limit:
-        text = f"{text[:limit]}… ({len(text):,} characters)"
-    return text
 
 
 Path_ = tuple[Any, ...]
@@ -229,7 +210,7 @@ def _build(node: yaml.Node, path: Path_, lines: dict[Path_, int], source: str) -
     return out
 
 
-def parse_yaml(text: str, source: str) -> Document:
+def parse_yaml(text: str, source: str, fast: bool = True) -> Document:
     """Parse one YAML document safely.
 
     Raises
@@ -238,7 +219,13 @@ def parse_yaml(text: str, source: str) -> Document:
         Syntax errors (with the line), several documents, duplicate keys or
         anchors, control characters, values their tag cannot read
         (``!!float abc``, ``2024-13-45``), alias bombs, excessive nesting.
+
+    ``fast``: try the plain-subset reader of ``_fastyaml`` first (same result,
+    several times faster on long generated files).
     """
+    plain = parse_plain(text) if fast else None  # the fast reader for plain files; None: not plain
+    if plain is not None:
+        return Document(source, plain[0], plain[1])
     try:
         root = yaml.compose(text, Loader=_Loader)
     except _TooDeep as e:

@@ -1,0 +1,96 @@
+"""The fast plain-subset reader gives exactly what the full safe reader gives, or declines."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from conftest import EXAMPLES
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from vibcli._fastyaml import parse_plain
+from vibcli._templates import KINDS, template
+from vibcli._yamlio import parse_yaml
+
+BAD = Path(__file__).resolve().parent / "bad_inputs"
+
+
+def same_as_full(text: str) -> bool:
+    """True when the fast reader accepted the text; asserts it matched the full reader."""
+    fast = parse_plain(text)
+    if fast is None:
+        return False
+    full = parse_yaml(text, "x.yaml", fast=False)
+    assert fast[0] == full.data
+    assert fast[1] == full.lines
+    return True
+
+
+@pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.yaml")), ids=lambda p: p.name)
+def test_examples(path):
+    same_as_full(path.read_text())
+
+
+@pytest.mark.parametrize("kind", KINDS)
+@pytest.mark.parametrize("dof", [1, 2, 5])
+def test_templates(kind, dof):
+    same_as_full(template(kind, dof))
+
+
+def test_the_plain_examples_take_the_fast_path():
+    accepted = [p.name for p in sorted(EXAMPLES.glob("*.yaml")) if same_as_full(p.read_text())]
+    assert "two_dof.yaml" in accepted and "three_mass_fixed_fixed.yaml" in accepted
+
+
+@pytest.mark.parametrize("path", sorted(p for p in BAD.glob("*.yaml") if p.is_file()), ids=lambda p: p.name)
+def test_bad_inputs_read_alike_or_are_declined(path):
+    try:
+        text = path.read_bytes().decode("utf-8")
+    except UnicodeDecodeError:
+        return
+    try:
+        full = parse_yaml(text, "x.yaml", fast=False)
+    except Exception:  # the full reader refuses it: so must the fast one (by declining)
+        assert parse_plain(text) is None
+        return
+    fast = parse_plain(text)
+    if fast is not None:
+        assert fast == (full.data, full.lines)
+
+
+_name = st.from_regex(r"[a-z][a-z0-9_]{0,6}", fullmatch=True)
+_scalar = st.one_of(
+    st.integers(-10**6, 10**6).map(str),
+    st.floats(-1e6, 1e6, allow_nan=False).map(lambda x: f"{x:.6f}"),
+    st.sampled_from(["m", "2m", "0.5 m", "k/2", "3*k", "1e3", "1.0e-6", "ground", "yes", "null",
+                     "0x1f", "012", "1_000", ".inf", "-.5", "+3", "2024-01-01", "12:30"]),
+)
+_value = st.one_of(
+    _scalar,
+    st.lists(_scalar, min_size=1, max_size=3).map(lambda xs: "[" + ", ".join(xs) + "]"),
+    st.dictionaries(_name, _scalar, min_size=1, max_size=3).map(
+        lambda d: "{" + ", ".join(f"{k}: {v}" for k, v in d.items()) + "}"),
+    st.tuples(_name, _name, _scalar).map(lambda t: f"{{between: [{t[0]}, {t[1]}], k: {t[2]}}}"),
+)
+
+
+@st.composite
+def documents(draw):
+    lines = []
+    for top in draw(st.lists(_name, min_size=1, max_size=4, unique=True)):
+        if draw(st.booleans()):
+            lines.append(f"{top}: {draw(_value)}")
+        else:
+            lines.append(f"{top}:" + draw(st.sampled_from(["", "  # note"])))
+            for key in draw(st.lists(_name, min_size=0, max_size=4, unique=True)):
+                lines.append(f"  {key}: {draw(_value)}")
+        if draw(st.booleans()):
+            lines.append(draw(st.sampled_from(["", "# comment", "   "])))
+    return "\n".join(lines) + "\n"
+
+
+@settings(max_examples=300, deadline=None)
+@given(documents())
+def test_generated_plain_documents(text):
+    same_as_full(text)

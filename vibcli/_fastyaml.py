@@ -1,0 +1,252 @@
+"""A fast reader for the plain subset of YAML that system files are made of.
+
+Long generated files (100,000 masses and springs) are lines such as
+``  m1: 1.0`` and ``  k1: {between: [ground, m1], k: 1.0}``.  PyYAML spends
+tens of microseconds per node on them; this reader handles exactly that
+subset — block mappings by indentation, one-line flow mappings and sequences
+of plain scalars, comments — and returns ``None`` for anything else (quotes,
+anchors, tags, block sequences, multi-line flow, special words such as
+``yes`` or ``.nan``, ...), which then goes through the full safe parser.  On
+what it accepts it gives the same data and the same line numbers as the full
+parser (tests/test_fastyaml.py checks that on every example and on generated
+documents).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from typing import Any
+
+__all__ = ["parse_plain"]
+
+Path_ = tuple[Any, ...]
+_MAX_DEPTH = 32  # deeper block nesting goes to the full parser (which limits it, with the line)
+
+# Characters that make a line "not plain": quotes, anchors, aliases, tags, block scalars,
+# directives, merge keys, tabs, and YAML's reserved characters.
+_NOT_PLAIN = re.compile(r"""['"&*!|>%@`\t?]|<<|^\s*-(\s|$)|^---|^\.\.\.""")
+_KEY = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.\-]*\Z")
+_INT = re.compile(r"[-+]?(?:0|[1-9][0-9]*)\Z")
+# PyYAML's float: a signed exponent only, and no sign before a bare ".5"
+_FLOAT = re.compile(r"(?:[-+]?[0-9]+\.[0-9]*|\.[0-9]+)(?:[eE][-+][0-9]+)?\Z")
+# Plain scalars PyYAML would read as something other than a string: leave them to it.
+_SPECIAL = re.compile(
+    r"(?i:y|n|yes|no|true|false|on|off|null|~|\.inf|[-+]\.inf|\.nan)\Z"
+    r"|[-+]?0[0-9bxo_]|[-+]?[0-9][0-9_]*(?::[0-5]?[0-9])+|[0-9]{4}-[0-9]|.*_"
+)
+_PLAIN_TEXT = re.compile(r"[A-Za-z0-9_.+\-/*() ]+\Z")
+# One "key: value" item of a flow mapping whose values are scalars or flat lists.
+_MAP_ITEM = re.compile(r"[^,\[\]]+?:\s*(?:\[[^\[\]]*\]|[^,\[\]]*)")
+
+
+class _NotPlain(Exception):
+    """The document leaves the plain subset: use the full parser."""
+
+
+_SCALARS: dict[str, Any] = {}  # plain scalars repeat a lot in generated files
+
+
+def _scalar(text: str) -> Any:
+    try:
+        return _SCALARS[text]
+    except KeyError:
+        pass
+    value = _resolve(text)
+    if len(_SCALARS) < 100_000:
+        _SCALARS[text] = value
+    return value
+
+
+def _resolve(text: str) -> Any:
+    if not text or not _PLAIN_TEXT.match(text) or text != text.strip():
+        raise _NotPlain
+    if _INT.match(text):
+        if len(text) > 300:
+            raise _NotPlain  # far beyond a float: the full reader words the error
+        return int(text)
+    if _FLOAT.match(text):
+        value = float(text)
+        if value in (math.inf, -math.inf) or (value == 0 and text.lower().partition("e")[0].strip("+-0.")):
+            raise _NotPlain  # out of range: the full reader quotes it as written
+        return value
+    if _SPECIAL.match(text):
+        raise _NotPlain
+    return text
+
+
+def _split_items(body: str) -> list[str]:
+    """Split ``a, [b, c], d`` at top-level commas."""
+    items, depth, start = [], 0, 0
+    for i, c in enumerate(body):
+        if c in "[{":
+            depth += 1
+        elif c in "]}":
+            depth -= 1
+            if depth < 0:
+                raise _NotPlain
+        elif c == "," and depth == 0:
+            items.append(body[start:i].strip())
+            start = i + 1
+    if depth:
+        raise _NotPlain
+    last = body[start:].strip()
+    if last:
+        items.append(last)
+    elif items:
+        raise _NotPlain  # a trailing comma
+    return items
+
+
+_FLAT = re.compile(r"[^\[\]{}]*\Z")  # no nested brackets
+
+
+def _flow(text: str, path: Path_, line: int, lines: dict[Path_, int], depth: int = 0) -> Any:
+    if depth > 8:
+        raise _NotPlain
+    lines.setdefault(path, line)
+    if text.startswith("["):
+        if not text.endswith("]"):
+            raise _NotPlain
+        inner = text[1:-1]
+        if _FLAT.match(inner):  # the common case: a list of scalars
+            items = [item.strip() for item in inner.split(",")] if inner.strip() else []
+            if any(not item for item in items):
+                raise _NotPlain
+        else:
+            items = _split_items(inner)
+        return [_flow(item, (*path, i), line, lines, depth + 1) for i, item in enumerate(items)]
+    if text.startswith("{"):
+        if not text.endswith("}"):
+            raise _NotPlain
+        out: dict[str, Any] = {}
+        inner = text[1:-1]
+        if "{" in inner or "[[" in inner.replace(" ", ""):
+            items = _split_items(inner)
+        else:
+            items = [m.group(0).strip() for m in _MAP_ITEM.finditer(inner)]
+            if ",".join(items).replace(" ", "") != inner.replace(" ", "").rstrip(","):
+                items = _split_items(inner)
+        for item in items:
+            key, sep, value = item.partition(":")
+            key, value = key.strip(), value.strip()
+            if not sep or not _KEY.match(key) or key in out or not value:
+                raise _NotPlain
+            lines[(*path, key)] = line
+            out[key] = _flow(value, (*path, key), line, lines, depth + 1)
+        return out
+    if any(c in text for c in "[]{},:#"):
+        raise _NotPlain
+    return _scalar(text)
+
+
+def parse_plain(text: str) -> tuple[Any, dict[Path_, int]] | None:
+    """Data and line map of a plain-subset document, or None when it is not one."""
+    try:
+        return _parse(text)
+    except (_NotPlain, ValueError, OverflowError):  # the full reader is the authority
+        return None
+
+
+# The two line shapes of long generated files, matched whole (one regex call per line):
+# "name: scalar" and "name: {key: [a, b], key: scalar}".
+_TOKEN = r"[A-Za-z0-9_.+\-/*()]+"
+_NAME = r"[A-Za-z0-9_][A-Za-z0-9_.\-]*"
+_SCALAR_LINE = re.compile(rf"({_NAME}): +({_TOKEN}(?: {_TOKEN})*)")
+_PAIR_LINE = re.compile(rf"({_NAME}): *\{{ *({_NAME}) *: *\[ *({_TOKEN}) *, *({_TOKEN}) *\] *, *"
+                        rf"({_NAME}) *: *({_TOKEN}) *\}}")
+_NOT_PLAIN_ANYWHERE = re.compile(_NOT_PLAIN.pattern, re.M)
+
+
+def _parse(text: str) -> tuple[Any, dict[Path_, int]]:
+    lines: dict[Path_, int] = {}
+    root: dict[str, Any] = {}
+    # stack of (indent, mapping, path)
+    stack: list[tuple[int, dict[str, Any], Path_]] = [(-1, root, ())]
+    pending: tuple[int, dict[str, Any], str, Path_, int] | None = None  # a "key:" awaiting children
+    first_line = None
+    has_comments = "#" in text
+    check_each_line = has_comments and _NOT_PLAIN_ANYWHERE.search(text) is not None
+    if not has_comments and _NOT_PLAIN_ANYWHERE.search(text):
+        raise _NotPlain
+    scalar_line, pair_line = _SCALAR_LINE.fullmatch, _PAIR_LINE.fullmatch
+    for number, raw in enumerate(text.split("\n"), start=1):
+        content = raw.rstrip("\r")
+        if has_comments:
+            hash_at = content.find("#")
+            if hash_at >= 0:
+                if hash_at and content[hash_at - 1] != " ":
+                    raise _NotPlain
+                content = content[:hash_at]
+        content = content.rstrip()
+        if not content:
+            continue
+        if check_each_line and _NOT_PLAIN.search(content):
+            raise _NotPlain
+        body = content.lstrip(" ")
+        indent = len(content) - len(body)
+        if first_line is None:
+            first_line = number
+            if indent:
+                raise _NotPlain
+        if pending is not None:
+            p_indent, p_map, p_key, p_path, p_line = pending
+            pending = None
+            if indent > p_indent:
+                if len(stack) > _MAX_DEPTH:
+                    raise _NotPlain  # the full parser refuses it with the line
+                child: dict[str, Any] = {}
+                p_map[p_key] = child
+                lines.setdefault(p_path, p_line)
+                stack.append((indent, child, p_path))
+            else:
+                p_map[p_key] = None
+        while indent < stack[-1][0]:
+            stack.pop()
+        level, mapping, path = stack[-1]
+        if indent != level:
+            if len(stack) == 1 and level == -1 and indent == 0:
+                stack[-1] = (0, mapping, path)
+            else:
+                raise _NotPlain
+        m = scalar_line(body)
+        if m:
+            key = m.group(1)
+            if key in mapping:
+                raise _NotPlain  # the full parser reports duplicate keys with both lines
+            key_path = (*path, key)
+            lines[key_path] = number
+            mapping[key] = _scalar(m.group(2))
+            continue
+        m = pair_line(body)
+        if m:
+            key, list_key, a, b, value_key = m.group(1, 2, 3, 4, 5)
+            if key in mapping or list_key == value_key:
+                raise _NotPlain
+            key_path = (*path, key)
+            lines[key_path] = number
+            lines[(*key_path, list_key)] = number
+            lines[(*key_path, list_key, 0)] = number
+            lines[(*key_path, list_key, 1)] = number
+            lines[(*key_path, value_key)] = number
+            mapping[key] = {list_key: [_scalar(a), _scalar(b)], value_key: _scalar(m.group(6))}
+            continue
+        key, sep, value = body.partition(":")
+        if not sep or not _KEY.match(key) or (value and not value.startswith(" ")):
+            raise _NotPlain
+        if key in mapping:
+            raise _NotPlain
+        value = value.strip()
+        key_path = (*path, key)
+        lines[key_path] = number
+        if not value:
+            pending = (indent, mapping, key, key_path, number)
+            mapping[key] = None
+            continue
+        mapping[key] = _flow(value, key_path, number, lines)
+    if pending is not None:
+        pending[1][pending[2]] = None
+    if first_line is None:
+        raise _NotPlain  # empty: the full parser says so
+    lines[()] = first_line
+    return root, lines
