@@ -1,10 +1,10 @@
 """The catalogue of broken inputs: every file in tests/bad_inputs through every subcommand.
 
 ``tests/bad_inputs/CATALOGUE.tsv`` lists each file with the exit code and a fragment of the one-line
-message the user should get.  Each entry runs through ``vib modes``, ``vib response`` and
-``vib spectrum`` (the subcommands that read a system), which must all exit with that code, print
-nothing on stdout and exactly one line on stderr: ``Error: `` + the file name + the fragment, no
-traceback; and leave the file's bytes as they were.
+message the user should get.  Each entry runs through ``vib modes``, ``vib response``,
+``vib spectrum``, ``vib frf`` and ``vib check`` (the subcommands that read a system), which
+must all exit with that code, print nothing on stdout and exactly one line on stderr:
+``Error: `` + the file name + the fragment, no traceback; and leave the file's bytes as they were.
 
 A case whose fix lies outside the loader goes into ``XFAIL`` (file, subcommand) with the reason, so
 the suite stays green until it is fixed (``strict``: a fix that makes it pass is noticed).
@@ -21,7 +21,7 @@ from vibcli._yamlio import MAX_BYTES
 
 BAD = Path(__file__).resolve().parent / "bad_inputs"
 MANIFEST = BAD / "CATALOGUE.tsv"
-SUBCOMMANDS = ("modes", "response", "spectrum")
+SUBCOMMANDS = ("modes", "response", "spectrum", "frf", "check")
 
 #: (file, subcommand) -> reason, for cases whose fix lies outside _loader.py and _yamlio.py.
 XFAIL: dict[tuple[str, str], str] = {}

@@ -64,7 +64,12 @@ _MAX_MESSAGE = 500
 TOP_KEYS = (
     "name", "description", "masses", "inertias", "springs", "shafts",
     "dofs", "mass_matrix", "stiffness_matrix", "reference", "initial",
+    "dampers", "damping", "damping_matrix", "forces", "base",
 )
+DAMPER_KEYS = ("between", "c")
+DAMPING_KEYS = ("ratio", "ratios", "alpha", "beta")
+FORCE_KEYS = ("on", "amplitude", "frequency_hz", "omega_rad_s", "phase_deg")
+BASE_KEYS = ("amplitude", "frequency_hz", "omega_rad_s", "phase_deg")
 SPRING_KEYS = ("between", "k")
 INITIAL_KEYS = ("displacement", "velocity")
 
@@ -382,6 +387,100 @@ def _check_scale(k: float, m: float, path: tuple[Any, ...], units: Units, what: 
                    "double precision; rescale the units")
 
 
+def _number(value: Any, path: tuple[Any, ...]) -> float:
+    return float(_quantity(value, path, None)[0])
+
+
+def _harmonic(spec: dict, path: tuple[Any, ...]) -> tuple[float, float, float]:
+    """(amplitude, Ω rad/s, phase rad) of a forcing or base-motion entry."""
+    if "amplitude" not in spec:
+        raise _Err(path, "needs 'amplitude'")
+    given = [k for k in ("frequency_hz", "omega_rad_s") if k in spec]
+    if len(given) != 1:
+        raise _Err(path, "needs one of 'frequency_hz' or 'omega_rad_s'" if not given
+                   else "give 'frequency_hz' or 'omega_rad_s', not both")
+    freq = _number(spec[given[0]], (*path, given[0]))
+    if not freq > 0:
+        raise _Err((*path, given[0]), f"must be positive, got {shown(spec[given[0]])}")
+    omega = 2 * math.pi * freq if given[0] == "frequency_hz" else freq
+    phase = math.radians(_number(spec["phase_deg"], (*path, "phase_deg"))) if "phase_deg" in spec else 0.0
+    return _number(spec["amplitude"], (*path, "amplitude")), omega, phase
+
+
+def _excitation(doc: dict, system: System) -> System:
+    """Add the file's dampers, damping, damping_matrix, forces and base motion."""
+    from ._excitation import BaseMotion, Damper, DampingSpec, Force, with_damping_and_forcing
+
+    dampers = []
+    if doc.get("dampers") is not None:
+        raw = doc["dampers"]
+        if not isinstance(raw, dict):
+            raise _Err(("dampers",), f"must map names to {{between: [body, body], c: value}}, got "
+                       f"{_type_name(raw)}")
+        for key, spec in raw.items():
+            path = ("dampers", key)
+            dname = _name(key, path, "damper")
+            spec = _check_keys(spec, path, DAMPER_KEYS, f"damper '{dname}'")
+            for required in DAMPER_KEYS:
+                if required not in spec:
+                    raise _Err(path, f"damper '{dname}' needs '{required}'")
+            between = spec["between"]
+            if not (isinstance(between, list) and len(between) == 2
+                    and all(isinstance(b, str) for b in between)):
+                raise _Err((*path, "between"), f"must name two bodies, got {_type_name(between)}")
+            c = _number(spec["c"], (*path, "c"))
+            dampers.append(Damper(dname, (between[0], between[1]), c))
+    damping = None
+    if "damping" in doc:
+        block = _check_keys(doc["damping"], ("damping",), DAMPING_KEYS, "damping")
+        modal = [k for k in ("ratio", "ratios") if k in block]
+        rayleigh = [k for k in ("alpha", "beta") if k in block]
+        if len(modal) > 1 or (modal and rayleigh) or not (modal or rayleigh):
+            raise _Err(("damping",), "give {ratio: ζ}, {ratios: [ζ1, ζ2, ...]} or Rayleigh "
+                       "{alpha: α, beta: β}, one of them")
+        ratios = block.get("ratios")
+        if ratios is not None and not isinstance(ratios, list):
+            raise _Err(("damping", "ratios"), f"must be a list of ratios, got {_type_name(ratios)}")
+        damping = DampingSpec(
+            ratio=_number(block["ratio"], ("damping", "ratio")) if "ratio" in block else None,
+            ratios=None if ratios is None else tuple(_number(z, ("damping", "ratios", i))
+                                                    for i, z in enumerate(ratios)),
+            alpha=_number(block["alpha"], ("damping", "alpha")) if "alpha" in block else 0.0,
+            beta=_number(block["beta"], ("damping", "beta")) if "beta" in block else 0.0,
+        )
+    damping_matrix = None
+    if "damping_matrix" in doc:
+        rows = doc["damping_matrix"]
+        if not isinstance(rows, list) or not all(isinstance(r, list) for r in rows):
+            raise _Err(("damping_matrix",), f"must be a list of rows, got {_type_name(rows)}")
+        damping_matrix = [[_number(v, ("damping_matrix", i, j)) for j, v in enumerate(r)]
+                          for i, r in enumerate(rows)]
+    forces = []
+    if doc.get("forces") is not None:
+        raw = doc["forces"]
+        if not isinstance(raw, dict):
+            raise _Err(("forces",), f"must map names to {{on: body, amplitude: F, frequency_hz: f}}, "
+                       f"got {_type_name(raw)}")
+        for key, spec in raw.items():
+            path = ("forces", key)
+            fname = _name(key, path, "force")
+            spec = _check_keys(spec, path, FORCE_KEYS, f"force '{fname}'")
+            if "on" not in spec:
+                raise _Err(path, f"force '{fname}' needs 'on'")
+            if not isinstance(spec["on"], str):
+                raise _Err((*path, "on"), f"must be a body name, got {_type_name(spec['on'])}")
+            amplitude, omega, phase = _harmonic(spec, path)
+            forces.append(Force(fname, spec["on"], amplitude, omega, phase))
+    base = None
+    if doc.get("base") is not None:
+        spec = _check_keys(doc["base"], ("base",), BASE_KEYS, "base")
+        base = BaseMotion(*_harmonic(spec, ("base",)))
+    if not (dampers or damping or damping_matrix is not None or forces or base):
+        return system
+    return with_damping_and_forcing(system, dampers=dampers, damping=damping,
+                                    damping_matrix=damping_matrix, forces=forces, base=base)
+
+
 def _system(document: Document) -> System:
     doc = document.data
     if doc is None:
@@ -400,9 +499,9 @@ def _system(document: Document) -> System:
     if "masses" in doc or "inertias" in doc:
         if "masses" in doc and "inertias" in doc:
             raise _Err(("inertias",), "give 'masses' or 'inertias', not both")
-        return _network(doc, name)
+        return _excitation(doc, _network(doc, name))
     if "dofs" in doc or "mass_matrix" in doc or "stiffness_matrix" in doc:
-        return _matrix(doc, name)
+        return _excitation(doc, _matrix(doc, name))
     raise _Err((), "no system: give 'masses' and 'springs', 'inertias' and 'shafts', "
                "or 'dofs', 'mass_matrix' and 'stiffness_matrix'")
 

@@ -19,6 +19,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
 from functools import cached_property
+from typing import Any
 
 import numpy as np
 
@@ -128,6 +129,26 @@ class System:
     exact_stiffness_ratio: tuple[tuple[Fraction, ...], ...] | None = None
     initial_displacement: Mapping[str, float] = field(default_factory=dict)
     initial_velocity: Mapping[str, float] = field(default_factory=dict)
+    #: Viscous dampers as arrays like the springs: ends (d, 2), ``n`` for ground; c (d,) N·s/m.
+    damper_nodes: np.ndarray | None = None
+    damper_c: np.ndarray | None = None
+    #: A matrix-form damping matrix C, shape (n, n), N·s/m.
+    dense_damping: np.ndarray | None = None
+    #: Modal or Rayleigh damping (``_excitation.DampingSpec``), or None.
+    damping: Any = None
+    #: Harmonic forces (``_excitation.Force``) and support motion (``_excitation.BaseMotion``).
+    forces: tuple = ()
+    base: Any = None
+
+    @property
+    def is_damped(self) -> bool:
+        """Whether the system has dampers, a damping matrix, or modal/Rayleigh damping."""
+        return self.damper_c is not None or self.dense_damping is not None or self.damping is not None
+
+    @property
+    def is_forced(self) -> bool:
+        """Whether the system has harmonic forces or base motion."""
+        return bool(self.forces) or self.base is not None
 
     @property
     def n(self) -> int:

@@ -116,7 +116,7 @@ def _matrix_data(a: np.ndarray) -> list[list[float]]:
 
 
 def modes_report(result: ModalResult, *, matrices: bool = False, source: str = "",
-                 digits: int = 4) -> Report:
+                 digits: int = 4, damped: Any = None) -> Report:
     """The report of ``vib modes``.
 
     JSON keys: ``name``, ``source``, ``kind``, ``units``, ``dofs``,
@@ -126,6 +126,11 @@ def modes_report(result: ModalResult, *, matrices: bool = False, source: str = "
     ``omega_rad_s``, ``f_hz``, ``period_s`` (null when rigid), ``ratio``,
     ``shape``, ``reference_dof``, ``modal_mass``, ``residual``), ``notes``,
     ``warnings`` and, with ``matrices``, ``mass_matrix`` and ``stiffness_matrix``.
+    With ``damped`` (a ``DampedModes``) each mode gains ``damping_ratio``,
+    ``omega_d_rad_s`` (null unless under-damped), ``eigenvalue`` ([re, im], the
+    root with positive imaginary part), ``damping`` (the kind) and, for
+    non-proportional damping, ``shape_complex`` ([[re, im], ...]); the CSV gains
+    ``damping_ratio,omega_d_rad_s``.
     """
     s = result.system
     poly = result.characteristic_polynomial
@@ -143,6 +148,17 @@ def modes_report(result: ModalResult, *, matrices: bool = False, source: str = "
             "modal_mass": float(result.modal_mass[j]),
             "residual": float(result.residuals[j]),
         })
+    if damped is not None:
+        for j, mode in enumerate(modes):
+            zeta = float(damped.damping_ratio[j])
+            root = complex(damped.roots[j, 0])
+            mode["damping_ratio"] = _json_float(zeta)
+            mode["omega_d_rad_s"] = _json_float(float(damped.omega_d[j])) \
+                if damped.kind[j] == "underdamped" else None
+            mode["eigenvalue"] = [root.real, abs(root.imag)]
+            mode["damping"] = damped.kind[j]
+            if not damped.proportional:
+                mode["shape_complex"] = [[float(z.real), float(z.imag)] for z in damped.mode_shapes[:, j]]
     data: dict[str, Any] = {
         "name": s.name,
         "source": source,
@@ -161,6 +177,8 @@ def modes_report(result: ModalResult, *, matrices: bool = False, source: str = "
         "notes": list(result.notes),
         "warnings": list(result.warnings),
     }
+    if damped is not None:
+        data["damping"] = {"proportional": bool(damped.proportional), "notes": list(damped.notes)}
     if matrices:
         data["mass_matrix"] = _matrix_data(s.mass_matrix)
         data["stiffness_matrix"] = _matrix_data(s.stiffness_matrix)
@@ -168,11 +186,14 @@ def modes_report(result: ModalResult, *, matrices: bool = False, source: str = "
     header = ["mode", "omega_rad_s", "f_hz", "period_s", "ratio", *(f"shape_{d}" for d in s.dofs)]
     rows = [[m["mode"], m["omega_rad_s"], m["f_hz"], m["period_s"], m["ratio"], *m["shape"]]
             for m in modes]
+    if damped is not None:
+        header += ["damping_ratio", "omega_d_rad_s"]
+        rows = [[*row, m["damping_ratio"], m["omega_d_rad_s"]] for row, m in zip(rows, modes)]
 
     def render(console: Any) -> None:
         from ._table import render_modes
 
-        render_modes(console, result, data, matrices=matrices, digits=digits)
+        render_modes(console, result, data, matrices=matrices, digits=digits, damped=damped)
 
     return Report(data, header, rows, render, tuple(result.warnings))
 
@@ -355,3 +376,159 @@ def check_report(system: System, *, source: str = "") -> Report:
         render_check(console, system, data)
 
     return Report(data, header, rows, render, tuple(warnings))
+
+
+# -- damped and forced response: the closed form ------------------------------------------
+
+def _damped_term(a: float, b: float, sigma: float, wd: float, phase: float, digits: int) -> str:
+    """One term (A + Bt)·e^(−σt)·sin(ω_d t + φ) as text (without its sign)."""
+    fmt = lambda v: format_number(v, digits)  # noqa: E731
+    amp = fmt(abs(a)) if b == 0 else f"({fmt(a)} + {fmt(b)}t)"
+    parts = [amp]
+    if sigma > 0:
+        parts.append(f"e^(-{fmt(sigma)}t)")
+    if wd > 0:
+        p = "" if phase == 0 else (f" + {fmt(phase)}" if phase > 0 else f" - {fmt(-phase)}")
+        parts.append(f"sin({fmt(wd)}t{p})")
+    elif abs(phase - math.pi / 2) > 1e-12:
+        parts.append(f"sin({fmt(phase)})")
+    return "·".join(parts)
+
+
+def damped_formulas(dynamic: Any, dofs: Sequence[str], digits: int = 4) -> list[str] | None:
+    """xᵢ(t) of a damped (and forced) response, or None when there is no closed form."""
+    forced = hasattr(dynamic, "steady_state")
+    free = dynamic.transient if forced else dynamic
+    cf = free.closed_form
+    if cf is None:
+        return None
+    scale = max(float(np.abs(cf.amplitude).max(initial=0)), float(np.abs(cf.rate_amplitude).max(initial=0)),
+                float(np.abs(dynamic.steady_state).max(initial=0)) if forced else 0.0, 1e-300)
+    lines = []
+    for i in range(len(dofs)):
+        text = ""
+        terms: list[tuple[float, str]] = []
+        for j in range(len(cf.decay_rate)):
+            a, b = float(cf.amplitude[i, j]), float(cf.rate_amplitude[i, j])
+            if abs(a) <= 1e-12 * scale and abs(b) <= 1e-12 * scale:
+                continue
+            sign = a if b == 0 else 1.0
+            terms.append((sign, _damped_term(a, b, float(cf.decay_rate[j]), float(cf.omega_d[j]),
+                                             float(cf.phase[i, j]), digits)))
+        if forced:
+            for k, omega in enumerate(dynamic.Omega):
+                x = complex(dynamic.steady_state[k, i])
+                if abs(x) > 1e-12 * scale:
+                    amp, phase = abs(x), math.atan2(x.imag, x.real)
+                    if phase > math.pi / 2 or phase <= -math.pi / 2:  # as written by hand: φ in (−π/2, π/2]
+                        amp, phase = -amp, phase - math.copysign(math.pi, phase)
+                    terms.append((amp, _damped_term(amp, 0.0, 0.0, float(omega), phase, digits)))
+        for value, body in terms:
+            if not text:
+                text = f"-{body}" if value < 0 else body
+            else:
+                text += f" - {body}" if value < 0 else f" + {body}"
+        lines.append(f"x{i + 1}(t) = {text or '0'}")
+    return lines
+
+
+def damped_solution_report(dynamic: Any, system: System, *, source: str = "", digits: int = 4) -> Report:
+    """The report of ``vib response --solution`` for a damped and/or forced system.
+
+    JSON keys: ``name``, ``source``, ``dofs``, ``initial_displacement``,
+    ``initial_velocity``, ``terms`` (``mode``, ``decay_rate_per_s``,
+    ``omega_d_rad_s``, ``amplitudes``, ``rate_amplitudes``, ``phases_rad``; the free
+    part xᵢ = Σ (A + Bt)e^(−σt) sin(ω_d t + φᵢ)), ``steady_state`` (``omega_rad_s``,
+    ``amplitudes``, ``phases_rad``: Xᵢ sin(Ωt + ψᵢ)), ``formulas``.
+    CSV: one row per DOF and term: ``dof,kind,mode,decay_rate_per_s,omega_rad_s,amplitude,phase_rad``.
+    """
+    forced = hasattr(dynamic, "steady_state")
+    free = dynamic.transient if forced else dynamic
+    cf = free.closed_form
+    terms = [] if cf is None else [{
+        "mode": int(cf.mode[j]) + 1,
+        "decay_rate_per_s": float(cf.decay_rate[j]),
+        "omega_d_rad_s": float(cf.omega_d[j]),
+        "amplitudes": _vector(cf.amplitude[:, j]),
+        "rate_amplitudes": _vector(cf.rate_amplitude[:, j]),
+        "phases_rad": _vector(cf.phase[:, j]),
+    } for j in range(len(cf.decay_rate))]
+    steady = [] if not forced else [{
+        "omega_rad_s": float(omega),
+        "amplitudes": _vector(np.abs(dynamic.steady_state[k])),
+        "phases_rad": _vector(np.angle(dynamic.steady_state[k])),
+    } for k, omega in enumerate(dynamic.Omega)]
+    formulas = damped_formulas(dynamic, system.dofs, digits)
+    data = {
+        "name": system.name,
+        "source": source,
+        "dofs": list(system.dofs),
+        "initial_displacement": _vector(dynamic.initial_displacement),
+        "initial_velocity": _vector(dynamic.initial_velocity),
+        "terms": terms,
+        "steady_state": steady,
+        "formulas": damped_formulas(dynamic, system.dofs, 6),
+    }
+    header = ["dof", "kind", "mode", "decay_rate_per_s", "omega_rad_s", "amplitude", "phase_rad"]
+    rows = [[d, "free", t["mode"], t["decay_rate_per_s"], t["omega_d_rad_s"], t["amplitudes"][i],
+             t["phases_rad"][i]] for i, d in enumerate(system.dofs) for t in terms]
+    rows += [[d, "steady", "", 0.0, st["omega_rad_s"], st["amplitudes"][i], st["phases_rad"][i]]
+             for i, d in enumerate(system.dofs) for st in steady]
+
+    def render(console: Any) -> None:
+        console.print(f"[bold]{system.name}[/bold]: {'forced' if forced else 'damped free'} vibration",
+                      highlight=False)
+        legend = ", ".join(f"x{i + 1} = {d}" for i, d in enumerate(system.dofs))
+        console.print(f"Coordinates: {legend}", highlight=False)
+        if formulas is None:
+            console.print("No closed form: the damped modes are defective (critically damped); "
+                          "the samples of vib response are exact all the same.", highlight=False)
+            return
+        for line in formulas:
+            console.print(line, highlight=False)
+
+    return Report(data, header, rows, render)
+
+
+# -- frf ----------------------------------------------------------------------------------------
+
+def frf_report(system: System, omega: np.ndarray, H: np.ndarray, dofs: Sequence[int], *,
+               input_dof: str | None, base: bool, source: str = "", digits: int = 4) -> Report:
+    """The report of ``vib frf``: resonance peaks and anti-resonances of |H| per DOF.
+
+    ``H`` shape (N, n) complex (receptance in m/N, or transmissibility).  JSON keys:
+    ``name``, ``source``, ``kind`` (``receptance`` or ``transmissibility``), ``input``,
+    ``unit``, ``points``, ``f_min_hz``, ``f_max_hz``, ``extrema`` (``dof``, ``type``
+    peak|antiresonance, ``f_hz``, ``omega_rad_s``, ``magnitude``).
+    """
+    from ._forced import frf_extrema
+
+    extrema = []
+    for i in dofs:
+        peaks, anti = frf_extrema(omega, np.abs(H[:, i]))
+        for kind, found in (("peak", peaks), ("antiresonance", anti)):
+            for w, mag in zip(found.omega, found.magnitude):
+                extrema.append({"dof": system.dofs[i], "type": kind, "f_hz": float(w) / (2 * math.pi),
+                                "omega_rad_s": float(w), "magnitude": float(mag)})
+    extrema.sort(key=lambda e: (system.dofs.index(e["dof"]), e["omega_rad_s"]))
+    unit = "1" if base else f"{system.units.coordinate}/N"
+    data = {
+        "name": system.name,
+        "source": source,
+        "kind": "transmissibility" if base else "receptance",
+        "input": "base" if base else input_dof,
+        "unit": unit,
+        "points": int(len(omega)),
+        "f_min_hz": float(omega[0]) / (2 * math.pi),
+        "f_max_hz": float(omega[-1]) / (2 * math.pi),
+        "extrema": extrema,
+    }
+    header = ["dof", "type", "f_hz", "omega_rad_s", "magnitude"]
+    rows = [[e["dof"], e["type"], e["f_hz"], e["omega_rad_s"], e["magnitude"]] for e in extrema]
+
+    def render(console: Any) -> None:
+        from ._table import render_frf
+
+        render_frf(console, system, data, digits)
+
+    return Report(data, header, rows, render)

@@ -269,12 +269,13 @@ def default_time_grid(modal: ModalResult) -> TimeGrid:
 
 
 def time_grid(modal: ModalResult, t_end: float | None = None, dt: float | None = None,
-              samples: int | None = None) -> TimeGrid:
+              samples: int | None = None, forcing: tuple[float, ...] = ()) -> TimeGrid:
     """The sample grid from ``t_end`` and ``dt`` or ``samples`` (defaults as above).
 
     With ``samples``, the grid runs from 0 to ``t_end`` inclusive; with ``dt``,
     it steps by ``dt`` up to the last sample not beyond ``t_end``.  With only
-    ``t_end``, the default sampling interval is kept.
+    ``t_end``, the default sampling interval is kept.  ``forcing``: frequencies
+    (rad/s) of harmonic loads, also sampled 20 times per period by default.
     """
     if dt is not None and samples is not None:
         raise VibError("give --dt or --samples, not both")
@@ -284,6 +285,10 @@ def time_grid(modal: ModalResult, t_end: float | None = None, dt: float | None =
     if samples is not None and samples < 2:
         raise VibError(f"--samples must be at least 2, got {samples}")
     default = default_time_grid(modal)
+    if forcing:
+        finest = 2 * math.pi / max(forcing) / DEFAULT_SAMPLES_PER_PERIOD
+        if finest < default.dt:
+            default = TimeGrid(finest, math.ceil(default.t_end / finest - 1e-9) + 1)
     if t_end is None:
         if samples is not None:
             return TimeGrid(default.t_end / (samples - 1), samples)

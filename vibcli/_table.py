@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -29,7 +30,7 @@ def render_matrix(console: Any, title: str, a: np.ndarray, names: tuple[str, ...
 
 
 def render_modes(console: Any, result: ModalResult, data: dict, *, matrices: bool,
-                 digits: int) -> None:
+                 digits: int, damped: Any = None) -> None:
     """The ``vib modes`` table: header lines, one row per mode, notes."""
     s = result.system
     console.print(f"[bold]{s.name}[/bold]", highlight=False)
@@ -47,6 +48,9 @@ def render_modes(console: Any, result: ModalResult, data: dict, *, matrices: boo
     table = Table(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False)
     for title in ("Mode", "ω (rad/s)", "f (Hz)", "T (s)", "ω/ω₀"):
         table.add_column(title, justify="right")
+    if damped is not None:
+        table.add_column("ζ", justify="right")
+        table.add_column("ω_d (rad/s)", justify="right")
     if inline:
         for d in s.dofs:
             table.add_column(d, justify="right")
@@ -56,6 +60,10 @@ def render_modes(console: Any, result: ModalResult, data: dict, *, matrices: boo
                  format_number(float(result.f_hz[j]), digits),
                  format_number(float(result.period_s[j]), digits),
                  format_number(float(result.ratio[j]), digits)]
+        if damped is not None:
+            kind = damped.kind[j]
+            cells += [format_number(float(damped.damping_ratio[j]), digits) if kind != "rigid" else "-",
+                      format_number(float(damped.omega_d[j]), digits) if kind == "underdamped" else kind]
         if inline:
             cells += [format_number(float(v), digits) for v in result.mode_shapes[:, j]]
         table.add_row(*cells)
@@ -82,6 +90,19 @@ def render_modes(console: Any, result: ModalResult, data: dict, *, matrices: boo
     console.print(explanation, highlight=False)
     for note in result.notes:
         console.print(f"Note: {note}", highlight=False)
+    if damped is not None:
+        console.print("ω: undamped natural frequency; ζ and ω_d from the damped (state-space) "
+                      "eigenproblem." + ("" if damped.proportional else
+                                         " Damping is not proportional: complex mode shapes:"),
+                      highlight=False)
+        if not damped.proportional:
+            shapes = _plain_table("Mode", *(f"{d} |φ| ∠φ (deg)" for d in result.system.dofs))
+            for j in range(len(damped.kind)):
+                shapes.add_row(str(j + 1), *(
+                    f"{format_number(abs(z), digits)} "
+                    f"∠{format_number(math.degrees(math.atan2(z.imag, z.real)), 3)}"
+                    for z in damped.mode_shapes[:, j]))
+            console.print(shapes)
     if matrices:
         u = s.units
         render_matrix(console, f"Mass matrix M ({u.mass})", s.mass_matrix, s.dofs)
@@ -158,3 +179,19 @@ def render_check(console: Any, system: Any, data: dict) -> None:
         console.print(f"Matrices not printed for {system.n} > 200 DOF.", highlight=False)
     console.print("OK: the system is valid." + (" (see the warnings)" if data["warnings"] else ""),
                   highlight=False)
+
+
+def render_frf(console: Any, system: Any, data: dict, digits: int) -> None:
+    """``vib frf``: peaks and anti-resonances of each DOF's |H|."""
+    fmt = lambda v: format_number(float(v), digits)  # noqa: E731
+    what = "transmissibility X/Y under base motion" if data["kind"] == "transmissibility" else \
+        f"receptance X/F for a force on {data['input']}"
+    console.print(f"[bold]{system.name}[/bold]: {what}", highlight=False)
+    console.print(f"{data['points']} frequencies from {fmt(data['f_min_hz'])} to {fmt(data['f_max_hz'])} Hz",
+                  highlight=False)
+    table = _plain_table("DOF", "", "f (Hz)", "ω (rad/s)", f"|H| ({data['unit']})")
+    for e in data["extrema"]:
+        table.add_row(e["dof"], e["type"], fmt(e["f_hz"]), fmt(e["omega_rad_s"]), fmt(e["magnitude"]))
+    console.print(table)
+    if not data["extrema"]:
+        console.print("No peaks or anti-resonances inside the range.", highlight=False)

@@ -233,8 +233,36 @@ class _Prepared:
         self.modal = modal_analysis(self.model)
         self.x0, self.v0 = initial_state(dofs, self.model.initial_displacement,
                                          self.model.initial_velocity, x, v)
-        self.solution = free_vibration(self.modal, self.x0, self.v0)
-        self.grid = time_grid(self.modal, t_end, dt, samples)
+        model = self.model
+        self.solution = self.dynamic = None
+        forcing: tuple[float, ...] = ()
+        if model.is_damped or model.is_forced:
+            import numpy as np
+
+            from ._excitation import damping_matrix, force_phasors
+
+            M, K = model.mass_matrix, model.stiffness_matrix
+            C = damping_matrix(model)
+            C = np.zeros_like(M) if C is None else C
+            if model.is_forced:
+                from ._forced import harmonic_response
+
+                loads = force_phasors(model)
+                forcing = tuple(omega for _, omega in loads)
+                self.dynamic = harmonic_response(M, C, K, loads, x0=self.x0, v0=self.v0)
+            else:
+                from ._damped import damped_free_response
+
+                self.dynamic = damped_free_response(M, C, K, self.x0, self.v0)
+        else:
+            self.solution = free_vibration(self.modal, self.x0, self.v0)
+        self.grid = time_grid(self.modal, t_end, dt, samples, forcing)
+
+    def evaluate(self, t, derivatives: int = 2):
+        """The response at times t: exact undamped modal superposition, or the damped/forced one."""
+        if self.dynamic is None:
+            return self.solution.evaluate(t, derivatives)
+        return self.dynamic.evaluate(t)
 
 
 def _stderr_is_terminal() -> bool:
@@ -309,7 +337,17 @@ def modes(system: str | None, fmt: str, normalize: str, matrices: bool, count: i
         raise click.BadParameter(f"{count} is more than the {model.n} DOFs of this system",
                                  param_hint="'--count'")
     result = modal_analysis(model, normalization=normalize, count=count)
-    emit(modes_report(result, matrices=matrices, source=_source(system), digits=digits), fmt)
+    damped = None
+    if model.is_damped:
+        if count is not None and count < model.n:
+            raise click.BadParameter("a damped system's modes are computed all at once; drop --count",
+                                     param_hint="'--count'")
+        from ._damped import damped_modes
+        from ._excitation import damping_matrix
+
+        damped = damped_modes(model.mass_matrix, damping_matrix(model), model.stiffness_matrix)
+    emit(modes_report(result, matrices=matrices, source=_source(system), digits=digits,
+                      damped=damped), fmt)
     if plot:
         from ._plot import plot_modes, require_matplotlib
 
@@ -366,13 +404,18 @@ def response(system: str | None, displacements: tuple[str, ...], velocities: tup
         from ._plot import plot_response, require_matplotlib
 
         require_matplotlib()
-    if solution:
+    if solution and prep.dynamic is not None:
+        from ._report import damped_solution_report
+
+        emit(damped_solution_report(prep.dynamic, prep.model, source=_source(system), digits=digits),
+             fmt or "table")
+    elif solution:
         emit(solution_report(prep.solution, prep.model, source=_source(system), digits=digits),
              fmt or "table")
     else:
         _write_samples(prep, velocity, acceleration, output, quiet)
     if plot:
-        plot_response(prep.solution.evaluate(prep.grid.times(), derivatives=0), prep.model.dofs,
+        plot_response(prep.evaluate(prep.grid.times(), derivatives=0), prep.model.dofs,
                       prep.model.units.coordinate, plot, title=f"{prep.model.name}: free vibration")
 
 
@@ -390,7 +433,7 @@ def _write_samples(prep: _Prepared, velocity: bool, acceleration: bool, output: 
         import numpy as np
 
         for t in prep.grid.blocks():
-            r = prep.solution.evaluate(t, 2 if acceleration else int(velocity))
+            r = prep.evaluate(t, 2 if acceleration else int(velocity))
             parts = [r.t[:, None], r.displacement]
             if velocity:
                 parts.append(r.velocity)
@@ -450,7 +493,7 @@ def spectrum(system: str | None, displacements: tuple[str, ...], velocities: tup
     prep = _Prepared(system, displacements, velocities, t_end, dt, samples)
     if prep.grid.samples < 4:
         raise click.BadParameter("a spectrum needs at least 4 samples", param_hint="'--samples'")
-    response = prep.solution.evaluate(prep.grid.times(), derivatives=0)
+    response = prep.evaluate(prep.grid.times(), derivatives=0)
     spec = amplitude_spectrum(response.displacement, prep.grid.dt, window, pad)
     dofs = prep.model.dofs
     header = ["f_hz", "omega_rad_s", *dofs]
@@ -527,3 +570,100 @@ def check(system: str | None, fmt: str) -> None:
     from ._report import check_report
 
     emit(check_report(load_system(system), source=_source(system)), fmt)
+
+
+@main.command(context_settings=_CONTEXT)
+@system_argument
+@click.option("--input", "input_dof", default=None, metavar="DOF",
+              help="Where the unit harmonic force acts (name or 1-based index). Default: the first DOF.")
+@click.option("--output", "output_dof", default=None, metavar="DOF",
+              help="Report only this DOF (default: every DOF).")
+@click.option("--base", is_flag=True, help="Transmissibility X/Y under harmonic support motion instead.")
+@click.option("--f-min", type=float, default=None, help="Lowest frequency (Hz). Default: ω₁/(4π).")
+@click.option("--f-max", type=float, default=None, help="Highest frequency (Hz). Default: 2·ωₙ/(2π).")
+@click.option("--points", type=click.IntRange(min=2), default=2000, show_default=True,
+              help="Number of frequencies, both ends included exactly.")
+@click.option("--log", "log_spacing", is_flag=True, help="Space the frequencies logarithmically.")
+@format_option
+@click.option("-o", "--output-file", "output", type=str, default=None, metavar="FILE",
+              help="Write the FRF CSV to FILE (atomically); stdout gets the peaks.")
+@digits_option
+def frf(system: str | None, input_dof: str | None, output_dof: str | None, base: bool,
+        f_min: float | None, f_max: float | None, points: int, log_spacing: bool, fmt: str,
+        output: str | None, digits: int) -> None:
+    """Steady-state frequency response: receptance (m/N) magnitude and phase of every DOF.
+
+    CSV (to -o FILE, or stdout with --format csv): f_hz, omega_rad_s, then for each DOF its
+    magnitude and its phase in degrees. Stdout gets the resonance peaks and anti-resonances.
+
+    \b
+    Example:
+      vib frf examples/tuned_absorber.yaml --input main --f-min 0.5 --f-max 6 --points 4000
+      vib frf examples/quarter_car.yaml --base --log --f-min 0.1 --f-max 30 -o frf.csv
+    """
+    import numpy as np
+
+    from ._excitation import damping_matrix, ground_connections
+    from ._forced import receptance, transmissibility
+    from ._loader import load_system
+    from ._modal import modal_analysis
+    from ._output import open_output, write_csv
+    from ._report import frf_report
+
+    _check_output(output, system)
+    model = load_system(system)
+    dofs = model.dofs
+
+    def dof_index(value: str | None, option: str) -> int:
+        if value is None:
+            return 0
+        if value.isdigit() and 1 <= int(value) <= len(dofs):
+            return int(value) - 1
+        if value in dofs:
+            return dofs.index(value)
+        raise click.BadParameter(f"unknown DOF '{value}' (valid: 1..{len(dofs)} or {', '.join(dofs)})",
+                                 param_hint=f"'{option}'")
+
+    if base and input_dof is not None:
+        raise click.UsageError("--base excites the support; --input goes with a force")
+    i_in = dof_index(input_dof, "--input")
+    shown_dofs = [dof_index(output_dof, "--output")] if output_dof is not None else list(range(len(dofs)))
+    omega_n = modal_analysis(model).omega_n
+    elastic = omega_n[omega_n > 0]
+    if f_min is None:
+        f_min = float(elastic.min()) / (4 * np.pi) if elastic.size else 0.01
+    if f_max is None:
+        f_max = 2 * float(omega_n.max()) / (2 * np.pi) if elastic.size else 1.0
+    if not (np.isfinite(f_min) and np.isfinite(f_max)) or f_min < 0 or f_max <= 0:
+        raise click.BadParameter(f"frequencies must be positive, got {f_min:g} and {f_max:g} Hz",
+                                 param_hint="'--f-min'/'--f-max'")
+    if f_min >= f_max:
+        raise click.BadParameter(f"--f-min ({f_min:g} Hz) must be below --f-max ({f_max:g} Hz)",
+                                 param_hint="'--f-min'")
+    if log_spacing and f_min <= 0:
+        raise click.BadParameter("--log needs --f-min > 0", param_hint="'--f-min'")
+    f = np.geomspace(f_min, f_max, points) if log_spacing else np.linspace(f_min, f_max, points)
+    f[0], f[-1] = f_min, f_max  # both ends exactly
+    omega = 2 * np.pi * f
+    M, K = model.mass_matrix, model.stiffness_matrix
+    C = damping_matrix(model)
+    C = np.zeros_like(M) if C is None else C
+    if base:
+        if model.spring_nodes is None:
+            raise click.BadParameter("base motion needs the network form (springs to ground)",
+                                     param_hint="'--base'")
+        k_g, c_g = ground_connections(model)
+        H = transmissibility(M, C, K, k_g, c_g, omega)
+    else:
+        H = receptance(M, C, K, omega, i_in)
+    header = ["f_hz", "omega_rad_s"]
+    columns = [f, omega]
+    for i in shown_dofs:
+        header += [f"{dofs[i]}_mag", f"{dofs[i]}_phase_deg"]
+        columns += [np.abs(H[:, i]), np.degrees(np.angle(H[:, i]))]
+    if output or fmt == "csv":
+        with open_output(output) as stream:
+            write_csv(stream, header, [np.column_stack(columns)])
+    if fmt != "csv":
+        emit(frf_report(model, omega, H, shown_dofs, input_dof=None if base else dofs[i_in], base=base,
+                        source=_source(system), digits=digits), fmt)

@@ -1,0 +1,11 @@
+# broken: dampers and damping
+name: damped chain
+masses:
+  m1: 1.0
+  m2: 1.0
+springs:
+  k1: {between: [ground, m1], k: 100}
+  k2: {between: [m1, m2], k: 100}
+dampers:
+  c1: {between: [ground, m1], c: 0.5}
+damping: {ratio: 0.02}

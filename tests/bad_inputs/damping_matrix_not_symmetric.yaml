@@ -1,0 +1,5 @@
+# broken: damping matrix not symmetric
+dofs: [x, y]
+mass_matrix: [[1, 0], [0, 1]]
+stiffness_matrix: [[2, -1], [-1, 1]]
+damping_matrix: [[0.1, 0.2], [0.0, 0.1]]

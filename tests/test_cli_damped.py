@@ -1,0 +1,131 @@
+"""Damped and forced systems through the CLI: modes, response, frf — against closed forms."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+
+import numpy as np
+import pytest
+from conftest import EXAMPLES
+
+SDOF = """\
+name: single DOF
+masses: {m: 2.0}
+springs: {k: {between: [ground, m], k: 800.0}}
+dampers: {c: {between: [ground, m], c: 4.0}}
+"""
+W_N, ZETA, K = 20.0, 4.0 / (2 * math.sqrt(800.0 * 2.0)), 800.0  # ωₙ = √(k/m), ζ = c/(2√(km))
+
+
+def table(text: str) -> tuple[list[str], np.ndarray]:
+    rows = list(csv.reader(io.StringIO(text)))
+    return rows[0], np.array(rows[1:], dtype=float)
+
+
+def test_single_dof_damped_mode(run):
+    data = json.loads(run("modes", "-", "--format", "json", input=SDOF).stdout)
+    (mode,) = data["modes"]
+    assert mode["omega_rad_s"] == pytest.approx(W_N, rel=1e-14)
+    assert mode["damping_ratio"] == pytest.approx(ZETA, rel=1e-12)
+    assert mode["omega_d_rad_s"] == pytest.approx(W_N * math.sqrt(1 - ZETA**2), rel=1e-12)
+    assert mode["eigenvalue"] == pytest.approx([-ZETA * W_N, W_N * math.sqrt(1 - ZETA**2)], rel=1e-12)
+    header, _ = table(run("modes", "-", "--format", "csv", input=SDOF).stdout)
+    assert header[-2:] == ["damping_ratio", "omega_d_rad_s"]
+
+
+def test_single_dof_receptance_peak(run):
+    r = run("frf", "-", "--f-min", "2", "--f-max", "4.5", "--points", "20001", "--format", "json",
+            input=SDOF)
+    (peak,) = [e for e in json.loads(r.stdout)["extrema"] if e["type"] == "peak"]
+    # exact peak of 1/|k − mω² + icω|: at ωₙ√(1 − 2ζ²), height 1/(2ζk√(1 − ζ²))
+    assert peak["omega_rad_s"] == pytest.approx(W_N * math.sqrt(1 - 2 * ZETA**2), rel=1e-6)
+    assert peak["magnitude"] == pytest.approx(1 / (2 * ZETA * K * math.sqrt(1 - ZETA**2)), rel=1e-6)
+    assert peak["magnitude"] == pytest.approx(1 / (2 * ZETA * K), rel=ZETA**2)  # the textbook value
+
+
+def test_frf_csv_grid_and_values(run):
+    out = run("frf", str(EXAMPLES / "tuned_absorber.yaml"), "--input", "main", "--f-min", "0.5",
+              "--f-max", "6", "--points", "101", "--format", "csv").stdout
+    header, data = table(out)
+    assert header == ["f_hz", "omega_rad_s", "main_mag", "main_phase_deg", "absorber_mag",
+                      "absorber_phase_deg"]
+    assert data[0, 0] == 0.5 and data[-1, 0] == 6.0 and len(data) == 101
+    M, K, C = np.diag([10.0, 0.5]), np.array([[4200.0, -200.0], [-200.0, 200.0]]), np.diag([2.0, 0.0])
+    for row in data[::10]:
+        w = row[1]
+        H = np.linalg.solve(K - w**2 * M + 1j * w * C, [1.0, 0.0])  # independent direct solve
+        np.testing.assert_allclose(row[[2, 4]], np.abs(H), rtol=1e-10)
+        np.testing.assert_allclose(row[[3, 5]], np.degrees(np.angle(H)), rtol=1e-9, atol=1e-9)
+
+
+def test_absorber_antiresonance_at_sqrt_k2_over_m2(run):
+    data = json.loads(run("frf", str(EXAMPLES / "tuned_absorber.yaml"), "--input", "main",
+                          "--f-min", "0.5", "--f-max", "6", "--points", "4000", "--format", "json").stdout)
+    anti = [e for e in data["extrema"] if e["dof"] == "main" and e["type"] == "antiresonance"]
+    assert len(anti) == 1 and anti[0]["omega_rad_s"] == pytest.approx(math.sqrt(200 / 0.5), rel=1e-4)
+
+
+def test_absorber_steady_state_is_the_closed_form(run):
+    # Driven at √(k2/m2): the main mass stands still, the absorber moves −F/k2 sin Ωt.
+    out = run("response", str(EXAMPLES / "tuned_absorber.yaml"), "--t-end", "600", "--dt", "0.01").stdout
+    _, data = table(out)
+    late = data[data[:, 0] >= 590]
+    t = late[:, 0]
+    np.testing.assert_allclose(late[:, 2], -10.0 / 200.0 * np.sin(20.0 * t), atol=1e-9)
+    np.testing.assert_allclose(late[:, 1], 0.0, atol=1e-9)
+    solution = run("response", str(EXAMPLES / "tuned_absorber.yaml"), "--solution").stdout
+    assert "- 0.05·sin(20t)" in solution
+
+
+def test_shear_frame_modal_damping(run):
+    data = json.loads(run("modes", str(EXAMPLES / "shear_frame.yaml"), "--format", "json").stdout)
+    for mode in data["modes"]:
+        assert mode["damping_ratio"] == pytest.approx(0.02, rel=1e-9)
+        assert mode["omega_d_rad_s"] == pytest.approx(mode["omega_rad_s"] * math.sqrt(1 - 0.02**2), rel=1e-9)
+        assert "shape_complex" not in mode  # proportional damping keeps real shapes
+    # the undamped frame: det(K − ω²M) with m = 1e4 kg, k = 2e7 N/m; -4λ³ + 20λ² - 25λ + 6 = 0
+    lam = np.sort(np.roots([-4, 20, -25, 6]).real)
+    np.testing.assert_allclose([m["ratio"] for m in data["modes"]], np.sqrt(lam), rtol=1e-12)
+
+
+def test_damped_free_response_decays_and_starts_where_told(run):
+    out = run("response", "-", "--x", "m=0.1", "--velocity", "--t-end", "5", "--dt", "0.001", input=SDOF)
+    _, data = table(out.stdout)
+    assert data[0].tolist() == [0.0, 0.1, 0.0]
+    t = data[:, 0]
+    wd = W_N * math.sqrt(1 - ZETA**2)
+    exact = 0.1 * np.exp(-ZETA * W_N * t) * (np.cos(wd * t) + ZETA * W_N / wd * np.sin(wd * t))
+    np.testing.assert_allclose(data[:, 1], exact, atol=1e-12)
+
+
+def test_quarter_car_transmissibility_tends_to_one(run):
+    data = json.loads(run("frf", str(EXAMPLES / "quarter_car.yaml"), "--base", "--log", "--f-min", "0.1",
+                          "--f-max", "30", "--format", "json").stdout)
+    assert data["kind"] == "transmissibility" and data["unit"] == "1"
+    out = run("frf", str(EXAMPLES / "quarter_car.yaml"), "--base", "--f-min", "0.001", "--f-max", "0.002",
+              "--points", "2", "--format", "csv").stdout
+    _, rows = table(out)
+    np.testing.assert_allclose(rows[:, [2, 4]], 1.0, atol=1e-5)  # the car follows a slow road
+
+
+@pytest.mark.parametrize("args, code, message", [
+    (["frf", "--f-min", "5", "--f-max", "1"], 2,
+     "Error: Invalid value for '--f-min': --f-min (5 Hz) must be below --f-max (1 Hz) "
+     "(see 'vib frf --help')"),
+    (["frf", "--input", "m9"], 2,
+     "Error: Invalid value for '--input': unknown DOF 'm9' (valid: 1..2 or m1, m2) (see 'vib frf --help')"),
+    (["frf", "--base", "--input", "m1"], 2,
+     "Error: --base excites the support; --input goes with a force (see 'vib frf --help')"),
+])
+def test_frf_usage_errors(run, args, code, message):
+    r = run(*args)
+    assert (r.exit_code, r.stdout, r.stderr) == (code, "", message + "\n")
+
+
+def test_undamped_frf_at_a_resonance_is_a_clear_error(run):
+    w1 = (math.sqrt(5) - 1) / 2
+    r = run("frf", "--f-min", str(w1 / (2 * math.pi)), "--f-max", "1", "--points", "3")
+    assert r.exit_code == 1 and r.stderr.startswith("Error: ") and len(r.stderr.splitlines()) == 1
