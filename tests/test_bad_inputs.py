@@ -108,10 +108,6 @@ PAIR = "springs: {s: {between: [ground, a], k: 1}, t: {between: [a, b], k: 1}}\n
 
 
 @pytest.mark.filterwarnings("ignore::RuntimeWarning")
-@pytest.mark.xfail(strict=True, reason=(
-    "cli.py/_response.py: the default time grid (20 periods of the slowest mode, 20 samples per period "
-    "of the fastest) needs ~3e151 samples; spectrum dies with 'ValueError: Maximum allowed size "
-    "exceeded' in TimeGrid.times (and response streams for ever)"))
 def test_default_grid_that_cannot_be_sampled_is_a_usage_error(tmp_path):
     path = tmp_path / "wide.yaml"
     path.write_text("masses: {a: 1e-150, b: 1e150}\n" + PAIR)
@@ -121,8 +117,6 @@ def test_default_grid_that_cannot_be_sampled_is_a_usage_error(tmp_path):
 
 
 @pytest.mark.filterwarnings("ignore::RuntimeWarning")
-@pytest.mark.xfail(strict=True, reason="_response.py/_spectrum.py: x(t) of 1e308 m overflows; numpy "
-                   "RuntimeWarnings go to stderr and the spectrum says 'No peaks found.' with exit 0")
 def test_response_that_overflows_is_an_error(tmp_path):
     path = tmp_path / "huge_initial.yaml"
     path.write_text("masses: {a: 1, b: 1}\n" + PAIR

@@ -196,8 +196,6 @@ def test_system_from_text_returns_a_finite_system_or_raises_vib_error(text):
 #: not failed on, so that the suite stays green; each has a strict xfail reproduction below.  Remove
 #: an entry when its reproduction starts to pass.
 KNOWN_BUGS = {
-    ("ValueError", "Out of range float values are not JSON compliant"): "NaN mode shape reaches json.dump",
-    ("OverflowError", "integer division result too large for a float"): "exact polynomial overflows float()",
 }
 
 
@@ -245,11 +243,7 @@ SCALED_CAR = ("dofs: [x, theta]\nmass_matrix: [[{m}, 0], [0, 810]]\n"
 
 
 @pytest.mark.filterwarnings("ignore::RuntimeWarning")
-@pytest.mark.xfail(strict=True, reason=(
-    "_model.matrix_system finds a rigid-body mode [0, -1] in K = [[1e20, 1.5e4], [1.5e4, 6.75e4]] "
-    "(its null-space tolerance is relative to the largest entry of K, not mass-scaled), so "
-    "modal_analysis reports ω = [0, 1] instead of [1, 9.1287] and 'not fully restrained'"))
-def test_known_bug_rigid_body_mode_found_by_scale_in_a_restrained_matrix_system():
+def test_regression_rigid_body_mode_found_by_scale_in_a_restrained_matrix_system():
     import scipy.linalg
 
     system = system_from_text(SCALED_CAR.format(m="1e20"))
@@ -259,10 +253,7 @@ def test_known_bug_rigid_body_mode_found_by_scale_in_a_restrained_matrix_system(
 
 
 @pytest.mark.filterwarnings("ignore::RuntimeWarning")
-@pytest.mark.xfail(strict=True, reason=(
-    "same root cause at 2.7e35: mode 2 comes out as NaN; _emit.py then fails in json.dump "
-    "(ValueError: Out of range float values) after writing part of the JSON to stdout"))
-def test_known_bug_nan_mode_shape_breaks_the_json_output():
+def test_regression_nan_mode_shape_breaks_the_json_output():
     text = ("dofs: [x, theta]\nmass_matrix: [[2.7043212804868877e+35, 0], [0, 810]]\n"
             "stiffness_matrix: [[2.704321280486889e+35, 15000], [15000, 67500]]\n")
     result = vib("modes", "-", "--format", "json", input=text)
@@ -270,10 +261,7 @@ def test_known_bug_nan_mode_shape_breaks_the_json_output():
 
 
 @pytest.mark.filterwarnings("ignore::RuntimeWarning")
-@pytest.mark.xfail(strict=True, reason=(
-    "_report._json_coefficient: float() of an exact characteristic-polynomial coefficient beyond "
-    "1.8e308 raises OverflowError (M/m = diag(1, 1.8e308) when m is the first diagonal entry 1e-300)"))
-def test_known_bug_exact_polynomial_coefficient_beyond_float_range():
+def test_regression_exact_polynomial_coefficient_beyond_float_range():
     text = ("dofs: [x, theta]\nmass_matrix: [[1.0e-300, 0], [0, 179769314.0]]\n"
             "stiffness_matrix: [[40000, 15000], [15000, 67500]]\n")
     result = vib("modes", "-", "--format", "json", input=text)

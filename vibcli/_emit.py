@@ -11,6 +11,7 @@ import os
 import sys
 from typing import IO
 
+from ._errors import VibError
 from ._report import Report
 
 __all__ = ["FORMATS", "emit"]
@@ -34,8 +35,12 @@ def emit(report: Report, fmt: str, stream: IO[str] | None = None) -> None:
     for warning in report.warnings:
         print(f"Warning: {warning}", file=sys.stderr)
     if fmt == "json":
-        json.dump(report.data, out, indent=2, ensure_ascii=False, allow_nan=False)
-        out.write("\n")
+        try:  # built whole before anything is written: never a partial document
+            text = json.dumps(report.data, indent=2, ensure_ascii=False, allow_nan=False)
+        except ValueError:
+            raise VibError("the result is not finite (NaN or inf): the system is too "
+                           "ill-conditioned for double precision") from None
+        out.write(text + "\n")
     elif fmt == "csv":
         writer = csv.writer(out, lineterminator="\n")
         writer.writerow(report.header)

@@ -200,12 +200,14 @@ def damping_matrix(system: System) -> np.ndarray | None:
         from ._damped import rayleigh_damping
 
         return rayleigh_damping(system.mass_matrix, system.stiffness_matrix, spec.alpha, spec.beta)
-    from ._damped import modal_damping
     from ._modal import modal_analysis
 
-    modal = modal_analysis(system, "mass")
-    ratios = spec.ratios if spec.ratios is not None else spec.ratio
-    return modal_damping(system.mass_matrix, modal.mode_shapes, modal.omega_n, np.asarray(ratios, float))
+    modal = modal_analysis(system, "mass")  # Φ with ΦᵀMΦ = I (to the solver's accuracy)
+    zeta = np.broadcast_to(np.asarray(spec.ratios if spec.ratios is not None else spec.ratio, float),
+                           modal.omega_n.shape)
+    m_phi = system.mass_times(modal.mode_shapes)
+    C = (m_phi * (2 * zeta * modal.omega_n)) @ m_phi.T  # C = MΦ diag(2ζω) ΦᵀM: ΦᵀCΦ = diag(2ζω)
+    return (C + C.T) / 2
 
 
 def ground_connections(system: System) -> tuple[np.ndarray, np.ndarray]:

@@ -353,7 +353,8 @@ def modal_analysis(system: System, normalization: str = "last", count: int | Non
             lam, shapes, ref = lam[order], shapes[:, order], ref[order]
             k_shapes, m_shapes, noise = k_shapes[:, order], m_shapes[:, order], noise[order]
         omega = np.sqrt(lam)
-    residuals, accuracy = _checks(system, lam, shapes, k_shapes, m_shapes)
+    with np.errstate(all="ignore"):  # extreme scales: the estimate may overflow; it is then inf
+        residuals, accuracy = _checks(system, lam, shapes, k_shapes, m_shapes)
     if system.rigid_body_shapes is not None:
         accuracy[:r] = 0.0  # rigid shapes from the topology: exact
     for j in range(m):

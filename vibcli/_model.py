@@ -486,13 +486,17 @@ def matrix_system(
         np.linalg.cholesky(M)
     except np.linalg.LinAlgError:
         raise ModelError("must be positive definite", "mass_matrix") from None
-    k_eigs, k_vecs = np.linalg.eigh(K)
+    # Definiteness and the null space (rigid-body modes) are judged on the mass-scaled
+    # D^-½ K D^-½ (D = diag M), so that a large mass or stiffness entry does not make a
+    # restrained coordinate look free.
+    d = 1.0 / np.sqrt(np.diag(M))
+    k_eigs, k_vecs = np.linalg.eigh(K * np.outer(d, d))
     if k_eigs[0] < -1e-10 * max(abs(k_eigs[-1]), 1e-300):
         raise ModelError(
-            f"must be positive semi-definite (has eigenvalue {k_eigs[0]:.6g})", "stiffness_matrix"
-        )
+            f"must be positive semi-definite (has eigenvalue {np.linalg.eigvalsh(K)[0]:.6g})",
+            "stiffness_matrix")
     # Rigid-body modes: the null space of K, made M-orthogonal.
-    null = k_vecs[:, k_eigs <= 1e3 * n * np.finfo(float).eps * max(abs(k_eigs[-1]), 1e-300)]
+    null = d[:, None] * k_vecs[:, k_eigs <= 1e3 * n * np.finfo(float).eps * max(abs(k_eigs[-1]), 1e-300)]
     if null.shape[1]:
         gram = null.T @ M @ null
         w, u = np.linalg.eigh((gram + gram.T) / 2)

@@ -105,10 +105,14 @@ def _json_float(x: float) -> float | None:
     return float(x) if math.isfinite(x) else None
 
 
-def _json_coefficient(c: Fraction | float) -> int | float:
+def _json_coefficient(c: Fraction | float) -> int | float | None:
     if isinstance(c, Fraction) and c.denominator == 1:
         return int(c)
-    return float(c)
+    try:
+        value = float(c)
+    except OverflowError:  # an exact coefficient beyond double range: only its exact text
+        return None
+    return value if math.isfinite(value) else None
 
 
 def _matrix_data(a: np.ndarray) -> list[list[float]]:

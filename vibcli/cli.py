@@ -29,7 +29,11 @@ class _VibGroup(click.Group):
         try:
             return super().invoke(ctx)
         except VibError as e:
-            raise click.ClickException(str(e)) from e
+            message = str(e)
+            source = ctx.meta.get("vib.source")
+            if source and not message.startswith(source):
+                message = f"{source}: {message}"  # every error names the file it is about
+            raise click.ClickException(message) from e
 
     def main(self, args: Any = None, prog_name: str | None = None, complete_var: str | None = None,
              standalone_mode: bool = True, **extra: Any) -> Any:
@@ -212,7 +216,12 @@ def _check_output(output: str | None, system: str | None) -> None:
 
 
 def _source(system: str | None) -> str:
-    return "built-in default" if system is None else ("<stdin>" if system == "-" else system)
+    """How the system file is named in output and errors (remembered for the error handler)."""
+    source = "built-in default" if system is None else ("<stdin>" if system == "-" else system)
+    ctx = click.get_current_context(silent=True)
+    if ctx is not None:
+        ctx.meta["vib.source"] = source
+    return source
 
 
 class _Prepared:
@@ -226,6 +235,7 @@ class _Prepared:
         from ._response import free_vibration, initial_state, time_grid
 
         _check_grid_options(t_end, dt, samples)
+        _source(system)
         self.model = load_system(system)
         dofs = self.model.dofs
         x = _parse_conditions(displacements, "x", dofs)
@@ -257,12 +267,26 @@ class _Prepared:
         else:
             self.solution = free_vibration(self.modal, self.x0, self.v0)
         self.grid = time_grid(self.modal, t_end, dt, samples, forcing)
+        default_grid = samples is None and (t_end is None or dt is None)
+        if self.grid.samples > _MAX_DEFAULT_SAMPLES and default_grid:
+            raise click.UsageError(
+                f"{_source(system)}: the default time grid (20 periods of the slowest mode, "
+                f"20 samples per period of the fastest) needs {self.grid.samples:.3g} samples: "
+                "give --t-end with --dt, or --samples")
 
     def evaluate(self, t, derivatives: int = 2):
         """The response at times t: exact undamped modal superposition, or the damped/forced one."""
         if self.dynamic is None:
             return self.solution.evaluate(t, derivatives)
         return self.dynamic.evaluate(t)
+
+
+def _require_finite(values: Any) -> None:
+    import numpy as np
+
+    if not np.isfinite(values).all():
+        raise VibError("the response overflows double precision: reduce the initial conditions "
+                       "(or the forces)")
 
 
 def _stderr_is_terminal() -> bool:
@@ -329,6 +353,7 @@ def modes(system: str | None, fmt: str, normalize: str, matrices: bool, count: i
     from ._modal import modal_analysis
     from ._report import modes_report
 
+    _source(system)
     model = load_system(system)
     if matrices and model.n > 200:
         raise click.BadParameter(f"prints {model.n}×{model.n} matrices; limited to 200 DOF",
@@ -356,6 +381,8 @@ def modes(system: str | None, fmt: str, normalize: str, matrices: bool, count: i
 
 
 _LONG_RUN = 200_000  # samples above which a terminal gets a progress bar
+_MAX_DEFAULT_SAMPLES = 100_000_000  # a default grid larger than this is refused (ask for one)
+_MAX_SPECTRUM_SAMPLES = 50_000_000  # the spectrum holds every sample in memory
 
 
 @main.command(cls=_InitialConditionCommand, context_settings=_CONTEXT)
@@ -439,7 +466,9 @@ def _write_samples(prep: _Prepared, velocity: bool, acceleration: bool, output: 
                 parts.append(r.velocity)
             if acceleration:
                 parts.append(r.acceleration)
-            yield np.hstack(parts)
+            block = np.hstack(parts)
+            _require_finite(block)
+            yield block
 
     bar = _progress(prep.grid.samples,
                     not quiet and prep.grid.samples >= _LONG_RUN and _stderr_is_terminal())
@@ -493,7 +522,14 @@ def spectrum(system: str | None, displacements: tuple[str, ...], velocities: tup
     prep = _Prepared(system, displacements, velocities, t_end, dt, samples)
     if prep.grid.samples < 4:
         raise click.BadParameter("a spectrum needs at least 4 samples", param_hint="'--samples'")
-    response = prep.evaluate(prep.grid.times(), derivatives=0)
+    if prep.grid.samples > _MAX_SPECTRUM_SAMPLES:
+        raise click.BadParameter(f"{prep.grid.samples:.3g} samples: a spectrum holds them all in memory; "
+                                 f"at most {_MAX_SPECTRUM_SAMPLES:.0e}", param_hint="'--t-end'/'--dt'")
+    import numpy as np
+
+    with np.errstate(all="ignore"):
+        response = prep.evaluate(prep.grid.times(), derivatives=0)
+    _require_finite(response.displacement)
     spec = amplitude_spectrum(response.displacement, prep.grid.dt, window, pad)
     dofs = prep.model.dofs
     header = ["f_hz", "omega_rad_s", *dofs]
@@ -611,6 +647,7 @@ def frf(system: str | None, input_dof: str | None, output_dof: str | None, base:
     from ._report import frf_report
 
     _check_output(output, system)
+    _source(system)
     model = load_system(system)
     dofs = model.dofs
 
