@@ -64,8 +64,9 @@ _MAX_MESSAGE = 500
 TOP_KEYS = (
     "name", "description", "masses", "inertias", "springs", "shafts",
     "dofs", "mass_matrix", "stiffness_matrix", "reference", "initial",
-    "dampers", "damping", "damping_matrix", "forces", "base",
+    "dampers", "damping", "damping_matrix", "forces", "base", "chain",
 )
+CHAIN_KEYS = ("n", "m", "J", "k", "ends", "prefix", "kind")
 DAMPER_KEYS = ("between", "c")
 DAMPING_KEYS = ("ratio", "ratios", "alpha", "beta")
 FORCE_KEYS = ("on", "amplitude", "frequency_hz", "omega_rad_s", "phase_deg")
@@ -329,6 +330,39 @@ def _network(doc: dict, name: str) -> System:
     return system
 
 
+def _chain(doc: dict, name: str) -> System:
+    """``chain: {n: 100000, m: 1, k: 1, ends: fixed-free}``: n equal masses on equal springs."""
+    from ._model import chain_system
+
+    block = _check_keys(doc["chain"], ("chain",), CHAIN_KEYS, "chain")
+    kind = block.get("kind", "translational")
+    if kind not in ("translational", "torsional"):
+        raise _Err(("chain", "kind"), f"must be translational or torsional, got {shown(kind)}")
+    units = TORSIONAL if kind == "torsional" else TRANSLATIONAL
+    sym = units.mass_symbol
+    for required in ("n", sym, "k"):
+        if required not in block:
+            raise _Err(("chain",), f"the chain needs '{required}'")
+    n = block["n"]
+    if type(n) is not int or n < 1:
+        raise _Err(("chain", "n"), f"must be a whole number ≥ 1, got {shown(n)}")
+    ref, has_ref = _reference(doc, sym)
+    values = _Values(n <= EXACT_MAX_DOF, ref)
+    mass = values.get(block[sym], ("chain", sym), sym)
+    stiffness = values.get(block["k"], ("chain", "k"), "k")
+    prefix = block.get("prefix", "x" if kind == "torsional" else "m")
+    if not isinstance(prefix, str) or not _NAME_RE.match(prefix + "1"):
+        raise _Err(("chain", "prefix"), f"must start with a letter, got {shown(prefix)}")
+    disp, vel = _initial(doc)
+    use_ref = has_ref or values.symbolic
+    return chain_system(
+        name, n, mass, stiffness, ends=block.get("ends", "fixed-free"), prefix=prefix, units=units,
+        reference_mass=ref[sym] if use_ref else None,
+        reference_stiffness=ref["k"] if use_ref else None,
+        reference_source="reference" if has_ref else "default reference",
+        initial_displacement=disp, initial_velocity=vel)
+
+
 def _matrix(doc: dict, name: str) -> System:
     for key in ("dofs", "mass_matrix", "stiffness_matrix"):
         if key not in doc:
@@ -496,6 +530,11 @@ def _system(document: Document) -> System:
     description = doc.get("description", "")
     if not isinstance(description, (str, int, float)) or isinstance(description, bool):
         raise _Err(("description",), f"must be text, got {_type_name(description)}")
+    if "chain" in doc:
+        for other in ("masses", "inertias", "springs", "shafts", "dofs", "mass_matrix", "stiffness_matrix"):
+            if other in doc:
+                raise _Err((other,), f"'{other}' cannot be combined with 'chain'")
+        return _excitation(doc, _chain(doc, name))
     if "masses" in doc or "inertias" in doc:
         if "masses" in doc and "inertias" in doc:
             raise _Err(("inertias",), "give 'masses' or 'inertias', not both")

@@ -36,6 +36,8 @@ __all__ = [
     "System",
     "network_system",
     "matrix_system",
+    "chain_system",
+    "CHAIN_ENDS",
     "default_system",
 ]
 
@@ -345,8 +347,8 @@ def network_system(
         a, b = s.bodies
         for body in (a, b):
             if body != GROUND and body not in index:
-                valid = ", ".join([GROUND, *dofs])
-                raise ModelError(f"unknown body '{body}' (valid: {valid})", f"{key}.between")
+                raise ModelError(f"unknown body '{body}' (valid: {_valid([GROUND, *dofs])})",
+                                 f"{key}.between")
         if a == b:
             raise ModelError(f"a spring cannot join '{a}' to itself", f"{key}.between")
         pairs.append((index.get(a, len(dofs)), index.get(b, len(dofs))))
@@ -417,11 +419,18 @@ def network_system(
     )
 
 
+def _valid(names: Sequence[str]) -> str:
+    """A list of valid names for a message, elided in the middle when long."""
+    names = list(names)
+    return ", ".join(names if len(names) <= 12 else [*names[:5], "...", *names[-2:]])
+
+
 def _initial(values: Mapping[str, float] | None, dofs: Sequence[str], key: str) -> dict[str, float]:
     out: dict[str, float] = {}
+    known = set(dofs) if values else ()
     for name, v in (values or {}).items():
-        if name not in dofs:
-            raise ModelError(f"unknown DOF '{name}' (valid: {', '.join(dofs)})", f"{key}.{name}")
+        if name not in known:
+            raise ModelError(f"unknown DOF '{name}' (valid: {_valid(dofs)})", f"{key}.{name}")
         if not math.isfinite(float(v)):
             raise ModelError(f"must be finite, got {float(v)}", f"{key}.{name}")
         out[name] = float(v)
@@ -536,6 +545,86 @@ def matrix_system(
         reference_stiffness=float(reference_stiffness),
         reference_source=source,
         rigid_body_shapes=null,
+        exact_mass_ratio=exact_m,
+        exact_stiffness_ratio=exact_k,
+        initial_displacement=_initial(initial_displacement, dofs, "initial.displacement"),
+        initial_velocity=_initial(initial_velocity, dofs, "initial.velocity"),
+    )
+
+
+CHAIN_ENDS = ("fixed-free", "fixed-fixed", "free-free")
+
+
+def chain_system(
+    name: str,
+    n: int,
+    mass: Number,
+    stiffness: Number,
+    *,
+    ends: str = "fixed-free",
+    prefix: str = "m",
+    units: Units = TRANSLATIONAL,
+    reference_mass: Number | None = None,
+    reference_stiffness: Number | None = None,
+    reference_source: str = "reference",
+    initial_displacement: Mapping[str, float] | None = None,
+    initial_velocity: Mapping[str, float] | None = None,
+) -> System:
+    """A chain of ``n`` equal masses and equal springs, assembled without a loop per element.
+
+    Parameters
+    ----------
+    n : int
+        Number of masses (≥ 1); they are named ``prefix1`` … ``prefixN``.
+    mass, stiffness : number
+        Each mass (kg or kg·m²) and each spring (N/m or N·m/rad).
+    ends : {"fixed-free", "fixed-fixed", "free-free"}
+        ground–k–m–…–m, ground–k–m–…–m–k–ground, or m–k–…–m (one rigid-body mode).
+    """
+    if ends not in CHAIN_ENDS:
+        raise ModelError(f"unknown ends '{ends}' (valid: {', '.join(CHAIN_ENDS)})", "chain.ends")
+    if not isinstance(n, int) or isinstance(n, bool) or n < 1:
+        raise ModelError(f"must be a whole number ≥ 1, got {n}", "chain.n")
+    if ends == "free-free" and n < 2:
+        raise ModelError("a free–free chain needs at least 2 masses", "chain.n")
+    _check_value(mass, "chain.m", "mass" if units is not TORSIONAL else "inertia")
+    _check_value(stiffness, "chain.k", "stiffness")
+    dofs = tuple(f"{prefix}{i}" for i in range(1, n + 1))
+    i = np.arange(n - 1)
+    pairs = [np.column_stack([i, i + 1])]
+    if ends != "free-free":
+        pairs.insert(0, np.array([[n, 0]]))
+    if ends == "fixed-fixed":
+        pairs.append(np.array([[n - 1, n]]))
+    nodes = np.vstack(pairs).astype(np.intp)
+    if reference_mass is None or reference_stiffness is None:
+        reference_mass, reference_stiffness = mass, stiffness
+        reference_source = "chain mass and spring"
+    _check_reference(reference_mass, reference_stiffness)
+    exact_m = exact_k = None
+    if n <= EXACT_MAX_DOF and _exact([mass, stiffness, reference_mass, reference_stiffness]):
+        m_ratio = Fraction(mass) / Fraction(reference_mass)
+        k_ratio = Fraction(stiffness) / Fraction(reference_stiffness)
+        zero = Fraction(0)
+        exact_m = tuple(tuple(m_ratio if r == c else zero for c in range(n)) for r in range(n))
+        kk = [[zero] * (n + 1) for _ in range(n + 1)]
+        for a, b in nodes.tolist():
+            kk[a][a] += k_ratio
+            kk[b][b] += k_ratio
+            kk[a][b] -= k_ratio
+            kk[b][a] -= k_ratio
+        exact_k = tuple(tuple(row[:n]) for row in kk[:n])
+    return System(
+        name=name,
+        units=units,
+        dofs=dofs,
+        reference_mass=float(reference_mass),
+        reference_stiffness=float(reference_stiffness),
+        reference_source=reference_source,
+        mass_diagonal=np.full(n, float(mass)),
+        spring_nodes=nodes,
+        spring_k=np.full(len(nodes), float(stiffness)),
+        rigid_body_shapes=np.ones((n, 1)) if ends == "free-free" else np.zeros((n, 0)),
         exact_mass_ratio=exact_m,
         exact_stiffness_ratio=exact_k,
         initial_displacement=_initial(initial_displacement, dofs, "initial.displacement"),
