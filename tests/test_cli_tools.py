@@ -64,7 +64,8 @@ def test_check_rejects_an_invalid_file(run, tmp_path):
 
 
 @pytest.mark.parametrize("command", [["modes"], ["response", "--x1", "0", "--samples", "300"],
-                                     ["spectrum", "--x1", "0"]])
+                                     ["spectrum", "--x1", "0"],
+                                     ["frf", str(EXAMPLES / "tuned_absorber.yaml"), "--points", "200"]])
 def test_plot_option_writes_a_png_beside_the_normal_output(run, tmp_path, command):
     png = tmp_path / "figure.png"
     r = run(*command, "--plot", str(png))

@@ -46,6 +46,7 @@ __all__ = [
     "plot_modes",
     "plot_response",
     "plot_spectrum",
+    "plot_frf",
 ]
 
 #: Output formats, chosen by the path's extension.
@@ -608,4 +609,49 @@ def plot_spectrum(spectrum: Spectrum, dofs: Sequence[str], peaks: Sequence[Peak]
             labels.append("peak (refined between bins)")
         _legend(ax, handles, labels, hidden=len(dofs) - k)
         _avoid_overlaps(fig, ax, notes, obstacles)
+        _save(fig, path, fmt)
+
+
+def plot_frf(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], unit: str,
+             path: str | os.PathLike[str], title: str = "") -> None:
+    """Draw |H| (log scale) and its phase against frequency for each DOF and save the figure.
+
+    Parameters
+    ----------
+    f_hz : ndarray, shape (N,)
+        Frequencies in Hz.
+    H : ndarray of complex, shape (N, k)
+        Receptance (m/N) or transmissibility, one column per name in ``dofs``.
+    dofs : sequence of str, length k
+    unit : str
+        Unit of |H| for the y label (``"m/N"``, ``"1"``).
+    path : str or path-like
+        Output file (.png, .svg or .pdf).
+    """
+    fmt = output_format(path)
+    require_matplotlib()
+    f = np.asarray(f_hz, dtype=float)
+    H = np.asarray(H).reshape(len(f), -1)
+    dofs = list(dofs)
+    if H.shape[1] != len(dofs):
+        raise VibError(f"the FRF has {H.shape[1]} columns but {len(dofs)} names were given")
+    with _figure(FIGSIZE) as fig:
+        ax_mag, ax_phase = fig.subplots(2, 1, sharex=True, gridspec_kw={"height_ratios": [2, 1]})
+        lines = []
+        with np.errstate(divide="ignore"):
+            for i, dof in enumerate(dofs):
+                mag = np.abs(H[:, i])
+                (line,) = ax_mag.semilogy(f, np.where(mag > 0, mag, np.nan), linewidth=1.2,
+                                          label=_text(dof))
+                ax_phase.plot(f, np.degrees(np.angle(H[:, i])), linewidth=1.0, color=line.get_color())
+                lines.append(line)
+        ax_mag.set_ylabel(f"|H| ({_text(unit)})")
+        ax_phase.set_ylabel("phase (deg)")
+        ax_phase.set_yticks([-180, -90, 0, 90, 180])
+        ax_phase.set_xlabel("f (Hz)")
+        ax_phase.set_xlim(float(f[0]), float(f[-1]))
+        if title:
+            _suptitle(fig, title)
+        k = min(len(dofs), MAX_LEGEND_ENTRIES)
+        _legend(ax_mag, lines[:k], [_text(d) for d in dofs[:k]], hidden=len(dofs) - k)
         _save(fig, path, fmt)

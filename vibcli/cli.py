@@ -624,9 +624,10 @@ def check(system: str | None, fmt: str) -> None:
 @click.option("-o", "--output-file", "output", type=str, default=None, metavar="FILE",
               help="Write the FRF CSV to FILE (atomically); stdout gets the peaks.")
 @digits_option
+@plot_option
 def frf(system: str | None, input_dof: str | None, output_dof: str | None, base: bool,
         f_min: float | None, f_max: float | None, points: int, log_spacing: bool, fmt: str,
-        output: str | None, digits: int) -> None:
+        output: str | None, digits: int, plot: str | None) -> None:
     """Steady-state frequency response: receptance (m/N) magnitude and phase of every DOF.
 
     CSV (to -o FILE, or stdout with --format csv): f_hz, omega_rad_s, then for each DOF its
@@ -636,6 +637,7 @@ def frf(system: str | None, input_dof: str | None, output_dof: str | None, base:
     Example:
       vib frf examples/tuned_absorber.yaml --input main --f-min 0.5 --f-max 6 --points 4000
       vib frf examples/quarter_car.yaml --base --log --f-min 0.1 --f-max 30 -o frf.csv
+      vib frf examples/tuned_absorber.yaml --input main --f-min 1 --f-max 6 --plot frf.png
     """
     import numpy as np
 
@@ -704,3 +706,10 @@ def frf(system: str | None, input_dof: str | None, output_dof: str | None, base:
     if fmt != "csv":
         emit(frf_report(model, omega, H, shown_dofs, input_dof=None if base else dofs[i_in], base=base,
                         source=_source(system), digits=digits), fmt)
+    if plot:
+        from ._plot import plot_frf, require_matplotlib
+
+        require_matplotlib()
+        what = "transmissibility" if base else f"receptance, force on {dofs[i_in]}"
+        plot_frf(f, H[:, shown_dofs], [dofs[i] for i in shown_dofs],
+                 "1" if base else f"{model.units.coordinate}/N", plot, title=f"{model.name}: {what}")
