@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 from vibcli._fastyaml import parse_plain
 from vibcli._templates import KINDS, template
-from vibcli._yamlio import parse_yaml
+from vibcli._yamlio import Document, parse_yaml
 
 BAD = Path(__file__).resolve().parent / "bad_inputs"
 
@@ -23,7 +23,8 @@ def same_as_full(text: str) -> bool:
         return False
     full = parse_yaml(text, "x.yaml", fast=False)
     assert fast[0] == full.data
-    assert fast[1] == full.lines
+    fast_doc = Document("x.yaml", fast[0], fast[1])
+    assert {path: fast_doc.line(path) for path in full.lines} == full.lines
     return True
 
 
@@ -38,6 +39,12 @@ def test_templates(kind, dof):
     same_as_full(template(kind, dof))
 
 
+@pytest.mark.parametrize("char", ["\x07", "\x0b", "\x0c", "\x1c", "\x85", "\u2028", "\x7f"])
+def test_control_characters_even_in_comments_go_to_the_full_reader(char):
+    text = f"masses: {{a: 1}}  # note {char} here\nsprings: {{s: {{between: [ground, a], k: 1}}}}\n"
+    assert parse_plain(text) is None
+
+
 def test_the_plain_examples_take_the_fast_path():
     accepted = [p.name for p in sorted(EXAMPLES.glob("*.yaml")) if same_as_full(p.read_text())]
     assert "two_dof.yaml" in accepted and "three_mass_fixed_fixed.yaml" in accepted
@@ -50,13 +57,12 @@ def test_bad_inputs_read_alike_or_are_declined(path):
     except UnicodeDecodeError:
         return
     try:
-        full = parse_yaml(text, "x.yaml", fast=False)
+        parse_yaml(text, "x.yaml", fast=False)
     except Exception:  # the full reader refuses it: so must the fast one (by declining)
         assert parse_plain(text) is None
         return
-    fast = parse_plain(text)
-    if fast is not None:
-        assert fast == (full.data, full.lines)
+    if parse_plain(text) is not None:
+        assert same_as_full(text)
 
 
 _name = st.from_regex(r"[a-z][a-z0-9_]{0,6}", fullmatch=True)

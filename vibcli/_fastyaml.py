@@ -7,9 +7,9 @@ subset — block mappings by indentation, one-line flow mappings and sequences
 of plain scalars, comments — and returns ``None`` for anything else (quotes,
 anchors, tags, block sequences, multi-line flow, special words such as
 ``yes`` or ``.nan``, ...), which then goes through the full safe parser.  On
-what it accepts it gives the same data and the same line numbers as the full
-parser (tests/test_fastyaml.py checks that on every example and on generated
-documents).
+what it accepts it gives the same data and the same line numbers (for every
+path, through ``Document.line``) as the full parser; tests/test_fastyaml.py
+checks that on every example, template, bad input and generated documents.
 """
 
 from __future__ import annotations
@@ -104,7 +104,6 @@ _FLAT = re.compile(r"[^\[\]{}]*\Z")  # no nested brackets
 def _flow(text: str, path: Path_, line: int, lines: dict[Path_, int], depth: int = 0) -> Any:
     if depth > 8:
         raise _NotPlain
-    lines.setdefault(path, line)
     if text.startswith("["):
         if not text.endswith("]"):
             raise _NotPlain
@@ -132,7 +131,6 @@ def _flow(text: str, path: Path_, line: int, lines: dict[Path_, int], depth: int
             key, value = key.strip(), value.strip()
             if not sep or not _KEY.match(key) or key in out or not value:
                 raise _NotPlain
-            lines[(*path, key)] = line
             out[key] = _flow(value, (*path, key), line, lines, depth + 1)
         return out
     if any(c in text for c in "[]{},:#"):
@@ -141,7 +139,11 @@ def _flow(text: str, path: Path_, line: int, lines: dict[Path_, int], depth: int
 
 
 def parse_plain(text: str) -> tuple[Any, dict[Path_, int]] | None:
-    """Data and line map of a plain-subset document, or None when it is not one."""
+    """Data and line map of a plain-subset document, or None when it is not one.
+
+    The line map holds the line of every block key; what a one-line flow value
+    contains has that line too, found by ``Document.line``'s longest-prefix lookup.
+    """
     try:
         return _parse(text)
     except (_NotPlain, ValueError, OverflowError):  # the full reader is the authority
@@ -155,7 +157,17 @@ _NAME = r"[A-Za-z0-9_][A-Za-z0-9_.\-]*"
 _SCALAR_LINE = re.compile(rf"({_NAME}): +({_TOKEN}(?: {_TOKEN})*)")
 _PAIR_LINE = re.compile(rf"({_NAME}): *\{{ *({_NAME}) *: *\[ *({_TOKEN}) *, *({_TOKEN}) *\] *, *"
                         rf"({_NAME}) *: *({_TOKEN}) *\}}")
-_NOT_PLAIN_ANYWHERE = re.compile(_NOT_PLAIN.pattern, re.M)
+_BLOCK_ITEM_OR_MARKER = re.compile(r"^(?:[ ]*-(?:[ ]|$)|---|\.\.\.)", re.M)
+
+
+# Characters the full reader refuses or treats as line breaks (even inside comments).
+_CONTROL = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\u2028\u2029\ufeff\ufffe\uffff\ud800-\udfff]")
+
+
+def _maybe_not_plain(text: str) -> bool:
+    """Whether any line might leave the plain subset (fast scans; comments are not excluded)."""
+    return (any(c in text for c in "'\"&*!|>%@`\t?") or "<<" in text
+            or _BLOCK_ITEM_OR_MARKER.search(text) is not None)
 
 
 def _parse(text: str) -> tuple[Any, dict[Path_, int]]:
@@ -165,20 +177,21 @@ def _parse(text: str) -> tuple[Any, dict[Path_, int]]:
     stack: list[tuple[int, dict[str, Any], Path_]] = [(-1, root, ())]
     pending: tuple[int, dict[str, Any], str, Path_, int] | None = None  # a "key:" awaiting children
     first_line = None
+    if _CONTROL.search(text):
+        raise _NotPlain  # the full reader says which character, on which line
     has_comments = "#" in text
-    check_each_line = has_comments and _NOT_PLAIN_ANYWHERE.search(text) is not None
-    if not has_comments and _NOT_PLAIN_ANYWHERE.search(text):
+    check_each_line = has_comments and _maybe_not_plain(text)
+    if not has_comments and _maybe_not_plain(text):
         raise _NotPlain
     scalar_line, pair_line = _SCALAR_LINE.fullmatch, _PAIR_LINE.fullmatch
-    for number, raw in enumerate(text.split("\n"), start=1):
-        content = raw.rstrip("\r")
+    for number, raw in enumerate(text.splitlines(), start=1):
         if has_comments:
-            hash_at = content.find("#")
+            hash_at = raw.find("#")
             if hash_at >= 0:
-                if hash_at and content[hash_at - 1] != " ":
+                if hash_at and raw[hash_at - 1] != " ":
                     raise _NotPlain
-                content = content[:hash_at]
-        content = content.rstrip()
+                raw = raw[:hash_at]
+        content = raw.rstrip() if raw[-1:] in (" ", "\t") or has_comments else raw
         if not content:
             continue
         if check_each_line and _NOT_PLAIN.search(content):
@@ -220,16 +233,11 @@ def _parse(text: str) -> tuple[Any, dict[Path_, int]]:
             continue
         m = pair_line(body)
         if m:
-            key, list_key, a, b, value_key = m.group(1, 2, 3, 4, 5)
+            key, list_key, a, b, value_key, value = m.groups()
             if key in mapping or list_key == value_key:
                 raise _NotPlain
-            key_path = (*path, key)
-            lines[key_path] = number
-            lines[(*key_path, list_key)] = number
-            lines[(*key_path, list_key, 0)] = number
-            lines[(*key_path, list_key, 1)] = number
-            lines[(*key_path, value_key)] = number
-            mapping[key] = {list_key: [_scalar(a), _scalar(b)], value_key: _scalar(m.group(6))}
+            lines[(*path, key)] = number  # the flow contents share the key's line
+            mapping[key] = {list_key: [_scalar(a), _scalar(b)], value_key: _scalar(value)}
             continue
         key, sep, value = body.partition(":")
         if not sep or not _KEY.match(key) or (value and not value.startswith(" ")):

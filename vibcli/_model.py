@@ -44,6 +44,8 @@ __all__ = [
 GROUND = "ground"
 #: Largest system for which exact (Fraction) matrices and polynomials are kept.
 EXACT_MAX_DOF = 12
+#: Networks this large apply K through scipy.sparse incidence matrices (small ones: numpy only).
+_SPARSE_NETWORK = 256
 
 Number = float | Fraction
 
@@ -193,11 +195,41 @@ class System:
         starts = np.flatnonzero(np.r_[True, ordered[1:] != ordered[:-1]])
         return order, starts, ordered[starts]
 
+    @cached_property
+    def _incidence(self) -> tuple:
+        """Sparse D (s×n: +1 at a spring's first end, −1 at its second) and A = |D|, with
+        their transposes; ground columns dropped.  Used for large networks (scipy)."""
+        import scipy.sparse as sp
+
+        n, s = self.n, len(self.spring_k)
+        rows = np.arange(s)
+
+        def ends(col: int):
+            keep = self.spring_nodes[:, col] < n
+            return sp.csr_matrix((np.ones(int(keep.sum())), (rows[keep], self.spring_nodes[keep, col])),
+                                 shape=(s, n))
+
+        first, second = ends(0), ends(1)
+        D, A = (first - second).tocsr(), (first + second).tocsr()
+        return D, D.T.tocsr(), A, A.T.tocsr()
+
+    def _sparse(self) -> bool:
+        return self.n >= _SPARSE_NETWORK
+
+    def _differences(self, phi: np.ndarray) -> np.ndarray:
+        """φ_a − φ_b for every spring (ground at 0), phi shape (n, m) → (s, m)."""
+        if self._sparse():
+            return self._incidence[0] @ phi
+        padded = np.vstack([phi, np.zeros((1, phi.shape[1]))])
+        return padded[self.spring_nodes[:, 0]] - padded[self.spring_nodes[:, 1]]
+
     def _spring_sum(self, values: np.ndarray, sign: float) -> np.ndarray:
         """Σ over springs of values at the first end and sign·values at the second, per node.
 
         values : shape (s, m).  Returns shape (n, m) (the ground row dropped).
         """
+        if self._sparse():
+            return (self._incidence[1] if sign < 0 else self._incidence[3]) @ values
         order, starts, nodes = self._spring_groups
         stacked = np.concatenate([values, sign * values])[order]
         out = np.zeros((self.n + 1, values.shape[1]))
@@ -217,18 +249,19 @@ class System:
             return self.dense_stiffness @ phi
         flat = phi.ndim == 1
         p = phi[:, None] if flat else phi
-        padded = np.vstack([p, np.zeros((1, p.shape[1]))])
-        i, j = self.spring_nodes[:, 0], self.spring_nodes[:, 1]
-        out = self._spring_sum(self.spring_k[:, None] * (padded[i] - padded[j]), -1.0)
+        out = self._spring_sum(self.spring_k[:, None] * self._differences(p), -1.0)
         return out[:, 0] if flat else out
 
     def abs_stiffness_times(self, phi: np.ndarray) -> np.ndarray:
         """|K| @ |phi| (entrywise absolute values), phi shape (n, m): the scale of K @ phi."""
         if self.dense_stiffness is not None:
             return np.abs(self.dense_stiffness) @ np.abs(phi)
-        padded = np.vstack([np.abs(phi), np.zeros((1, phi.shape[1]))])
-        i, j = self.spring_nodes[:, 0], self.spring_nodes[:, 1]
-        return self._spring_sum(self.spring_k[:, None] * (padded[i] + padded[j]), 1.0)
+        if self._sparse():
+            sums = self._incidence[2] @ np.abs(phi)
+        else:
+            padded = np.vstack([np.abs(phi), np.zeros((1, phi.shape[1]))])
+            sums = padded[self.spring_nodes[:, 0]] + padded[self.spring_nodes[:, 1]]
+        return self._spring_sum(self.spring_k[:, None] * sums, 1.0)
 
     def stiffness_rounding_scale(self, phi: np.ndarray) -> np.ndarray:
         """The magnitude that bounds the rounding error of :meth:`stiffness_times`, shape (n, m).
@@ -240,9 +273,7 @@ class System:
         """
         if self.dense_stiffness is not None:
             return np.abs(self.dense_stiffness) @ np.abs(phi)
-        padded = np.vstack([phi, np.zeros((1, phi.shape[1]))])
-        i, j = self.spring_nodes[:, 0], self.spring_nodes[:, 1]
-        return self._spring_sum(np.abs(self.spring_k[:, None] * (padded[i] - padded[j])), 1.0)
+        return self._spring_sum(np.abs(self.spring_k[:, None] * self._differences(phi)), 1.0)
 
     def mass_times(self, phi: np.ndarray) -> np.ndarray:
         """M @ phi for phi of shape (n,) or (n, m)."""
@@ -287,6 +318,20 @@ def _components(n: int, pairs: Sequence[tuple[int, int]]) -> list[int]:
         if ra != rb:
             parent[max(ra, rb)] = min(ra, rb)
     return [find(i) for i in range(n + 1)]
+
+
+def _components_sparse(n: int, pairs: Sequence[tuple[int, int]]) -> list[int]:
+    """As :func:`_components`, by scipy's connected components (large networks)."""
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import connected_components
+
+    ij = np.asarray(pairs, dtype=np.intp)
+    graph = sp.csr_matrix((np.ones(len(ij)), (ij[:, 0], ij[:, 1])), shape=(n + 1, n + 1))
+    _, labels = connected_components(graph, directed=False)
+    # the same root convention as _components: the smallest node of each component
+    first = np.full(labels.max() + 1, n + 1)
+    np.minimum.at(first, labels, np.arange(n + 1))
+    return first[labels].tolist()
 
 
 def network_system(
@@ -338,20 +383,26 @@ def network_system(
     spring_section = "shafts" if units is TORSIONAL else "springs"
     if GROUND in index:
         raise ModelError(f"'{GROUND}' is reserved for the fixed support", f"{section}.{GROUND}")
-    for d, m in masses.items():
-        _check_value(m, f"{section}.{d}", "mass" if units is not TORSIONAL else "inertia")
-    pairs: list[tuple[int, int]] = []
-    for s in springs:
-        key = f"{spring_section}.{s.name}"
-        _check_value(s.k, f"{key}.k", "stiffness")
-        a, b = s.bodies
-        for body in (a, b):
-            if body != GROUND and body not in index:
-                raise ModelError(f"unknown body '{body}' (valid: {_valid([GROUND, *dofs])})",
-                                 f"{key}.between")
-        if a == b:
-            raise ModelError(f"a spring cannot join '{a}' to itself", f"{key}.between")
-        pairs.append((index.get(a, len(dofs)), index.get(b, len(dofs))))
+    what = "mass" if units is not TORSIONAL else "inertia"
+    mass_array = np.array([float(m) for m in masses.values()])
+    for i in np.flatnonzero(~(np.isfinite(mass_array) & (mass_array > 0)))[:1]:
+        _check_value(masses[dofs[i]], f"{section}.{dofs[i]}", what)  # raises, naming the first
+    k_array = np.array([float(s.k) for s in springs])
+    for i in np.flatnonzero(~(np.isfinite(k_array) & (k_array > 0)))[:1]:
+        _check_value(springs[i].k, f"{spring_section}.{springs[i].name}.k", "stiffness")
+    with_ground = {**index, GROUND: len(dofs)}
+    try:
+        pairs = [(with_ground[s.bodies[0]], with_ground[s.bodies[1]]) for s in springs]
+    except KeyError:
+        pairs = []
+        for s in springs:
+            for body in s.bodies:
+                if body not in with_ground:
+                    raise ModelError(f"unknown body '{body}' (valid: {_valid([GROUND, *dofs])})",
+                                     f"{spring_section}.{s.name}.between") from None
+    for i in np.flatnonzero(np.array([a == b for a, b in pairs], dtype=bool))[:1]:
+        raise ModelError(f"a spring cannot join '{springs[i].bodies[0]}' to itself",
+                         f"{spring_section}.{springs[i].name}.between")
     n = len(dofs)
     attached = np.zeros(n + 1, dtype=bool)
     if pairs:
@@ -375,7 +426,7 @@ def network_system(
 
     mass_values = [masses[d] for d in dofs]
     nodes = np.asarray(pairs, dtype=np.intp).reshape(-1, 2)
-    spring_k = np.array([float(s.k) for s in springs])
+    spring_k = k_array
 
     exact_m = exact_k = None
     if n <= EXACT_MAX_DOF and _exact([*mass_values, *(s.k for s in springs)]) and _exact(
@@ -395,7 +446,7 @@ def network_system(
             kk[b][a] -= ks
         exact_k = tuple(tuple(row[:n]) for row in kk[:n])
 
-    roots = _components(n, pairs)
+    roots = _components(n, pairs) if len(pairs) < 2000 else _components_sparse(n, pairs)
     free_roots = sorted({r for r in roots[:n] if r != roots[n]})
     rigid = np.zeros((n, len(free_roots)))
     for col, r in enumerate(free_roots):
@@ -408,7 +459,7 @@ def network_system(
         reference_mass=float(reference_mass),
         reference_stiffness=float(reference_stiffness),
         reference_source=source,
-        mass_diagonal=np.array([float(m) for m in mass_values]),
+        mass_diagonal=mass_array,
         spring_nodes=nodes,
         spring_k=spring_k,
         rigid_body_shapes=rigid,
