@@ -72,9 +72,11 @@ def main() -> list[tuple[str, float, str, float, str]]:
     rows.append(("vib modes core, 2000-mass chain (dense, best of 3)", t_ours,
                  "scipy.linalg.eigh(K, M) alone", t_scipy, "s"))
 
-    code = ("import time, numpy as np\nfrom benchmarks_large import chain, fixed_free\n"
-            "from vibcli import modal_analysis\n"
-            "t0 = time.perf_counter(); s = chain(100000); r = modal_analysis(s, count=10)\n"
+    code = ("import time, numpy as np\nfrom benchmarks_large import fixed_free\n"
+            "from vibcli import modal_analysis, system_from_text\n"
+            "t0 = time.perf_counter()\n"
+            "s = system_from_text('chain: {n: 100000, m: 1.0, k: 1.0, ends: fixed-free}')\n"
+            "r = modal_analysis(s, count=10)\n"
             "print(time.perf_counter() - t0)\n"
             "print(np.abs(r.omega_n / fixed_free(100000, 10) - 1).max())")
     here = os.path.dirname(os.path.abspath(__file__))
@@ -83,7 +85,7 @@ def main() -> list[tuple[str, float, str, float, str]]:
     rss, out = peak_rss_mb(code)
     seconds, error = (float(v) for v in out.splitlines())
     base_rss, _ = peak_rss_mb("import numpy, scipy.sparse.linalg")
-    rows.append(("100,000-mass chain, lowest 10 modes (build+solve)", seconds, "limit", 3.0, "s"))
+    rows.append(("100,000-mass chain form, lowest 10 (load+solve)", seconds, "limit", 3.0, "s"))
     rows.append(("  its peak memory", rss, "python + numpy + scipy.sparse", base_rss, "M"))
     rows.append(("  max relative error vs closed form", error, "limit", 1e-8, " "))
 
@@ -98,7 +100,7 @@ def main() -> list[tuple[str, float, str, float, str]]:
 
         t_load = best(lambda: load_system(path), 1)
         rows.append(("load a 100,000-mass YAML file (explicit)", t_load, "limit", 3.0, "s"))
-        rows.append(("  vib modes FILE --count 10, whole command", whole, "limit", 6.0, "s"))
+        rows.append(("  vib modes FILE --count 10, whole command", whole, "3 s load + 3 s modes", 6.0, "s"))
     return rows
 
 

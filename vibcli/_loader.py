@@ -441,29 +441,37 @@ def _harmonic(spec: dict, path: tuple[Any, ...]) -> tuple[float, float, float]:
     return _number(spec["amplitude"], (*path, "amplitude")), omega, phase
 
 
+def _entries(doc: dict, section: str, allowed: tuple[str, ...], required: tuple[str, ...],
+             shape: str):
+    """Yield (name, spec, path) of a ``section: {name: {...}}`` block, keys checked."""
+    raw = doc.get(section)
+    if raw is None:
+        return
+    if not isinstance(raw, dict):
+        raise _Err((section,), f"must map names to {shape}, got {_type_name(raw)}")
+    what = section.rstrip("s")
+    for key, spec in raw.items():
+        path = (section, key)
+        name = _name(key, path, what)
+        spec = _check_keys(spec, path, allowed, f"{what} '{name}'")
+        for needed in required:
+            if needed not in spec:
+                raise _Err(path, f"{what} '{name}' needs '{needed}'")
+        yield name, spec, path
+
+
 def _excitation(doc: dict, system: System) -> System:
     """Add the file's dampers, damping, damping_matrix, forces and base motion."""
     from ._excitation import BaseMotion, Damper, DampingSpec, Force, with_damping_and_forcing
 
     dampers = []
-    if doc.get("dampers") is not None:
-        raw = doc["dampers"]
-        if not isinstance(raw, dict):
-            raise _Err(("dampers",), f"must map names to {{between: [body, body], c: value}}, got "
-                       f"{_type_name(raw)}")
-        for key, spec in raw.items():
-            path = ("dampers", key)
-            dname = _name(key, path, "damper")
-            spec = _check_keys(spec, path, DAMPER_KEYS, f"damper '{dname}'")
-            for required in DAMPER_KEYS:
-                if required not in spec:
-                    raise _Err(path, f"damper '{dname}' needs '{required}'")
-            between = spec["between"]
-            if not (isinstance(between, list) and len(between) == 2
-                    and all(isinstance(b, str) for b in between)):
-                raise _Err((*path, "between"), f"must name two bodies, got {_type_name(between)}")
-            c = _number(spec["c"], (*path, "c"))
-            dampers.append(Damper(dname, (between[0], between[1]), c))
+    for dname, spec, path in _entries(doc, "dampers", DAMPER_KEYS, ("between", "c"),
+                                      "{between: [body, body], c: value}"):
+        between = spec["between"]
+        if not (isinstance(between, list) and len(between) == 2
+                and all(isinstance(b, str) for b in between)):
+            raise _Err((*path, "between"), f"must name two bodies, got {_type_name(between)}")
+        dampers.append(Damper(dname, (between[0], between[1]), _number(spec["c"], (*path, "c"))))
     damping = None
     if "damping" in doc:
         block = _check_keys(doc["damping"], ("damping",), DAMPING_KEYS, "damping")
@@ -490,21 +498,12 @@ def _excitation(doc: dict, system: System) -> System:
         damping_matrix = [[_number(v, ("damping_matrix", i, j)) for j, v in enumerate(r)]
                           for i, r in enumerate(rows)]
     forces = []
-    if doc.get("forces") is not None:
-        raw = doc["forces"]
-        if not isinstance(raw, dict):
-            raise _Err(("forces",), f"must map names to {{on: body, amplitude: F, frequency_hz: f}}, "
-                       f"got {_type_name(raw)}")
-        for key, spec in raw.items():
-            path = ("forces", key)
-            fname = _name(key, path, "force")
-            spec = _check_keys(spec, path, FORCE_KEYS, f"force '{fname}'")
-            if "on" not in spec:
-                raise _Err(path, f"force '{fname}' needs 'on'")
-            if not isinstance(spec["on"], str):
-                raise _Err((*path, "on"), f"must be a body name, got {_type_name(spec['on'])}")
-            amplitude, omega, phase = _harmonic(spec, path)
-            forces.append(Force(fname, spec["on"], amplitude, omega, phase))
+    for fname, spec, path in _entries(doc, "forces", FORCE_KEYS, ("on",),
+                                      "{on: body, amplitude: F, frequency_hz: f}"):
+        if not isinstance(spec["on"], str):
+            raise _Err((*path, "on"), f"must be a body name, got {_type_name(spec['on'])}")
+        amplitude, omega, phase = _harmonic(spec, path)
+        forces.append(Force(fname, spec["on"], amplitude, omega, phase))
     base = None
     if doc.get("base") is not None:
         spec = _check_keys(doc["base"], ("base",), BASE_KEYS, "base")

@@ -303,6 +303,32 @@ def _check_reference(reference_mass: Number, reference_stiffness: Number) -> Non
     _check_value(reference_stiffness, "reference.k", "reference stiffness")
 
 
+ExactMatrix = tuple[tuple[Fraction, ...], ...]
+
+
+def _exact_network(masses: Sequence[Number], stiffnesses: Sequence[Number],
+                   pairs: Sequence[Sequence[int]], reference_mass: Number, reference_stiffness: Number,
+                   ) -> tuple[ExactMatrix | None, ExactMatrix | None]:
+    """M/m and K/k in Fractions for a small network whose every value is exact, else (None, None).
+
+    ``pairs`` are the springs' end indices, ``len(masses)`` standing for ground.
+    """
+    n = len(masses)
+    if n > EXACT_MAX_DOF or not _exact([*masses, *stiffnesses, reference_mass, reference_stiffness]):
+        return None, None
+    m_ref, k_ref = Fraction(reference_mass), Fraction(reference_stiffness)
+    zero = Fraction(0)
+    exact_m = tuple(tuple(masses[r] / m_ref if r == c else zero for c in range(n)) for r in range(n))
+    kk = [[zero] * (n + 1) for _ in range(n + 1)]
+    for k, (a, b) in zip(stiffnesses, pairs):
+        ks = k / k_ref
+        kk[a][a] += ks
+        kk[b][b] += ks
+        kk[a][b] -= ks
+        kk[b][a] -= ks
+    return exact_m, tuple(tuple(row[:n]) for row in kk[:n])
+
+
 def _components(n: int, pairs: Sequence[tuple[int, int]]) -> list[int]:
     """Union-find roots of n nodes plus ground (index n)."""
     parent = list(range(n + 1))
@@ -428,23 +454,8 @@ def network_system(
     nodes = np.asarray(pairs, dtype=np.intp).reshape(-1, 2)
     spring_k = k_array
 
-    exact_m = exact_k = None
-    if n <= EXACT_MAX_DOF and _exact([*mass_values, *(s.k for s in springs)]) and _exact(
-        [reference_mass, reference_stiffness]
-    ):
-        m_ref, k_ref = Fraction(reference_mass), Fraction(reference_stiffness)
-        zero = Fraction(0)
-        exact_m = tuple(
-            tuple(mass_values[r] / m_ref if r == c else zero for c in range(n)) for r in range(n)
-        )
-        kk = [[zero] * (n + 1) for _ in range(n + 1)]
-        for s, (a, b) in zip(springs, pairs):
-            ks = s.k / k_ref
-            kk[a][a] += ks
-            kk[b][b] += ks
-            kk[a][b] -= ks
-            kk[b][a] -= ks
-        exact_k = tuple(tuple(row[:n]) for row in kk[:n])
+    exact_m, exact_k = _exact_network(mass_values, [s.k for s in springs], pairs,
+                                      reference_mass, reference_stiffness)
 
     roots = _components(n, pairs) if len(pairs) < 2000 else _components_sparse(n, pairs)
     free_roots = sorted({r for r in roots[:n] if r != roots[n]})
@@ -652,19 +663,8 @@ def chain_system(
         reference_mass, reference_stiffness = mass, stiffness
         reference_source = "chain mass and spring"
     _check_reference(reference_mass, reference_stiffness)
-    exact_m = exact_k = None
-    if n <= EXACT_MAX_DOF and _exact([mass, stiffness, reference_mass, reference_stiffness]):
-        m_ratio = Fraction(mass) / Fraction(reference_mass)
-        k_ratio = Fraction(stiffness) / Fraction(reference_stiffness)
-        zero = Fraction(0)
-        exact_m = tuple(tuple(m_ratio if r == c else zero for c in range(n)) for r in range(n))
-        kk = [[zero] * (n + 1) for _ in range(n + 1)]
-        for a, b in nodes.tolist():
-            kk[a][a] += k_ratio
-            kk[b][b] += k_ratio
-            kk[a][b] -= k_ratio
-            kk[b][a] -= k_ratio
-        exact_k = tuple(tuple(row[:n]) for row in kk[:n])
+    exact_m, exact_k = _exact_network([mass] * n, [stiffness] * len(nodes), nodes.tolist(),
+                                      reference_mass, reference_stiffness)
     return System(
         name=name,
         units=units,
