@@ -40,7 +40,7 @@ def median_wall_time(commands: dict[str, list[str]], runs: int = 10) -> dict[str
 
 def print_table(rows: list[tuple[str, float, str, float, str]]) -> None:
     """Rows of (what, figure, baseline name, baseline figure, unit); prints figure/baseline."""
-    print(f"{'benchmark':<44} {'figure':>10} {'baseline':<32} {'baseline':>10} {'ratio':>7}")
+    print(f"{'benchmark':<52} {'figure':>10} {'baseline':<36} {'baseline':>10} {'ratio':>7}")
     for what, fig, base_name, base, unit in rows:
-        print(f"{what:<44} {fig:>9.4g}{unit:<1} {base_name:<32} {base:>9.4g}{unit:<1} "
+        print(f"{what:<52} {fig:>9.4g}{unit:<1} {base_name:<36} {base:>9.4g}{unit:<1} "
               f"{fig / base:>7.2f}")

@@ -195,3 +195,37 @@ def test_progress_bar_goes_to_a_terminal_stderr_only(run, monkeypatch):
     assert r.exit_code == 0 and shown == [(300000, True)]
     assert len(r.stdout.splitlines()) == 300001  # the CSV is whole; the bar never enters it
     assert "\x1b" not in r.stdout
+
+
+def test_ctrl_c_exits_130_with_one_line_and_no_partial_file(tmp_path):
+    import os
+    import signal
+    import time
+
+    out = tmp_path / "long.csv"
+    env = dict(os.environ, PYTHONUNBUFFERED="1")
+    proc = subprocess.Popen([sys.executable, "-m", "vibcli", "response", "--samples", "200000000",
+                             "--t-end", "1e6", "-o", str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    deadline = time.monotonic() + 60
+    while not any(p.name.startswith(".long.csv.") for p in tmp_path.iterdir()):
+        assert time.monotonic() < deadline and proc.poll() is None, "the run never started writing"
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGINT)
+    stdout, stderr = proc.communicate(timeout=60)
+    assert proc.returncode == 130
+    assert stderr == "Interrupted.\n" and stdout == ""
+    assert list(tmp_path.iterdir()) == []  # neither the target nor the temporary file
+
+
+def test_spectrum_progress_bar_on_a_terminal_only(run, monkeypatch):
+    import vibcli.cli as cli
+
+    shown = []
+    real = cli._progress
+    monkeypatch.setattr(cli, "_progress",
+                        lambda total, enabled: shown.append(enabled) or real(total, enabled))
+    monkeypatch.setattr(cli, "_stderr_is_terminal", lambda: True)
+    assert run("spectrum", "--samples", "250000").exit_code == 0
+    assert run("spectrum", "--samples", "250000", "--quiet").exit_code == 0
+    assert shown == [True, False]

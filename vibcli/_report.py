@@ -342,10 +342,16 @@ def check_report(system: System, *, source: str = "") -> Report:
     JSON keys: ``name``, ``source``, ``kind``, ``units``, ``dofs``, ``omega0_rad_s``,
     ``omega0_source``, ``reference``, ``springs`` (count, or null for the matrix
     form), ``rigid_body_modes``, ``initial_displacement``, ``initial_velocity``
-    (as given in the file), ``mass_matrix`` and ``stiffness_matrix`` (up to 200 DOF),
+    (as given in the file), ``mass_matrix``, ``stiffness_matrix`` and ``damping_matrix``
+    (up to 200 DOF; the last null when undamped), ``forces``, ``base``,
     ``warnings``.  CSV: one row per DOF: ``dof,mass,stiffness_diagonal``.
     """
     rigid = 0 if system.rigid_body_shapes is None else system.rigid_body_shapes.shape[1]
+    damping = None
+    if system.is_damped and system.n <= _CHECK_MATRIX_MAX:
+        from ._excitation import damping_matrix
+
+        damping = damping_matrix(system)
     warnings = []
     if rigid:
         warnings.append(f"{rigid} rigid-body mode{'s' if rigid > 1 else ''}: the system is not "
@@ -367,6 +373,12 @@ def check_report(system: System, *, source: str = "") -> Report:
         "initial_velocity": dict(system.initial_velocity),
         "mass_matrix": _matrix_data(system.mass_matrix) if small else None,
         "stiffness_matrix": _matrix_data(system.stiffness_matrix) if small else None,
+        "damping_matrix": _matrix_data(damping) if small and damping is not None else None,
+        "forces": [{"name": f.name, "on": f.dof, "amplitude": f.amplitude, "omega_rad_s": f.omega,
+                    "phase_rad": f.phase} for f in system.forces],
+        "base": None if system.base is None else {"amplitude": system.base.amplitude,
+                                                  "omega_rad_s": system.base.omega,
+                                                  "phase_rad": system.base.phase},
         "warnings": warnings,
     }
     mass = system.mass_diagonal if system.mass_diagonal is not None else np.diag(system.mass_matrix)

@@ -175,8 +175,23 @@ def render_check(console: Any, system: Any, data: dict) -> None:
         render_matrix(console, f"Mass matrix M ({u.mass})", system.mass_matrix, system.dofs)
         render_matrix(console, f"Stiffness matrix K ({u.stiffness})", system.stiffness_matrix,
                       system.dofs)
+        if data["damping_matrix"] is not None:
+            import numpy as np
+
+            unit = "N·m·s/rad" if u.kind == "torsional" else ("SI" if u.kind == "matrix" else "N·s/m")
+            render_matrix(console, f"Damping matrix C ({unit})", np.array(data["damping_matrix"]),
+                          system.dofs)
     else:
         console.print(f"Matrices not printed for {system.n} > 200 DOF.", highlight=False)
+    for f in data["forces"]:
+        console.print(f"Force {f['name']}: {format_number(f['amplitude'])}·sin("
+                      f"{format_number(f['omega_rad_s'])}t + {format_number(f['phase_rad'])}) on {f['on']}",
+                      highlight=False)
+    if data["base"] is not None:
+        b = data["base"]
+        console.print(f"Base motion: {format_number(b['amplitude'])} {u.coordinate}·sin("
+                      f"{format_number(b['omega_rad_s'])}t + {format_number(b['phase_rad'])})",
+                      highlight=False)
     console.print("OK: the system is valid." + (" (see the warnings)" if data["warnings"] else ""),
                   highlight=False)
 

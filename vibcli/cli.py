@@ -28,6 +28,9 @@ class _VibGroup(click.Group):
     def invoke(self, ctx: click.Context) -> Any:
         try:
             return super().invoke(ctx)
+        except KeyboardInterrupt:  # here, before click's own handler prints a blank line
+            click.echo("Interrupted.", err=True)
+            raise click.exceptions.Exit(130) from None
         except VibError as e:
             message = str(e)
             source = ctx.meta.get("vib.source")
@@ -497,9 +500,11 @@ def _write_samples(prep: _Prepared, velocity: bool, acceleration: bool, output: 
               help="Write the spectrum CSV to FILE (atomically); stdout gets the peaks.")
 @digits_option
 @plot_option
+@click.option("-q", "--quiet", is_flag=True, help="No progress bar, even on a terminal.")
 def spectrum(system: str | None, displacements: tuple[str, ...], velocities: tuple[str, ...],
              t_end: float | None, dt: float | None, samples: int | None, window: str, pad: int,
-             min_height: float, fmt: str, output: str | None, digits: int, plot: str | None) -> None:
+             min_height: float, fmt: str, output: str | None, digits: int, plot: str | None,
+             quiet: bool) -> None:
     """One-sided FFT amplitude spectrum of the free response, and its peaks.
 
     The spectrum is scaled so a sinusoid of amplitude A shows a peak of height A. Each
@@ -527,10 +532,21 @@ def spectrum(system: str | None, displacements: tuple[str, ...], velocities: tup
                                  f"at most {_MAX_SPECTRUM_SAMPLES:.0e}", param_hint="'--t-end'/'--dt'")
     import numpy as np
 
-    with np.errstate(all="ignore"):
-        response = prep.evaluate(prep.grid.times(), derivatives=0)
-    _require_finite(response.displacement)
-    spec = amplitude_spectrum(response.displacement, prep.grid.dt, window, pad)
+    bar = _progress(prep.grid.samples,
+                    not quiet and prep.grid.samples >= _LONG_RUN and _stderr_is_terminal())
+    try:
+        with np.errstate(all="ignore"):
+            parts = []
+            for t in prep.grid.blocks():
+                parts.append(prep.evaluate(t, derivatives=0).displacement)
+                if bar is not None:
+                    bar[0].advance(bar[1], len(t))
+    finally:
+        if bar is not None:
+            bar[0].stop()
+    displacement = np.vstack(parts)
+    _require_finite(displacement)
+    spec = amplitude_spectrum(displacement, prep.grid.dt, window, pad)
     dofs = prep.model.dofs
     header = ["f_hz", "omega_rad_s", *dofs]
 
