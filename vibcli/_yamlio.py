@@ -244,6 +244,8 @@ def parse_yaml(text: str, source: str, fast: bool = True) -> Document:
         notes = [f"column {mark.column + 1}"] if mark is not None else []
         context = e.context or ""
         rows = text.splitlines()
+        if "maximum nesting depth" in what and mark is not None:  # libyaml ≥ 0.2.5's own limit
+            raise InputError(f"{source}:{mark.line + 1}: nested deeper than {_MAX_DEPTH} levels") from None
         if mark is not None and mark.line < len(rows) and "\t" in rows[mark.line][: mark.column + 1]:
             what = "tab character; YAML indents with spaces"
         elif what.startswith("but found another document"):
