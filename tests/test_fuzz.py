@@ -268,11 +268,7 @@ def test_regression_exact_polynomial_coefficient_beyond_float_range():
     assert result.exit_code == 0 and len(json.loads(result.stdout)["modes"]) == 2
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "_modal._checks: the accuracy estimate overflows ((k_norm + omega_sq * m_norm) ~ 1e308) for two masses "
-    "1e-200 and 1.8e108 kg on one spring: numpy RuntimeWarnings and a false 'ω² is uncertain to about "
-    "1e+00' warning for an exact 2-DOF answer"))
-def test_known_bug_overflow_warnings_in_the_accuracy_estimate():
+def test_regression_overflow_warnings_in_the_accuracy_estimate():
     text = ("masses: {car1: 1.0e-200, car2: 1.797693134862316e+108}\n"
             "springs: {coupling: {between: [car1, car2], k: 6.0e5}}\n")
     with warnings.catch_warnings(record=True) as caught:

@@ -208,11 +208,19 @@ def normalize_shapes(
     return phi / scale + 0.0, ref, fallback  # + 0.0 turns -0.0 into 0.0
 
 
+def _scaled_norm(y: np.ndarray) -> np.ndarray:
+    """Euclidean norm of each column without overflow or underflow of the squares."""
+    peak = np.abs(y).max(axis=0)
+    safe = np.where(peak > 0, peak, 1.0)
+    return peak * np.sqrt(np.einsum("ij,ij->j", y / safe, y / safe))
+
+
 def _inverse_mass_norm(system: System, r: np.ndarray) -> np.ndarray:
     """‖rⱼ‖ in the M⁻¹-norm, √(rⱼᵀM⁻¹rⱼ), per column."""
     if system.mass_diagonal is not None:
-        return np.sqrt(np.einsum("ij,ij->j", r, r / system.mass_diagonal[:, None]))
-    return np.sqrt(np.abs(np.einsum("ij,ij->j", r, np.linalg.solve(system.dense_mass, r))))
+        return _scaled_norm(r / np.sqrt(system.mass_diagonal)[:, None])
+    L = np.linalg.cholesky(system.dense_mass)
+    return _scaled_norm(np.linalg.solve(L, r))
 
 
 def _checks(system: System, omega_sq: np.ndarray, phi: np.ndarray, k_phi: np.ndarray,
@@ -238,7 +246,6 @@ def _checks(system: System, omega_sq: np.ndarray, phi: np.ndarray, k_phi: np.nda
     denom = (k_norm + omega_sq * m_norm) * abs_unit.max(axis=0)
     residuals = np.abs(r).max(axis=0) / np.where(denom > 0, denom, 1.0)
     m_abs = abs_m(abs_unit)
-    scale = system.stiffness_rounding_scale(unit) + m_abs * omega_sq
     cancel_m = np.einsum("ij,ij->j", abs_unit, m_abs)  # φᵀMφ = 1 for unit
     residual = _inverse_mass_norm(system, r)
     # |Δω²| ≤ ‖r‖ always, and ≤ ‖r‖²/gap for a Rayleigh quotient (Kato–Temple), the gap
@@ -251,12 +258,14 @@ def _checks(system: System, omega_sq: np.ndarray, phi: np.ndarray, k_phi: np.nda
         gap[1:] = np.minimum(gap[1:], d)
     if len(omega_sq) < system.n:
         gap[-1] = 0.0
+    # Relative terms, each divided by ω² analytically so that extreme scales do not overflow:
+    # ‖S + ω²|M||φ|‖/ω² ≤ ‖S‖/ω² + ‖|M||φ|‖.
     with np.errstate(divide="ignore", invalid="ignore"):
-        quadratic = np.where(gap > 0, residual**2 / (0.5 * gap), np.inf)
-    error = (np.minimum(residual, quadratic) + _ROUNDING * _inverse_mass_norm(system, scale)
-             + _ROUNDING * cancel_m * omega_sq)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        accuracy = np.where(omega_sq > 0, error / omega_sq, np.where(error > 0, np.inf, 0.0))
+        shrink = np.where(gap > 0, np.minimum(1.0, residual / (0.5 * gap)), 1.0)
+        rounding = _inverse_mass_norm(system, system.stiffness_rounding_scale(unit))
+        error = (residual * shrink + _ROUNDING * rounding) / omega_sq \
+            + _ROUNDING * (_inverse_mass_norm(system, m_abs) + cancel_m)
+        accuracy = np.where(omega_sq > 0, error, np.where(residual + rounding > 0, np.inf, 0.0))
     return residuals, accuracy
 
 

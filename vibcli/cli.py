@@ -218,6 +218,23 @@ def _check_output(output: str | None, system: str | None) -> None:
         raise click.BadParameter(problem, param_hint="'-o'")
 
 
+class _numerics:
+    """Turn a numerical failure of a solver (NaN/inf inputs, no convergence) into one VibError."""
+
+    def __enter__(self) -> None:
+        return None
+
+    def __exit__(self, kind: Any, error: Any, tb: Any) -> bool:
+        import numpy as np
+
+        if kind is not None and not issubclass(kind, VibError) and \
+                issubclass(kind, (ValueError, ArithmeticError, np.linalg.LinAlgError)):
+            raise VibError("the damped or forced problem cannot be solved in double precision "
+                           f"({str(error).splitlines()[0] if str(error) else kind.__name__}); "
+                           "rescale the masses, stiffnesses or damping") from error
+        return False
+
+
 def _source(system: str | None) -> str:
     """How the system file is named in output and errors (remembered for the error handler)."""
     source = "built-in default" if system is None else ("<stdin>" if system == "-" else system)
@@ -248,8 +265,23 @@ class _Prepared:
                                          self.model.initial_velocity, x, v)
         model = self.model
         self.solution = self.dynamic = None
-        forcing: tuple[float, ...] = ()
         if model.is_damped or model.is_forced:
+            self._dynamic(model)
+        else:
+            self.solution = free_vibration(self.modal, self.x0, self.v0)
+        self.grid = time_grid(self.modal, t_end, dt, samples, self._forcing)
+        default_grid = samples is None and (t_end is None or dt is None)
+        if self.grid.samples > _MAX_DEFAULT_SAMPLES and default_grid:
+            raise click.UsageError(
+                f"{_source(system)}: the default time grid (20 periods of the slowest mode, "
+                f"20 samples per period of the fastest) needs {self.grid.samples:.3g} samples: "
+                "give --t-end with --dt, or --samples")
+
+    _forcing: tuple[float, ...] = ()
+
+    def _dynamic(self, model: Any) -> None:
+        """The exact damped and/or forced solution (instead of the undamped one)."""
+        with _numerics():
             import numpy as np
 
             from ._excitation import damping_matrix, force_phasors
@@ -261,21 +293,12 @@ class _Prepared:
                 from ._forced import harmonic_response
 
                 loads = force_phasors(model)
-                forcing = tuple(omega for _, omega in loads)
+                self._forcing = tuple(omega for _, omega in loads)
                 self.dynamic = harmonic_response(M, C, K, loads, x0=self.x0, v0=self.v0)
             else:
                 from ._damped import damped_free_response
 
                 self.dynamic = damped_free_response(M, C, K, self.x0, self.v0)
-        else:
-            self.solution = free_vibration(self.modal, self.x0, self.v0)
-        self.grid = time_grid(self.modal, t_end, dt, samples, forcing)
-        default_grid = samples is None and (t_end is None or dt is None)
-        if self.grid.samples > _MAX_DEFAULT_SAMPLES and default_grid:
-            raise click.UsageError(
-                f"{_source(system)}: the default time grid (20 periods of the slowest mode, "
-                f"20 samples per period of the fastest) needs {self.grid.samples:.3g} samples: "
-                "give --t-end with --dt, or --samples")
 
     def evaluate(self, t, derivatives: int = 2):
         """The response at times t: exact undamped modal superposition, or the damped/forced one."""
@@ -373,7 +396,8 @@ def modes(system: str | None, fmt: str, normalize: str, matrices: bool, count: i
         from ._damped import damped_modes
         from ._excitation import damping_matrix
 
-        damped = damped_modes(model.mass_matrix, damping_matrix(model), model.stiffness_matrix)
+        with _numerics():
+            damped = damped_modes(model.mass_matrix, damping_matrix(model), model.stiffness_matrix)
     emit(modes_report(result, matrices=matrices, source=_source(system), digits=digits,
                       damped=damped), fmt)
     if plot:
@@ -708,9 +732,11 @@ def frf(system: str | None, input_dof: str | None, output_dof: str | None, base:
             raise click.BadParameter("base motion needs the network form (springs to ground)",
                                      param_hint="'--base'")
         k_g, c_g = ground_connections(model)
-        H = transmissibility(M, C, K, k_g, c_g, omega)
+        with _numerics():
+            H = transmissibility(M, C, K, k_g, c_g, omega)
     else:
-        H = receptance(M, C, K, omega, i_in)
+        with _numerics():
+            H = receptance(M, C, K, omega, i_in)
     header = ["f_hz", "omega_rad_s"]
     columns = [f, omega]
     for i in shown_dofs:
