@@ -7,7 +7,7 @@ The numerical core (model, modal analysis) knows nothing of the command line;
 from ._errors import InputError, ModelError, VibError
 from ._loader import load_system, system_from_text
 from ._modal import ModalResult, modal_analysis, normalize_shapes
-from ._model import Spring, System, default_system, matrix_system, network_system
+from ._model import Spring, System, chain_system, default_system, matrix_system, network_system
 
 __version__ = "0.1.0"
 
@@ -20,6 +20,7 @@ __all__ = [
     "System",
     "network_system",
     "matrix_system",
+    "chain_system",
     "default_system",
     "load_system",
     "system_from_text",

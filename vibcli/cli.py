@@ -430,7 +430,7 @@ def response(system: str | None, displacements: tuple[str, ...], velocities: tup
              t_end: float | None, dt: float | None, samples: int | None, velocity: bool,
              acceleration: bool, solution: bool, fmt: str | None, output: str | None,
              digits: int, plot: str | None, quiet: bool) -> None:
-    """Exact free vibration from initial conditions, by modal superposition.
+    """Exact time response: modal superposition, or the damped/forced closed form.
 
     Writes CSV: a header, then one row per sample: t (s), one displacement column per DOF
     in file order, then v_<dof> and a_<dof> columns if asked. Every value is the shortest
@@ -529,7 +529,7 @@ def spectrum(system: str | None, displacements: tuple[str, ...], velocities: tup
              t_end: float | None, dt: float | None, samples: int | None, window: str, pad: int,
              min_height: float, fmt: str, output: str | None, digits: int, plot: str | None,
              quiet: bool) -> None:
-    """One-sided FFT amplitude spectrum of the free response, and its peaks.
+    """One-sided FFT amplitude spectrum of the response, and its peaks.
 
     The spectrum is scaled so a sinusoid of amplitude A shows a peak of height A. Each
     peak is refined between bins and matched to the nearest natural frequency.
