@@ -38,6 +38,16 @@ def median_wall_time(commands: dict[str, list[str]], runs: int = 10) -> dict[str
     return {name: statistics.median(t) for name, t in times.items()}
 
 
+def best_of(fn, runs: int = 3) -> float:
+    """The shortest wall time (s) of ``runs`` calls of ``fn`` in this process."""
+    times = []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return min(times)
+
+
 def print_table(rows: list[tuple[str, float, str, float, str]]) -> None:
     """Rows of (what, figure, baseline name, baseline figure, unit); prints figure/baseline."""
     print(f"{'benchmark':<52} {'figure':>10} {'baseline':<36} {'baseline':>10} {'ratio':>7}")

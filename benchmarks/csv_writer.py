@@ -13,23 +13,13 @@ import statistics
 import subprocess
 import sys
 import tempfile
-import time
 
 import numpy as np
-from _timing import print_table, vib_command
+from _timing import best_of, print_table, vib_command
 
 from vibcli import default_system, modal_analysis
 from vibcli._output import write_csv
 from vibcli._response import free_vibration
-
-
-def _best_of(fn, runs: int = 3) -> float:
-    times = []
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
 
 
 def peak_rss_mb(cmd: list[str]) -> float:
@@ -64,7 +54,7 @@ def main(samples: int = 1_000_000, big: int = 10_000_000) -> list[tuple[str, flo
         def theirs() -> None:
             np.savetxt(theirs_path, data, delimiter=",", header="t,m1,m2", comments="")
 
-        t_ours, t_theirs = _best_of(ours), _best_of(theirs)
+        t_ours, t_theirs = best_of(ours), best_of(theirs)
         check = np.loadtxt(ours_path, delimiter=",", skiprows=1)
         assert np.array_equal(check, data), "CSV does not round-trip"
         rows.append((f"write_csv, {samples:.0e} rows x 3 (best of 3)", t_ours,
@@ -73,7 +63,7 @@ def main(samples: int = 1_000_000, big: int = 10_000_000) -> list[tuple[str, flo
         out = os.path.join(tmp, "cmd.csv")
         cmd = [*vib_command(), "response", "--samples", str(samples), "--t-end",
                str(0.05 * (samples - 1)), "-o", out]
-        whole = statistics.median(_best_of(lambda: subprocess.run(cmd, check=True), 1)
+        whole = statistics.median(best_of(lambda: subprocess.run(cmd, check=True), 1)
                                   for _ in range(3))
         rows.append((f"vib response --samples {samples:.0e} -o (median 3)", whole,
                      "numpy.savetxt of the array", t_theirs, "s"))

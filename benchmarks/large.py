@@ -14,7 +14,7 @@ import tempfile
 import time
 
 import numpy as np
-from _timing import print_table, vib_command
+from _timing import best_of, print_table, vib_command
 
 from vibcli import Spring, modal_analysis, network_system
 
@@ -28,15 +28,6 @@ def chain(n: int):
 def fixed_free(n: int, count: int) -> np.ndarray:
     j = np.arange(1, count + 1)
     return 2 * np.sin((2 * j - 1) * np.pi / (2 * (2 * n + 1)))
-
-
-def best(fn, runs: int = 3) -> float:
-    times = []
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
 
 
 def peak_rss_mb(code: str) -> tuple[float, str]:
@@ -67,8 +58,8 @@ def main() -> list[tuple[str, float, str, float, str]]:
     rows = []
     s = chain(2000)
     K, M = s.stiffness_matrix, s.mass_matrix
-    t_scipy = best(lambda: scipy.linalg.eigh(K, M))
-    t_ours = best(lambda: modal_analysis(s))
+    t_scipy = best_of(lambda: scipy.linalg.eigh(K, M))
+    t_ours = best_of(lambda: modal_analysis(s))
     rows.append(("vib modes core, 2000-mass chain (dense, best of 3)", t_ours,
                  "scipy.linalg.eigh(K, M) alone", t_scipy, "s"))
 
@@ -98,7 +89,7 @@ def main() -> list[tuple[str, float, str, float, str]]:
         whole = time.perf_counter() - t0
         from vibcli import load_system
 
-        t_load = best(lambda: load_system(path), 1)
+        t_load = best_of(lambda: load_system(path), 1)
         rows.append(("load a 100,000-mass YAML file (explicit)", t_load, "limit", 3.0, "s"))
         rows.append(("  vib modes FILE --count 10, whole command", whole, "3 s load + 3 s modes", 6.0, "s"))
     return rows

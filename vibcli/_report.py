@@ -119,6 +119,21 @@ def _matrix_data(a: np.ndarray) -> list[list[float]]:
     return [[float(v) for v in row] for row in a]
 
 
+def _system_fields(system: System, source: str) -> dict[str, Any]:
+    """The JSON fields that describe the system itself (shared by modes and check)."""
+    u = system.units
+    return {
+        "name": system.name,
+        "source": source,
+        "kind": u.kind,
+        "units": {"mass": u.mass, "stiffness": u.stiffness, "coordinate": u.coordinate},
+        "dofs": list(system.dofs),
+        "omega0_rad_s": system.omega0,
+        "omega0_source": system.reference_source,
+        "reference": {u.mass_symbol: system.reference_mass, "k": system.reference_stiffness},
+    }
+
+
 def modes_report(result: ModalResult, *, matrices: bool = False, source: str = "",
                  digits: int = 4, damped: Any = None) -> Report:
     """The report of ``vib modes``.
@@ -164,15 +179,7 @@ def modes_report(result: ModalResult, *, matrices: bool = False, source: str = "
             if not damped.proportional:
                 mode["shape_complex"] = [[float(z.real), float(z.imag)] for z in damped.mode_shapes[:, j]]
     data: dict[str, Any] = {
-        "name": s.name,
-        "source": source,
-        "kind": s.units.kind,
-        "units": {"mass": s.units.mass, "stiffness": s.units.stiffness,
-                  "coordinate": s.units.coordinate},
-        "dofs": list(s.dofs),
-        "omega0_rad_s": s.omega0,
-        "omega0_source": s.reference_source,
-        "reference": {s.units.mass_symbol: s.reference_mass, "k": s.reference_stiffness},
+        **_system_fields(s, source),
         "normalization": result.normalization,
         "characteristic_variable": "(omega/omega0)^2",
         "characteristic_polynomial": None if poly is None else [_json_coefficient(c) for c in poly],
@@ -358,15 +365,7 @@ def check_report(system: System, *, source: str = "") -> Report:
                         "fully restrained (ω = 0)")
     small = system.n <= _CHECK_MATRIX_MAX
     data: dict[str, Any] = {
-        "name": system.name,
-        "source": source,
-        "kind": system.units.kind,
-        "units": {"mass": system.units.mass, "stiffness": system.units.stiffness,
-                  "coordinate": system.units.coordinate},
-        "dofs": list(system.dofs),
-        "omega0_rad_s": system.omega0,
-        "omega0_source": system.reference_source,
-        "reference": {system.units.mass_symbol: system.reference_mass, "k": system.reference_stiffness},
+        **_system_fields(system, source),
         "springs": None if system.spring_k is None else int(len(system.spring_k)),
         "rigid_body_modes": rigid,
         "initial_displacement": dict(system.initial_displacement),
