@@ -31,6 +31,7 @@ import json
 import math
 import os
 import warnings
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -219,10 +220,12 @@ def test_vib_modes_json_is_finite_or_one_error_line(text):
                 raise
             COUNTS[f"known bug: {label}"] += 1
             return
-    if any(issubclass(w.category, RuntimeWarning) for w in caught):
-        # numpy's overflow warnings would reach a user's stderr: a bug in the numerics, counted here
-        # (and reproduced by test_known_bug_overflow_warnings_in_the_accuracy_estimate).
-        COUNTS["known bug: numpy RuntimeWarning"] += 1
+    for w in caught:
+        if issubclass(w.category, RuntimeWarning):
+            # numpy's overflow warnings would reach a user's stderr: counted, and where from
+            COUNTS["known bug: numpy RuntimeWarning"] += 1
+            COUNTS[f"warning from {Path(w.filename).name}:{w.lineno}"] += 1
+            break
     if result.exit_code == 0:
         report = json.loads(result.stdout)
         assert report["modes"], report
@@ -281,7 +284,7 @@ def test_regression_overflow_warnings_in_the_accuracy_estimate():
 
 
 def test_zz_report_how_many_examples_ran(capsys):
-    ran = {key: n for key, n in COUNTS.items() if key.startswith(("library", "cli", "known"))}
+    ran = {key: n for key, n in COUNTS.items() if key.startswith(("library", "cli", "known", "warning"))}
     with capsys.disabled():
         print(f"\nfuzz: {MAX_EXAMPLES} examples per property (VIB_FUZZ_EXAMPLES); ran "
               f"{sum(n for k, n in ran.items() if not k.startswith('known bug: numpy'))}: "

@@ -350,11 +350,13 @@ def modal_analysis(system: System, normalization: str = "last", count: int | Non
             f"mode {j + 1}: {system.dofs[-1]} sits at a node; normalized to its largest "
             f"component {system.dofs[ref[j]]} = 1"
         )
-    k_shapes = system.stiffness_times(shapes)
-    m_shapes = system.mass_times(shapes)
+    with np.errstate(all="ignore"):  # extreme scales may overflow; non-finite results are refused later
+        k_shapes = system.stiffness_times(shapes)
+        m_shapes = system.mass_times(shapes)
     if not sparse:
         # Rayleigh quotients: second-order accurate in the shapes' error.
-        rq = np.einsum("ij,ij->j", shapes, k_shapes) / np.einsum("ij,ij->j", shapes, m_shapes)
+        with np.errstate(all="ignore"):
+            rq = np.einsum("ij,ij->j", shapes, k_shapes) / np.einsum("ij,ij->j", shapes, m_shapes)
         elastic = np.arange(m) >= r
         lam = np.where(elastic & ~noise, np.maximum(rq, 0.0), lam)
         order = np.argsort(lam, kind="stable")

@@ -222,11 +222,17 @@ class _numerics:
     """Turn a numerical failure of a solver (NaN/inf inputs, no convergence) into one VibError."""
 
     def __enter__(self) -> None:
+        import numpy as np
+
+        # extreme inputs overflow inside the solvers; the results are checked for finiteness
+        # where they are written, so numpy's warnings must not reach the user's stderr
+        self._state = np.seterr(all="ignore")
         return None
 
     def __exit__(self, kind: Any, error: Any, tb: Any) -> bool:
         import numpy as np
 
+        np.seterr(**self._state)
         if kind is not None and not issubclass(kind, VibError) and \
                 issubclass(kind, (ValueError, ArithmeticError, np.linalg.LinAlgError)):
             raise VibError("the damped or forced problem cannot be solved in double precision "
@@ -304,7 +310,8 @@ class _Prepared:
         """The response at times t: exact undamped modal superposition, or the damped/forced one."""
         if self.dynamic is None:
             return self.solution.evaluate(t, derivatives)
-        return self.dynamic.evaluate(t)
+        with _numerics():
+            return self.dynamic.evaluate(t)
 
 
 def _require_finite(values: Any) -> None:
