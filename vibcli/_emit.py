@@ -5,8 +5,6 @@ rich is imported only in the table branch; warnings always go to stderr.
 
 from __future__ import annotations
 
-import csv
-import json
 import os
 import sys
 from typing import IO
@@ -35,6 +33,8 @@ def emit(report: Report, fmt: str, stream: IO[str] | None = None) -> None:
     for warning in report.warnings:
         print(f"Warning: {warning}", file=sys.stderr)
     if fmt == "json":
+        import json
+
         try:  # built whole before anything is written: never a partial document
             text = json.dumps(report.data, indent=2, ensure_ascii=False, allow_nan=False)
         except ValueError:
@@ -42,6 +42,8 @@ def emit(report: Report, fmt: str, stream: IO[str] | None = None) -> None:
                            "ill-conditioned for double precision") from None
         out.write(text + "\n")
     elif fmt == "csv":
+        import csv
+
         writer = csv.writer(out, lineterminator="\n")
         writer.writerow(report.header)
         writer.writerows(report.rows)

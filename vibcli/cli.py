@@ -382,12 +382,18 @@ def modes(system: str | None, fmt: str, normalize: str, matrices: bool, count: i
       vib modes --plot modes.png
       vib modes system.yaml --format json | jq '.modes[0].omega_rad_s'
     """
-    from ._loader import load_system
     from ._modal import modal_analysis
     from ._report import modes_report
 
     _source(system)
-    model = load_system(system)
+    if system is None:  # the built-in default needs neither the YAML reader nor PyYAML
+        from ._model import default_system
+
+        model = default_system()
+    else:
+        from ._loader import load_system
+
+        model = load_system(system)
     if matrices and model.n > 200:
         raise click.BadParameter(f"prints {model.n}×{model.n} matrices; limited to 200 DOF",
                                  param_hint="'--matrices'")
