@@ -1,7 +1,7 @@
 """Start-up: `vib modes --format csv` on the default system vs `python -c "import numpy"`.
 
 Shell loops call vib hundreds of times, so its whole-process wall time should stay
-close to the cost of importing numpy alone.  Median of N interleaved runs (default 10).
+close to the cost of importing numpy alone.  Median of N interleaved runs (default 15; the issue asks for at least 10).
 
     python benchmarks/startup.py [RUNS]
 """
@@ -13,7 +13,7 @@ import sys
 from _timing import median_wall_time, print_table, vib_command
 
 
-def main(runs: int = 10) -> list[tuple[str, float, str, float, str]]:
+def main(runs: int = 15) -> list[tuple[str, float, str, float, str]]:
     med = median_wall_time({
         "vib": [*vib_command(), "modes", "--format", "csv"],
         "numpy": [sys.executable, "-c", "import numpy"],
@@ -27,4 +27,4 @@ def main(runs: int = 10) -> list[tuple[str, float, str, float, str]]:
 
 
 if __name__ == "__main__":
-    print_table(main(int(sys.argv[1]) if len(sys.argv) > 1 else 10))
+    print_table(main(int(sys.argv[1]) if len(sys.argv) > 1 else 15))

@@ -341,8 +341,16 @@ def _progress(total: int, enabled: bool):
 
 # -- commands ------------------------------------------------------------------------------
 
+def _print_version(ctx: click.Context, param: click.Parameter, value: bool) -> None:
+    # click.version_option looks up translations at import (~3 ms of every start-up)
+    if value and not ctx.resilient_parsing:
+        click.echo(f"vib, version {__version__}")
+        ctx.exit()
+
+
 @click.group(cls=_VibGroup, context_settings=_CONTEXT)
-@click.version_option(__version__, "-V", "--version", prog_name="vib")
+@click.option("-V", "--version", is_flag=True, expose_value=False, is_eager=True,
+              callback=_print_version, help="Show the version and exit.")
 def main() -> None:
     """vib: natural frequencies, mode shapes and responses of spring–mass systems.
 
