@@ -50,7 +50,7 @@ _SPARSE_NETWORK = 256
 Number = float | Fraction
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Units:
     """Unit names of one kind of system."""
 
@@ -66,7 +66,7 @@ TORSIONAL = Units("torsional", "kg·m²", "N·m/rad", "rad", "J")
 MATRIX = Units("matrix", "SI", "SI", "SI", "m")  # units follow the user's coordinates
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Spring:
     """A linear spring between two bodies (a DOF name or ``"ground"``).
 
