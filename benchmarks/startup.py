@@ -1,7 +1,8 @@
 """Start-up: `vib modes --format csv` on the default system vs `python -c "import numpy"`.
 
 Shell loops call vib hundreds of times, so its whole-process wall time should stay
-close to the cost of importing numpy alone.  Median of N interleaved runs (default 15; the issue asks for at least 10).
+close to the cost of importing numpy alone.  Median of N interleaved runs (default 15;
+the target asks for at least 10).
 
     python benchmarks/startup.py [RUNS]
 """
