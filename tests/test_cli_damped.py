@@ -129,3 +129,17 @@ def test_undamped_frf_at_a_resonance_is_a_clear_error(run):
     w1 = (math.sqrt(5) - 1) / 2
     r = run("frf", "--f-min", str(w1 / (2 * math.pi)), "--f-max", "1", "--points", "3")
     assert r.exit_code == 1 and r.stderr.startswith("Error: ") and len(r.stderr.splitlines()) == 1
+
+
+def test_frequency_grid_ends_and_defaults():
+    from vibcli import VibError
+    from vibcli._forced import frequency_grid
+
+    f = frequency_grid(np.array([2.0, 10.0]), 0.1, 3.0, 7, log=True)
+    assert f[0] == 0.1 and f[-1] == 3.0 and len(f) == 7
+    np.testing.assert_allclose(np.diff(np.log(f)), np.log(30) / 6, rtol=1e-12)
+    f = frequency_grid(np.array([0.0, 2.0, 10.0]))  # a rigid mode does not set the lower end
+    assert f[0] == 2.0 / (4 * np.pi) and f[-1] == 20.0 / (2 * np.pi)
+    for args in ((1.0, 1.0), (-1.0, 2.0), (0.0, 2.0, 10, True)):
+        with pytest.raises(VibError):
+            frequency_grid(np.array([1.0]), *args)

@@ -30,6 +30,7 @@ from ._damped import (
 from ._errors import VibError
 
 __all__ = [
+    "frequency_grid",
     "ForcedSolution",
     "harmonic_response",
     "base_forces",
@@ -379,3 +380,34 @@ def frf_extrema(omega: object, magnitude: object) -> tuple[FrfExtrema, FrfExtrem
         zero = m[idx] == 0
         out.append(FrfExtrema(idx, np.where(zero, w[idx], xv), np.where(zero, 0.0, mv)))
     return out[0], out[1]
+
+
+def frequency_grid(omega_n: np.ndarray, f_min: float | None = None, f_max: float | None = None,
+                   points: int = 2000, log: bool = False) -> np.ndarray:
+    """Frequencies in Hz, shape (points,), both ends exactly as given.
+
+    Defaults: from ω₁/(4π) (a quarter of the lowest natural frequency, in Hz) to
+    2·ωₙ/(2π) (twice the highest); 0.01 to 1 Hz for a system with no elastic mode.
+    ``log`` spaces them geometrically (needs f_min > 0).
+
+    Raises
+    ------
+    VibError
+        Non-finite or negative frequencies, f_min ≥ f_max, fewer than 2 points.
+    """
+    elastic = omega_n[omega_n > 0]
+    if f_min is None:
+        f_min = float(elastic.min()) / (4 * math.pi) if elastic.size else 0.01
+    if f_max is None:
+        f_max = 2 * float(omega_n.max()) / (2 * math.pi) if elastic.size else 1.0
+    if not (math.isfinite(f_min) and math.isfinite(f_max)) or f_min < 0 or f_max <= 0:
+        raise VibError(f"frequencies must be positive, got {f_min:g} and {f_max:g} Hz")
+    if f_min >= f_max:
+        raise VibError(f"--f-min ({f_min:g} Hz) must be below --f-max ({f_max:g} Hz)")
+    if log and f_min <= 0:
+        raise VibError("--log needs --f-min > 0")
+    if points < 2:
+        raise VibError(f"--points must be at least 2, got {points}")
+    f = np.geomspace(f_min, f_max, points) if log else np.linspace(f_min, f_max, points)
+    f[0], f[-1] = f_min, f_max  # both ends exactly
+    return f

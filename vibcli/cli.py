@@ -703,7 +703,7 @@ def frf(system: str | None, input_dof: str | None, output_dof: str | None, base:
     import numpy as np
 
     from ._excitation import damping_matrix, ground_connections
-    from ._forced import receptance, transmissibility
+    from ._forced import frequency_grid, receptance, transmissibility
     from ._loader import load_system
     from ._modal import modal_analysis
     from ._output import open_output, write_csv
@@ -728,22 +728,10 @@ def frf(system: str | None, input_dof: str | None, output_dof: str | None, base:
         raise click.UsageError("--base excites the support; --input goes with a force")
     i_in = dof_index(input_dof, "--input")
     shown_dofs = [dof_index(output_dof, "--output")] if output_dof is not None else list(range(len(dofs)))
-    omega_n = modal_analysis(model).omega_n
-    elastic = omega_n[omega_n > 0]
-    if f_min is None:
-        f_min = float(elastic.min()) / (4 * np.pi) if elastic.size else 0.01
-    if f_max is None:
-        f_max = 2 * float(omega_n.max()) / (2 * np.pi) if elastic.size else 1.0
-    if not (np.isfinite(f_min) and np.isfinite(f_max)) or f_min < 0 or f_max <= 0:
-        raise click.BadParameter(f"frequencies must be positive, got {f_min:g} and {f_max:g} Hz",
-                                 param_hint="'--f-min'/'--f-max'")
-    if f_min >= f_max:
-        raise click.BadParameter(f"--f-min ({f_min:g} Hz) must be below --f-max ({f_max:g} Hz)",
-                                 param_hint="'--f-min'")
-    if log_spacing and f_min <= 0:
-        raise click.BadParameter("--log needs --f-min > 0", param_hint="'--f-min'")
-    f = np.geomspace(f_min, f_max, points) if log_spacing else np.linspace(f_min, f_max, points)
-    f[0], f[-1] = f_min, f_max  # both ends exactly
+    try:
+        f = frequency_grid(modal_analysis(model).omega_n, f_min, f_max, points, log_spacing)
+    except VibError as e:  # a bad option value: a usage error
+        raise click.BadParameter(str(e), param_hint="'--f-min'") from None
     omega = 2 * np.pi * f
     M, K = model.mass_matrix, model.stiffness_matrix
     C = damping_matrix(model)
