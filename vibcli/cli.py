@@ -22,8 +22,32 @@ __all__ = ["main"]
 _CONTEXT = {"help_option_names": ["-h", "--help"], "max_content_width": 100}
 
 
-class _VibGroup(click.Group):
+def _show_help(ctx: click.Context, param: click.Parameter, value: bool) -> None:
+    if value and not ctx.resilient_parsing:
+        click.echo(ctx.get_help(), color=ctx.color)
+        ctx.exit()
+
+
+class _PlainHelp:
+    """``-h/--help`` with a fixed English text: click's own looks up a gettext translation
+    (and imports ``locale``) on every run, a few ms of each start-up."""
+
+    def get_help_option(self, ctx: click.Context) -> click.Option | None:
+        names = self.get_help_option_names(ctx)  # type: ignore[attr-defined]
+        if not names or not self.add_help_option:  # type: ignore[attr-defined]
+            return None
+        return click.Option(names, is_flag=True, is_eager=True, expose_value=False,
+                            callback=_show_help, help="Show this message and exit.")
+
+
+class _VibCommand(_PlainHelp, click.Command):
+    """A subcommand."""
+
+
+class _VibGroup(_PlainHelp, click.Group):
     """A group whose errors are one line each and never a traceback."""
+
+    command_class = _VibCommand
 
     def invoke(self, ctx: click.Context) -> Any:
         try:
@@ -121,7 +145,7 @@ def plot_option(f: Callable) -> Callable:
 _INDEXED_IC = re.compile(r"^--([xv])(\d+)(?:=(.*))?$")
 
 
-class _InitialConditionCommand(click.Command):
+class _InitialConditionCommand(_VibCommand):
     """Accepts ``--xN VALUE`` / ``--vN VALUE`` for any N by rewriting them to ``--x N=VALUE``."""
 
     def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
