@@ -45,9 +45,27 @@ class _VibCommand(_PlainHelp, click.Command):
 
 
 class _VibGroup(_PlainHelp, click.Group):
-    """A group whose errors are one line each and never a traceback."""
+    """A group whose errors are one line each and never a traceback.
+
+    Subcommands are built on first use from ``_BUILDERS``, so a run pays only for its own.
+    """
 
     command_class = _VibCommand
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return sorted(set(super().list_commands(ctx)) | set(_BUILDERS))
+
+    def get_command(self, ctx: click.Context, name: str) -> click.Command | None:
+        if name not in self.commands and name in _BUILDERS:
+            self.add_command(_BUILDERS[name](), name)
+        return super().get_command(ctx, name)
+
+    def resolve_command(self, ctx: click.Context, args: list[str]) -> Any:
+        try:
+            return super().resolve_command(ctx, args)
+        except click.exceptions.NoSuchCommand as e:  # suggest among all, built or not
+            raise click.exceptions.NoSuchCommand(e.command_name, possibilities=self.list_commands(ctx),
+                                                 ctx=ctx) from None
 
     def invoke(self, ctx: click.Context) -> Any:
         try:
@@ -388,68 +406,71 @@ def main() -> None:
     """
 
 
-@main.command(context_settings=_CONTEXT)
-@system_argument
-@format_option
-@click.option("--normalize", type=click.Choice(["last", "max", "mass"]), default="last",
-              show_default=True,
-              help="Mode shape scaling: last DOF = 1 (amplitude ratios), largest component = 1, "
-                   "or unit modal mass.")
-@click.option("--matrices", is_flag=True, help="Also print the mass and stiffness matrices.")
-@click.option("--count", type=click.IntRange(min=1), default=None, metavar="K",
-              help="Compute only the K lowest modes (sparse solver for large systems). "
-                   "Default: all modes up to 3000 DOF, the lowest 20 above.")
-@digits_option
-@plot_option
-def modes(system: str | None, fmt: str, normalize: str, matrices: bool, count: int | None,
-          digits: int, plot: str | None) -> None:
-    """Natural frequencies (rad/s, Hz), ω/ω₀, mode shapes and the characteristic equation.
+def _build_modes() -> click.Command:
+    """The ``modes`` subcommand (built on first use: start-up pays only for the one run)."""
+    @click.command(cls=_VibCommand, context_settings=_CONTEXT)
+    @system_argument
+    @format_option
+    @click.option("--normalize", type=click.Choice(["last", "max", "mass"]), default="last",
+                  show_default=True,
+                  help="Mode shape scaling: last DOF = 1 (amplitude ratios), largest component = 1, "
+                       "or unit modal mass.")
+    @click.option("--matrices", is_flag=True, help="Also print the mass and stiffness matrices.")
+    @click.option("--count", type=click.IntRange(min=1), default=None, metavar="K",
+                  help="Compute only the K lowest modes (sparse solver for large systems). "
+                       "Default: all modes up to 3000 DOF, the lowest 20 above.")
+    @digits_option
+    @plot_option
+    def modes(system: str | None, fmt: str, normalize: str, matrices: bool, count: int | None,
+              digits: int, plot: str | None) -> None:
+        """Natural frequencies (rad/s, Hz), ω/ω₀, mode shapes and the characteristic equation.
 
-    \b
-    Example:
-      vib modes                                   # built-in ground–k–m–k–m chain
-      vib modes examples/two_dof.yaml --format csv
-      vib modes examples/bounce_pitch.yaml --matrices
-      vib modes big_chain.yaml --count 10 --format csv
-      vib modes --plot modes.png
-      vib modes system.yaml --format json | jq '.modes[0].omega_rad_s'
-    """
-    from ._modal import modal_analysis
-    from ._report import modes_report
+        \b
+        Example:
+          vib modes                                   # built-in ground–k–m–k–m chain
+          vib modes examples/two_dof.yaml --format csv
+          vib modes examples/bounce_pitch.yaml --matrices
+          vib modes big_chain.yaml --count 10 --format csv
+          vib modes --plot modes.png
+          vib modes system.yaml --format json | jq '.modes[0].omega_rad_s'
+        """
+        from ._modal import modal_analysis
+        from ._report import modes_report
 
-    _source(system)
-    if system is None:  # the built-in default needs neither the YAML reader nor PyYAML
-        from ._model import default_system
+        _source(system)
+        if system is None:  # the built-in default needs neither the YAML reader nor PyYAML
+            from ._model import default_system
 
-        model = default_system()
-    else:
-        from ._loader import load_system
+            model = default_system()
+        else:
+            from ._loader import load_system
 
-        model = load_system(system)
-    if matrices and model.n > 200:
-        raise click.BadParameter(f"prints {model.n}×{model.n} matrices; limited to 200 DOF",
-                                 param_hint="'--matrices'")
-    if count is not None and count > model.n:
-        raise click.BadParameter(f"{count} is more than the {model.n} DOFs of this system",
-                                 param_hint="'--count'")
-    result = modal_analysis(model, normalization=normalize, count=count)
-    damped = None
-    if model.is_damped:
-        if count is not None and count < model.n:
-            raise click.BadParameter("a damped system's modes are computed all at once; drop --count",
+            model = load_system(system)
+        if matrices and model.n > 200:
+            raise click.BadParameter(f"prints {model.n}×{model.n} matrices; limited to 200 DOF",
+                                     param_hint="'--matrices'")
+        if count is not None and count > model.n:
+            raise click.BadParameter(f"{count} is more than the {model.n} DOFs of this system",
                                      param_hint="'--count'")
-        from ._damped import damped_modes
-        from ._excitation import damping_matrix
+        result = modal_analysis(model, normalization=normalize, count=count)
+        damped = None
+        if model.is_damped:
+            if count is not None and count < model.n:
+                raise click.BadParameter("a damped system's modes are computed all at once; drop --count",
+                                         param_hint="'--count'")
+            from ._damped import damped_modes
+            from ._excitation import damping_matrix
 
-        with _numerics():
-            damped = damped_modes(model.mass_matrix, damping_matrix(model), model.stiffness_matrix)
-    emit(modes_report(result, matrices=matrices, source=_source(system), digits=digits,
-                      damped=damped), fmt)
-    if plot:
-        from ._plot import plot_modes, require_matplotlib
+            with _numerics():
+                damped = damped_modes(model.mass_matrix, damping_matrix(model), model.stiffness_matrix)
+        emit(modes_report(result, matrices=matrices, source=_source(system), digits=digits,
+                          damped=damped), fmt)
+        if plot:
+            from ._plot import plot_modes, require_matplotlib
 
-        require_matplotlib()
-        plot_modes(result, plot)
+            require_matplotlib()
+            plot_modes(result, plot)
+    return modes
 
 
 _LONG_RUN = 200_000  # samples above which a terminal gets a progress bar
@@ -457,65 +478,68 @@ _MAX_DEFAULT_SAMPLES = 100_000_000  # a default grid larger than this is refused
 _MAX_SPECTRUM_SAMPLES = 50_000_000  # the spectrum holds every sample in memory
 
 
-@main.command(cls=_InitialConditionCommand, context_settings=_CONTEXT)
-@system_argument
-@initial_condition_options
-@time_grid_options
-@click.option("--velocity", is_flag=True, help="Append velocity columns v_<dof>.")
-@click.option("--acceleration", is_flag=True, help="Append acceleration columns a_<dof>.")
-@click.option("--solution", is_flag=True,
-              help="Print the closed-form solution (amplitudes, phases, x_i(t)) instead of samples.")
-@click.option("--format", "fmt", type=click.Choice(FORMATS), default=None,
-              help="Samples: csv (the default). --solution: table (default), csv or json.")
-@output_option
-@digits_option
-@plot_option
-@click.option("-q", "--quiet", is_flag=True, help="No progress bar, even on a terminal.")
-def response(system: str | None, displacements: tuple[str, ...], velocities: tuple[str, ...],
-             t_end: float | None, dt: float | None, samples: int | None, velocity: bool,
-             acceleration: bool, solution: bool, fmt: str | None, output: str | None,
-             digits: int, plot: str | None, quiet: bool) -> None:
-    """Exact time response: modal superposition, or the damped/forced closed form.
+def _build_response() -> click.Command:
+    """The ``response`` subcommand (built on first use: start-up pays only for the one run)."""
+    @click.command(cls=_InitialConditionCommand, context_settings=_CONTEXT)
+    @system_argument
+    @initial_condition_options
+    @time_grid_options
+    @click.option("--velocity", is_flag=True, help="Append velocity columns v_<dof>.")
+    @click.option("--acceleration", is_flag=True, help="Append acceleration columns a_<dof>.")
+    @click.option("--solution", is_flag=True,
+                  help="Print the closed-form solution (amplitudes, phases, x_i(t)) instead of samples.")
+    @click.option("--format", "fmt", type=click.Choice(FORMATS), default=None,
+                  help="Samples: csv (the default). --solution: table (default), csv or json.")
+    @output_option
+    @digits_option
+    @plot_option
+    @click.option("-q", "--quiet", is_flag=True, help="No progress bar, even on a terminal.")
+    def response(system: str | None, displacements: tuple[str, ...], velocities: tuple[str, ...],
+                 t_end: float | None, dt: float | None, samples: int | None, velocity: bool,
+                 acceleration: bool, solution: bool, fmt: str | None, output: str | None,
+                 digits: int, plot: str | None, quiet: bool) -> None:
+        """Exact time response: modal superposition, or the damped/forced closed form.
 
-    Writes CSV: a header, then one row per sample: t (s), one displacement column per DOF
-    in file order, then v_<dof> and a_<dof> columns if asked. Every value is the shortest
-    text that reads back as the same float64. Initial conditions come from the file's
-    `initial` block; where it is silent every DOF starts at 1 (m or rad), at rest.
+        Writes CSV: a header, then one row per sample: t (s), one displacement column per DOF
+        in file order, then v_<dof> and a_<dof> columns if asked. Every value is the shortest
+        text that reads back as the same float64. Initial conditions come from the file's
+        `initial` block; where it is silent every DOF starts at 1 (m or rad), at rest.
 
-    \b
-    Example:
-      vib response --x1 0 > response.csv      # default chain; m1 at 0, m2 at 1, at rest
-      vib response system.yaml --x2 0.01 --v1 -0.2 --t-end 60 --dt 0.01 -o response.csv
-      vib response --x1 0 --solution          # x1(t) = 0.4472·sin(0.618t + 1.571) - ...
-      vib response --x1 0 --plot response.png -o response.csv
-    """
-    from ._emit import emit
-    from ._report import solution_report
+        \b
+        Example:
+          vib response --x1 0 > response.csv      # default chain; m1 at 0, m2 at 1, at rest
+          vib response system.yaml --x2 0.01 --v1 -0.2 --t-end 60 --dt 0.01 -o response.csv
+          vib response --x1 0 --solution          # x1(t) = 0.4472·sin(0.618t + 1.571) - ...
+          vib response --x1 0 --plot response.png -o response.csv
+        """
+        from ._emit import emit
+        from ._report import solution_report
 
-    if solution and output:
-        raise click.UsageError("--solution prints the closed form; -o is for samples")
-    if not solution and fmt not in (None, "csv"):
-        raise click.BadParameter("samples are written as csv; table and json go with --solution",
-                                 param_hint="'--format'")
-    _check_output(output, system)
-    prep = _Prepared(system, displacements, velocities, t_end, dt, samples)
-    if plot:
-        from ._plot import plot_response, require_matplotlib
+        if solution and output:
+            raise click.UsageError("--solution prints the closed form; -o is for samples")
+        if not solution and fmt not in (None, "csv"):
+            raise click.BadParameter("samples are written as csv; table and json go with --solution",
+                                     param_hint="'--format'")
+        _check_output(output, system)
+        prep = _Prepared(system, displacements, velocities, t_end, dt, samples)
+        if plot:
+            from ._plot import plot_response, require_matplotlib
 
-        require_matplotlib()
-    if solution and prep.dynamic is not None:
-        from ._report import damped_solution_report
+            require_matplotlib()
+        if solution and prep.dynamic is not None:
+            from ._report import damped_solution_report
 
-        emit(damped_solution_report(prep.dynamic, prep.model, source=_source(system), digits=digits),
-             fmt or "table")
-    elif solution:
-        emit(solution_report(prep.solution, prep.model, source=_source(system), digits=digits),
-             fmt or "table")
-    else:
-        _write_samples(prep, velocity, acceleration, output, quiet)
-    if plot:
-        plot_response(prep.evaluate(prep.grid.times(), derivatives=0), prep.model.dofs,
-                      prep.model.units.coordinate, plot, title=f"{prep.model.name}: free vibration")
+            emit(damped_solution_report(prep.dynamic, prep.model, source=_source(system), digits=digits),
+                 fmt or "table")
+        elif solution:
+            emit(solution_report(prep.solution, prep.model, source=_source(system), digits=digits),
+                 fmt or "table")
+        else:
+            _write_samples(prep, velocity, acceleration, output, quiet)
+        if plot:
+            plot_response(prep.evaluate(prep.grid.times(), derivatives=0), prep.model.dofs,
+                          prep.model.units.coordinate, plot, title=f"{prep.model.name}: free vibration")
+    return response
 
 
 def _write_samples(prep: _Prepared, velocity: bool, acceleration: bool, output: str | None,
@@ -553,238 +577,260 @@ def _write_samples(prep: _Prepared, velocity: bool, acceleration: bool, output: 
             bar[0].stop()
 
 
-@main.command(cls=_InitialConditionCommand, context_settings=_CONTEXT)
-@system_argument
-@initial_condition_options
-@time_grid_options
-@click.option("--window", type=click.Choice(["hann", "rect"]), default="hann", show_default=True,
-              help="hann (default) keeps leakage low so close or weak modes stay visible; "
-                   "rect is exact only for whole numbers of periods.")
-@click.option("--pad", type=click.IntRange(1, 64), default=1, show_default=True,
-              help="Zero padding: the FFT length is PAD times the number of samples.")
-@click.option("--min-height", type=click.FloatRange(0, 1), default=0.05, show_default=True,
-              help="Report peaks above this fraction of the DOF's largest amplitude.")
-@format_option
-@click.option("-o", "--output", type=str, default=None, metavar="FILE",
-              help="Write the spectrum CSV to FILE (atomically); stdout gets the peaks.")
-@digits_option
-@plot_option
-@click.option("-q", "--quiet", is_flag=True, help="No progress bar, even on a terminal.")
-def spectrum(system: str | None, displacements: tuple[str, ...], velocities: tuple[str, ...],
-             t_end: float | None, dt: float | None, samples: int | None, window: str, pad: int,
-             min_height: float, fmt: str, output: str | None, digits: int, plot: str | None,
-             quiet: bool) -> None:
-    """One-sided FFT amplitude spectrum of the response, and its peaks.
+def _build_spectrum() -> click.Command:
+    """The ``spectrum`` subcommand (built on first use: start-up pays only for the one run)."""
+    @click.command(cls=_InitialConditionCommand, context_settings=_CONTEXT)
+    @system_argument
+    @initial_condition_options
+    @time_grid_options
+    @click.option("--window", type=click.Choice(["hann", "rect"]), default="hann", show_default=True,
+                  help="hann (default) keeps leakage low so close or weak modes stay visible; "
+                       "rect is exact only for whole numbers of periods.")
+    @click.option("--pad", type=click.IntRange(1, 64), default=1, show_default=True,
+                  help="Zero padding: the FFT length is PAD times the number of samples.")
+    @click.option("--min-height", type=click.FloatRange(0, 1), default=0.05, show_default=True,
+                  help="Report peaks above this fraction of the DOF's largest amplitude.")
+    @format_option
+    @click.option("-o", "--output", type=str, default=None, metavar="FILE",
+                  help="Write the spectrum CSV to FILE (atomically); stdout gets the peaks.")
+    @digits_option
+    @plot_option
+    @click.option("-q", "--quiet", is_flag=True, help="No progress bar, even on a terminal.")
+    def spectrum(system: str | None, displacements: tuple[str, ...], velocities: tuple[str, ...],
+                 t_end: float | None, dt: float | None, samples: int | None, window: str, pad: int,
+                 min_height: float, fmt: str, output: str | None, digits: int, plot: str | None,
+                 quiet: bool) -> None:
+        """One-sided FFT amplitude spectrum of the response, and its peaks.
 
-    The spectrum is scaled so a sinusoid of amplitude A shows a peak of height A. Each
-    peak is refined between bins and matched to the nearest natural frequency.
-    -o FILE gets the spectrum CSV (f_hz, omega_rad_s, one amplitude column per DOF);
-    stdout gets the peaks (table or json), or with --format csv and no -o the spectrum CSV.
+        The spectrum is scaled so a sinusoid of amplitude A shows a peak of height A. Each
+        peak is refined between bins and matched to the nearest natural frequency.
+        -o FILE gets the spectrum CSV (f_hz, omega_rad_s, one amplitude column per DOF);
+        stdout gets the peaks (table or json), or with --format csv and no -o the spectrum CSV.
 
-    \b
-    Example:
-      vib spectrum --x1 0 -o spectrum.csv      # peaks at 0.618 and 1.618 rad/s
-      vib spectrum system.yaml --window hann --t-end 500
-      vib spectrum --x1 0 --pad 8 --plot spectrum.png
-    """
-    from ._emit import emit
-    from ._output import open_output, write_csv
-    from ._report import peaks_report
-    from ._spectrum import amplitude_spectrum, find_peaks
+        \b
+        Example:
+          vib spectrum --x1 0 -o spectrum.csv      # peaks at 0.618 and 1.618 rad/s
+          vib spectrum system.yaml --window hann --t-end 500
+          vib spectrum --x1 0 --pad 8 --plot spectrum.png
+        """
+        from ._emit import emit
+        from ._output import open_output, write_csv
+        from ._report import peaks_report
+        from ._spectrum import amplitude_spectrum, find_peaks
 
-    _check_output(output, system)
-    prep = _Prepared(system, displacements, velocities, t_end, dt, samples)
-    if prep.grid.samples < 4:
-        raise click.BadParameter("a spectrum needs at least 4 samples", param_hint="'--samples'")
-    if prep.grid.samples > _MAX_SPECTRUM_SAMPLES:
-        raise click.BadParameter(f"{prep.grid.samples:.3g} samples: a spectrum holds them all in memory; "
-                                 f"at most {_MAX_SPECTRUM_SAMPLES:.0e}", param_hint="'--t-end'/'--dt'")
-    import numpy as np
-
-    bar = _progress(prep.grid.samples,
-                    not quiet and prep.grid.samples >= _LONG_RUN and _stderr_is_terminal())
-    try:
-        with np.errstate(all="ignore"):
-            parts = []
-            for t in prep.grid.blocks():
-                parts.append(prep.evaluate(t, derivatives=0).displacement)
-                if bar is not None:
-                    bar[0].advance(bar[1], len(t))
-    finally:
-        if bar is not None:
-            bar[0].stop()
-    displacement = np.vstack(parts)
-    _require_finite(displacement)
-    spec = amplitude_spectrum(displacement, prep.grid.dt, window, pad)
-    dofs = prep.model.dofs
-    header = ["f_hz", "omega_rad_s", *dofs]
-
-    def table():
+        _check_output(output, system)
+        prep = _Prepared(system, displacements, velocities, t_end, dt, samples)
+        if prep.grid.samples < 4:
+            raise click.BadParameter("a spectrum needs at least 4 samples", param_hint="'--samples'")
+        if prep.grid.samples > _MAX_SPECTRUM_SAMPLES:
+            raise click.BadParameter(f"{prep.grid.samples:.3g} samples: a spectrum holds them all in memory; "
+                                     f"at most {_MAX_SPECTRUM_SAMPLES:.0e}", param_hint="'--t-end'/'--dt'")
         import numpy as np
 
-        yield np.column_stack([spec.f_hz, spec.omega_rad_s, spec.amplitude])
+        bar = _progress(prep.grid.samples,
+                        not quiet and prep.grid.samples >= _LONG_RUN and _stderr_is_terminal())
+        try:
+            with np.errstate(all="ignore"):
+                parts = []
+                for t in prep.grid.blocks():
+                    parts.append(prep.evaluate(t, derivatives=0).displacement)
+                    if bar is not None:
+                        bar[0].advance(bar[1], len(t))
+        finally:
+            if bar is not None:
+                bar[0].stop()
+        displacement = np.vstack(parts)
+        _require_finite(displacement)
+        spec = amplitude_spectrum(displacement, prep.grid.dt, window, pad)
+        dofs = prep.model.dofs
+        header = ["f_hz", "omega_rad_s", *dofs]
 
-    if plot:
-        from ._plot import plot_spectrum, require_matplotlib
+        def table():
+            import numpy as np
 
-        require_matplotlib()
-    if output or fmt == "csv":
-        with open_output(output) as stream:
-            write_csv(stream, header, table())
-    peaks = find_peaks(spec, dofs, prep.modal.omega_n, min_height)
-    if fmt != "csv":
-        emit(peaks_report(spec, peaks, prep.model, prep.modal.omega_n, prep.x0, prep.v0,
-                          source=_source(system), digits=digits), fmt)
-    if plot:
-        plot_spectrum(spec, dofs, peaks, prep.modal.omega_n, prep.model.units.coordinate, plot,
-                      title=f"{prep.model.name}: amplitude spectrum ({window} window)")
+            yield np.column_stack([spec.f_hz, spec.omega_rad_s, spec.amplitude])
 
+        if plot:
+            from ._plot import plot_spectrum, require_matplotlib
 
-@main.command(context_settings=_CONTEXT)
-@click.argument("file", required=False, metavar="[FILE]")
-@click.option("--kind", type=click.Choice(["chain", "torsional", "matrix"]), default="chain",
-              show_default=True, help="chain: masses and springs; torsional: discs on a shaft; "
-                                      "matrix: mass and stiffness matrices.")
-@click.option("--dof", type=click.IntRange(1, 1000), default=2, show_default=True,
-              help="Number of degrees of freedom (matrix: at most 100).")
-@click.option("--force", is_flag=True, help="Overwrite FILE if it exists.")
-def init(file: str | None, kind: str, dof: int, force: bool) -> None:
-    """Write a commented template system (to FILE, or stdout) that vib modes runs as is.
-
-    \b
-    Example:
-      vib init system.yaml --dof 3 && vib modes system.yaml
-      vib init --kind torsional | vib modes -
-    """
-    from ._output import check_output_path, open_output
-    from ._templates import template
-
-    text = template(kind, dof)
-    if file and file != "-":
-        from pathlib import Path
-
-        if Path(file).exists() and not force:
-            raise click.BadParameter(f"'{file}' exists; use --force to overwrite it",
-                                     param_hint="'FILE'")
-        problem = check_output_path(file)
-        if problem:
-            raise click.BadParameter(problem, param_hint="'FILE'")
-    with open_output(file) as stream:
-        stream.write(text.encode("utf-8"))
+            require_matplotlib()
+        if output or fmt == "csv":
+            with open_output(output) as stream:
+                write_csv(stream, header, table())
+        peaks = find_peaks(spec, dofs, prep.modal.omega_n, min_height)
+        if fmt != "csv":
+            emit(peaks_report(spec, peaks, prep.model, prep.modal.omega_n, prep.x0, prep.v0,
+                              source=_source(system), digits=digits), fmt)
+        if plot:
+            plot_spectrum(spec, dofs, peaks, prep.modal.omega_n, prep.model.units.coordinate, plot,
+                          title=f"{prep.model.name}: amplitude spectrum ({window} window)")
+    return spectrum
 
 
-@main.command(context_settings=_CONTEXT)
-@system_argument
-@format_option
-def check(system: str | None, fmt: str) -> None:
-    """Validate a system file and show what vib will compute with: DOFs, ω₀, M and K.
+def _build_init() -> click.Command:
+    """The ``init`` subcommand (built on first use: start-up pays only for the one run)."""
+    @click.command(cls=_VibCommand, context_settings=_CONTEXT)
+    @click.argument("file", required=False, metavar="[FILE]")
+    @click.option("--kind", type=click.Choice(["chain", "torsional", "matrix"]), default="chain",
+                  show_default=True, help="chain: masses and springs; torsional: discs on a shaft; "
+                                          "matrix: mass and stiffness matrices.")
+    @click.option("--dof", type=click.IntRange(1, 1000), default=2, show_default=True,
+                  help="Number of degrees of freedom (matrix: at most 100).")
+    @click.option("--force", is_flag=True, help="Overwrite FILE if it exists.")
+    def init(file: str | None, kind: str, dof: int, force: bool) -> None:
+        """Write a commented template system (to FILE, or stdout) that vib modes runs as is.
 
-    Exit 0 when the file is valid (warnings, such as a rigid-body mode, go to stderr),
-    1 with a one-line message when it is not.
+        \b
+        Example:
+          vib init system.yaml --dof 3 && vib modes system.yaml
+          vib init --kind torsional | vib modes -
+        """
+        from ._output import check_output_path, open_output
+        from ._templates import template
 
-    \b
-    Example:
-      vib check examples/free_free_pair.yaml
-      vib check system.yaml --format json
-    """
-    from ._loader import load_system
-    from ._report import check_report
+        text = template(kind, dof)
+        if file and file != "-":
+            from pathlib import Path
 
-    emit(check_report(load_system(system), source=_source(system)), fmt)
+            if Path(file).exists() and not force:
+                raise click.BadParameter(f"'{file}' exists; use --force to overwrite it",
+                                         param_hint="'FILE'")
+            problem = check_output_path(file)
+            if problem:
+                raise click.BadParameter(problem, param_hint="'FILE'")
+        with open_output(file) as stream:
+            stream.write(text.encode("utf-8"))
+    return init
 
 
-@main.command(context_settings=_CONTEXT)
-@system_argument
-@click.option("--input", "input_dof", default=None, metavar="DOF",
-              help="Where the unit harmonic force acts (name or 1-based index). Default: the first DOF.")
-@click.option("--output", "output_dof", default=None, metavar="DOF",
-              help="Report only this DOF (default: every DOF).")
-@click.option("--base", is_flag=True, help="Transmissibility X/Y under harmonic support motion instead.")
-@click.option("--f-min", type=float, default=None, help="Lowest frequency (Hz). Default: ω₁/(4π).")
-@click.option("--f-max", type=float, default=None, help="Highest frequency (Hz). Default: 2·ωₙ/(2π).")
-@click.option("--points", type=click.IntRange(min=2), default=2000, show_default=True,
-              help="Number of frequencies, both ends included exactly.")
-@click.option("--log", "log_spacing", is_flag=True, help="Space the frequencies logarithmically.")
-@format_option
-@click.option("-o", "--output-file", "output", type=str, default=None, metavar="FILE",
-              help="Write the FRF CSV to FILE (atomically); stdout gets the peaks.")
-@digits_option
-@plot_option
-def frf(system: str | None, input_dof: str | None, output_dof: str | None, base: bool,
-        f_min: float | None, f_max: float | None, points: int, log_spacing: bool, fmt: str,
-        output: str | None, digits: int, plot: str | None) -> None:
-    """Steady-state frequency response: receptance (m/N) magnitude and phase of every DOF.
+def _build_check() -> click.Command:
+    """The ``check`` subcommand (built on first use: start-up pays only for the one run)."""
+    @click.command(cls=_VibCommand, context_settings=_CONTEXT)
+    @system_argument
+    @format_option
+    def check(system: str | None, fmt: str) -> None:
+        """Validate a system file and show what vib will compute with: DOFs, ω₀, M and K.
 
-    CSV (to -o FILE, or stdout with --format csv): f_hz, omega_rad_s, then for each DOF its
-    magnitude and its phase in degrees. Stdout gets the resonance peaks and anti-resonances.
+        Exit 0 when the file is valid (warnings, such as a rigid-body mode, go to stderr),
+        1 with a one-line message when it is not.
 
-    \b
-    Example:
-      vib frf examples/tuned_absorber.yaml --input main --f-min 0.5 --f-max 6 --points 4000
-      vib frf examples/quarter_car.yaml --base --log --f-min 0.1 --f-max 30 -o frf.csv
-      vib frf examples/tuned_absorber.yaml --input main --f-min 1 --f-max 6 --plot frf.png
-    """
-    import numpy as np
+        \b
+        Example:
+          vib check examples/free_free_pair.yaml
+          vib check system.yaml --format json
+        """
+        from ._loader import load_system
+        from ._report import check_report
 
-    from ._excitation import damping_matrix, ground_connections
-    from ._forced import frequency_grid, receptance, transmissibility
-    from ._loader import load_system
-    from ._modal import modal_analysis
-    from ._output import open_output, write_csv
-    from ._report import frf_report
+        emit(check_report(load_system(system), source=_source(system)), fmt)
+    return check
 
-    _check_output(output, system)
-    _source(system)
-    model = load_system(system)
-    dofs = model.dofs
 
-    def dof_index(value: str | None, option: str) -> int:
-        if value is None:
-            return 0
-        if value.isdigit() and 1 <= int(value) <= len(dofs):
-            return int(value) - 1
-        if value in dofs:
-            return dofs.index(value)
-        raise click.BadParameter(f"unknown DOF '{value}' (valid: 1..{len(dofs)} or {', '.join(dofs)})",
-                                 param_hint=f"'{option}'")
+def _build_frf() -> click.Command:
+    """The ``frf`` subcommand (built on first use: start-up pays only for the one run)."""
+    @click.command(cls=_VibCommand, context_settings=_CONTEXT)
+    @system_argument
+    @click.option("--input", "input_dof", default=None, metavar="DOF",
+                  help="Where the unit harmonic force acts (name or 1-based index). Default: the first DOF.")
+    @click.option("--output", "output_dof", default=None, metavar="DOF",
+                  help="Report only this DOF (default: every DOF).")
+    @click.option("--base", is_flag=True, help="Transmissibility X/Y under harmonic support motion instead.")
+    @click.option("--f-min", type=float, default=None, help="Lowest frequency (Hz). Default: ω₁/(4π).")
+    @click.option("--f-max", type=float, default=None, help="Highest frequency (Hz). Default: 2·ωₙ/(2π).")
+    @click.option("--points", type=click.IntRange(min=2), default=2000, show_default=True,
+                  help="Number of frequencies, both ends included exactly.")
+    @click.option("--log", "log_spacing", is_flag=True, help="Space the frequencies logarithmically.")
+    @format_option
+    @click.option("-o", "--output-file", "output", type=str, default=None, metavar="FILE",
+                  help="Write the FRF CSV to FILE (atomically); stdout gets the peaks.")
+    @digits_option
+    @plot_option
+    def frf(system: str | None, input_dof: str | None, output_dof: str | None, base: bool,
+            f_min: float | None, f_max: float | None, points: int, log_spacing: bool, fmt: str,
+            output: str | None, digits: int, plot: str | None) -> None:
+        """Steady-state frequency response: receptance (m/N) magnitude and phase of every DOF.
 
-    if base and input_dof is not None:
-        raise click.UsageError("--base excites the support; --input goes with a force")
-    i_in = dof_index(input_dof, "--input")
-    shown_dofs = [dof_index(output_dof, "--output")] if output_dof is not None else list(range(len(dofs)))
-    try:
-        f = frequency_grid(modal_analysis(model).omega_n, f_min, f_max, points, log_spacing)
-    except VibError as e:  # a bad option value: a usage error
-        raise click.BadParameter(str(e), param_hint="'--f-min'") from None
-    omega = 2 * np.pi * f
-    M, K = model.mass_matrix, model.stiffness_matrix
-    C = damping_matrix(model)
-    C = np.zeros_like(M) if C is None else C
-    if base:
-        if model.spring_nodes is None:
-            raise click.BadParameter("base motion needs the network form (springs to ground)",
-                                     param_hint="'--base'")
-        k_g, c_g = ground_connections(model)
-        with _numerics():
-            H = transmissibility(M, C, K, k_g, c_g, omega)
-    else:
-        with _numerics():
-            H = receptance(M, C, K, omega, i_in)
-    header = ["f_hz", "omega_rad_s"]
-    columns = [f, omega]
-    for i in shown_dofs:
-        header += [f"{dofs[i]}_mag", f"{dofs[i]}_phase_deg"]
-        columns += [np.abs(H[:, i]), np.degrees(np.angle(H[:, i]))]
-    if output or fmt == "csv":
-        with open_output(output) as stream:
-            write_csv(stream, header, [np.column_stack(columns)])
-    if fmt != "csv":
-        emit(frf_report(model, omega, H, shown_dofs, input_dof=None if base else dofs[i_in], base=base,
-                        source=_source(system), digits=digits), fmt)
-    if plot:
-        from ._plot import plot_frf, require_matplotlib
+        CSV (to -o FILE, or stdout with --format csv): f_hz, omega_rad_s, then for each DOF its
+        magnitude and its phase in degrees. Stdout gets the resonance peaks and anti-resonances.
 
-        require_matplotlib()
-        what = "transmissibility" if base else f"receptance, force on {dofs[i_in]}"
-        plot_frf(f, H[:, shown_dofs], [dofs[i] for i in shown_dofs],
-                 "1" if base else f"{model.units.coordinate}/N", plot, title=f"{model.name}: {what}")
+        \b
+        Example:
+          vib frf examples/tuned_absorber.yaml --input main --f-min 0.5 --f-max 6 --points 4000
+          vib frf examples/quarter_car.yaml --base --log --f-min 0.1 --f-max 30 -o frf.csv
+          vib frf examples/tuned_absorber.yaml --input main --f-min 1 --f-max 6 --plot frf.png
+        """
+        import numpy as np
+
+        from ._excitation import damping_matrix, ground_connections
+        from ._forced import frequency_grid, receptance, transmissibility
+        from ._loader import load_system
+        from ._modal import modal_analysis
+        from ._output import open_output, write_csv
+        from ._report import frf_report
+
+        _check_output(output, system)
+        _source(system)
+        model = load_system(system)
+        dofs = model.dofs
+
+        def dof_index(value: str | None, option: str) -> int:
+            if value is None:
+                return 0
+            if value.isdigit() and 1 <= int(value) <= len(dofs):
+                return int(value) - 1
+            if value in dofs:
+                return dofs.index(value)
+            raise click.BadParameter(f"unknown DOF '{value}' (valid: 1..{len(dofs)} or {', '.join(dofs)})",
+                                     param_hint=f"'{option}'")
+
+        if base and input_dof is not None:
+            raise click.UsageError("--base excites the support; --input goes with a force")
+        i_in = dof_index(input_dof, "--input")
+        shown_dofs = [dof_index(output_dof, "--output")] if output_dof is not None else list(range(len(dofs)))
+        try:
+            f = frequency_grid(modal_analysis(model).omega_n, f_min, f_max, points, log_spacing)
+        except VibError as e:  # a bad option value: a usage error
+            raise click.BadParameter(str(e), param_hint="'--f-min'") from None
+        omega = 2 * np.pi * f
+        M, K = model.mass_matrix, model.stiffness_matrix
+        C = damping_matrix(model)
+        C = np.zeros_like(M) if C is None else C
+        if base:
+            if model.spring_nodes is None:
+                raise click.BadParameter("base motion needs the network form (springs to ground)",
+                                         param_hint="'--base'")
+            k_g, c_g = ground_connections(model)
+            with _numerics():
+                H = transmissibility(M, C, K, k_g, c_g, omega)
+        else:
+            with _numerics():
+                H = receptance(M, C, K, omega, i_in)
+        header = ["f_hz", "omega_rad_s"]
+        columns = [f, omega]
+        for i in shown_dofs:
+            header += [f"{dofs[i]}_mag", f"{dofs[i]}_phase_deg"]
+            columns += [np.abs(H[:, i]), np.degrees(np.angle(H[:, i]))]
+        if output or fmt == "csv":
+            with open_output(output) as stream:
+                write_csv(stream, header, [np.column_stack(columns)])
+        if fmt != "csv":
+            emit(frf_report(model, omega, H, shown_dofs, input_dof=None if base else dofs[i_in], base=base,
+                            source=_source(system), digits=digits), fmt)
+        if plot:
+            from ._plot import plot_frf, require_matplotlib
+
+            require_matplotlib()
+            what = "transmissibility" if base else f"receptance, force on {dofs[i_in]}"
+            plot_frf(f, H[:, shown_dofs], [dofs[i] for i in shown_dofs],
+                     "1" if base else f"{model.units.coordinate}/N", plot, title=f"{model.name}: {what}")
+    return frf
+
+
+_BUILDERS: dict[str, Callable[[], click.Command]] = {
+    "modes": _build_modes,
+    "response": _build_response,
+    "spectrum": _build_spectrum,
+    "init": _build_init,
+    "check": _build_check,
+    "frf": _build_frf,
+}
