@@ -53,7 +53,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ._errors import VibError
-from ._response import TimeResponse
+from ._response import TimeResponse, fold_phase
 
 __all__ = [
     "PROPORTIONAL_TOL",
@@ -753,10 +753,7 @@ class ClosedForm:
 
 def _signed(amplitude: np.ndarray, phase: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Fold phases into (−π/2, π/2], moving the sign into the amplitude."""
-    phase = np.mod(phase + np.pi, 2 * np.pi) - np.pi  # [−π, π)
-    flip = (phase > np.pi / 2) | (phase <= -np.pi / 2)
-    phase = np.where(flip, phase - np.pi * np.sign(phase), phase)
-    return np.where(flip, -amplitude, amplitude), phase
+    return fold_phase(amplitude, np.mod(phase + np.pi, 2 * np.pi) - np.pi)  # from [−π, π)
 
 
 def _clean(a: np.ndarray) -> np.ndarray:

@@ -412,6 +412,8 @@ def _damped_term(a: float, b: float, sigma: float, wd: float, phase: float, digi
 
 def damped_formulas(dynamic: Any, dofs: Sequence[str], digits: int = 4) -> list[str] | None:
     """xᵢ(t) of a damped (and forced) response, or None when there is no closed form."""
+    from ._response import fold_phase  # not at import: vib modes' start-up does without it
+
     forced = hasattr(dynamic, "steady_state")
     free = dynamic.transient if forced else dynamic
     cf = free.closed_form
@@ -434,9 +436,7 @@ def damped_formulas(dynamic: Any, dofs: Sequence[str], digits: int = 4) -> list[
             for k, omega in enumerate(dynamic.Omega):
                 x = complex(dynamic.steady_state[k, i])
                 if abs(x) > 1e-12 * scale:
-                    amp, phase = abs(x), math.atan2(x.imag, x.real)
-                    if phase > math.pi / 2 or phase <= -math.pi / 2:  # as written by hand: φ in (−π/2, π/2]
-                        amp, phase = -amp, phase - math.copysign(math.pi, phase)
+                    amp, phase = (float(v) for v in fold_phase(np.float64(abs(x)), np.float64(np.angle(x))))
                     terms.append((amp, _damped_term(amp, 0.0, 0.0, float(omega), phase, digits)))
         for value, body in terms:
             if not text:

@@ -22,6 +22,7 @@ from ._errors import VibError
 from ._modal import ModalResult
 
 __all__ = [
+    "fold_phase",
     "ModalSolution",
     "TimeResponse",
     "TimeGrid",
@@ -30,6 +31,15 @@ __all__ = [
     "default_time_grid",
     "time_grid",
 ]
+
+
+def fold_phase(amplitude: np.ndarray, phase: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A·sin(θ + φ) with φ in [−π, π] rewritten with φ in (−π/2, π/2], the sign going to A.
+
+    The convention of every printed closed form (as one writes them by hand).
+    """
+    flip = (phase > np.pi / 2) | (phase <= -np.pi / 2)
+    return np.where(flip, -amplitude, amplitude), np.where(flip, phase - np.pi * np.sign(phase), phase)
 
 
 def initial_state(
@@ -119,10 +129,8 @@ class ModalSolution:
         a = np.where(np.abs(a) <= 1e-12 * c, 0.0, a)  # rounding noise: no spurious phase
         b = np.where(np.abs(b) <= 1e-12 * c, 0.0, b)
         phase = np.where(self.rigid | (c == 0), 0.0, np.arctan2(a, b))
-        flip = (phase > np.pi / 2) | (phase <= -np.pi / 2)
-        phase = np.where(flip, phase - np.pi * np.sign(phase), phase)
-        c = np.where(self.rigid, 0.0, np.where(flip, -c, c))
-        return c, phase
+        c, phase = fold_phase(c, phase)
+        return np.where(self.rigid, 0.0, c), phase
 
     @property
     def amplitudes(self) -> np.ndarray:
