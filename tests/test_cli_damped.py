@@ -143,3 +143,16 @@ def test_frequency_grid_ends_and_defaults():
     for args in ((1.0, 1.0), (-1.0, 2.0), (0.0, 2.0, 10, True)):
         with pytest.raises(VibError):
             frequency_grid(np.array([1.0]), *args)
+
+
+def test_damped_solution_json_is_the_sdof_closed_form(run):
+    # x = x0·e^(−σt)(cos ω_d t + σ/ω_d sin ω_d t) = (x0·ωₙ/ω_d)·e^(−σt)·sin(ω_d t + atan(ω_d/σ))
+    data = json.loads(run("response", "-", "--x", "m=0.1", "--solution", "--format", "json",
+                          input=SDOF).stdout)
+    (term,) = data["terms"]
+    sigma, wd = ZETA * W_N, W_N * math.sqrt(1 - ZETA**2)
+    assert term["decay_rate_per_s"] == pytest.approx(sigma, rel=1e-12)
+    assert term["omega_d_rad_s"] == pytest.approx(wd, rel=1e-12)
+    assert term["amplitudes"] == pytest.approx([0.1 * W_N / wd], rel=1e-12)
+    assert term["phases_rad"] == pytest.approx([math.atan2(wd, sigma)], rel=1e-12)
+    assert data["steady_state"] == []

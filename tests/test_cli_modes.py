@@ -147,3 +147,16 @@ def test_csv_path_imports_neither_scipy_nor_rich():
             "if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.splitlines()[-1] == "LOADED []"
+
+
+def test_json_modal_mass_and_residual_against_independent_products(run):
+    data = json.loads(run("modes", str(EXAMPLES / "unequal_masses.yaml"), "--matrices",
+                          "--format", "json").stdout)
+    M, K = np.array(data["mass_matrix"]), np.array(data["stiffness_matrix"])
+    for mode in data["modes"]:
+        phi, w2 = np.array(mode["shape"]), mode["omega_rad_s"] ** 2
+        assert mode["modal_mass"] == pytest.approx(phi @ M @ phi, rel=1e-14)
+        # the documented ∞-norm residual ‖Kφ − ω²Mφ‖ / ((‖K‖ + ω²‖M‖)‖φ‖), recomputed here
+        scale = (np.abs(K).sum(axis=1).max() + w2 * np.abs(M).sum(axis=1).max()) * np.abs(phi).max()
+        assert mode["residual"] < 1e-14
+        assert np.abs(K @ phi - w2 * (M @ phi)).max() / scale < 1e-14
