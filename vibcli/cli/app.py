@@ -117,7 +117,9 @@ class _VibGroup(_PlainHelp, click.Group):
         if name not in self.commands and name in COMMANDS:
             import importlib
 
-            self.add_command(importlib.import_module(f"{__package__}.{COMMANDS[name]}").command, name)
+            command = importlib.import_module(f"{__package__}.{COMMANDS[name]}").command
+            command.name = name  # each module's function is named `command`: its name is the one vib gives it
+            self.add_command(command, name)
         return super().get_command(ctx, name)
 
     def resolve_command(self, ctx: click.Context, args: list[str]) -> Any:
