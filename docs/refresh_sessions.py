@@ -1,9 +1,10 @@
-"""Rewrite every ```console session in README.md with the program's actual output.
+"""Rewrite every ```console session in README.md and the docs pages with the program's actual output.
 
-    python docs/refresh_readme.py
+    python docs/refresh_sessions.py            # README.md and docs/**/*.md
+    python docs/refresh_sessions.py docs/modes.md
 
-tests/test_readme.py fails when a session and the real output differ; this script is how to
-bring the README up to date after an intended change of output.
+tests/test_readme.py and tests/test_docs.py fail when a session and the real output differ; this
+script is how to bring the pages up to date after an intended change of output.
 """
 
 from __future__ import annotations
@@ -22,14 +23,14 @@ from vibcli.cli import main  # noqa: E402
 
 
 def refresh(text: str) -> str:
-    """The README with every session's output replaced; a command that fails is an error (the
-    README is not written), so a session is never silently blanked."""
+    """The page with every session's output replaced; a command that fails is an error (the
+    page is not written), so a session is never silently blanked."""
     runner = CliRunner()
     failed = []
 
     def run(match: re.Match) -> str:
         command = match.group(1)
-        if " -o " in command:  # as tests/test_readme.py runs it: in a scratch folder
+        if " -o " in command:  # as tests/doc_sessions.py runs it: in a scratch folder
             import os
             import tempfile
 
@@ -50,12 +51,16 @@ def refresh(text: str) -> str:
 
     out = re.sub(r"```console\n\$ (.*?)\n.*?```", run, text, flags=re.S)
     if failed:
-        raise SystemExit("README not refreshed; these sessions failed:\n" + "\n".join(failed))
+        raise SystemExit("not refreshed; these sessions failed:\n" + "\n".join(failed))
     return out
 
 
 if __name__ == "__main__":
     import os
 
+    paths = [Path(a).resolve() for a in sys.argv[1:]]
     os.chdir(README.parent)
-    README.write_text(refresh(README.read_text(encoding="utf-8")), encoding="utf-8")
+    for path in paths or [README, *sorted((README.parent / "docs").rglob("*.md"))]:
+        text = path.read_text(encoding="utf-8")
+        if "```console" in text:
+            path.write_text(refresh(text), encoding="utf-8")
