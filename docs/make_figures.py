@@ -1,4 +1,4 @@
-"""Regenerate the README's figures in docs/ with the commands the README shows.
+"""Regenerate the docs pages' figures in docs/ with the commands the pages show.
 
     python docs/make_figures.py
 

@@ -1,4 +1,4 @@
-"""The public Python API: every name documented, the README's Python examples run, and the calls a
+"""The public Python API: every name documented, the examples of its docs page run, and the calls a
 notebook makes, each against an independent truth.  Imports nothing of vibcli but ``vibcli``."""
 
 from __future__ import annotations
@@ -13,7 +13,8 @@ import pytest
 
 import vibcli
 
-README = Path(__file__).resolve().parent.parent / "README.md"
+ROOT = Path(__file__).resolve().parent.parent
+API_PAGE = ROOT / "docs" / "reference" / "api" / "index.md"
 PUBLIC = [name for name in vibcli.__all__ if name != "__version__"]
 
 
@@ -43,18 +44,18 @@ def test_every_parameter_of_a_public_function_is_documented(name):
 
 
 def python_blocks() -> list[str]:
-    return re.findall(r"```python\n(.*?)```", README.read_text(encoding="utf-8"), re.S)
+    return re.findall(r"```python\n(.*?)```", API_PAGE.read_text(encoding="utf-8"), re.S)
 
 
-def test_the_readme_has_a_python_api_section_with_an_example():
-    text = README.read_text(encoding="utf-8")
-    assert "## Python API" in text and python_blocks()
+def test_the_python_api_page_has_an_example():
+    text = API_PAGE.read_text(encoding="utf-8")
+    assert text.startswith("# Python API") and python_blocks()
 
 
 @pytest.mark.parametrize("index", range(len(python_blocks())))
-def test_readme_python_example_runs(index, monkeypatch):
-    monkeypatch.chdir(README.parent)
-    exec(compile(python_blocks()[index], f"README python block {index}", "exec"), {})
+def test_python_api_page_example_runs(index, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    exec(compile(python_blocks()[index], f"{API_PAGE.name} python block {index}", "exec"), {})
 
 
 # -- the calls of a notebook, against independent truths ------------------------------------------
@@ -108,7 +109,7 @@ def test_damped_modes_of_one_dof_are_the_textbook_roots():
 def test_frf_is_the_direct_solve():
     s = vibcli.load("examples/tuned_absorber.yaml") if Path("examples").exists() else None
     if s is None:
-        s = vibcli.load(str(README.parent / "examples" / "tuned_absorber.yaml"))
+        s = vibcli.load(str(ROOT / "examples" / "tuned_absorber.yaml"))
     f = np.linspace(0.5, 6.0, 37)
     H = vibcli.frf(s, input="main", f_hz=f)
     M, K, C = s.mass_matrix, s.stiffness_matrix, vibcli.damping_matrix(s)

@@ -1,6 +1,6 @@
 """vibcli: natural frequencies, mode shapes and exact responses of lumped spring–mass systems.
 
-The public API (README "Python API"); every name is imported on first use, so ``import vibcli``
+The public API (docs/reference/api/index.md); every name is imported on first use, so ``import vibcli``
 stays cheap::
 
     import vibcli

@@ -1,5 +1,5 @@
 """The ``bodies`` form: rigid bodies and point masses in the plane and in space, with springs and
-dampers at points and angles and forces at points (README "The YAML format").
+dampers at points and angles and forces at points (docs/yaml.md).
 
 It is one entry of :data:`vibcli.io.schema.FORMS` (imported when a file has ``bodies``); what it
 reads becomes :class:`~vibcli.model.elements.RigidBody`, :class:`~vibcli.model.elements.PointSpring`

@@ -33,7 +33,7 @@ def loads(text: str, source: str = "<string>", directory: str | None = None) -> 
     Parameters
     ----------
     text : str
-        The YAML document (the format of the README's "The YAML format").
+        The YAML document (the format of docs/yaml.md).
     source : str
         How errors name it (a file name, ``"<stdin>"``).
     directory : str, optional

@@ -1,6 +1,6 @@
 """The system file's schema: one table of sections, each with its parser; errors with key paths.
 
-The format (README "The YAML format"): ``name`` and ``description``; one *form* — ``masses`` and
+The format (docs/yaml.md): ``name`` and ``description``; one *form* — ``masses`` and
 ``springs`` (or ``inertias`` and ``shafts``), ``chain``, ``bodies`` with ``springs`` at points
 (:mod:`vibcli.io.bodies`), or the matrix form ``dofs``, ``mass_matrix``, ``stiffness_matrix``;
 ``reference`` (the symbols' values) and ``initial``; and
