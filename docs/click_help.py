@@ -15,9 +15,6 @@ from __future__ import annotations
 import html
 import re
 
-from markdown import Extension
-from markdown.preprocessors import Preprocessor
-
 MARKER = "<!-- click help: plain text -->"
 
 
@@ -62,20 +59,26 @@ def _paragraph(block: list[str]) -> list[str]:
     return [*head, "```sh", *(line[indent:] for line in body), "```", ""]
 
 
-class _PlainHelp(Preprocessor):
-    def run(self, lines: list[str]) -> list[str]:
-        if MARKER not in lines:
-            return lines
-        at = lines.index(MARKER)
-        return lines[:at] + plain_help(lines[at + 1:])
-
-
-class PlainHelpExtension(Extension):
-    def extendMarkdown(self, md) -> None:  # noqa: N802 (Markdown's name)
-        md.preprocessors.register(_PlainHelp(md), "vib_click_help", 140)
+def _from_marker(lines: list[str]) -> list[str]:
+    if MARKER not in lines:
+        return lines
+    at = lines.index(MARKER)
+    return lines[:at] + plain_help(lines[at + 1:])
 
 
 def on_config(config):
-    """mkdocs hook: add the extension to the site's Markdown."""
+    """mkdocs hook: add the preprocessor to the site's Markdown (Markdown, which mkdocs brings, is
+    imported here, so that the tests read :func:`plain_help` without the docs tools)."""
+    from markdown import Extension
+    from markdown.preprocessors import Preprocessor
+
+    class PlainHelp(Preprocessor):
+        def run(self, lines: list[str]) -> list[str]:
+            return _from_marker(lines)
+
+    class PlainHelpExtension(Extension):
+        def extendMarkdown(self, md) -> None:  # noqa: N802 (Markdown's name)
+            md.preprocessors.register(PlainHelp(md), "vib_click_help", 140)
+
     config.markdown_extensions.append(PlainHelpExtension())
     return config

@@ -99,7 +99,6 @@ def test_sphinx_roles_are_dropped_from_the_api_pages_html():
 
 
 def test_the_cli_reference_shows_each_example_as_code_and_escapes_tags():
-    pytest.importorskip("markdown")  # the docs extra
     click_help = _hook("click_help")
     lines = ["## vib response", "", "Columns v_<dof> if asked.", "", "Example:",
              "  vib response --x1 0", "  vib response -o r.csv", "", "**Usage:**", "", "```text",
