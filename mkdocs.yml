@@ -4,6 +4,11 @@ site_name: vibcli
 site_description: A command-line vibration calculator for lumped spring–mass systems, and the Python library under it
 docs_dir: docs
 strict: true
+validation:  # under strict, each of these fails the build
+  omitted_files: warn
+  absolute_links: warn
+  unrecognized_links: warn
+  anchors: warn
 exclude_docs: |
   *.py
 theme:
@@ -11,6 +16,7 @@ theme:
   features:
     - navigation.sections
     - navigation.indexes
+    - toc.integrate  # the page's contents in the left bar: the sessions get the width
     - navigation.top
     - content.code.copy
     - search.highlight
@@ -47,6 +53,9 @@ markdown_extensions:
   - mkdocs-click
   - pymdownx.highlight
   - pymdownx.superfences
+  - mdx_truly_sane_lists:  # the pages' lists indent nested blocks by 2, as GitHub reads them
+      nested_indent: 2
+      truly_sane: true
 nav:
   - Home: index.md
   - Tutorial: tutorial.md
