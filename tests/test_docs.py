@@ -6,6 +6,7 @@ The machinery is tests/doc_sessions.py."""
 
 from __future__ import annotations
 
+import importlib
 import importlib.util
 import re
 
@@ -13,6 +14,7 @@ import pytest
 import yaml
 from doc_sessions import DOCS, README, ROOT, check, differences, pages, unique
 
+import vibcli
 from vibcli.io import bodies, schema
 
 PAGES = [path for path in pages() if path != README]
@@ -118,3 +120,17 @@ def test_the_yaml_reference_names_every_key_the_reader_accepts():
                 *schema.DAMPING_KEYS, *schema.INITIAL_KEYS, *schema.LOAD_KEYS, *schema.SUPPORT_KEYS,
                 *bodies.BODY_KEYS, *bodies.SPRING_KEYS, *bodies.DAMPER_KEYS, *bodies.POINT_FORCE_KEYS}
     assert not accepted - named, f"docs/yaml.md's table of keys lacks {sorted(accepted - named)}"
+
+
+def test_every_public_name_has_its_entry_on_an_api_page():
+    """Each name of ``vibcli.__all__`` is rendered by mkdocstrings (``::: module.name``) from the
+    object the package exports, so no API page is empty and none documents a stand-in."""
+    entries = {}
+    for page in sorted((DOCS / "reference" / "api").glob("*.md")):
+        for target in re.findall(r"^::: ([\w.]+)$", page.read_text(encoding="utf-8"), re.M):
+            module, _, name = target.rpartition(".")
+            entries[name] = getattr(importlib.import_module(module), name)
+    public = [name for name in vibcli.__all__ if name != "__version__"]
+    missing = [name for name in public if name not in entries]
+    assert not missing, f"public names without an API entry: {missing}"
+    assert [name for name in public if entries[name] is not getattr(vibcli, name)] == []
