@@ -25,6 +25,7 @@ import yaml
 
 from ..errors import InputError
 from ..text import one_line, shown
+from .bounded import read_at_most
 from .fast_yaml import parse_plain
 
 __all__ = ["MAX_BYTES", "MAX_FULL_BYTES", "MAX_ALIAS_NODES", "Document", "read_text", "parse_yaml", "shown",
@@ -129,7 +130,7 @@ def read_text(path: str) -> tuple[str, str]:
         if sys.stdin is None:
             raise InputError(f"{name}: standard input is closed")
         try:
-            raw = sys.stdin.buffer.read(MAX_BYTES + 1)
+            raw = read_at_most(sys.stdin.buffer, MAX_BYTES)
         except OSError as e:
             raise InputError(f"{name}: cannot read: {e.strerror or e}") from None
     else:
@@ -139,12 +140,12 @@ def read_text(path: str) -> tuple[str, str]:
             raise InputError(f"{name}: is a directory, not a YAML file")
         try:
             with p.open("rb") as fh:
-                raw = fh.read(MAX_BYTES + 1)
+                raw = read_at_most(fh, MAX_BYTES)
         except FileNotFoundError:
             raise InputError(f"{name}: no such file") from None
         except OSError as e:
             raise InputError(f"{name}: cannot read: {e.strerror or e}") from None
-    if len(raw) > MAX_BYTES:
+    if raw is None:
         raise InputError(f"{name}: larger than {MAX_BYTES // 2**20} MiB; not read")
     if raw.startswith((b"\xff\xfe\x00\x00", b"\x00\x00\xfe\xff")):
         raise InputError(f"{name}: UTF-32 text; save the file as UTF-8")

@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from ..text import shown as one_line
+from .bounded import read_at_most
 from .values import SchemaError
 
 __all__ = ["read_table", "resolve", "MAX_TABLE_BYTES", "MAX_TABLE_ROWS", "TIME_NAMES"]
@@ -41,12 +42,12 @@ def _read(path: str, shown: str, key: tuple[Any, ...]) -> str:
         raise SchemaError(key, f"{shown}: is a directory, not a table")
     try:
         with open(path, "rb") as fh:
-            raw = fh.read(MAX_TABLE_BYTES + 1)
+            raw = read_at_most(fh, MAX_TABLE_BYTES)
     except FileNotFoundError:
         raise SchemaError(key, f"{shown}: no such file") from None
     except OSError as e:
         raise SchemaError(key, f"{shown}: cannot read: {e.strerror or e}") from None
-    if len(raw) > MAX_TABLE_BYTES:
+    if raw is None:
         raise SchemaError(key, f"{shown}: larger than {MAX_TABLE_BYTES // 2**20} MiB; not read")
     if b"\x00" in raw:
         raise SchemaError(key, f"{shown}: binary file (contains NUL bytes), not a CSV table")
