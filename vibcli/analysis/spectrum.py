@@ -18,7 +18,7 @@ import numpy as np
 from ..errors import VibError
 
 __all__ = ["WINDOWS", "Spectrum", "Peak", "amplitude_spectrum", "find_peaks", "SpectrumResult", "spectrum",
-           "MAX_SAMPLES"]
+           "MAX_SAMPLES", "MAX_VALUES"]
 
 #: ``hann`` is the default: its side lobes fall off fast (-31 dB, then 18 dB/octave),
 #: so close modes stay apart and weak modes are not buried in leakage.
@@ -202,8 +202,10 @@ def find_peaks(spectrum: Spectrum, dofs: tuple[str, ...], omega_n: np.ndarray,
     return peaks
 
 
-#: The spectrum holds every sample in memory: at most this many.
+#: The spectrum holds every sample in memory: at most this many, ...
 MAX_SAMPLES = 50_000_000
+#: ... and at most this many values of the padded FFT (samples × pad × DOFs: some 2.4 GB at the most).
+MAX_VALUES = 100_000_000
 
 
 @dataclass(frozen=True, eq=False)
@@ -271,9 +273,15 @@ def spectrum(system, t_end: float | None = None, dt: float | None = None, sample
     grid = solution.grid(t_end, dt, samples)
     if grid.samples < 4:
         raise ParameterError("samples", "a spectrum needs at least 4 samples")
+    given = "samples" if samples is not None else "dt" if dt is not None else "t_end"
     if grid.samples > MAX_SAMPLES:
-        raise ParameterError("t_end", f"{grid.samples:.3g} samples: a spectrum holds them all in memory; "
+        raise ParameterError(given, f"{grid.samples:.3g} samples: a spectrum holds them all in memory; "
                              f"at most {MAX_SAMPLES:.0e}")
+    values = grid.samples * pad * system.n
+    if values > MAX_VALUES:  # before any sample is computed
+        raise ParameterError("pad" if pad > 1 and grid.samples * system.n <= MAX_VALUES else given,
+                             f"{grid.samples:,} samples × {{pad}} {pad} × {system.n:,} DOFs = {values:.3g} "
+                             f"values of the padded FFT, held in memory; at most {MAX_VALUES:.0e}")
     warnings = []
     phase = solution.phase_check(grid.t_end)
     if phase:

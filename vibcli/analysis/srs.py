@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import ParameterError
+from ..errors import ParameterError, VibError
 from .oscillators import (
     PEAK_TOLERANCE,
     SAMPLES_PER_PERIOD,
@@ -38,8 +38,8 @@ __all__ = ["SrsResult", "srs", "srs_frequencies", "SAMPLES_PER_PERIOD", "oscilla
 #: most rows one oscillator may (the subdivided record is held in memory: ~1 GB).
 MAX_WORK = 2 * 10**9
 MAX_ROWS = 2 * 10**7
-
-
+#: Most oscillator frequencies of one spectrum (nine result arrays of this length).
+MAX_POINTS = 1_000_000
 
 
 @dataclass(frozen=True, eq=False)
@@ -110,8 +110,12 @@ def srs_frequencies(t: np.ndarray, f_min: float | None = None, f_max: float | No
             raise ParameterError(name, f"must be a positive frequency (Hz), got {value:g}")
     if not f_max > f_min:
         raise ParameterError("f_max", f"{{f_max}} ({f_max:g} Hz) must exceed {{f_min}} ({f_min:g} Hz)")
-    if points < 1:
-        raise ParameterError("points", f"must be at least 1, got {points}")
+    if isinstance(points, bool) or not isinstance(points, (int, np.integer)) or not 1 <= points <= MAX_POINTS:
+        raise ParameterError("points", f"must be a whole number from 1 to {MAX_POINTS:.0e}, got {points}")
+    if points * len(t) > MAX_WORK:  # each oscillator steps through every row at least
+        raise ParameterError("points", f"{points:,} oscillators over {len(t):,} rows are "
+                             f"{points * len(t):.3g} oscillator-samples; at most {MAX_WORK:.0e}: ask for "
+                             "fewer points")
     if points == 1:
         return np.array([f_min])
     return np.geomspace(f_min, f_max, points) if log else np.linspace(f_min, f_max, points)
@@ -151,6 +155,8 @@ def srs(t: np.ndarray, a: np.ndarray, f_hz: np.ndarray | None = None, damping: f
     f = srs_frequencies(t) if f_hz is None else np.atleast_1d(np.asarray(f_hz, dtype=float))
     if f.size == 0 or not (np.isfinite(f).all() and (f > 0).all()):
         raise ParameterError("f_hz", "oscillator frequencies must be positive and finite")
+    if f.size > MAX_POINTS:
+        raise ParameterError("points", f"{f.size:,} oscillator frequencies; at most {MAX_POINTS:.0e}")
     work, rows = _work(t, f)
     if work > MAX_WORK or rows > MAX_ROWS:
         work = max(work, rows)
@@ -238,8 +244,15 @@ def floor_acceleration(system, dof, t: np.ndarray, a: np.ndarray) -> tuple[np.nd
     modal = modes(model)
     omega = modal.omega_n[modal.omega_n > 0]
     tail = TAIL_PERIODS * 2 * math.pi / float(omega.min())
-    step = min(float(np.diff(times).min()), 2 * math.pi / (FLOOR_SAMPLES * float(omega.max())))
+    mean = float(times[-1] - times[0]) / (len(times) - 1)  # one short interval does not set it: every
+    step = min(mean, 2 * math.pi / (FLOOR_SAMPLES * float(omega.max())))  # row is a sample all the same
     end = float(times[-1]) + tail
+    count = end / step + len(times)
+    if not count <= MAX_ROWS:  # before the grid is formed
+        why = (f"the record's mean step, {step:.3g} s" if step == mean else f"{FLOOR_SAMPLES} samples per "
+               f"period of the model's highest mode ({float(omega.max()):.4g} rad/s)")
+        raise VibError(f"the floor response would need {count:.3g} samples over {end:.4g} s (the record and "
+                       f"{TAIL_PERIODS} periods of the model's lowest mode) at {why}; at most {MAX_ROWS:.0e}")
     grid = np.union1d(times, np.linspace(0.0, end, int(math.ceil(end / step)) + 1))
     solution = solve(model, x0=np.zeros(model.n), v0=np.zeros(model.n), modal=modal)
     acc = solution.evaluate(grid, derivatives=2).acceleration[:, index]

@@ -18,6 +18,7 @@ arbitrary, and the last shapes from outside the cluster are kept for the compari
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -112,8 +113,7 @@ def sweep_values(fam: Any, path: Any, given: Any, points: int = 50, log: bool = 
         if given.count("..") != 1 or "..." in given or not start.strip() or not stop.strip():
             raise ParameterError("vary", f"'{_dotted(key)}={given}' is not PATH=START..STOP")
         a, b = fam.value(key, start.strip()), fam.value(key, stop.strip())
-        if type(points) is not int or points < 2:
-            raise ParameterError("points", f"a range needs at least 2 points, got {points}")
+        _check_points(points)
         if log:
             if not (a > 0 and b > 0):
                 raise ParameterError("log", f"spaces values logarithmically: the range of {_dotted(key)} "
@@ -127,6 +127,14 @@ def sweep_values(fam: Any, path: Any, given: Any, points: int = 50, log: bool = 
     if values.size == 0:
         raise ParameterError("values", "no values given")
     return values
+
+
+def _check_points(points: Any) -> None:
+    if type(points) is not int or points < 2:
+        raise ParameterError("points", f"a range needs at least 2 points, got {points}")
+    if points > MAX_BATCH:  # before any value is formed: even one DOF holds P·n² ≥ P entries
+        raise ParameterError("points", f"{points:,} points are more than a sweep holds ({MAX_BATCH:,} matrix "
+                             "entries at one DOF); ask for fewer points")
 
 
 class Evaluator:
@@ -409,16 +417,22 @@ def sweep(system: Any, vary: Sequence[tuple[Any, Any]], *, points: int = 50, log
     paths = [fam.path(p) for p, _ in vary]
     if len(set(paths)) < len(paths):
         raise ParameterError("vary", f"'{_dotted(paths[0])}' is varied twice")
-    axes = [sweep_values(fam, p, g, points, log) for p, (_, g) in zip(paths, vary)]
-    shape = tuple(len(a) for a in axes)
-    grid = _grid(axes)
-    evaluator = Evaluator(fam, paths, [a.min() for a in axes], [a.max() for a in axes],
+    ends = [sweep_values(fam, p, g, 2, log) if isinstance(g, str) else sweep_values(fam, p, g)
+            for p, (_, g) in zip(paths, vary)]  # a range's two ends: no value of the grid yet
+    evaluator = Evaluator(fam, paths, [a.min() for a in ends], [a.max() for a in ends],
                           damping=what != "modes")
     model = evaluator.system
     n = model.n
-    if grid.shape[0] * n * n > MAX_BATCH:
-        raise ParameterError("points", f"{grid.shape[0]:,} points of {n} DOFs are more than a sweep holds "
+    if any(isinstance(g, str) for _, g in vary):
+        _check_points(points)
+    shape = tuple(points if isinstance(g, str) else len(a) for (_, g), a in zip(vary, ends))
+    total = math.prod(shape)
+    if total * n * n > MAX_BATCH:
+        raise ParameterError("points", f"{total:,} points of {n} DOFs are more than a sweep holds "
                              f"({MAX_BATCH:,} matrix entries); ask for fewer points", depends_on_input=True)
+    axes = [sweep_values(fam, p, g, points, log) if isinstance(g, str) else a
+            for p, (_, g), a in zip(paths, vary, ends)]
+    grid = _grid(axes)
     M, K, C = evaluator.matrices(grid)
     lam, psi, Linv = _undamped(M, K)
     perm = track(lam, psi, _parents(shape)) if order == "shape" else np.tile(np.arange(n), (len(grid), 1))
