@@ -13,6 +13,7 @@ import tracemalloc
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 MB = 2**20
@@ -115,3 +116,32 @@ def test_spectrum_padding_refused_before_the_samples_are_computed(assert_one_lin
 def test_spectrum_samples_limit_names_the_option_given(assert_one_line_error, vib):
     refused(assert_one_line_error, vib, 2, ("'--samples'", "at most 5e+07"),
             "spectrum", "--samples", "1000000000")
+
+
+# -- sizes read from the system file ----------------------------------------------------------
+
+def test_chain_of_a_billion_masses_refused_before_its_arrays(assert_one_line_error, vib):
+    # n: 1e9 took 15 GB and was still building after two minutes
+    refused(assert_one_line_error, vib, 1, ("<stdin>:1: chain.n: at most 1,000,000 masses",),
+            "modes", "-", input="chain: {n: 1000000000, m: 1, k: 1}\n")
+
+
+def test_response_of_a_large_system_refused_before_its_modes(assert_one_line_error, vib):
+    # the lowest 20 modes of 10^5 masses were computed (seconds, 0.3 GB) before "needs every mode"
+    refused(assert_one_line_error, vib, 1, ("every mode: 100,000 DOFs", "3,000"),
+            "response", "-", "--samples", "3", input="chain: {n: 100000, m: 1, k: 1}\n")
+
+
+def test_many_modes_of_a_large_system_refused_before_the_solver(assert_one_line_error, vib):
+    # half the modes of 10^5 masses go to the dense solver: 10^10 values (80 GB: out of memory)
+    refused(assert_one_line_error, vib, 2, ("'--count'", "100,000² = 1e+10 values", "at most 1e+08"),
+            "modes", "-", "--count", "50000", input="chain: {n: 100000, m: 1, k: 1}\n")
+
+
+@pytest.mark.parametrize("command, what", [("frf", "the frequency response"),
+                                           ("estimate", "the hand methods")])
+def test_dense_commands_refuse_a_large_system_before_its_matrices(assert_one_line_error, vib, command, what):
+    # vib frf --response 1 computed the modes (12 s), then tried 10^5 × 10^5 dense matrices
+    args = ("--response", "1", "--points", "10") if command == "frf" else ()
+    refused(assert_one_line_error, vib, 1, (what, "100,000", "3,000"),
+            command, "-", *args, input="chain: {n: 100000, m: 1, k: 1}\n")

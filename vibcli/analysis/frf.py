@@ -136,14 +136,20 @@ def frequency_grid(system: object, f_min: float | None = None, f_max: float | No
     from ..errors import ParameterError
     from ..model.system import System
 
+    if isinstance(system, System) and dofs is None:
+        dofs = system.n
+    dofs = 1 if dofs is None else dofs
+    if not 2 <= points <= MAX_POINTS:  # before the modes are computed
+        raise ParameterError("points", f"must be between 2 and {MAX_POINTS:.0e}, got {points}")
+    if points * max(dofs, 1) > MAX_VALUES:
+        raise ParameterError("points", f"{points} frequencies × {dofs} DOFs = {points * dofs:.3g} values; "
+                             f"at most {MAX_VALUES:.0e} (ask for fewer points, or one DOF)")
     if isinstance(system, System):
         from .modal import modal_analysis
 
         omega_n = modal_analysis(system).omega_n
-        dofs = system.n if dofs is None else dofs
     else:
         omega_n = np.asarray(system, dtype=float)
-    dofs = 1 if dofs is None else dofs
     elastic = omega_n[omega_n > 0]
     if f_min is None:
         f_min = float(elastic.min()) / (4 * math.pi) if elastic.size else 0.01
@@ -159,11 +165,6 @@ def frequency_grid(system: object, f_min: float | None = None, f_max: float | No
         raise ParameterError("f_min", f"{{f_min}} ({f_min:g} Hz) must be below {{f_max}} ({f_max:g} Hz)")
     if log and f_min <= 0:
         raise ParameterError("f_min", "a logarithmic grid needs {f_min} > 0")
-    if not 2 <= points <= MAX_POINTS:
-        raise ParameterError("points", f"must be between 2 and {MAX_POINTS:.0e}, got {points}")
-    if points * max(dofs, 1) > MAX_VALUES:
-        raise ParameterError("points", f"{points} frequencies × {dofs} DOFs = {points * dofs:.3g} values; "
-                             f"at most {MAX_VALUES:.0e} (ask for fewer points, or one DOF)")
     f = np.geomspace(f_min, f_max, points) if log else np.linspace(f_min, f_max, points)
     f[0], f[-1] = f_min, f_max  # both ends exactly
     return f
@@ -280,6 +281,7 @@ def frf(system, input: str | int | None = None, f_hz: object = None, base: bool 
     from .damped import damping_matrix
     from .numerics import solver_errors
 
+    checks.dense_size(system, "the frequency response")
     f = frequency_grid(system) if f_hz is None else checks.frequencies(f_hz, "f_hz")
     omega = 2 * math.pi * f
     M, K = system.mass_matrix, system.stiffness_matrix

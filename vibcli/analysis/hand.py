@@ -23,12 +23,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import ParameterError, VibError
+from ..errors import ModelError, ParameterError, VibError
 from ..model.system import System
 
-__all__ = ["METHODS", "Estimate", "estimate", "dunkerley", "rayleigh", "holzer", "matrix_iteration", "jacobi"]
+__all__ = ["METHODS", "MAX_DOF", "Estimate", "estimate", "check_size", "dunkerley", "rayleigh", "holzer",
+           "matrix_iteration", "jacobi"]
 
 METHODS = ("dunkerley", "rayleigh", "holzer", "iteration", "jacobi")
+#: Largest system the hand methods take (dense matrices, and every exact mode beside them).
+MAX_DOF = 3000
 #: Iterations stop when successive estimates of ω² agree to this (relative).
 TOLERANCE = 1e-10
 _MAX_STEPS = 10_000
@@ -398,6 +401,13 @@ def _rotate(A: np.ndarray, p: int, q: int) -> None:
     A[p, q] = A[q, p] = 0.0
 
 
+def check_size(system: System) -> None:
+    """Refuse a system of more than :data:`MAX_DOF` DOFs (every method works on dense matrices)."""
+    if system.n > MAX_DOF:
+        raise ModelError(f"the hand methods work on dense matrices, up to {MAX_DOF:,} DOFs; this system has "
+                         f"{system.n:,} (vib modes --count K gives the lowest modes of a large one)")
+
+
 def estimate(system: System, method: str, shape: object = None,
              omega_range: tuple[float, float] | None = None, points: int = 40,
              count: int | None = None) -> Estimate:
@@ -414,6 +424,7 @@ def estimate(system: System, method: str, shape: object = None,
     count : int, optional
         Matrix iteration: how many modes.
     """
+    check_size(system)
     if method == "dunkerley":
         return dunkerley(system)
     if method == "rayleigh":

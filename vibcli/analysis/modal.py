@@ -118,6 +118,8 @@ class ModalResult:
 #: Largest system solved densely by default; larger ones get the lowest DEFAULT_COUNT modes.
 DENSE_MAX = 3000
 DEFAULT_COUNT = 20
+#: Most values (doubles) a modal solution may hold: 2·count·n Lanczos vectors, or n² dense (0.8 GB).
+MAX_MODE_VALUES = 100_000_000
 #: Estimated relative error of ω² above which a mode is flagged.
 ACCURACY_TOL = 1e-6
 
@@ -393,7 +395,16 @@ def _plan(system: System, count: int | None, notes: list[str]) -> tuple[int | No
     if count is None and n > DENSE_MAX:
         count = DEFAULT_COUNT
         notes.append(f"{n} DOF: only the lowest {count} modes were computed (ask for more with count)")
-    return count, count is not None and n > 200 and count < n // 2
+    sparse = count is not None and n > 200 and count < n // 2
+    held = 2 * count * n if sparse else n * n  # Lanczos vectors, or the dense matrices
+    if held > MAX_MODE_VALUES:  # before the solver allocates them
+        from ..errors import ParameterError
+
+        what = (f"{count:,} modes of {n:,} DOFs hold {held:.3g} values (Lanczos vectors)" if sparse else
+                f"{count or n:,} of {n:,} modes are found densely, from {n:,}² = {held:.3g} values")
+        raise ParameterError("count", f"{what}; at most {MAX_MODE_VALUES:.0e}: ask for fewer modes",
+                             depends_on_input=True)
+    return count, sparse
 
 
 def _with_rigid_shapes(system: System, lam: np.ndarray, phi: np.ndarray, r: int) -> tuple[np.ndarray,

@@ -29,6 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ModelError, ParameterError
+from ..model import checks
 
 __all__ = ["RandomResult", "random_response", "interpolate_psd", "davenport_peak_factor", "adaptive_integral",
            "G"]
@@ -283,6 +284,7 @@ def random_response(system, f_hz: np.ndarray, psd: np.ndarray, input: str | int 
         raise ParameterError("input", "give {input} (a random force at a DOF) or {base}, one of them")
     if not (math.isfinite(duration) and duration > 0):
         raise ParameterError("duration", f"must be positive, got {duration:g}")
+    checks.dense_size(system, "the random response")
     if not system.is_damped:
         raise ModelError("an undamped system's response to random input is infinite at its resonances: "
                          "add damping (dampers, or damping: {ratio: 0.02})")

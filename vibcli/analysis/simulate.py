@@ -21,7 +21,7 @@ from ..model.loads import forcing_frequencies, ground_motion, harmonic_terms, lo
 from ..model.system import System
 from .free import ModalSolution, TimeResponse, free_vibration
 from .grid import PHASE_LOST, PHASE_WARN, TimeGrid, phase_uncertainty, time_grid
-from .modal import ModalResult, modal_analysis
+from .modal import DENSE_MAX, ModalResult, modal_analysis
 from .numerics import solver_errors
 
 __all__ = ["initial_state", "Solution", "solve", "response"]
@@ -197,6 +197,10 @@ def solve(system: System, x0: InitialValues = None, v0: InitialValues = None,
     """
     from .damped import damping_matrix
 
+    if modal is None and system.n > DENSE_MAX:  # before the lowest modes of a large system are sought
+        raise VibError(f"the response needs every mode: {system.n:,} DOFs are more than the {DENSE_MAX:,} "
+                       "whose modes are all computed (vib modes --count K gives the lowest of a large "
+                       "system)")
     modal = modal_analysis(system) if modal is None else modal
     if modal.mode_shapes.shape[1] < system.n:
         raise VibError("the response needs every mode; this modal result holds only "

@@ -82,6 +82,9 @@ def command(system: str | None, method: str, steps: bool, shape: list[float] | N
     if count is not None and count > model.n:
         raise click.BadParameter(f"{count} is more than the {model.n} DOFs of this system",
                                  param_hint="'--count'")
+    from vibcli.analysis.hand import check_size
+
+    check_size(model)  # before any method: each would be skipped
     results, skipped = [], []
     for name in _METHODS[1:] if method == "all" else (method,):
         try:

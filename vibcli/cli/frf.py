@@ -59,11 +59,13 @@ def command(system, input_dof, response_dof, base, along, f_min, f_max, points, 
     import numpy as np
 
     import vibcli
+    from vibcli.model.checks import dense_size
     from vibcli.output.files import write_csv
     from vibcli.output.formats import emit
     from vibcli.output.reports import frf_report
 
     model = load_system(system)
+    dense_size(model, "the frequency response")  # before the modes that set the default grid
     dofs = model.dofs
     if base and input_dof is not None:
         raise click.UsageError("--base excites the support; --input goes with a force")

@@ -21,7 +21,7 @@ import numpy as np
 
 from ..model import damping as damping_kinds
 from ..model import loads as load_kinds
-from ..model.build import chain_system, network_system, with_loads_and_damping
+from ..model.build import MAX_CHAIN, chain_system, network_system, with_loads_and_damping
 from ..model.dense import matrix_system
 from ..model.elements import Damper, Shaft, Spring
 from ..model.system import EXACT_MAX_DOF, GROUND, MATRIX, TORSIONAL, TRANSLATIONAL, System, Units
@@ -233,6 +233,9 @@ def _chain(doc: Doc, title: str) -> System:
     n = block["n"]
     if type(n) is not int or n < 1:
         raise SchemaError(("chain", "n"), f"must be a whole number ≥ 1, got {shown(n)}")
+    if n > MAX_CHAIN:
+        raise SchemaError(("chain", "n"), f"at most {MAX_CHAIN:,} masses (as the largest file of explicit "
+                          f"masses), got {n:,}")
     ref, has_ref = _reference(doc, sym)
     values = Values(n <= EXACT_MAX_DOF, ref)
     mass = values.get(block[sym], ("chain", sym), sym)

@@ -35,8 +35,8 @@ from .system import (
     Units,
 )
 
-__all__ = ["Assembler", "assemble", "network_system", "chain_system", "CHAIN_ENDS", "default_system",
-           "with_loads_and_damping"]
+__all__ = ["Assembler", "assemble", "network_system", "chain_system", "CHAIN_ENDS", "MAX_CHAIN",
+           "default_system", "with_loads_and_damping"]
 
 
 def _check_value(value: Number, key: str, what: str, *, allow_zero: bool = False) -> None:
@@ -349,6 +349,11 @@ def network_system(name: str, masses: Mapping[str, Number], springs: Sequence[Sp
 CHAIN_ENDS = ("fixed-free", "fixed-fixed", "free-free")
 
 
+#: Most masses of a ``chain`` (about what a 64 MiB file of explicit masses holds; 0.8 GB for the lowest
+#: modes of the largest).
+MAX_CHAIN = 1_000_000
+
+
 def chain_system(name: str, n: int, mass: Number, stiffness: Number, *, ends: str = "fixed-free",
                  prefix: str = "m", units: Units = TRANSLATIONAL, reference_mass: Number | None = None,
                  reference_stiffness: Number | None = None, reference_source: str = "reference",
@@ -391,6 +396,9 @@ def chain_system(name: str, n: int, mass: Number, stiffness: Number, *, ends: st
         raise ModelError(f"unknown ends '{ends}' (valid: {', '.join(CHAIN_ENDS)})", "chain.ends")
     if not isinstance(n, int) or isinstance(n, bool) or n < 1:
         raise ModelError(f"must be a whole number ≥ 1, got {n}", "chain.n")
+    if n > MAX_CHAIN:  # before any array of the chain is formed
+        raise ModelError(f"at most {MAX_CHAIN:,} masses (as the largest file of explicit masses), got {n:,}",
+                         "chain.n")
     if ends == "free-free" and n < 2:
         raise ModelError("a free–free chain needs at least 2 masses", "chain.n")
     _check_value(mass, "chain.m", "mass" if units is not TORSIONAL else "inertia")

@@ -15,9 +15,20 @@ import numpy as np
 from ..errors import ModelError
 
 __all__ = ["symmetric", "positive_definite", "semidefinite", "vector", "nonnegative", "frequencies",
-           "times"]
+           "times", "dense_size", "MAX_DENSE_DOF"]
 
 _TINY = np.finfo(float).tiny
+#: Largest system a dense solve per frequency takes (M, K, C and a factorization: 0.3 GB at 3000 DOFs).
+MAX_DENSE_DOF = 3000
+
+
+def dense_size(system: object, what: str) -> None:
+    """Refuse, before any matrix is formed, a system of more than :data:`MAX_DENSE_DOF` DOFs for
+    ``what`` (a computation on dense n×n matrices, such as "the frequency response")."""
+    n = int(system.n)
+    if n > MAX_DENSE_DOF:
+        raise ModelError(f"{what} solves dense {n:,}×{n:,} matrices; at most {MAX_DENSE_DOF:,} DOFs "
+                         "(vib modes --count K gives the lowest modes of a large system)")
 
 
 def _subject(name: str) -> str:
