@@ -145,3 +145,30 @@ def test_dense_commands_refuse_a_large_system_before_its_matrices(assert_one_lin
     args = ("--response", "1", "--points", "10") if command == "frf" else ()
     refused(assert_one_line_error, vib, 1, (what, "100,000", "3,000"),
             command, "-", *args, input="chain: {n: 100000, m: 1, k: 1}\n")
+
+
+# -- vib response --plot ----------------------------------------------------------------------
+
+def test_response_plot_of_many_samples_is_drawn_in_constant_memory(vib, tmp_path):
+    """The figure's envelope is built block by block: 10^6 samples took 0.1 GB at once before."""
+    pytest.importorskip("matplotlib")
+    png, csv = tmp_path / "x.png", tmp_path / "x.csv"
+    result, peak = traced(vib, "response", "--samples", "1000000", "--plot", str(png), "-o", str(csv),
+                          warm=("response", "--samples", "10", "--plot", str(png), "-o", str(csv)))
+    assert result.exit_code == 0, result.stderr
+    assert png.stat().st_size > 1000
+    assert peak < 40 * MB, f"{peak / MB:.0f} MB"
+
+
+def test_streamed_envelope_is_the_envelope_of_the_whole_series():
+    from vibcli.output.figures import envelope, streamed_envelope
+
+    rng = np.random.default_rng(7)
+    for n, block, limit in [(10, 3, 20), (1000, 7, 100), (100_003, 4096, 2000), (54_321, 54_321, 999),
+                            (2001, 1, 100)]:
+        x = np.cumsum(rng.random(n))
+        y = rng.normal(size=(n, 3))
+        whole = envelope(x, y, limit)
+        parts = streamed_envelope(((x[i:i + block], y[i:i + block]) for i in range(0, n, block)), n, limit)
+        np.testing.assert_array_equal(parts[0], whole[0])
+        np.testing.assert_array_equal(parts[1], whole[1])

@@ -125,13 +125,16 @@ def command(system, displacements, velocities, t_end, dt, samples, velocity, acc
             stop()
     if plot:
         from vibcli.analysis.free import TimeResponse
+        from vibcli.output.figures import streamed_envelope
         from vibcli.output.plot import plot_response
 
-        r = solution.evaluate(grid.times(), derivatives=0, relative=relative)
-        plot_response(TimeResponse(r.t, r.displacement / length, None, None), model.dofs, u.coordinate,
-                      plot,
+        blocks = ((r.t, r.displacement / length)  # block by block: constant memory for any grid
+                  for r in (solution.evaluate(t, derivatives=0, relative=relative) for t in grid.blocks()))
+        t, x = streamed_envelope(blocks, grid.samples)
+        plot_response(TimeResponse(t, x, None, None), model.dofs, u.coordinate, plot,
                       title=f"{model.name}: {TITLES[solution.kind]}"
-                            + (", relative to the ground" if relative else ""), stream=outputs().file(plot))
+                            + (", relative to the ground" if relative else ""), stream=outputs().file(plot),
+                      reduced=True)
 
 
 def _blocks(solution, grid, velocity: bool, acceleration: bool, derivatives: int, relative: bool = False,

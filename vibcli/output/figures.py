@@ -21,7 +21,7 @@ import numpy as np
 from ..errors import VibError
 
 if TYPE_CHECKING:  # pragma: no cover
-    from collections.abc import Iterator
+    from collections.abc import Iterable, Iterator
 
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
@@ -184,6 +184,42 @@ def envelope(x: np.ndarray, y: np.ndarray, max_points: int = MAX_POINTS) -> tupl
     xb = x[:used].reshape(bins, size)
     xs = np.stack([xb[:, 0], xb[:, -1]], axis=1).reshape(-1)
     return np.concatenate([xs, x[used:]]), np.concatenate([ys, y[used:]])
+
+
+def streamed_envelope(blocks: Iterable[tuple[np.ndarray, np.ndarray]], n: int,
+                      max_points: int = MAX_POINTS) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`envelope` of a series given in consecutive blocks (x (b,), y (b, k)) of ``n`` samples
+    in all, holding one block and one bin at a time: the same arrays as ``envelope`` of the whole."""
+    if n <= max_points:
+        parts = list(blocks)
+        return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
+    size = -(-n // (max_points // 2))
+    used = n // size * size
+    xs: list[np.ndarray] = []
+    ys: list[np.ndarray] = []
+    rest_x: list[np.ndarray] = []
+    rest_y: list[np.ndarray] = []
+    carry_x, carry_y = np.zeros(0), None
+    seen = 0
+    for x, y in blocks:
+        y = y.reshape(len(x), -1)
+        inside = max(0, min(len(x), used - seen))  # of this block, the samples binned
+        seen += len(x)
+        if inside < len(x):
+            rest_x.append(x[inside:])
+            rest_y.append(y[inside:])
+        x, y = x[:inside], y[:inside]
+        if carry_y is not None:
+            x, y = np.concatenate([carry_x, x]), np.concatenate([carry_y, y])
+        whole = len(x) // size * size
+        if whole:
+            bins = whole // size
+            block = y[:whole].reshape(bins, size, -1)
+            ys.append(np.stack([block.min(axis=1), block.max(axis=1)], axis=1).reshape(2 * bins, -1))
+            xb = x[:whole].reshape(whole // size, size)
+            xs.append(np.stack([xb[:, 0], xb[:, -1]], axis=1).reshape(-1))
+        carry_x, carry_y = x[whole:], y[whole:]
+    return np.concatenate(xs + rest_x), np.concatenate(ys + rest_y)
 
 
 def legend(ax: Axes, handles: list, labels: list[str], hidden: int = 0) -> None:

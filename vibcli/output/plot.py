@@ -173,7 +173,8 @@ def _symbol(coordinate_unit: str) -> str:
 
 
 def plot_response(response: TimeResponse, dofs: Sequence[str], coordinate_unit: str,
-                  path: str | os.PathLike[str], title: str = "", stream: IO[bytes] | None = None) -> None:
+                  path: str | os.PathLike[str], title: str = "", stream: IO[bytes] | None = None,
+                  reduced: bool = False) -> None:
     """Draw the displacement xᵢ(t) of every DOF on a shared time axis and save the figure.
 
     Parameters
@@ -188,6 +189,9 @@ def plot_response(response: TimeResponse, dofs: Sequence[str], coordinate_unit: 
         Output file; its extension (``.png``, ``.svg``, ``.pdf``) picks the format.
     title : str, optional
         Shown above the plot.
+    reduced : bool
+        The response is already its envelope (:func:`~vibcli.output.figures.streamed_envelope`
+        of a long series, computed block by block): drawn as given.
 
     Raises
     ------
@@ -206,7 +210,7 @@ def plot_response(response: TimeResponse, dofs: Sequence[str], coordinate_unit: 
     dofs = list(dofs)
     if x.shape[1] != len(dofs):
         raise VibError(f"the response has {x.shape[1]} DOFs but {len(dofs)} names were given")
-    tt, xx = envelope(t, x)
+    tt, xx = (t, x) if reduced else envelope(t, x)
     with figure(FIGSIZE) as fig:
         ax = fig.subplots()
         lines = []
