@@ -19,7 +19,7 @@ from fractions import Fraction
 from typing import Any
 
 from ..model.build import assemble
-from ..model.elements import COORDINATES, Line, PointDamper, PointSpring, RigidBody
+from ..model.elements import COORDINATES, Line, PointDamper, PointSpring, RigidBody, unit_vector
 from ..model.system import EXACT_MAX_DOF, MATRIX, System
 from ..text import shown
 from .schema import _between, _check_scale, _entries, _harmonic, _initial, _reference, _references
@@ -307,8 +307,7 @@ def point_force(fname: str, spec: Doc, path: Path, signal: Any = None) -> Any:
     if direction is None:
         raise SchemaError(path, "a force at a point needs 'direction' (x, y, z or a vector) or 'angle_deg'")
     at = _vector(spec["at"], (*path, "at"), values, "at") if "at" in spec else None
-    norm = math.sqrt(sum(float(c) ** 2 for c in direction))
-    unit = tuple(float(c) / norm for c in direction) + ((0.0,) if len(direction) == 2 else ())
+    unit = unit_vector(direction) + ((0.0,) if len(direction) == 2 else ())  # [0, 1e200] is y
     point = None if at is None else tuple(float(c) for c in at) + ((0.0,) if len(at) == 2 else ())
     if signal is not None:
         return PointSignalForce(fname, spec["on"], signal, at=point, direction=unit)

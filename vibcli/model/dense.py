@@ -18,7 +18,7 @@ import numpy as np
 from ..errors import ModelError
 from . import checks
 from .build import _initial_state, _reference
-from .elements import Number
+from .elements import Number, length_scale, unit_vector
 from .matrices import Dense
 from .system import EXACT_MAX_DOF, MATRIX, PLANAR, SPATIAL, Contribution, Geometry, System
 
@@ -232,13 +232,13 @@ def _floats(assembly, exact: Exact, matrix: str) -> np.ndarray:
 def _contributions(assembly, n: int) -> tuple[Contribution, ...]:
     out = []
     for matrix, element, indices, g, _, _, line in assembly.terms:
-        length = float(line.length_squared) ** 0.5
+        scale, length = length_scale(line.direction)  # |d| = scale·length, in range for any d
         full = np.zeros(n)
         for i, v in zip(indices, g):
-            full[i] += float(v) / length
+            full[i] += float(_exact(v) / scale) / length
         points = (None, None) if line.rotation else \
             tuple(tuple(float(c) for c in p) for p in (line.start, line.end))
-        unit = tuple(float(c) / length for c in line.direction)
+        unit = unit_vector(line.direction)
         out.append(Contribution(element.name, element.section, line.label, matrix, float(line.value), full,
                                 tuple(element.bodies), points, unit))
     return tuple(out)

@@ -31,7 +31,7 @@ from ..errors import ModelError
 
 __all__ = ["Number", "Vector", "Element", "Assembly", "Mass", "Disc", "Spring", "Shaft", "Damper",
            "COORDINATES", "RigidBody", "Line", "PointSpring", "PointDamper", "body_row", "rotation_row",
-           "exact"]
+           "exact", "length_scale", "unit_vector"]
 
 Number = float | Fraction
 Vector = tuple[Number, Number, Number]
@@ -165,6 +165,23 @@ def _sub(a: Vector, b: Vector) -> Vector:
 
 def _cross(a: Vector, b: Vector) -> Vector:
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def length_scale(direction: Sequence[Number]) -> tuple[Fraction, float]:
+    """(s, ℓ) of a non-zero vector: its largest |component| s (exact) and the length ℓ of
+    direction/s (1 ≤ ℓ ≤ √3), so that |direction| = s·ℓ.  Neither is out of double range for
+    any finite components: [0, 1e200] (whose |d|² overflows) and [0, 1e-320] (whose |d|² is 0) are
+    the direction y."""
+    d = [exact(c) for c in direction]
+    s = max(abs(c) for c in d)
+    return s, math.sqrt(sum(float(c / s) ** 2 for c in d))
+
+
+def unit_vector(direction: Sequence[Number]) -> tuple[float, ...]:
+    """direction/|direction| in doubles, for a non-zero vector of any finite components
+    (:func:`length_scale`)."""
+    s, length = length_scale(direction)
+    return tuple(float(exact(c) / s) / length for c in direction)
 
 
 def _dot(a: Vector, b: Vector) -> Number:
