@@ -67,3 +67,90 @@ def test_force_direction_is_scaled_before_its_length(vib, direction):
     text = BODY + FORCE.replace("DIRECTION", direction)
     static = json.loads(ok(vib("static", "-", "--format", "json", input=text)))
     assert static["displacement"] == [0.0, 2.0]  # 6 N along y on 3 N/m, exactly
+
+
+# -- tables with a near-step ---------------------------------------------------------------------
+
+ONE = "masses: {m: 1}\nsprings: {k: {between: [ground, m], k: 4}}\n"  # ω = 2 rad/s
+
+
+def with_table(tmp_path, rows: str, system: str = ONE, on: str = "m") -> str:
+    """A system file (path) whose force on ``on`` is the table of ``rows`` (t,F lines)."""
+    (tmp_path / "load.csv").write_text("t,F\n" + rows)
+    path = tmp_path / "system.yaml"
+    path.write_text(system + f"forces: {{f: {{on: {on}, table: load.csv}}}}\n")
+    return str(path)
+
+
+def samples(result) -> np.ndarray:
+    return np.loadtxt(ok(result).splitlines()[1:], delimiter=",", ndmin=2)
+
+
+def test_table_stepping_1e10_newtons_in_1e_300_seconds_is_the_step_response(vib, tmp_path):
+    """Its slope, 1e10/1e-300, overflows: the march took s·τ²φ₂ = inf·0 (refused as "not finite").
+    The ramp's rise over τ multiplies τφ₂ instead: the response is F/k·(1 − cos ωt) to rounding."""
+    path = with_table(tmp_path, "0,0\n1e-300,1e10\n")
+    x = samples(vib("response", path, "--t-end", "3", "--samples", "31"))
+    t = x[:, 0]
+    np.testing.assert_allclose(x[:, 1], 1e10 / 4 * (1 - np.cos(2 * t)), rtol=1e-13, atol=1e-3)
+
+
+def test_damped_table_near_step_equals_the_step(vib, tmp_path):
+    damped = ONE + "damping: {ratio: 0.1}\n"
+    near = samples(vib("response", with_table(tmp_path, "0,0\n1e-310,3\n", damped), "--t-end", "5",
+                       "--samples", "26", "--velocity"))
+    step = tmp_path / "step.yaml"
+    step.write_text(damped + "forces: {f: {on: m, step: 3}}\n")
+    exact = samples(vib("response", str(step), "--t-end", "5", "--samples", "26", "--velocity"))
+    np.testing.assert_allclose(near, exact, rtol=1e-14, atol=1e-15)
+
+
+DEFECTIVE = ("dofs: [a, b]\nmass_matrix: [[1, 0], [0, 1]]\nstiffness_matrix: [[1, 0], [0, 4]]\n"
+             "damping_matrix: [[1.9799556562322875, 0.3], [0.3, 0.5]]\n")  # a double real root
+
+
+def test_table_near_step_on_defective_modes_equals_the_step(vib, tmp_path):
+    """The matrix-exponential path (defective damped modes): the ramp per its rise over τ."""
+    near = samples(vib("response", with_table(tmp_path, "0,0\n1e-310,2\n", DEFECTIVE, "a"), "--t-end", "4",
+                       "--samples", "9"))
+    step = tmp_path / "step.yaml"
+    step.write_text(DEFECTIVE + "forces: {f: {on: a, step: 2}}\n")
+    exact = samples(vib("response", str(step), "--t-end", "4", "--samples", "9"))
+    np.testing.assert_allclose(near, exact, rtol=1e-12, atol=1e-14)
+
+
+def test_base_acceleration_near_step_is_the_step(vib, tmp_path):
+    """Support acceleration a = A for t > 1e-310 s: u = −A/ω²·(1 − cos ωt) relative to the ground."""
+    (tmp_path / "record.csv").write_text("t,a\n0,0\n1e-310,5\n")
+    path = tmp_path / "base.yaml"
+    path.write_text(ONE + "base: {acceleration: {table: record.csv}}\n")
+    x = samples(vib("response", str(path), "--relative", "--t-end", "3", "--samples", "13"))
+    np.testing.assert_allclose(x[:, 1], -5 / 4 * (1 - np.cos(2 * x[:, 0])), rtol=1e-13, atol=1e-15)
+    absolute = samples(vib("response", str(path), "--t-end", "3", "--samples", "13"))
+    np.testing.assert_allclose(absolute[:, 1], x[:, 1] + 5 * x[:, 0] ** 2 / 2, rtol=1e-13, atol=1e-15)
+
+
+TINY = "0,0\n1e-310,1\n"
+
+
+@pytest.mark.parametrize("command", ["response", "spectrum"])
+def test_default_grid_of_a_table_step_of_1e_310_seconds_names_the_rows(assert_one_line_error, vib, tmp_path,
+                                                                       command):
+    """The default grid samples the loads' finest time scale: 126 s / 1e-310 s overflowed the count
+    (exit 70); it is refused naming the table's rows, and --t-end with --dt or --samples compute it."""
+    path = with_table(tmp_path, TINY)
+    assert_one_line_error(vib(command, path), 2, "'--t-end'", "forces.f (table load.csv: its rows at t = 0 "
+                          "and 1e-310 s)", "more than 1e308 samples")
+
+
+def test_table_step_of_1e_310_seconds_with_a_grid_is_the_step_response(vib, tmp_path):
+    x = samples(vib("response", with_table(tmp_path, TINY), "--t-end", "3", "--samples", "7"))
+    np.testing.assert_allclose(x[:, 1], (1 - np.cos(2 * x[:, 0])) / 4, rtol=1e-14, atol=1e-16)
+
+
+def test_report_and_animation_of_a_table_step_of_1e_310_seconds(vib, tmp_path):
+    """vib report (which has no grid option) draws the default duration at 20,000 samples; vib
+    animate --response said "response overflows: reduce the initial conditions"."""
+    path = with_table(tmp_path, TINY)
+    assert "2 figures" in ok(vib("report", path, "-o", str(tmp_path / "r.html")))
+    assert "200 frames" in ok(vib("animate", path, "--response", "-o", str(tmp_path / "a.svg")))

@@ -50,13 +50,38 @@ def default_time_grid(modal: ModalResult) -> TimeGrid:
     """At least 20 periods of the slowest elastic mode, ≥ 20 samples per period of the fastest.
 
     A system with only rigid-body modes gets 10 s at 100 samples per second.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``t_end``: the modes span so many orders of magnitude that the number of samples
+        is beyond double range.
     """
+    t_end, dt = _modal_default(modal)
+    return TimeGrid(dt, _steps(t_end, dt, MODAL_DEFAULT) + 1)
+
+
+def _modal_default(modal: ModalResult) -> tuple[float, float]:
+    """(t_end, dt) of the default grid before its t_end is rounded up to whole steps."""
     elastic = modal.omega_n[modal.omega_n > 0]
     if elastic.size == 0:
-        return TimeGrid(0.01, 1001)
-    t_end = DEFAULT_PERIODS * 2 * math.pi / float(elastic.min())
-    dt = 2 * math.pi / float(elastic.max()) / DEFAULT_SAMPLES_PER_PERIOD
-    return TimeGrid(dt, math.ceil(t_end / dt - 1e-9) + 1)
+        return 10.0, 0.01
+    return (DEFAULT_PERIODS * 2 * math.pi / float(elastic.min()),
+            2 * math.pi / float(elastic.max()) / DEFAULT_SAMPLES_PER_PERIOD)
+
+
+#: What sets the default grid, for messages.
+MODAL_DEFAULT = "20 periods of the slowest mode, 20 samples per period of the fastest"
+
+
+def _steps(span: float, dt: float, why: str) -> int:
+    """The whole steps of ``dt`` covering ``span`` (s), for a default grid set by ``why``."""
+    count = span / dt if dt > 0 else math.inf
+    if not math.isfinite(count):
+        raise _grid_error("t_end", f"the default time grid ({why}) needs more samples than a double "
+                          f"counts ({span:.3g} s at dt = {dt:.3g} s): give {{t_end}} with {{dt}}, or "
+                          "{samples}", depends_on_input=True)
+    return math.ceil(count - 1e-9)
 
 
 #: Finest sampling interval accepted (s): below it 1/dt or π/dt (the spectrum's ω) overflow.
@@ -79,39 +104,48 @@ def _checked(grid: TimeGrid, how: str) -> TimeGrid:
 
 def time_grid(modal: ModalResult, t_end: float | None = None, dt: float | None = None,
               samples: int | None = None, forcing: tuple[float, ...] = (),
-              events: tuple[float, float | None] | None = None) -> TimeGrid:
+              events: tuple | None = None) -> TimeGrid:
     """The sample grid from ``t_end`` and ``dt`` or ``samples`` (defaults as above).
 
     With ``samples``, the grid runs from 0 to ``t_end`` inclusive; with ``dt``,
     it steps by ``dt`` up to the last sample not beyond ``t_end``.  With only
     ``t_end``, the default sampling interval is kept.  ``forcing``: frequencies
-    (rad/s) of harmonic loads, also sampled 20 times per period by default.
+    (rad/s) of harmonic loads, also sampled 20 times per period by default.  ``events``: the
+    loads' (last event s, finest time scale s or None[, what sets that scale]) — the default
+    grid runs past the last event and samples the finest scale.  The default is computed only
+    where an option does not give the grid.
 
     Raises
     ------
     ParameterError
         Naming ``t_end``, ``dt`` or ``samples``: not positive or not finite, both ``dt`` and
-        ``samples``, ``dt`` longer than ``t_end`` or below ``MIN_DT``, more than ``MAX_SAMPLES``.
+        ``samples``, ``dt`` longer than ``t_end`` or below ``MIN_DT``, more than ``MAX_SAMPLES``
+        (the default grid's, naming what sets it).
     """
     _check_options(t_end, dt, samples)
-    default = _default_with_forcing(modal, forcing, events)
-    if t_end is None:
-        if samples is not None:
-            return _checked(TimeGrid(default.t_end / (samples - 1), samples),
-                            "the default {t_end} over {samples}")
-        t_end = default.t_end
-    if samples is not None:
+    if t_end is not None and samples is not None:
         return _checked(TimeGrid(t_end / (samples - 1), samples), "{t_end} over {samples}")
-    step = default.dt if dt is None else dt
+    if t_end is not None and dt is not None:
+        return _stepped(t_end, dt, None)
+    default = _default_with_forcing(modal, forcing, events)
+    if samples is not None:
+        return _checked(TimeGrid(default.t_end / (samples - 1), samples),
+                        "the default {t_end} over {samples}")
+    return _stepped(default.t_end if t_end is None else t_end, default.dt if dt is None else dt,
+                    default.why if dt is None else None)
+
+
+def _stepped(t_end: float, step: float, why: str | None) -> TimeGrid:
+    """Steps of ``step`` up to ``t_end``; ``why``: what set a default step (None: ``dt`` given)."""
     if step > t_end:
         raise _grid_error("dt", f"{{dt}} = {step:g} s is longer than {{t_end}} = {t_end:g} s")
-    count = t_end / step * (1 + 1e-12)
-    if not count < MAX_SAMPLES and dt is None:
-        raise _grid_error("t_end", f"the default time grid (20 periods of the slowest mode, 20 samples per "
-                          f"period of the fastest) needs {count:.3g} samples: give {{t_end}} with {{dt}}, "
-                          "or {samples}", depends_on_input=True)
+    count = t_end / step * (1 + 1e-12) if step > 0 else math.inf
+    many = f"{count:.3g}" if math.isfinite(count) else "more than 1e308"
+    if not count < MAX_SAMPLES and why is not None:
+        raise _grid_error("t_end", f"the default time grid ({why}) needs {many} samples: give {{t_end}} "
+                          "with {dt}, or {samples}", depends_on_input=True)
     if not count < MAX_SAMPLES:
-        raise _grid_error("dt", f"{{t_end}} = {t_end:g} s at {{dt}} = {step:g} s makes {count:.3g} samples; "
+        raise _grid_error("dt", f"{{t_end}} = {t_end:g} s at {{dt}} = {step:g} s makes {many} samples; "
                           f"at most {MAX_SAMPLES:.0e}")
     return _checked(TimeGrid(step, math.floor(count) + 1), "dt")
 
@@ -126,19 +160,41 @@ def _check_options(t_end: float | None, dt: float | None, samples: int | None) -
         raise _grid_error("samples", f"must be between 2 and {MAX_SAMPLES:.0e}, got {samples}")
 
 
+@dataclass(frozen=True)
+class _Default:
+    """The default grid's t_end and dt (s), and what sets them (for messages); t_end is rounded
+    up to whole steps of each finer dt in turn, where that many steps can be counted."""
+
+    t_end: float
+    dt: float
+    why: str
+
+    def refined(self, dt: float, span: float, why: str) -> _Default:
+        """A finer dt over ``span`` (s), t_end rounded up to whole steps of it where it can be."""
+        count = span / dt if dt > 0 else math.inf
+        t_end = dt * math.ceil(count - 1e-9) if math.isfinite(count) else span
+        return _Default(t_end, dt, why)
+
+
 def _default_with_forcing(modal: ModalResult, forcing: tuple[float, ...],
-                          events: tuple[float, float | None] | None = None) -> TimeGrid:
+                          events: tuple | None = None) -> _Default:
     """The default grid, refined to 20 samples per period of the fastest forcing too, and past the
     loads' last event (sampling their finest time scale)."""
-    default = default_time_grid(modal)
+    span, dt = _modal_default(modal)
+    default = _Default(span, dt, MODAL_DEFAULT).refined(dt, span, MODAL_DEFAULT)
     if events is not None:
-        last, scale = events
+        last, scale = events[0], events[1]
+        why = default.why
+        if scale is not None and scale < default.dt:
+            where = f": {events[2]}" if len(events) > 2 and events[2] else ""
+            why = f"{MODAL_DEFAULT}, and the loads' finest time scale, {scale:.3g} s{where}"
         dt = default.dt if scale is None else min(default.dt, scale)
-        default = TimeGrid(dt, math.ceil((max(last, 0.0) + default.t_end) / dt - 1e-9) + 1)
+        default = default.refined(dt, max(last, 0.0) + default.t_end, why)
     if forcing:
         finest = 2 * math.pi / max(forcing) / DEFAULT_SAMPLES_PER_PERIOD
         if finest < default.dt:
-            default = TimeGrid(finest, math.ceil(default.t_end / finest - 1e-9) + 1)
+            why = f"{default.why}, and 20 samples per period of the fastest forcing, {max(forcing):.4g} rad/s"
+            default = default.refined(finest, default.t_end, why)
     return default
 
 

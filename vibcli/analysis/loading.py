@@ -94,15 +94,18 @@ def _geometric(z: np.ndarray, u: np.ndarray, y0: np.ndarray) -> np.ndarray:
     return out
 
 
-def _unique_phis(tau: np.ndarray, lam: np.ndarray, kmax: int) -> list[np.ndarray]:
-    """φ₀…φ_kmax(λτ)·τᵏ for τ (S,) and λ (q,): shape (S, q) each, computed once per distinct τ."""
+def _unique_phis(tau: np.ndarray, lam: np.ndarray, kmax: int, ramp: bool = False) -> list[np.ndarray]:
+    """φ₀…φ_kmax(λτ)·τᵏ for τ (S,) and λ (q,): shape (S, q) each, computed once per distinct τ.
+
+    With ``ramp``, φₖ·τᵏ⁻¹ for k ≥ 2 instead: the terms a ramp multiplies by its rise over τ
+    (s·τᵏφₖ = (s·τ)·τᵏ⁻¹φₖ), which neither underflow (τ² of 1e-300 s) nor meet an infinite slope."""
     values, inverse = np.unique(tau, return_inverse=True)
     if 2 * len(values) > len(tau):
         values, inverse = tau, None
     out = phi_functions(np.multiply.outer(values, lam), kmax)
     column = values[:, None]
     for k in range(1, kmax + 1):
-        out[k] *= column**k
+        out[k] *= column ** (k - 1 if ramp and k >= 2 else k)
     return out if inverse is None else [o[inverse] for o in out]
 
 
@@ -134,42 +137,45 @@ class _Table:
         self.checkpoints = [(np.full(q, g.impulses[0], dtype=complex), np.zeros(q - chain.p, dtype=complex))]
 
     def _phis(self, tau: np.ndarray) -> list:
-        """e^{λτ}, τφ₁, τ²φ₂ and (for Jordan chains only, else None) τ³φ₃ of every coordinate."""
+        """e^{λτ}, τφ₁, τφ₂ and (for Jordan chains only, else None) τ²φ₃ of every coordinate: a
+        step's value multiplies τφ₁, a ramp's rise over τ the others (see :func:`_unique_phis`)."""
         jordan = len(self.chain.lam) > self.chain.p
-        out = _unique_phis(tau, self.chain.lam, 3 if jordan else 2)
+        out = _unique_phis(tau, self.chain.lam, 3 if jordan else 2, ramp=True)
         return out if jordan else [*out, None]
 
     def _pieces(self, rows: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Transition E (R, q), forced increments of ψ and ξ (R, q) over rows[k] → rows[k]+1
-        (for equally spaced rows E is (1, q) and the increments are built by the march)."""
+        (for equally spaced rows E is (1, q) and the increments are built by the march).  Every
+        piece marched ends: its rise r = s·h (finite where the slope is not) multiplies
+        τφ₂ and τ²φ₃, so s·τ²φ₂ = r·τφ₂ without forming s."""
         p = self.chain.p
         h = self.h[rows]
-        f, s = self.g.values[rows][:, None], self.g.slopes[rows][:, None]
-        e, p1, p2, p3 = self._phis(h[:1] if self.uniform else h)
+        f, r = self.g.values[rows][:, None], self.g.rises[rows][:, None]
+        e, p1, q2, q3 = self._phis(h[:1] if self.uniform else h)
         if self.uniform:
-            return e, p1, p2, p3
-        u = f * p1 + s * p2
+            return e, p1, q2, q3
+        u = f * p1 + r * q2
         w = np.zeros_like(u)
-        if p3 is not None:  # ξ of the Jordan chains: τ²(φ₁ − φ₂) and τ³(φ₂ − 2φ₃) (∂/∂μ of ζ's)
+        if q3 is not None:  # ξ of the Jordan chains: τ²(φ₁ − φ₂) and τ³(φ₂ − 2φ₃) (∂/∂μ of ζ's)
             hh = h[:, None]
-            w[:, p:] = f * (hh * p1[:, p:] - p2[:, p:]) + s * (hh * p2[:, p:] - 2 * p3[:, p:])
+            w[:, p:] = f * (hh * p1[:, p:] - hh * q2[:, p:]) + r * (hh * q2[:, p:] - 2 * q3[:, p:])
         return e, u, w, h
 
     def _uniform(self, psi: np.ndarray, xi: np.ndarray, rows: slice) -> tuple[np.ndarray, np.ndarray]:
         """The march over equally spaced rows: one geometric recurrence per coordinate, solved for
         all coordinates at once (:func:`_geometric`)."""
-        e, p1, p2, p3 = (None if v is None else v[0] for v in self._pieces(rows))
+        e, p1, q2, q3 = (None if v is None else v[0] for v in self._pieces(rows))
         p = self.chain.p
-        f, s = self.g.values[rows][:, None], self.g.slopes[rows][:, None]
+        f, r = self.g.values[rows][:, None], self.g.rises[rows][:, None]
         imp = self.g.impulses[rows.start + 1: rows.stop + 1][:, None]
         h = self.h[0]
         z = self.chain.lam * h
-        pieces = np.column_stack([f, s, imp]).astype(complex)  # (R, 3) @ (3, q): one product
-        out = _geometric(z, pieces @ np.vstack([p1, p2, np.ones_like(p1)]), psi)
+        pieces = np.column_stack([f, r, imp]).astype(complex)  # (R, 3) @ (3, q): one product
+        out = _geometric(z, pieces @ np.vstack([p1, q2, np.ones_like(p1)]), psi)
         if len(z) == p:
             return out, np.zeros((len(f), 0), dtype=complex)
         prev = np.concatenate([psi[None, p:], out[:-1, p:]])  # ζ just after the previous breakpoint
-        drive = e[p:] * h * prev + f * (h * p1[p:] - p2[p:]) + s * (h * p2[p:] - 2 * p3[p:])
+        drive = e[p:] * h * prev + f * (h * p1[p:] - h * q2[p:]) + r * (h * q2[p:] - 2 * q3[p:])
         return out, _geometric(z[p:], drive, xi)
 
     def _step(self, psi: np.ndarray, xi: np.ndarray, rows: slice) -> tuple[np.ndarray, np.ndarray]:
@@ -239,13 +245,14 @@ class _Table:
             inside = np.flatnonzero(tau != 0)  # at a breakpoint the state is the march's
             if inside.size:
                 tau, kk, rows = tau[inside], kk[inside], k[i:j][inside]
-                e, p1, p2, p3 = self._phis(tau)
-                f, s = self.g.values[rows][:, None], self.g.slopes[rows][:, None]
+                e, p1, q2, q3 = self._phis(tau)
+                c, w = self.g.ramp(rows, tau)  # the rise over τ, c·w = s·τ, without forming s
+                f, r = self.g.values[rows][:, None], (c * w)[:, None]
                 psi0 = states[kk]
-                psi[i + inside] = e * psi0 + f * p1 + s * p2
+                psi[i + inside] = e * psi0 + f * p1 + r * q2
                 if q > p:
                     tt = tau[:, None]
-                    ramp = f * (tt * p1[:, p:] - p2[:, p:]) + s * (tt * p2[:, p:] - 2 * p3[:, p:])
+                    ramp = f * (tt * p1[:, p:] - tt * q2[:, p:]) + r * (tt * q2[:, p:] - 2 * q3[:, p:])
                     xi[i + inside] = e[:, p:] * (xstates[kk] + tt * psi0[:, p:]) + ramp
             i = j
         return psi, xi

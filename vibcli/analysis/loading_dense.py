@@ -3,11 +3,12 @@
 When the state matrix A = [[0, I], [−M⁻¹K, −M⁻¹C]] has no well-conditioned eigenvectors (non-
 proportional damping at critical: :mod:`vibcli.analysis.first_order` refuses it), the response to
 each primitive is computed from matrix exponentials of A augmented with the load's own dynamics
-(Van Loan's method): for a piece b·(f + s·τ), expm of [[Aτ, Bτ, 0], [0, 0, τ], [0, 0, 0]] gives
-e^{Aτ}, ∫e^{A(τ−u)}B du and ∫e^{A(τ−u)}B u du at once; for a windowed sine the augmenting block is a
-rotation.  Exact (no step-size error), one exponential per distinct step and output offset —
-O((rows + samples)·n³) where the rows or the offsets are all different, as the free response of
-such a system (:mod:`vibcli.analysis.transient`).
+(Van Loan's method): for a piece b·(f + s·u), expm of [[Aτ, Bτ, 0], [0, 0, 1], [0, 0, 0]] gives
+e^{Aτ}, ∫e^{A(τ−u)}B du and ∫e^{A(τ−u)}B u/τ du at once (the last times the piece's rise over τ,
+s·τ, finite where s is not); for a windowed sine the augmenting block is a rotation.  Exact (no
+step-size error), one exponential per distinct step and output offset — O((rows + samples)·n³)
+where the rows or the offsets are all different, as the free response of such a system
+(:mod:`vibcli.analysis.transient`).
 """
 
 from __future__ import annotations
@@ -40,10 +41,19 @@ class _Exp:
         return scipy.linalg.expm(Z * tau)
 
     def ramp(self, tau: float) -> np.ndarray:
-        """expm: [:m, :m] = e^{Aτ}, [:m, m] = ∫e^{A(τ−u)}B du, [:m, m+1] = ∫e^{A(τ−u)}B u du."""
+        """expm: [:m, :m] = e^{Aτ}, [:m, m] = ∫e^{A(τ−u)}B du and [:m, m+1] = ∫e^{A(τ−u)}B u/τ du,
+        the response to a ramp per its rise over τ (s·τ): of [[Aτ, Bτ, 0], [0, 0, 1], [0, 0, 0]] (the
+        ramp in u/τ), which neither underflows (τ² of 1e-300 s) nor meets an infinite slope."""
         key = ("ramp", tau)
         if key not in self.cache:
-            self.cache[key] = self._augmented(np.array([[0.0, 1.0], [0.0, 0.0]]), tau)
+            import scipy.linalg
+
+            m = self.A.shape[0]
+            Z = np.zeros((m + 2, m + 2))
+            Z[:m, :m] = self.A * tau
+            Z[:m, m] = self.B * tau
+            Z[m, m + 1] = 1.0
+            self.cache[key] = scipy.linalg.expm(Z)
         return self.cache[key]
 
     def sine(self, omega: float, tau: float) -> np.ndarray:
@@ -62,7 +72,7 @@ def _table_states(ex: _Exp, g: PiecewiseLinear, y0: np.ndarray) -> np.ndarray:
     y = y0
     for k, h in enumerate(np.diff(g.times)):
         E = ex.ramp(float(h))
-        y = E[:m, :m] @ y + E[:m, m] * g.values[k] + E[:m, m + 1] * g.slopes[k] + ex.B * g.impulses[k + 1]
+        y = E[:m, :m] @ y + E[:m, m] * g.values[k] + E[:m, m + 1] * g.rises[k] + ex.B * g.impulses[k + 1]
         out[k + 1] = y
     return out
 
@@ -72,8 +82,10 @@ def _table_at(ex: _Exp, g: PiecewiseLinear, states: np.ndarray, t: np.ndarray) -
     k = np.searchsorted(g.times, t, side="right") - 1
     out = np.zeros((len(t), m))
     for i in np.flatnonzero(k >= 0):
-        E = ex.ramp(float(t[i] - g.times[k[i]]))
-        out[i] = E[:m, :m] @ states[k[i]] + E[:m, m] * g.values[k[i]] + E[:m, m + 1] * g.slopes[k[i]]
+        tau = float(t[i] - g.times[k[i]])
+        c, w = g.ramp(k[i:i + 1], np.array([tau]))  # the rise over τ into the piece
+        E = ex.ramp(tau)
+        out[i] = E[:m, :m] @ states[k[i]] + E[:m, m] * g.values[k[i]] + E[:m, m + 1] * float(c[0] * w[0])
     return out
 
 
@@ -105,8 +117,10 @@ def _periodic(ex: _Exp, g: PeriodicWave, t: np.ndarray) -> np.ndarray:
     pieces = g.pieces
     states = _table_states(ex, pieces, ex.B * pieces.impulses[0])
     gamma = _table_at(ex, pieces, states, np.array([pieces.times[-1]]))[0]
-    last = ex.ramp(float(g.period - pieces.times[-1]))
-    gamma = last[:m, :m] @ gamma + last[:m, m] * pieces.values[-1] + last[:m, m + 1] * pieces.slopes[-1]
+    tail = float(g.period - pieces.times[-1])
+    last = ex.ramp(tail)
+    gamma = (last[:m, :m] @ gamma + last[:m, m] * pieces.values[-1]
+             + last[:m, m + 1] * pieces.slopes[-1] * tail)
     phi = ex.ramp(g.period)[:m, :m]
     n = np.floor(np.maximum(t, 0.0) / g.period).astype(int)
     tau = np.maximum(t, 0.0) - n * g.period

@@ -48,7 +48,10 @@ def _figures(model, omitted: list[str]) -> list[tuple[str, str]]:
     from vibcli.output.plot import plot_frf, plot_response
 
     solution = vibcli.solve(model)
-    grid = solution.grid(None, None, None)
+    try:
+        grid = solution.grid(None, None, None)
+    except vibcli.ParameterError:  # a default grid too fine to count: its duration at 20,000 samples
+        grid = solution.grid(None, None, 20_000)
     t = grid.times() if grid.samples <= 20_000 else solution.grid(grid.t_end, None, 20_000).times()
     response = solution.evaluate(t, derivatives=0)
     unit = model.units.coordinate

@@ -457,10 +457,17 @@ def forcing_frequencies(system) -> tuple[float, ...]:
     return tuple(w for load in system.loads for w in load.frequencies)
 
 
-def load_events(system) -> tuple[float, float | None] | None:
-    """(the last event of any load, s; the finest time scale to sample, s, or None), or None."""
-    found = [e for e in (load.events for load in system.loads) if e is not None]
+def load_events(system) -> tuple[float, float | None, str] | None:
+    """(the last event of any load, s; the finest time scale to sample, s, or None; what sets that
+    scale, for messages: ``"forces.f1 (table load.csv: its rows at t = 0 and 1e-310 s)"``), or None."""
+    found = [(e, load) for e, load in ((load.events, load) for load in system.loads) if e is not None]
     if not found:
         return None
-    scales = [s for _, s in found if s is not None]
-    return max(e for e, _ in found), (min(scales) if scales else None)
+    scales = [(s, load) for (_, s), load in found if s is not None]
+    if not scales:
+        return max(e for (e, _), _ in found), None, ""
+    scale, load = min(scales, key=lambda item: item[0])
+    key = load.section if load.name == load.section else f"{load.section}.{load.name}"
+    signal = getattr(load, "signal", None)
+    what = signal.scale_text() if signal is not None and hasattr(signal, "scale_text") else ""
+    return max(e for (e, _), _ in found), scale, f"{key} ({what})" if what else key

@@ -6,7 +6,10 @@ m or m/s² — per second or per second² where it says so):
 * :class:`PiecewiseLinear` — 0 before ``times[0]``; ``values[k] + slopes[k]·(t − times[k])`` on
   ``[times[k], times[k+1])``, the last piece continuing for ever; ``impulses[k]·δ(t − times[k])``
   at each breakpoint.  A shifted step, a ramp, a rectangular or triangular pulse and a table are
-  all of this kind (a sum of shifted steps, ramps and impulses).
+  all of this kind (a sum of shifted steps, ramps and impulses).  A piece that ends is also given
+  by its ``rises[k]`` (its change over the piece), which stays finite where the slope does not (a
+  table rising by 1e10 in 1e-300 s): every formula here and in the analysis uses the rise of a
+  piece that ends, and the slope only for the last one.
 * :class:`WindowedSine` — ``amplitude·sin(ω(t − start) + phase)`` on ``[start, end)``, 0 elsewhere
   (the half-sine pulse).
 * :class:`PeriodicWave` — a :class:`PiecewiseLinear` of one period ``[0, T)`` repeated for t ≥ 0
@@ -42,44 +45,73 @@ class PiecewiseLinear:
     values : ndarray, shape (N,)
         The value just after each breakpoint.
     slopes : ndarray, shape (N,)
-        The slope (unit/s) on each piece; ``slopes[-1]`` continues for ever.
+        The slope (unit/s) on each piece; ``slopes[-1]`` continues for ever.  May be ±inf on a
+        piece that ends (a near-step); ``rises`` holds it then.
     impulses : ndarray, shape (N,)
         The strength (unit·s) of a Dirac impulse at each breakpoint.
+    rises : ndarray, shape (N,)
+        The change of the value over each piece that ends, ``slopes[k]·(times[k+1] − times[k])``
+        (default: computed so); ``rises[-1]`` is 0 (the last piece is its slope).
     """
 
     times: np.ndarray
     values: np.ndarray
     slopes: np.ndarray
     impulses: np.ndarray
+    rises: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if self.rises is None:
+            rises = np.zeros_like(self.times)
+            with np.errstate(invalid="ignore"):
+                rises[:-1] = self.slopes[:-1] * np.diff(self.times)
+            object.__setattr__(self, "rises", rises)
 
     @classmethod
-    def of(cls, times, values=None, slopes=None, impulses=None) -> PiecewiseLinear:
-        """Build from array-likes; omitted arrays are zeros."""
+    def of(cls, times, values=None, slopes=None, impulses=None, rises=None) -> PiecewiseLinear:
+        """Build from array-likes; omitted arrays are zeros (``rises``: from the slopes)."""
         t = _float(times)
         zero = np.zeros_like(t)
         return cls(t, zero if values is None else _float(values), zero if slopes is None else _float(slopes),
-                   zero if impulses is None else _float(impulses))
+                   zero if impulses is None else _float(impulses), None if rises is None else _float(rises))
 
     @classmethod
     def table(cls, times: np.ndarray, values: np.ndarray) -> PiecewiseLinear:
         """Linear between the rows (t_k, F_k), 0 before the first, the last value held after."""
         t, f = _float(times), _float(values)
+        rises = np.zeros_like(f)
+        rises[:-1] = np.diff(f)
         slopes = np.zeros_like(f)
-        slopes[:-1] = np.diff(f) / np.diff(t)
-        return cls(t, f, slopes, np.zeros_like(t))
+        with np.errstate(over="ignore"):
+            slopes[:-1] = rises[:-1] / np.diff(t)
+        return cls(t, f, slopes, np.zeros_like(t), rises)
+
+    def ramp(self, k: np.ndarray, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(c, w) with c·w = slopes[k]·tau, the rise over ``tau`` (s) into piece ``k``, in a form that
+        does not overflow: c = rises[k] and w = tau/h_k (≤ 1) on a piece that ends, c = slopes[k]
+        and w = tau on the last.  Arrays of one shape, k ≥ 0."""
+        k = np.asarray(k)
+        last = k >= len(self.times) - 1
+        inner = np.where(last, 0, k)
+        h = self.times[np.minimum(inner + 1, len(self.times) - 1)] - self.times[inner]
+        c = np.where(last, self.slopes[k], self.rises[k])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            w = np.where(last, tau, tau / np.where(last, 1.0, h))
+        return c, w
 
     def value(self, t: object) -> np.ndarray:
         """g(t) at times ``t`` (shape (M,)), impulses not counted."""
         t = _float(t)
         k = np.searchsorted(self.times, t, side="right") - 1
         kk = np.maximum(k, 0)
-        out = self.values[kk] + self.slopes[kk] * (t - self.times[kk])
+        c, w = self.ramp(kk, t - self.times[kk])
+        out = self.values[kk] + c * w
         return np.where(k >= 0, out, 0.0)
 
     def left_values(self) -> np.ndarray:
         """The value just before each breakpoint, shape (N,) (0 before the first)."""
         left = np.zeros_like(self.values)
-        left[1:] = self.values[:-1] + self.slopes[:-1] * np.diff(self.times)
+        left[1:] = self.values[:-1] + self.rises[:-1]
         return left
 
     def derivative(self) -> list:
@@ -93,10 +125,10 @@ class PiecewiseLinear:
     def integrals(self) -> tuple[np.ndarray, np.ndarray]:
         """(∫g, ∫∫g) from −∞ to each breakpoint (just after it), shape (N,) each, exactly."""
         h = np.diff(self.times)
-        v, s, imp = self.values[:-1], self.slopes[:-1], self.impulses
-        one = np.concatenate([[0.0], np.cumsum(v * h + s * h * h / 2)]) + np.cumsum(imp)
-        # ∫∫ over a piece: I1(t_k)·h + v h²/2 + s h³/6
-        two = np.concatenate([[0.0], np.cumsum(one[:-1] * h + v * h * h / 2 + s * h**3 / 6)])
+        v, r, imp = self.values[:-1], self.rises[:-1], self.impulses
+        one = np.concatenate([[0.0], np.cumsum(v * h + r * h / 2)]) + np.cumsum(imp)
+        # ∫∫ over a piece: I1(t_k)·h + v h²/2 + s h³/6 (s h = r, the piece's rise)
+        two = np.concatenate([[0.0], np.cumsum(one[:-1] * h + v * h * h / 2 + r * h * h / 6)])
         return one, two
 
     def integral_values(self, t: object) -> tuple[np.ndarray, np.ndarray]:
@@ -106,9 +138,10 @@ class PiecewiseLinear:
         k = np.searchsorted(self.times, t, side="right") - 1
         kk = np.maximum(k, 0)
         tau = t - self.times[kk]
-        v, s = self.values[kk], self.slopes[kk]
-        i1 = one[kk] + v * tau + s * tau * tau / 2
-        i2 = two[kk] + one[kk] * tau + v * tau * tau / 2 + s * tau**3 / 6
+        v = self.values[kk]
+        c, w = self.ramp(kk, tau)  # c·w = s·τ
+        i1 = one[kk] + v * tau + c * w * tau / 2
+        i2 = two[kk] + one[kk] * tau + v * tau * tau / 2 + c * w * tau * tau / 6
         return np.where(k >= 0, i1, 0.0), np.where(k >= 0, i2, 0.0)
 
     @property
@@ -172,7 +205,7 @@ class PeriodicWave:
     def end_value(self) -> float:
         """The value just before the end of a period."""
         p = self.pieces
-        return float(p.values[-1] + p.slopes[-1] * (self.period - p.times[-1]))
+        return float(p.values[-1] + p.slopes[-1] * (self.period - p.times[-1]))  # the last piece: a slope
 
     def derivative(self) -> list:
         """dg/dt: a periodic wave of the slopes with the impulses of the jumps, and the one-time

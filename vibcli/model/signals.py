@@ -210,6 +210,9 @@ class Pulse(_Signal):
     def events(self) -> tuple[float, float | None]:
         return (self.start + self.duration, self.duration / 20)
 
+    def scale_text(self) -> str:
+        return f"a 20th of the pulse's {self.duration:.3g} s"
+
     def check(self, key: str) -> None:
         _finite(self.amplitude, f"{key}.pulse.amplitude", "amplitude")
         _positive(self.duration, f"{key}.pulse.duration", "pulse duration")
@@ -249,6 +252,10 @@ class Table(_Signal):
 
     def events(self) -> tuple[float, float | None]:
         return (float(self.times[-1]), float(np.diff(self.times).min()))
+
+    def scale_text(self) -> str:
+        i = int(np.argmin(np.diff(self.times)))
+        return f"table {self.source}: its rows at t = {self.times[i]:.6g} and {self.times[i + 1]:.6g} s"
 
     def describe(self) -> dict:
         return {"kind": self.kind, "file": self.source, "rows": int(len(self.times)),
@@ -306,6 +313,9 @@ class Periodic(_Signal):
 
     def events(self) -> tuple[float, float | None]:
         return (0.0, self.period / 40 if self.series is None else None)
+
+    def scale_text(self) -> str:
+        return f"a 40th of the {self.period:.3g} s period"
 
     def check(self, key: str) -> None:
         _positive(self.omega, f"{key}.periodic.frequency_hz", "frequency")
