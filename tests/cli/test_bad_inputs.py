@@ -122,7 +122,9 @@ def test_default_grid_that_cannot_be_sampled_is_a_usage_error(assert_one_line_er
 @pytest.mark.filterwarnings("ignore::RuntimeWarning")
 def test_response_that_overflows_is_an_error(assert_one_line_error, vib, tmp_path):
     path = tmp_path / "huge_initial.yaml"
+    # amplitudes 1.5 times those of x(0) = (1e308, -1e308), ẋ(0) = (1e308, 0), whose largest
+    # displacement, 1.73e308, is within double range (that response is computed)
     path.write_text("masses: {a: 1, b: 1}\n" + PAIR
-                    + "initial: {displacement: {a: 1e308, b: -1e308}, velocity: {a: 1e308}}\n")
+                    + "initial: {displacement: {a: 1.5e308, b: -1.5e308}, velocity: {a: 1.5e308}}\n")
     result = vib("spectrum", str(path))
     assert_one_line_error(result, 1, "initial", str(path))

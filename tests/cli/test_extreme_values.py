@@ -154,3 +154,46 @@ def test_report_and_animation_of_a_table_step_of_1e_310_seconds(vib, tmp_path):
     path = with_table(tmp_path, TINY)
     assert "2 figures" in ok(vib("report", path, "-o", str(tmp_path / "r.html")))
     assert "200 frames" in ok(vib("animate", path, "--response", "-o", str(tmp_path / "a.svg")))
+
+
+def test_an_overflowing_load_is_named_as_the_cause(assert_one_line_error, vib, tmp_path):
+    """"reduce the initial conditions" was said whatever overflowed; the system starts at rest (1e308 N
+    on 0.25 N/m: x reaches 8e308 m)."""
+    soft = "masses: {m: 1}\nsprings: {k: {between: [ground, m], k: 0.25}}\n"
+    path = with_table(tmp_path, "0,0\n1,1e308\n", soft)
+    for command in (("response", "--t-end", "4", "--samples", "5"), ("animate", "--response", "-o",
+                                                                     str(tmp_path / "a.svg"))):
+        assert_one_line_error(vib(command[0], path, *command[1:]), 1, "the response to the time-domain loads "
+                              "overflows double precision from t =")
+
+
+# -- initial states near the top of double range ---------------------------------------------------
+
+HUGE = ("masses: {a: 1, b: 1}\nsprings: {s: {between: [ground, a], k: 1}, t: {between: [a, b], k: 1}}\n"
+        "initial: {displacement: {a: 1e308, b: -1e308}, velocity: {a: 1e308}}\n")
+
+
+def test_free_response_near_double_range_is_computed(vib):
+    """x(0) + Φ[(cos ωt − 1)q(0) + …] overflowed in its partial sums where x(t) itself (at most
+    1.73e308) does not: the state is scaled by a power of two first.  Checked against the closed
+    form x = Σ Aⱼ sin(ωⱼt + φⱼ) of the modes of [[2, −1], [−1, 1]]."""
+    x = samples(vib("response", "-", "--t-end", "30", "--samples", "61", input=HUGE))
+    w2, phi = np.linalg.eigh(np.array([[2.0, -1.0], [-1.0, 1.0]]))
+    w = np.sqrt(w2)
+    q0 = phi.T @ np.array([1.0, -1.0])  # in units of 1e308
+    qd0 = phi.T @ np.array([1.0, 0.0])
+    t = x[:, 0]
+    exact = (np.cos(np.outer(t, w)) * q0 + np.sin(np.outer(t, w)) * qd0 / w) @ phi.T
+    np.testing.assert_allclose(x[:, 1:] / 1e308, exact, rtol=0, atol=1e-14)
+
+
+def test_spectrum_near_double_range_finds_the_modes(vib):
+    """The FFT's sums of 1e308-sized samples overflowed: "No peaks found".  The samples are scaled
+    by a power of two; the peaks are the closed form's amplitudes."""
+    peaks = json.loads(ok(vib("spectrum", "-", "--format", "json", input=HUGE)))["peaks"]
+    solution = json.loads(ok(vib("response", "-", "--solution", "--format", "json", input=HUGE)))
+    assert len(peaks) == 4
+    for p in peaks:
+        mode = solution["modes"][p["mode"] - 1]
+        amplitude = mode["amplitudes"][solution["dofs"].index(p["dof"])]
+        assert p["amplitude"] == pytest.approx(abs(amplitude), rel=1e-4)  # the peak's refinement

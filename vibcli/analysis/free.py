@@ -12,6 +12,7 @@ with Aᵢⱼ = Φᵢⱼ Cⱼ, |Cⱼ| = √(qⱼ(0)² + (q̇ⱼ(0)/ωⱼ)²) and 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -122,28 +123,34 @@ class ModalSolution:
         Evaluated as x(t) = x(0) + Φ[(cos ωt − 1) q(0) + (sin ωt / ω) q̇(0)] (with
         cos ωt − 1 = −2 sin²(ωt/2), and q̇(0)·t for rigid-body modes), so that
         x(0) and ẋ(0) are reproduced exactly at t = 0.  ``derivatives`` = 0, 1
-        or 2 says whether velocity and acceleration are computed (else None).
+        or 2 says whether velocity and acceleration are computed (else None).  An initial state
+        beyond 1e150 is scaled by a power of two (exactly) first, so that the partial sums, up to
+        a few times the result, do not overflow where the result does not (x(0) = 1e308).
         """
         t = np.asarray(t, dtype=float)
         w = self.omega_n
         q0, qd0 = self.modal_displacement, self.modal_velocity
+        x0, v0 = self.initial_displacement, self.initial_velocity
         rigid = self.rigid
         phi_t = self.shapes.T  # (m, n)
         b = np.where(rigid, qd0, qd0 / np.where(rigid, 1.0, w))  # sin ωt/ω → t for ω = 0
+        big = max(float(np.abs(v).max(initial=0.0)) for v in (x0, v0, q0, qd0, b))
+        scale = math.ldexp(1.0, math.frexp(big)[1] - 1) if big > 1e150 and math.isfinite(big) else 1.0
+        if scale != 1.0:
+            x0, v0, q0, qd0, b = (v / scale for v in (x0, v0, q0, qd0, b))
         s, cm1 = _sin_and_cos_minus_one(t, w)
         s_x = s
         if rigid.any():
             s_x = s.copy()
             s_x[:, rigid] = t[:, None]
-        x = self.initial_displacement + cm1 @ (q0[:, None] * phi_t) + s_x @ (b[:, None] * phi_t)
+        x = (x0 + cm1 @ (q0[:, None] * phi_t) + s_x @ (b[:, None] * phi_t)) * scale
         v = a = None
         if derivatives >= 1:
-            v = (self.initial_velocity + s @ (-(w * q0)[:, None] * phi_t)
-                 + cm1 @ (qd0[:, None] * phi_t))
+            v = (v0 + s @ (-(w * q0)[:, None] * phi_t) + cm1 @ (qd0[:, None] * phi_t)) * scale
         if derivatives >= 2:
             w2 = w * w
             cm1 += 1.0  # now cos ωt
-            a = -(cm1 @ ((w2 * q0)[:, None] * phi_t) + s @ ((w2 * b)[:, None] * phi_t))
+            a = -(cm1 @ ((w2 * q0)[:, None] * phi_t) + s @ ((w2 * b)[:, None] * phi_t)) * scale
         return TimeResponse(t, x, v, a)
 
 

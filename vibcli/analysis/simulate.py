@@ -152,6 +152,29 @@ class Solution:
                      for p, m in zip(parts, motion)]
         return TimeResponse(r.t, *parts)
 
+    def overflow_message(self, t: np.ndarray) -> str:
+        """Why the response at times ``t`` (s) is not finite: which part overflows first (the
+        initial state's free or damped motion, the time-domain loads', the support's), and when."""
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        with np.errstate(all="ignore"):
+            parts = []
+            if self.free is not None:
+                parts.append(("the initial conditions", self.free.evaluate(t, 1)))
+            elif self.dynamic is not None:
+                parts.append(("the initial conditions and the harmonic loads", self.dynamic.evaluate(t)))
+            if self.loading is not None:
+                x, v, _ = self.loading.evaluate(t, 1)
+                parts.append(("the time-domain loads", TimeResponse(t, x, v, None)))
+            if self.ground is not None:
+                y, dy, _ = self.ground.motion(t)
+                parts.append(("the support's motion (base)", TimeResponse(t, y[:, None], dy[:, None], None)))
+        for what, r in parts:
+            bad = ~(np.isfinite(r.displacement).all(axis=1) & np.isfinite(r.velocity).all(axis=1))
+            if bad.any():
+                return (f"the response to {what} overflows double precision from t = "
+                        f"{t[np.argmax(bad)]:.4g} s; rescale the units or reduce them")
+        return "the response overflows double precision (its parts, each finite, add up beyond it)"
+
     def grid(self, t_end: float | None = None, dt: float | None = None,
              samples: int | None = None) -> TimeGrid:
         """The sample grid (defaults: 20 periods of the slowest mode, 20 samples per period of
@@ -287,6 +310,5 @@ def response(system: System, t: object, x0: InitialValues = None, v0: InitialVal
     result = solution.evaluate(times, derivatives=2, relative=relative)
     if not (np.isfinite(result.displacement).all() and np.isfinite(result.velocity).all()
             and np.isfinite(result.acceleration).all()):
-        raise VibError("the response overflows double precision: reduce the initial conditions "
-                       "(or the loads)")
+        raise VibError(solution.overflow_message(times))
     return result

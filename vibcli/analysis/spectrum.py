@@ -112,11 +112,17 @@ def amplitude_spectrum(x: np.ndarray, dt: float, window: str = "hann", pad: int 
         raise VibError(f"pad must be at least 1, got {pad}")
     w = _window(window, n)
     length = n * pad
-    X = np.fft.rfft(x * w[:, None], n=length, axis=0)
+    big = float(np.abs(x).max(initial=0.0))  # beyond 1e150 the sums of the FFT could overflow:
+    scale = math.ldexp(1.0, math.frexp(big)[1] - 1) if 1e150 < big < math.inf else 1.0  # exact
+    X = np.fft.rfft(x * (w / scale)[:, None], n=length, axis=0)
     amp = np.abs(X) / w.sum()
     amp[1:] *= 2
     if length % 2 == 0:
         amp[-1] /= 2  # the Nyquist bin has no mirror image
+    amp *= scale
+    if not np.isfinite(amp).all():
+        raise VibError("the amplitude spectrum overflows double precision (the response's amplitudes add "
+                       "up beyond it); rescale the units")
     f = np.fft.rfftfreq(length, dt)
     return Spectrum(f, amp, window, n, length, dt)
 
@@ -301,8 +307,8 @@ def spectrum(system, t_end: float | None = None, dt: float | None = None, sample
                 progress(len(t))
     displacement = np.vstack(parts)
     if not np.isfinite(displacement).all():
-        raise VibError("the response overflows double precision: reduce the initial conditions "
-                       "(or the loads)")
+        first = int(np.argmax(~np.isfinite(displacement).all(axis=1)))
+        raise VibError(solution.overflow_message(np.array([first * grid.dt])))
     spec = amplitude_spectrum(displacement, grid.dt, window, pad)
     peaks = find_peaks(spec, system.dofs, solution.modal.omega_n, min_height, solution.forcing)
     return SpectrumResult(spec, peaks, solution, grid, tuple(warnings))

@@ -27,15 +27,21 @@ from .options import (
 MAX_DEFAULT_SAMPLES = 100_000_000
 
 
-def prepare(system, displacements, velocities, t_end, dt, samples):
+def prepare(system, displacements, velocities, t_end, dt, samples, closed_form: bool = False):
     """The system, its exact solution from the initial state asked for, and the sample grid;
-    the solution's warnings (accuracy, phase) queued for stderr.  Shared with ``vib spectrum``."""
+    the solution's warnings (accuracy, phase) queued for stderr.  Shared with ``vib spectrum``.
+    The closed form (``closed_form``) needs no grid: without a grid option none is made (a
+    default grid too fine to count, as of a table's near-step, does not stop it)."""
     import vibcli
 
     model = load_system(system)
     x = initial_values(displacements, "x", model.dofs, model.units.kind)
     v = initial_values(velocities, "v", model.dofs, model.units.kind)
     solution = vibcli.solve(model, x0=x, v0=v)
+    if closed_form and t_end is None and dt is None and samples is None:
+        for warning in solution.modal.warnings:
+            outputs().warn(warning)
+        return model, solution, None
     grid = solution.grid(t_end, dt, samples)
     if grid.samples > MAX_DEFAULT_SAMPLES and samples is None and (t_end is None or dt is None):
         raise click.UsageError(
@@ -99,7 +105,8 @@ def command(system, displacements, velocities, t_end, dt, samples, velocity, acc
     if not closed_form and fmt not in (None, "csv"):
         raise click.BadParameter("samples are written as csv; table and json go with --solution",
                                  param_hint="'--format'")
-    model, solution, grid = prepare(system, displacements, velocities, t_end, dt, samples)
+    model, solution, grid = prepare(system, displacements, velocities, t_end, dt, samples,
+                                    closed_form and not plot)
     if relative and solution.ground is None:
         raise click.BadParameter("needs support motion (a 'base' block in the file)",
                                  param_hint="'--relative'")
@@ -150,4 +157,8 @@ def _blocks(solution, grid, velocity: bool, acceleration: bool, derivatives: int
         if acceleration:
             parts.append(r.acceleration)
         block = np.hstack(parts)
+        if not np.isfinite(block).all():  # the cause, not only "not finite"
+            from vibcli.errors import VibError
+
+            raise VibError(solution.overflow_message(t))
         yield np.hstack([r.t[:, None], block if length == 1.0 else block / length])

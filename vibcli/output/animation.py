@@ -240,8 +240,7 @@ def response_frames(system, *, frames: int | None = None, fps: float = DEFAULT_F
     x = solution.evaluate(t, derivatives=0, relative=support is not None and not moving).displacement
     ground = support.motion(t)[0] if moving else None
     if not (np.isfinite(x).all() and (ground is None or np.isfinite(ground).all())):
-        raise ModelError("the response overflows double precision: reduce the initial conditions "
-                         "(or the loads)")
+        raise ModelError(solution.overflow_message(t))
     if not np.abs(x).max(initial=0.0) and (ground is None or not np.abs(ground).max(initial=0.0)):
         raise ModelError("nothing moves: the system starts at rest and no load acts (give initial "
                          "conditions in the file's initial block)")
