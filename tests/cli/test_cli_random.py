@@ -62,7 +62,7 @@ def test_response_psd_file_and_plot(run, examples, tmp_path):
     ("f_hz,psd\n10,1\n", "at least 2 rows"),
     ("f_hz,psd\n10,1\n5,1\n", ":3: f_hz must increase"),
     ("f,psd\n10,1\n20,1\n", "must name the columns f_hz and psd"),
-    ("f_hz,psd\n10,1\n20,x\n", ":3: 'x' is not a number"),
+    ("f_hz,psd\n10,1\n20,x\n", ":3: column 2 (psd): 'x' is not a number"),
 ])
 def test_bad_psd_files(run, examples, tmp_path, monkeypatch, assert_one_line_error, text, fragment):
     monkeypatch.chdir(tmp_path)

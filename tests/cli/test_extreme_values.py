@@ -167,6 +167,21 @@ def test_an_overflowing_load_is_named_as_the_cause(assert_one_line_error, vib, t
                               "overflows double precision from t =")
 
 
+@pytest.mark.parametrize("cell, why", [("1_0", "(no '_' between digits)"), ("١٢", "(digits 0-9 only)"),
+                                       ("３", "(digits 0-9 only)")])
+def test_table_cell_python_reads_but_numpy_does_not_names_line_and_column(assert_one_line_error, vib,
+                                                                         tmp_path, monkeypatch, cell, why):
+    """float() reads '1_0' and other scripts' digits, numpy's reader does not: the rows were refused
+    as "cannot read the rows as numbers", naming no row."""
+    monkeypatch.chdir(tmp_path)
+    with_table(tmp_path, f"0,0\n0.5,{cell}\n1,0\n")
+    assert_one_line_error(vib("modes", "system.yaml"), 1, f"system.yaml:3: forces.f.table: load.csv:3: "
+                          f"column 2 (F): '{cell}' is not a number {why}")
+    (tmp_path / "record.csv").write_text(f"t,a\n0,0\n# a comment\n{cell},1\n")
+    assert_one_line_error(vib("srs", "record.csv"), 1,
+                          f"record.csv:4: column 1 (t): '{cell}' is not a number {why}")
+
+
 # -- initial states near the top of double range ---------------------------------------------------
 
 HUGE = ("masses: {a: 1, b: 1}\nsprings: {s: {between: [ground, a], k: 1}, t: {between: [a, b], k: 1}}\n"

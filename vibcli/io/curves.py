@@ -59,7 +59,7 @@ def read_curve(path: str, x_names: Sequence[str], y_name: str) -> tuple[str, np.
         wanted = " or ".join(x_names)
         raise InputError(f"{shown}:{header[1]}: the header must name the columns {wanted} and {y_name} "
                          f"(got {', '.join(one_line(c, 30) for c in names[:8])})")
-    data = _numbers(rows, numbers, len(names), shown)
+    data = _numbers(rows, numbers, len(names), shown, header[0])
     x, y = data[:, xi], data[:, names.index(y_name)]
     bad = ~(np.isfinite(x) & np.isfinite(y))
     if bad.any():
@@ -85,14 +85,14 @@ def _lines(text: str, shown: str, example: str) -> tuple[tuple[str, int], list[s
     return header, rows, tables._LineNumbers(header[1], skips)
 
 
-def _numbers(rows: list[str], numbers, width: int, shown: str) -> np.ndarray:
+def _numbers(rows: list[str], numbers, width: int, shown: str, header: str | None = None) -> np.ndarray:
     try:
         data = np.loadtxt(rows, delimiter=",", ndmin=2, dtype=float)
         if data.shape[1] != width:
             raise ValueError
     except ValueError:
         try:
-            tables._scan(rows, numbers, width, shown, ())
+            tables._scan(rows, numbers, width, shown, (), header)
         except SchemaError as e:
             raise InputError(e.message) from None
     return data

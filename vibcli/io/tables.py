@@ -14,6 +14,7 @@ at the entry's key, naming the table file and its line: ``load.csv:7: t must inc
 from __future__ import annotations
 
 import os
+import re
 from typing import Any
 
 import numpy as np
@@ -88,20 +89,33 @@ def _columns(header: str, line: int, shown: str, key: tuple[Any, ...], column: s
     return ti, others[0]
 
 
-def _scan(lines: list[str], numbers: Any, width: int, shown: str, key: tuple[Any, ...]) -> None:
-    """Find the first row that is not ``width`` numbers (the slow path, for the message)."""
+#: A number as numpy's reader takes it: ASCII digits, a point, an exponent, inf or nan (Python's
+#: float() also takes '1_0' and other scripts' digits, which the reader refuses).
+_NUMBER = re.compile(r"\s*[+-]?(?:(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:e[+-]?[0-9]+)?|inf(?:inity)?|nan)\s*",
+                     re.IGNORECASE)
+
+
+def _scan(lines: list[str], numbers: Any, width: int, shown: str, key: tuple[Any, ...],
+          header: str | None = None) -> None:
+    """Find the first row that is not ``width`` numbers (the slow path, for the message naming
+    its line and column)."""
+    names = [c.strip() for c in header.split(",")] if header is not None else []
     for i, text in enumerate(lines):
         line = numbers[i]
         cells = text.split(",")
         if len(cells) != width:
             raise SchemaError(key, f"{shown}:{line}: {len(cells)} values, expected {width} "
                               "(as in the header)")
-        for cell in cells:
-            try:
-                float(cell)
-            except ValueError:
-                raise SchemaError(key, f"{shown}:{line}: '{one_line(cell.strip(), 30)}' is not a "
-                                  "number") from None
+        for j, cell in enumerate(cells):
+            if not _NUMBER.fullmatch(cell):
+                column = f"column {j + 1}" + (f" ({one_line(names[j], 30)})" if j < len(names) else "")
+                why = ""
+                if "_" in cell:
+                    why = " (no '_' between digits)"
+                elif any(c.isdigit() and not c.isascii() for c in cell):
+                    why = " (digits 0-9 only)"
+                raise SchemaError(key, f"{shown}:{line}: {column}: '{one_line(cell.strip(), 30)}' is not a "
+                                  f"number{why}")
     raise SchemaError(key, f"{shown}: cannot read the rows as numbers")  # pragma: no cover
 
 
@@ -168,9 +182,9 @@ def read_table(path: str, shown: str, key: tuple[Any, ...], column: str | None =
     try:
         data = np.loadtxt(lines, delimiter=",", ndmin=2, dtype=float)
     except ValueError:
-        _scan(lines, numbers, width, shown, key)
+        _scan(lines, numbers, width, shown, key, header[0])
     if data.shape[1] != width:
-        _scan(lines, numbers, width, shown, key)
+        _scan(lines, numbers, width, shown, key, header[0])
     t, v = data[:, ti], data[:, vi]
     bad = ~(np.isfinite(t) & np.isfinite(v))
     if bad.any():
