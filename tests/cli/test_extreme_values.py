@@ -182,6 +182,41 @@ def test_table_cell_python_reads_but_numpy_does_not_names_line_and_column(assert
                           f"record.csv:4: column 1 (t): '{cell}' is not a number {why}")
 
 
+# -- vib response --solution: why there is no printed closed form ---------------------------------
+
+@pytest.mark.parametrize("loads, reason", [
+    ("forces: {p: {on: m, pulse: {amplitude: 1, duration: 0.5, shape: half-sine}}}\n",
+     "forces.p drives the undamped system at its natural frequency 6.28319 rad/s (1 Hz): a resonance"),
+    ("forces: {p: {on: m, periodic: {shape: square, amplitude: 1, frequency_hz: 3}}}\n",
+     "forces.p is a periodic wave"),
+    ("forces: {p: {on: m, table: many.csv}}\n", "the loads have 14 breakpoints (a long table); it is printed "
+                                                "for at most 11"),
+    ("forces: {p: {on: m, table: near.csv}}\n",
+     "forces.p rises by 1e+10 in 1e-300 s (from t = 0 s): its slope, which the printed form holds, is beyond "
+     "double range"),
+])
+def test_solution_says_why_it_prints_no_closed_form(vib, tmp_path, loads, reason):
+    """--solution said one note for every reason ("too many breakpoints, periodic waves, or a
+    resonance"): for a resonant pulse, which was it?  (k = (2π)² N/m on 1 kg: ω = 2π rad/s, the
+    half-sine of 0.5 s is sin(2πt).)"""
+    (tmp_path / "many.csv").write_text("t,F\n" + "".join(f"{i / 10},{i % 3}\n" for i in range(15)))
+    (tmp_path / "near.csv").write_text("t,F\n0,0\n1e-300,1e10\n")
+    path = tmp_path / "system.yaml"
+    path.write_text(f"masses: {{m: 1}}\nsprings: {{k: {{between: [ground, m], k: {4 * math.pi**2!r}}}}}\n"
+                    + loads)
+    table = ok(vib("response", str(path), "--solution"))
+    assert f"No closed form printed: {reason}" in " ".join(table.split())
+    note = json.loads(ok(vib("response", str(path), "--solution", "--format", "json")))["note"]
+    assert reason in note
+
+
+def test_solution_of_defective_modes_says_so(vib, tmp_path):
+    path = tmp_path / "system.yaml"
+    path.write_text(DEFECTIVE + "forces: {f: {on: a, step: 2}}\n")
+    note = json.loads(ok(vib("response", str(path), "--solution", "--format", "json")))["note"]
+    assert "the damped modes are defective" in note
+
+
 # -- initial states near the top of double range ---------------------------------------------------
 
 HUGE = ("masses: {a: 1, b: 1}\nsprings: {s: {between: [ground, a], k: 1}, t: {between: [a, b], k: 1}}\n"

@@ -20,10 +20,18 @@ import numpy as np
 
 from ..model.primitives import PeriodicWave, PiecewiseLinear, WindowedSine
 
-__all__ = ["Interval", "Term", "intervals", "MAX_INTERVALS"]
+__all__ = ["Interval", "Term", "intervals", "NoClosedForm", "MAX_INTERVALS"]
 
 #: Most intervals printed; loads with more breakpoints get no printed closed form.
 MAX_INTERVALS = 12
+
+
+class NoClosedForm(Exception):
+    """Why a loaded response has no printed closed form (``reason``: one clause, lower case)."""
+
+    def __init__(self, reason: str) -> None:
+        super().__init__(reason)
+        self.reason = reason
 
 
 @dataclass(frozen=True)
@@ -58,18 +66,41 @@ class Interval:
         return out
 
 
-def breakpoints(terms: list) -> list[float] | None:
-    """The loads' breakpoints (s, > 0, sorted), or None when there is no closed form to print."""
+def breakpoints(terms: list, names: list[str] | None = None) -> list[float]:
+    """The loads' breakpoints (s, > 0, sorted).
+
+    Raises
+    ------
+    NoClosedForm
+        A periodic wave among the loads, or more than ``MAX_INTERVALS - 1`` breakpoints.
+    """
     out: set[float] = set()
-    for _, g in terms:
+    for i, (_, g) in enumerate(terms):
         if isinstance(g, PeriodicWave):
-            return None
+            raise NoClosedForm(f"{_name(names, i)} is a periodic wave, whose closed form is a Fourier series "
+                               "of every harmonic")
         if isinstance(g, PiecewiseLinear):
             out.update(float(t) for t in g.times)
         elif isinstance(g, WindowedSine):
             out.update(t for t in (g.start, g.end) if math.isfinite(t))
     points = sorted(t for t in out if t > 0)
-    return points if len(points) < MAX_INTERVALS else None
+    if len(points) >= MAX_INTERVALS:
+        raise NoClosedForm(f"the loads have {len(points):,} breakpoints (a long table); it is printed for "
+                           f"at most {MAX_INTERVALS - 1}")
+    return points
+
+
+def _name(names: list[str] | None, i: int) -> str:
+    return names[i] if names and i < len(names) else "a load"
+
+
+def term_names(system) -> list[str]:
+    """The key of the load of each of ``time_terms(system)``, in its order (``forces.f1``, ``base``)."""
+    out: list[str] = []
+    for load in system.loads:
+        key = load.section if load.name == load.section else f"{load.section}.{load.name}"
+        out += [key] * len(load.time_terms(system))
+    return out
 
 
 class _Collector:
@@ -123,23 +154,37 @@ class _Collector:
         return poly, out
 
 
-def _interval_loads(terms: list, a: float) -> tuple[np.ndarray, np.ndarray, list[tuple[np.ndarray, float]]]:
-    """(α (n,), β (n,), [(phasor P (n,), ω)]): f = α + βτ + Σ Im(P e^{iωτ}) just after a."""
+def _interval_loads(terms: list, a: float, names: list[str] | None = None
+                    ) -> tuple[np.ndarray, np.ndarray, list[tuple[np.ndarray, float, str]]]:
+    """(α (n,), β (n,), [(phasor P (n,), ω, the load's key)]): f = α + βτ + Σ Im(P e^{iωτ}) just
+    after a."""
     n = len(terms[0][0]) if terms else 0
     alpha, beta = np.zeros(n), np.zeros(n)
     sines = []
-    for vec, g in terms:
+    for i, (vec, g) in enumerate(terms):
         if isinstance(g, PiecewiseLinear):
             k = int(np.searchsorted(g.times, a, side="right")) - 1
             if k >= 0:
-                alpha += vec * (g.values[k] + g.slopes[k] * (a - g.times[k]))
+                c, w = g.ramp(np.array([k]), np.array([a - g.times[k]]))
+                alpha += vec * (g.values[k] + c[0] * w[0])
+                if not math.isfinite(g.slopes[k]):
+                    span = g.times[k + 1] - g.times[k]
+                    raise NoClosedForm(f"{_name(names, i)} rises by {g.rises[k]:.3g} in {span:.3g} s (from "
+                                       f"t = {g.times[k]:.6g} s): its slope, which the printed form holds, "
+                                       "is beyond double range")
                 beta += vec * g.slopes[k]
         elif g.start <= a < g.end:
-            sines.append((vec * g.amplitude * np.exp(1j * (g.phase + g.omega * (a - g.start))), g.omega))
+            sines.append((vec * g.amplitude * np.exp(1j * (g.phase + g.omega * (a - g.start))), g.omega,
+                          _name(names, i)))
     return alpha, beta, sines
 
 
-def _simple(col: _Collector, b, eta0: np.ndarray, alpha, beta, sines) -> bool:
+def _resonance(name: str, w: float) -> NoClosedForm:
+    return NoClosedForm(f"{name} drives the undamped system at its natural frequency {w:.6g} rad/s "
+                        f"({w / (2 * math.pi):.6g} Hz): a resonance, whose response grows as t·sin(ωt)")
+
+
+def _simple(col: _Collector, b, eta0: np.ndarray, alpha, beta, sines) -> None:
     for c, lam in enumerate(b.lam):
         g = b.gain[c]
         ga, gb = g @ alpha, g @ beta
@@ -148,20 +193,19 @@ def _simple(col: _Collector, b, eta0: np.ndarray, alpha, beta, sines) -> bool:
         else:
             p0, p1, p2 = 0.0, ga, gb / 2
         k = eta0[c] - p0
-        for P, w in sines:
+        for P, w, name in sines:
             for nu, d in ((w, g @ P / 2j), (-w, -(g @ P.conj()) / 2j)):
                 if abs(1j * nu - lam) <= 1e-12 * max(abs(lam), abs(nu)):
-                    return False  # resonance: a secular term
+                    raise _resonance(name, w)
                 D = d / (1j * nu - lam)
                 k -= D
                 col.exp(b.out_x[:, c] * D, 1j * nu)
         col.exp(b.out_x[:, c] * k, lam)
         for power, pc in enumerate((p0, p1, p2)):
             col.poly[:, power] += (b.out_x[:, c] * pc).real
-    return True
 
 
-def _jordan(col: _Collector, b, xi0, zeta0, alpha, beta, sines) -> bool:
+def _jordan(col: _Collector, b, xi0, zeta0, alpha, beta, sines) -> None:
     for j, mu in enumerate(b.mu):
         h = b.jgain[j]
         ha, hb = h @ alpha, h @ beta
@@ -172,10 +216,10 @@ def _jordan(col: _Collector, b, xi0, zeta0, alpha, beta, sines) -> bool:
         else:
             poly_xi, zp0 = [0.0, 0.0, ha / 2, hb / 6], 0.0
         k1, k2 = zeta0[j] - zp0, xi0[j] - poly_xi[0]
-        for P, w in sines:
+        for P, w, name in sines:
             for nu, d in ((w, h @ P / 2j), (-w, -(h @ P.conj()) / 2j)):
                 if abs(1j * nu - mu) <= 1e-12 * max(abs(mu), abs(nu)):
-                    return False
+                    raise _resonance(name, w)
                 zd, xd = d / (1j * nu - mu), d / (1j * nu - mu) ** 2
                 k1, k2 = k1 - zd, k2 - xd
                 col.exp(b.jout[:, j] * xd, 1j * nu)
@@ -183,46 +227,55 @@ def _jordan(col: _Collector, b, xi0, zeta0, alpha, beta, sines) -> bool:
         col.exp(b.jout[:, j] * k1, mu, power=1)
         for power, pc in enumerate(poly_xi):
             col.poly[:, power] += (b.jout[:, j] * pc).real
-    return True
 
 
-def intervals(solution) -> list[Interval] | None:
+def intervals(solution) -> list[Interval]:
     """The closed form of ``solution`` (a :class:`~vibcli.analysis.simulate.Solution` with time-
-    domain loads) on each interval between breakpoints, or None when it has none to print (long
-    tables, periodic waves, a resonant sine).
+    domain loads) on each interval between breakpoints.
 
     Parameters
     ----------
     solution : Solution
         Its ``loading`` holds the first-order form and the load terms.
+
+    Raises
+    ------
+    NoClosedForm
+        Saying why there is none to print: defective damped modes, a periodic wave, too many
+        breakpoints, a resonance (a sine at a natural frequency of the undamped system), a load
+        rising faster than double range, or (A + Bt) terms of two phases at a double root.
     """
     from .loading import LoadResponse
 
     loading = solution.loading
-    if not isinstance(loading, LoadResponse):
-        return None  # defective modes (loading_dense): no sum of modal terms to print
+    if not isinstance(loading, LoadResponse):  # loading_dense: no sum of modal terms to print
+        raise NoClosedForm("the damped modes are defective (non-proportional damping at critical): the "
+                           "response is not a sum of modal terms")
     terms = list(loading.terms)
     from ..model.loads import harmonic_terms
 
-    harmonic = harmonic_terms(solution.system)
-    points = breakpoints(terms)
-    if points is None:
-        return None
+    system = solution.system
+    names = term_names(system)
+    harmonic = harmonic_terms(system)
+    harmonic_names = [next((f"{load.section}.{load.name}" if load.name != load.section else load.section
+                            for load in system.loads if w in load.frequencies), "a harmonic load")
+                      for _, w in harmonic]
+    points = breakpoints(terms, names)
     b = loading.basis
     starts = [0.0, *points]
     ends = [*points, math.inf]
     state = solution.evaluate(np.array(starts), derivatives=1)
     out = []
     for k, (a, end) in enumerate(zip(starts, ends)):
-        alpha, beta, sines = _interval_loads(terms, a)
-        sines += [(F * np.exp(1j * w * a), w) for F, w in harmonic]
+        alpha, beta, sines = _interval_loads(terms, a, names)
+        sines += [(F * np.exp(1j * w * a), w, name) for (F, w), name in zip(harmonic, harmonic_names)]
         eta0, xi0, zeta0 = b.coordinates(state.displacement[k], state.velocity[k])
         col = _Collector(b.n)
-        if not _simple(col, b, eta0, alpha, beta, sines) or not _jordan(col, b, xi0, zeta0, alpha, beta,
-                                                                          sines):
-            return None
+        _simple(col, b, eta0, alpha, beta, sines)
+        _jordan(col, b, xi0, zeta0, alpha, beta, sines)
         done = col.finish()
         if done is None:
-            return None
+            raise NoClosedForm("a double root (a critically damped mode) gives (A + Bt)·e^(−σt)·sin(ωt + φ) "
+                               "terms of two phases, which the printed form does not hold")
         out.append(Interval(a, end, *done))
     return out

@@ -192,12 +192,13 @@ def interval_formulas(intervals: list, digits: int = 4) -> list[tuple[str, list[
 
 
 def _load_report(solution: Any) -> tuple[dict, list[str], list[list]]:
-    from ..analysis.intervals import intervals
+    from ..analysis.intervals import NoClosedForm, intervals
 
-    found = intervals(solution)
     header = ["start_s", "end_s", "dof", "formula"]
-    if found is None:
-        return {"intervals": None, "note": NO_INTERVALS}, header, []
+    try:
+        found = intervals(solution)
+    except NoClosedForm as e:
+        return {"intervals": None, "note": no_intervals(e.reason)}, header, []
     records, rows = [], []
     for iv, (_, lines) in zip(found, interval_formulas(found, 6)):
         end = iv.end if math.isfinite(iv.end) else None
@@ -207,9 +208,9 @@ def _load_report(solution: Any) -> tuple[dict, list[str], list[list]]:
     return {"intervals": records}, header, rows
 
 
-#: What --solution says when the loads have no printed closed form.
-NO_INTERVALS = ("no closed form printed: the loads have too many breakpoints (a long table), are "
-                "periodic waves, or drive a resonance; the samples of vib response are exact all the same")
+def no_intervals(reason: str) -> str:
+    """What --solution says when the loads have no printed closed form, and why."""
+    return f"no closed form printed: {reason}; the samples of vib response are exact all the same"
 
 
 def solution_report(solution: Any, *, source: str = "", digits: int = 4) -> Report:
@@ -238,10 +239,12 @@ def solution_report(solution: Any, *, source: str = "", digits: int = 4) -> Repo
         from .table import render_load_solution, render_solution
 
         if loaded:
-            from ..analysis.intervals import intervals
+            from ..analysis.intervals import NoClosedForm, intervals
 
-            found = intervals(solution)
-            lines = None if found is None else interval_formulas(found, digits)
+            try:
+                lines: list | str = interval_formulas(intervals(solution), digits)
+            except NoClosedForm as e:
+                lines = no_intervals(e.reason)
             render_load_solution(console, solution, lines, digits)
             return
         render_solution(console, solution, free_formulas(solution.free, digits) if solution.kind == "free"

@@ -220,13 +220,12 @@ def render_solution(console: Any, solution: Any, formulas: list[str] | None, dig
         console.print(line, highlight=False)
 
 
-def render_load_solution(console: Any, solution: Any, intervals: list | None, digits: int) -> None:
-    """``vib response --solution`` with time-domain loads: x(0), ẋ(0), then each interval's xᵢ(t)."""
-    from .solutions import NO_INTERVALS
-
+def render_load_solution(console: Any, solution: Any, intervals: list | str, digits: int) -> None:
+    """``vib response --solution`` with time-domain loads: x(0), ẋ(0), then each interval's xᵢ(t)
+    (or, a str, the note saying why there is no printed closed form)."""
     _solution_header(console, solution, digits)
-    if intervals is None:
-        console.print(NO_INTERVALS[0].upper() + NO_INTERVALS[1:] + ".", highlight=False)
+    if isinstance(intervals, str):
+        console.print(intervals[0].upper() + intervals[1:] + ".", highlight=False)
         return
     for when, lines in intervals:
         console.print(f"For {when}:", highlight=False)
