@@ -155,3 +155,24 @@ def test_large_systems_state_what_is_left_out(run, tmp_path):
     assert "animations draw at most 40 masses" in text
     assert "M and K of 201 DOFs are not printed" in text
     assert len([r for r in _page(out).rows if r]) == n
+
+
+ROTATIONAL = ("bodies: {car: {mass: 1000, inertia: 810, position: [0, 0]}}\n"
+              "springs: {front: {between: [ground, car], k: 18000, at: [1, 0], direction: y},\n"
+              "          rear: {between: [ground, car], k: 22000, at: [-1.5, 0], direction: y},\n"
+              "          side: {between: [ground, car], k: 500, at: [0, 0], direction: x},\n"
+              "          tor: {between: [ground, car], kr: 50}}\n"
+              "forces: {bump: {on: car, at: [1, 0], direction: y, amplitude: 100, frequency_hz: 1.2}}\n")
+
+
+def test_report_of_a_rotational_spring_and_a_force_at_a_point(run, tmp_path):
+    """A kr spring acts at no point (its element row took the point None: exit 70), and a force at a
+    point of a body is on no DOF (the FRF looked its body up among the DOFs: exit 70)."""
+    system = tmp_path / "car.yaml"
+    system.write_text(ROTATIONAL)
+    out = tmp_path / "car.html"
+    r = run("report", str(system), "-o", str(out))
+    assert r.exit_code == 0, r.stderr
+    text = " ".join(" ".join(_page(out).text).split())
+    assert "ground – car, rotation about (0, 0, 1) kr = 50" in text
+    assert "The FRF of a force at a point of a body (not on one DOF): see vib frf --input DOF." in text

@@ -58,8 +58,11 @@ def _figures(model, omitted: list[str]) -> list[tuple[str, str]]:
     out = [(f"The response x(t), {TITLE[solution.kind]}.",
             _figure(lambda name, stream: plot_response(response, model.dofs, unit, name, title=model.name,
                                                        stream=stream), "response.svg"))]
-    forces = [load for load in model.loads if load.section == "forces" and getattr(load, "dof", None)]
+    given = [load for load in model.loads if load.section == "forces" and getattr(load, "dof", None)]
+    forces = [load for load in given if load.dof in model.dofs]  # a force at a point of a body is no DOF's
     base = any(load.section == "base" for load in model.loads)
+    if given and not forces and not base:
+        omitted.append("The FRF of a force at a point of a body (not on one DOF): see vib frf --input DOF.")
     if forces or (base and model.geometry is None):
         i_in = model.dofs.index(forces[0].dof) if forces else None
         f = vibcli.frequency_grid(model)

@@ -116,12 +116,15 @@ def element_rows(system) -> list[list[str]]:
         what = getattr(e, "what", e.section)
         if hasattr(e, "lines"):  # a spring or damper at points: one row per term
             for line in e.lines:
-                where = f"{' – '.join(e.bodies)} at {_point(line.start)}" + (
-                    f" – {_point(line.end)}" if tuple(line.end) != tuple(line.start) else "")
+                where = " – ".join(e.bodies)
+                if line.start is not None:  # a rotational term (kr) acts at no point
+                    where += f" at {_point(line.start)}" + (
+                        f" – {_point(line.end)}" if tuple(line.end) != tuple(line.start) else "")
                 label = f" ({line.label})" if line.label else ""
                 along = "rotation about " if line.rotation else "along "
+                field = f"{getattr(e, 'field', 'k')}{'r' if line.rotation else ''}"
                 rows.append([e.name + label, what, f"{where}, {along}{_point(line.direction)}",
-                             f"{getattr(e, 'field', 'k')} = {format_number(float(line.value), 6)}"])
+                             f"{field} = {format_number(float(line.value), 6)}"])
         elif hasattr(e, "mass") and hasattr(e, "position"):
             inertia = "" if e.inertia is None else f", inertia {_inertia(e.inertia)}"
             rows.append([e.name, what, f"at {_point(e.position)}, DOFs {', '.join(e.dofs)}",
