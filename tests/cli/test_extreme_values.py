@@ -247,3 +247,19 @@ def test_spectrum_near_double_range_finds_the_modes(vib):
         mode = solution["modes"][p["mode"] - 1]
         amplitude = mode["amplitudes"][solution["dofs"].index(p["dof"])]
         assert p["amplitude"] == pytest.approx(abs(amplitude), rel=1e-4)  # the peak's refinement
+
+
+# -- drawings ----------------------------------------------------------------------------------------
+
+def test_animation_of_a_motion_of_1e_310_is_the_animation_of_1(vib, tmp_path):
+    """The drawing's scale, 0.2/1e-310, overflowed (NaN pixels: exit 70): the motion is divided by
+    its largest value first; the response is linear, so the drawing is that of a motion of 1."""
+    base = ("masses: {m1: 1}\nsprings: {k1: {between: [ground, m1], k: 4}}\n"
+            "dampers: {c1: {between: [ground, m1], c: 0.2}}\n"
+            "base: {amplitude: AMPLITUDE, frequency_hz: 0.7}\n")
+    drawn = []
+    for amplitude in ("1e-310", "1"):
+        out = tmp_path / f"{amplitude}.svg"
+        ok(vib("animate", "-", "--response", "-o", str(out), input=base.replace("AMPLITUDE", amplitude)))
+        drawn.append(out.read_bytes())
+    assert drawn[0] == drawn[1]

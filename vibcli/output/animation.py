@@ -107,19 +107,23 @@ def _panels(system, q: np.ndarray, titles: list[str], scale: float,
             points = [maps for *_, maps in bodies]
             largest = max((float(np.abs(np.einsum("fn,pcn->fpc", q[p], m)).max(initial=0)) for m in points),
                           default=0.0)
-            factor = scale * size / largest if largest > 0 else 0.0
-            drawn[p] = factor * q[p]
+            drawn[p] = _scaled(q[p], scale * size, largest)
             panels += [bodies_panel(system, drawn[p], titles[p] + suffix, view, size, bodies, links)
                        for view, suffix in views]
         else:
             largest = max(float(np.abs(q[p]).max(initial=0.0)),
                           0.0 if ground is None else float(np.abs(ground).max(initial=0.0)))
             unit = math.pi if layout == "discs" else 1.0
-            factor = scale * unit / largest if largest > 0 else 0.0
-            drawn[p] = factor * q[p]
+            drawn[p] = _scaled(q[p], scale * unit, largest)
             panels.append(line_panel(system, drawn[p], titles[p], layout == "discs",
-                                      None if ground is None else factor * ground))
+                                      None if ground is None else _scaled(ground, scale * unit, largest)))
     return tuple(panels), drawn
+
+
+def _scaled(v: np.ndarray, size: float, largest: float) -> np.ndarray:
+    """v drawn so that ``largest`` is ``size``: v/largest first, so that a motion of 1e-310 (whose
+    reciprocal is beyond double range) is drawn as well as one of 1."""
+    return size * (v / largest) if largest > 0 else 0.0 * v
 
 
 def _mode_title(result, j: int) -> str:
