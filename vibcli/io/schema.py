@@ -103,6 +103,9 @@ def _check_scale(k: float, m: float, path: tuple[Any, ...], units: Units, what: 
     ratio = k / m
     if not sys.float_info.min <= ratio < math.inf:
         ku, mu = ("", "") if units is MATRIX else (f" {units.stiffness}", f" {units.mass}")
+        if not math.isfinite(k):  # springs of 1e308 each: their sum is beyond double range itself
+            raise SchemaError(path, f"{what}: the stiffnesses add up beyond double precision; rescale the "
+                              "units")
         raise SchemaError(path, f"{what} = ({k:g}{ku})/({m:g}{mu}) "
                           f"{'overflows' if ratio > 1 else 'underflows'} double precision; rescale the units")
 
@@ -244,8 +247,16 @@ def _chain(doc: Doc, title: str) -> System:
     if not isinstance(prefix, str):
         raise SchemaError(("chain", "prefix"), f"must start with a letter, got {shown(prefix)}")
     name(prefix + "1", ("chain", "prefix"), "prefix")
-    return chain_system(title, n, mass, stiffness, ends=block.get("ends", "fixed-free"), prefix=prefix,
-                        units=units, **_references(ref, has_ref, values, sym), **_initial(doc))
+    system = chain_system(title, n, mass, stiffness, ends=block.get("ends", "fixed-free"), prefix=prefix,
+                          units=units, **_references(ref, has_ref, values, sym), **_initial(doc))
+    with np.errstate(over="ignore"):
+        top = float(system.stiffness_diagonal.max())  # 2k on an inner mass
+    farther = abs(math.log(abs(float(mass)))) > abs(math.log(abs(float(stiffness))))  # the odder of the two
+    _check_scale(top, float(mass), ("chain", sym if farther else "k"), units,
+                 "k/m (the springs on a mass over it)")
+    _check_scale(system.reference.stiffness, system.reference.mass,
+                 ("reference",) if has_ref else ("chain", sym), units, "ω₀² = k/m")
+    return system
 
 
 def _matrix(doc: Doc, title: str) -> System:
