@@ -22,7 +22,7 @@ from .elements import Number, length_scale, unit_vector
 from .matrices import Dense
 from .system import EXACT_MAX_DOF, MATRIX, PLANAR, SPATIAL, Contribution, Geometry, System
 
-__all__ = ["matrix_system", "body_system", "dense_rigid_shapes"]
+__all__ = ["matrix_system", "body_system", "dense_rigid_shapes", "check_scale"]
 
 
 def _exact_null_space(given_m, given_k, M: np.ndarray, K: np.ndarray, candidates: np.ndarray) -> np.ndarray:
@@ -48,6 +48,28 @@ def _exact_null_space(given_m, given_k, M: np.ndarray, K: np.ndarray, candidates
         return candidates[:, :0]
     _, vectors = rayleigh_ritz_exact(Kx, Mx, candidates)
     return vectors[:, :rigid]
+
+
+def check_scale(M: np.ndarray, K: np.ndarray, dofs: Sequence[str], key: str) -> None:
+    """Refuse, before any eigensolver sees them, a DOF whose Σⱼ|Kᵢⱼ| / Mᵢᵢ is outside double range
+    (a mass of 5e-324 on a bearing: the mass-scaled K overflows); ``key``: ``"bodies"`` (the body of
+    the DOF is named) or ``"stiffness_matrix"`` (its row)."""
+    rows = np.abs(K).sum(axis=1)
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        ratio = rows / np.diag(M)
+    bad = (rows > 0) & ~((ratio >= np.finfo(float).tiny) & (ratio < np.inf))
+    if not bad.any():
+        return
+    i = int(np.argmax(bad))
+    name = f"K[{dofs[i]}]" if key == "bodies" else f"K[{i}][j]"
+    where = f"bodies.{dofs[i].rpartition('.')[0]}" if key == "bodies" else f"stiffness_matrix.{i}"
+    mass = f"M[{dofs[i]}]" if key == "bodies" else f"M[{i}][{i}]"
+    how = "overflows" if ratio[i] > 1 else "underflows"
+    if not np.isfinite(rows[i]):
+        raise ModelError(f"Σ|{name}|: the stiffnesses add up beyond double precision; rescale the units",
+                         where)
+    raise ModelError(f"Σ|{name}| / {mass} = ({rows[i]:g})/({M[i, i]:g}) {how} double precision; rescale the "
+                     "units", where)
 
 
 def dense_rigid_shapes(given_m: Sequence[Sequence[Number]], given_k: Sequence[Sequence[Number]],
@@ -135,6 +157,7 @@ def matrix_system(name: str, dofs: Sequence[str], mass_matrix: Sequence[Sequence
     M = checks.symmetric(mass_matrix, n=n, key="mass_matrix")
     K = checks.symmetric(stiffness_matrix, n=n, key="stiffness_matrix")
     checks.positive_definite(M, key="mass_matrix")
+    check_scale(M, K, dofs, "stiffness_matrix")
     null = dense_rigid_shapes(mass_matrix, stiffness_matrix, M, K)
     if reference_mass is None or reference_stiffness is None:
         reference_source = "first diagonal entries of mass_matrix and stiffness_matrix"
@@ -295,6 +318,7 @@ def body_system(name: str, assembly, elements: Sequence, *, reference_mass: Numb
     square, ground, exact = _matrices(assembly, n)
     M, K, C = (_floats(assembly, square[m], m) for m in ("mass", "stiffness", "damping"))
     checks.positive_definite(M, key="bodies")
+    check_scale(M, K, dofs, "bodies")
     null = dense_rigid_shapes(square["mass"], square["stiffness"], M, K, key="springs")
     if reference_mass is None or reference_stiffness is None:
         body = next(iter(assembly.bodies.values()))[0]
