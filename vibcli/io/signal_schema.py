@@ -10,6 +10,7 @@ read by :mod:`vibcli.io.tables`, relative to the system file's folder.
 from __future__ import annotations
 
 import math
+import sys
 from collections.abc import Callable
 from typing import Any
 
@@ -37,6 +38,9 @@ def omega(spec: Doc, path: tuple[Any, ...]) -> float:
         value = 2 * math.pi * freq if key == "frequency_hz" else freq
     if not value > 0:
         raise SchemaError((*path, key), f"must be positive, got {shown(spec[key])}")
+    if not math.isfinite(value):  # 1e308 Hz: 2π·1e308 rad/s is beyond double range
+        raise SchemaError((*path, key), f"{shown(spec[key])} Hz is 2π·{shown(spec[key])} rad/s, beyond "
+                          f"double range (at most {sys.float_info.max / (2 * math.pi):.3g} Hz)")
     return value
 
 

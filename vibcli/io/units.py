@@ -19,6 +19,7 @@ from __future__ import annotations
 import functools
 import math
 import re
+import sys
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
@@ -294,7 +295,13 @@ def convert(text: str, path: Path, dimension: Dimension) -> Fraction:
         raise SchemaError(path, f"expected a {dimension.name} ({dimension.text}), got '{shown(text)}' "
                           f"({problem}){hint}")
     value = _magnitude(number, path, text) * factor
-    if dimension.name == "frequency" and not angular:
-        value = Fraction(2 * math.pi * float(value))  # cycles per second → rad/s
+    if abs(value) > Fraction(sys.float_info.max):  # 1e306 kHz: a finite number, beyond double range in SI
+        raise SchemaError(path, f"{shown(text)} is beyond double range in SI units ({dimension.si})")
     _finite(value, path, text)
+    if dimension.name == "frequency" and not angular:
+        rad = 2 * math.pi * float(value)  # cycles per second → rad/s
+        if not math.isfinite(rad):
+            raise SchemaError(path, f"{shown(text)} is beyond double range in rad/s (2π × {float(value):.3g} "
+                              "Hz)")
+        value = Fraction(rad)
     return value
