@@ -263,3 +263,71 @@ def test_animation_of_a_motion_of_1e_310_is_the_animation_of_1(vib, tmp_path):
         ok(vib("animate", "-", "--response", "-o", str(out), input=base.replace("AMPLITUDE", amplitude)))
         drawn.append(out.read_bytes())
     assert drawn[0] == drawn[1]
+
+
+# -- PSDs reaching far up, or of huge values -------------------------------------------------------
+
+#: 1 kg on k = (2π·10)² N/m with ζ = 0.05: a 10 Hz oscillator.
+OSCILLATOR = ("masses: {m: 1}\nsprings: {k: {between: [ground, m], k: 3947.8417604357433}}\n"
+              "dampers: {c: {between: [ground, m], c: 6.283185307179586}}\n")
+
+
+def oscillator_moments(top: float, g: float) -> dict:
+    """m0, m2, m4 of the relative displacement and the absolute acceleration's variance of the
+    oscillator under base acceleration of flat PSD g from 1 Hz to ``top``, by mpmath's quadrature."""
+    import mpmath
+
+    mpmath.mp.dps = 30
+    wn, zeta = 2 * mpmath.pi * 10, mpmath.mpf("0.05")
+
+    def h(f):  # relative displacement per unit base acceleration, and the transmissibility
+        w = 2 * mpmath.pi * f
+        d = wn**2 - w**2 + 2j * zeta * wn * w
+        return w, 1 / d, (wn**2 + 2j * zeta * wn * w) / d
+
+    cuts = [1, 9, 10, 11] + [mpmath.mpf(10) ** k for k in range(2, int(mpmath.log10(top)) + 1)]
+    out = {}
+    terms = {"m0": lambda f: abs(h(f)[1]) ** 2, "m2": lambda f: (h(f)[0] * abs(h(f)[1])) ** 2,
+             "m4": lambda f: (h(f)[0] ** 2 * abs(h(f)[1])) ** 2, "a2": lambda f: abs(h(f)[2]) ** 2}
+    for name, term in terms.items():
+        out[name] = float(g * mpmath.quad(term, cuts))
+    return out
+
+
+def test_psd_up_to_1e100_hz_is_integrated(vib, tmp_path):
+    """A PSD row at 1e100 Hz: ω⁴|U|² overflowed in the integrand, and the absolute acceleration
+    r − ω²u, a difference of two nearly equal terms far above the mode, left rounding noise that the
+    adaptive rule bisected without end (the intervals doubled each round: exit 70).  The moments are
+    now squares of bounded products, the acceleration Z⁻¹(K + iωC)r, and decades are break points."""
+    (tmp_path / "sd.yaml").write_text(OSCILLATOR)
+    (tmp_path / "psd.csv").write_text("f_hz,psd\n1,1e-3\n1e100,1e-3\n")
+    got = json.loads(ok(vib("random", str(tmp_path / "sd.yaml"), "--psd", str(tmp_path / "psd.csv"), "--base",
+                            "--format", "json")))
+    exact = oscillator_moments(1e100, 1e-3)
+    for key in ("m0", "m2", "m4"):
+        assert got[key][0] == pytest.approx(exact[key], rel=1e-7), key
+    assert got["rms_acceleration"][0] ** 2 == pytest.approx(exact["a2"], rel=1e-7)
+
+
+def test_psd_of_1e308_is_1e308_times_the_psd_of_1(vib, tmp_path):
+    """The moments are linear in the PSD: 1e308 m²/s⁴/Hz (its integrand overflowed: exit 70)."""
+    (tmp_path / "sd.yaml").write_text(OSCILLATOR)
+    results = []
+    for g in ("1e308", "1"):
+        (tmp_path / "psd.csv").write_text(f"f_hz,psd\n1,{g}\n1.5,{g}\n")
+        result = vib("random", str(tmp_path / "sd.yaml"), "--psd", str(tmp_path / "psd.csv"), "--base",
+                     "--format", "json")
+        results.append(json.loads(ok(result)))
+    for key in ("m0", "m2", "m4"):
+        assert results[0][key][0] == pytest.approx(1e308 * results[1][key][0], rel=1e-12)
+
+
+@pytest.mark.parametrize("rows, fragment", [
+    ("1,1e-3\n1e300,1e-3\n", "psd.csv: the row at f_hz = 1e+300 Hz is above 1e+150 Hz"),
+    ("1,1e308\n100,1e308\n", "the relative acceleration's variance m4 is beyond double range"),
+])
+def test_psd_beyond_range_is_one_line_naming_it(assert_one_line_error, vib, tmp_path, rows, fragment):
+    (tmp_path / "sd.yaml").write_text(OSCILLATOR)
+    (tmp_path / "psd.csv").write_text("f_hz,psd\n" + rows)
+    result = vib("random", str(tmp_path / "sd.yaml"), "--psd", str(tmp_path / "psd.csv"), "--base")
+    assert_one_line_error(result, 1, fragment)

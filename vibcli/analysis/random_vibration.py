@@ -30,6 +30,7 @@ import numpy as np
 
 from ..errors import ModelError, ParameterError
 from ..model import checks
+from .frf import MAX_F_HZ
 
 __all__ = ["RandomResult", "random_response", "interpolate_psd", "davenport_peak_factor", "adaptive_integral",
            "G"]
@@ -102,6 +103,10 @@ def _check_psd(f: np.ndarray, g: np.ndarray, loglog: bool) -> None:
         raise ParameterError("psd", f"a PSD is never negative: {g[i]:g} at {f[i]:g} Hz")
     if loglog and (f[0] <= 0 or (g <= 0).any()):
         raise ParameterError("loglog", "log-log interpolation needs f_hz > 0 and psd > 0 on every row")
+    if f[-1] > MAX_F_HZ:  # above it ω²M overflows in the dynamic stiffness
+        i = int(np.argmax(f > MAX_F_HZ))
+        raise ParameterError("psd", f"the row at f_hz = {f[i]:g} Hz is above {MAX_F_HZ:g} Hz, where ω² is "
+                             "beyond double range")
 
 
 def interpolate_psd(f_rows: np.ndarray, g_rows: np.ndarray, f: np.ndarray,
@@ -160,15 +165,24 @@ def _transfer(system, input_index: int | None):
         load = np.zeros(n)
         load[input_index] = 1.0
     chunk = max(1, 2_000_000 // (n * n))
+    C = np.zeros_like(M) if C is None else C
+    Kr, Cr = K @ r, C @ r
 
     def transfer(omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         omega = np.asarray(omega, dtype=float)
         u = np.empty((len(omega), n), dtype=complex)
+        a = np.empty((len(omega), n), dtype=complex)
         for i in range(0, len(omega), chunk):
             w = omega[i:i + chunk, None, None]
             Z = K[None] - w * w * M[None] + 1j * w * C[None]
-            u[i:i + chunk] = np.linalg.solve(Z, np.broadcast_to(load, (len(w), n))[..., None])[..., 0]
-        return u, r[None, :] - (omega**2)[:, None] * u
+            # the absolute acceleration r − ω²u = Z⁻¹(K + iωC)r: solved as such, not as a difference
+            # of two nearly equal terms (far above the modes both are r, their difference ~ ω⁻¹)
+            rhs = np.stack([np.broadcast_to(load, (len(w), n)), Kr[None] + 1j * w[:, :, 0] * Cr[None]],
+                           axis=2)
+            both = np.linalg.solve(Z, rhs)
+            u[i:i + chunk] = both[..., 0]
+            a[i:i + chunk] = both[..., 1] if input_index is None else -(w[:, :, 0] ** 2) * both[..., 0]
+        return u, a
 
     return transfer
 
@@ -201,6 +215,10 @@ def _gk15(func, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return kronrod, np.abs(kronrod - gauss)
 
 
+#: Most intervals an adaptive integral refines at once (a noisy integrand would double them each round).
+MAX_INTERVALS = 100_000
+
+
 def adaptive_integral(func, points: np.ndarray, rtol: float = RTOL, max_rounds: int = 60) -> np.ndarray:
     """∫ func over [points[0], points[-1]] for every component, to ``rtol`` relative (globally
     adaptive Gauss–Kronrod 15/7, vectorised: every interval's nodes in one call per round).
@@ -220,7 +238,8 @@ def adaptive_integral(func, points: np.ndarray, rtol: float = RTOL, max_rounds: 
     -------
     value : ndarray, shape (m,)
     error : float
-        The estimated relative error of the worst component (≤ rtol unless the rounds ran out).
+        The estimated relative error of the worst component (≤ rtol unless the rounds, or the
+        :data:`MAX_INTERVALS` intervals, ran out).
     """
     a, b = np.asarray(points[:-1], dtype=float), np.asarray(points[1:], dtype=float)
     value, error = _gk15(func, a, b)
@@ -232,6 +251,8 @@ def adaptive_integral(func, points: np.ndarray, rtol: float = RTOL, max_rounds: 
         if share.sum() <= rtol:
             return total, float(share.sum())
         bad = share > rtol / len(share)
+        if len(a) + np.count_nonzero(bad) > MAX_INTERVALS:
+            break  # the estimate stays (a note says how accurate it is)
         mid = (a[bad] + b[bad]) / 2
         new_a = np.concatenate([a[bad], mid])
         new_b = np.concatenate([mid, b[bad]])
@@ -251,6 +272,10 @@ def _breakpoints(system, f_rows: np.ndarray) -> np.ndarray:
     zeta = np.nan_to_num(np.asarray(d.damping_ratio, dtype=float))
     marks = np.concatenate([f_n * (1 + s * zeta) for s in (-3, -1, 0, 1, 3)])
     points = np.union1d(f_rows, marks[(marks > f_rows[0]) & (marks < f_rows[-1])])
+    positive = points[points > 0]
+    if len(positive) > 1 and (positive[1:] / positive[:-1] > 1e6).any():  # an interval of over six
+        lo, hi = float(positive[0]), float(positive[-1])  # decades: bisection would not reach its low end
+        points = np.union1d(points, np.geomspace(lo, hi, 2 * int(math.ceil(math.log10(hi / lo))) + 1))
     return points
 
 
@@ -299,21 +324,15 @@ def random_response(system, f_hz: np.ndarray, psd: np.ndarray, input: str | int 
     transfer = _transfer(system, index)
     n = system.n
 
-    def integrand(f: np.ndarray) -> np.ndarray:
-        omega = 2 * np.pi * f
-        u, acc = transfer(omega)
-        g = interpolate_psd(f_rows, g_rows, f, loglog)[:, None]
-        u2 = (u.real**2 + u.imag**2) * g
-        w2 = (omega**2)[:, None]
-        return np.hstack([u2, w2 * u2, w2 * w2 * u2, (acc.real**2 + acc.imag**2) * g])
-
-    total, error = adaptive_integral(integrand, _breakpoints(system, f_rows))
-    m0, m2, m4, acc2 = total.reshape(4, n)
+    (m0, m2, m4, acc2), error = _moments(transfer, _breakpoints(system, f_rows), f_rows, g_rows, loglog, n)
     with np.errstate(divide="ignore", invalid="ignore"):
         rate = np.sqrt(m2 / m0) / (2 * np.pi)
     peak = davenport_peak_factor(rate, duration)
     grid, g_grid, pd, pv, pa = _psd_grid(_breakpoints(system, f_rows), f_rows, g_rows, loglog, transfer,
                                          drop_zero=bool(system.rigid_modes))
+    if not all(np.isfinite(a).all() for a in (pd, pv, pa)):
+        raise ModelError("the response PSDs are beyond double range at the PSD's top frequency (ω⁴|U|²G): "
+                         "rescale the PSD's units or its range")
     notes = ["moments over ω = 2πf: m0, m2, m4 are the variances of the displacement, velocity and "
              "relative acceleration; ν₀⁺ = √(m2/m0)/(2π) Hz",
              f"Davenport's peak factor for T = {duration:g} s"]
@@ -332,6 +351,37 @@ def random_response(system, f_hz: np.ndarray, psd: np.ndarray, input: str | int 
                         psd_displacement=pd, psd_velocity=pv, psd_acceleration=pa, notes=tuple(notes))
 
 
+def _moments(transfer, points: np.ndarray, f_rows: np.ndarray, g_rows: np.ndarray, loglog: bool,
+             n: int) -> tuple[np.ndarray, float]:
+    """(m0, m2, m4, ∫|A|²G df) each (n,), and the integrals' estimated relative error.
+
+    The moments are linear in the PSD: it is scaled by a power of two (exactly) near its largest
+    value, and each integrand is a square of a bounded product ((ω²|U|)², not ω⁴·|U|²), so that a
+    PSD of 1e308 or rows up to 1e150 Hz overflow nowhere but in a moment beyond range itself."""
+    scale = _power_of_two(float(g_rows.max(initial=0.0)))
+    g_scaled = g_rows / scale
+
+    def integrand(f: np.ndarray) -> np.ndarray:
+        omega = 2 * np.pi * f
+        u, acc = transfer(omega)
+        g = interpolate_psd(f_rows, g_scaled, f, loglog)[:, None]
+        mag = np.abs(u)
+        w = omega[:, None]
+        return np.hstack([mag**2 * g, (w * mag) ** 2 * g, (w * (w * mag)) ** 2 * g, np.abs(acc) ** 2 * g])
+
+    with np.errstate(over="ignore", invalid="ignore"):
+        total, error = adaptive_integral(integrand, points)
+        total = total * scale
+    names = ("displacement's variance m0", "velocity's variance m2", "relative acceleration's variance m4",
+             "acceleration's variance")
+    for name, part in zip(names, total.reshape(4, n)):
+        if not np.isfinite(part).all():
+            raise ModelError(f"the {name} is beyond double range (it grows with the PSD's values and, m4 "
+                             "and the acceleration's, with its top frequency): rescale the PSD's units or "
+                             "range")
+    return total.reshape(4, n), error
+
+
 def _influence(system) -> np.ndarray:
     from ..model.loads import influence
 
@@ -347,5 +397,12 @@ def _psd_grid(points, f_rows, g_rows, loglog, transfer, drop_zero=False):
         grid = grid[grid > 0]
     g = interpolate_psd(f_rows, g_rows, grid, loglog)[:, None]
     u, acc = transfer(2 * np.pi * grid)
-    pd = np.abs(u) ** 2 * g
-    return grid, g[:, 0], pd, (2 * np.pi * grid[:, None]) ** 2 * pd, np.abs(acc) ** 2 * g
+    with np.errstate(over="ignore", invalid="ignore"):
+        mag = np.abs(u) * np.sqrt(g)  # |U|·√G, then each squared: no overflow in the middle
+        return (grid, g[:, 0], mag**2, (2 * np.pi * grid[:, None] * mag) ** 2,
+                (np.abs(acc) * np.sqrt(g)) ** 2)
+
+
+def _power_of_two(x: float) -> float:
+    """A power of two near ``x`` (> 0), 1 for 0: dividing by it is exact and brings x to [1, 2)."""
+    return math.ldexp(1.0, math.frexp(x)[1] - 1) if x > 0 else 1.0
