@@ -331,3 +331,42 @@ def test_psd_beyond_range_is_one_line_naming_it(assert_one_line_error, vib, tmp_
     (tmp_path / "psd.csv").write_text("f_hz,psd\n" + rows)
     result = vib("random", str(tmp_path / "sd.yaml"), "--psd", str(tmp_path / "psd.csv"), "--base")
     assert_one_line_error(result, 1, fragment)
+
+
+# -- values spanning beyond double range -------------------------------------------------------------
+
+def test_characteristic_polynomial_beyond_double_range_is_not_printed(vib):
+    """A body of 1e308 kg beside one of 5 kg: det(M/m) and the products of the λᵢ overflow; the
+    equation printed nan(ω/ω₀)⁶ (or ±∞ coefficients); it is left out, saying why."""
+    text = ("bodies: {car: {mass: 1e308, inertia: 810, position: [0, 0]},\n"
+            "        box: {mass: 5, position: [2, 0.5]}}\n"
+            "springs: {a: {between: [ground, car], k: 18000, at: [1, 0], direction: y},\n"
+            "          b: {between: [ground, car], k: 22000, at: [-1.5, 0], direction: y},\n"
+            "          c: {between: [ground, car], k: 5000, at: [0, 0], angle_deg: 10},\n"
+            "          d: {between: [car, box], k: 500, from: [1, 0], to: [2, 0.5]},\n"
+            "          e: {between: [ground, box], k: [100, 200], at: [2, 0.5]}}\n")
+    table = ok(vib("modes", "-", input=text))
+    assert "∞(ω/ω₀)" not in table
+    assert "Characteristic polynomial not shown: its coefficients are beyond double range" in \
+        " ".join(table.split())
+    assert "100.0" in table.split("Kinetic energy")[1]  # φᵀMφ overflowed: nan% of each mode's energy
+    # mass-normalized (in the last-DOF normalization the rigid mode's modal mass is 3e309: refused)
+    data = json.loads(ok(vib("modes", "-", "--format", "json", "--normalize", "mass", input=text)))
+    assert data["characteristic_polynomial"] is None
+    assert all(abs(sum(m["kinetic_energy_fraction"]) - 1) < 1e-12 for m in data["modes"])
+
+
+def test_modal_damping_of_a_1e308_mass(vib):
+    """M symmetrized as (M + Mᵀ)/2 overflowed to inf for 1e308 kg: C was nan.  C = 2ζ√(km) here."""
+    text = ("masses: {m1: 1e308}\nsprings: {k1: {between: [ground, m1], k: 4}}\ndamping: {ratio: 0.05}\n")
+    c = json.loads(ok(vib("check", "-", "--format", "json", input=text)))["damping_matrix"]
+    assert c[0][0] == pytest.approx(2 * 0.05 * 2 * 1e154, rel=1e-14)  # √(4 × 1e308) = 2e154
+
+
+def test_closed_form_whose_coefficients_are_beyond_range_says_so(vib):
+    """1e300 kg on Rayleigh damping under a Fourier series: the printed form read x1(t) = nan."""
+    text = ("masses: {m1: 1e300}\nsprings: {k1: {between: [ground, m1], k: 4}}\n"
+            "damping: {alpha: 0.1, beta: 0.01}\n"
+            "forces: {f1: {on: m1, periodic: {series: [[1.0], [0.5, 0.2]], frequency_hz: 0.5}}}\n")
+    note = json.loads(ok(vib("response", "-", "--solution", "--format", "json", input=text)))["note"]
+    assert "its coefficients on t ≥ 0 s are beyond double range" in note

@@ -371,7 +371,7 @@ def jacobi(system: System) -> Estimate:
         raise VibError(f"the Jacobi method is for small systems (at most 200 DOFs, this one has {n})")
     L = np.linalg.cholesky(system.mass_matrix)
     A = np.linalg.solve(L, np.linalg.solve(L, system.stiffness_matrix).T)
-    A = (A + A.T) / 2
+    A = A / 2 + A.T / 2
     scale = float(np.linalg.norm(A)) or 1.0
     steps = []
     for sweep in range(101):

@@ -277,5 +277,9 @@ def intervals(solution) -> list[Interval]:
         if done is None:
             raise NoClosedForm("a double root (a critically damped mode) gives (A + Bt)·e^(−σt)·sin(ωt + φ) "
                                "terms of two phases, which the printed form does not hold")
+        numbers = [*done[0].ravel(), *(v for terms in done[1] for t in terms for v in (t.amplitude, t.rate))]
+        if not all(math.isfinite(v) for v in numbers):
+            raise NoClosedForm(f"its coefficients on t ≥ {a:g} s are beyond double range (the system's "
+                               "values span too many orders of magnitude)")
         out.append(Interval(a, end, *done))
     return out

@@ -111,7 +111,15 @@ class ModalResult:
         each column sums to 1, a decoupled mode has 1 in one coordinate (an entry may be negative
         where M couples coordinates, as a product of inertia does)."""
         phi = self.mode_shapes
-        m_phi = self.system.mass_times(phi)
+        system = self.system
+        diagonal = system.mass_diagonal if system.mass_diagonal is not None else np.diag(system.mass_matrix)
+        e_phi = np.frexp(np.abs(phi).max(axis=0, initial=0.0))[1]  # each mode's
+        e_m = math.frexp(float(np.abs(diagonal).max(initial=0.0)))[1]
+        if abs(e_m) > 250 or (np.abs(e_phi) > 250).any():  # φᵢ(Mφ)ᵢ near the edge of double range (M
+            phi = np.ldexp(phi, -e_phi)  # of 1e308 kg): the ratio is free of the scales of each mode and
+            m_phi = system.mass_times(np.ldexp(phi, -e_m))  # of M, each brought to about 1 exactly
+        else:
+            m_phi = system.mass_times(phi)
         return phi * m_phi / np.einsum("ij,ij->j", phi, m_phi)
 
 
@@ -140,7 +148,7 @@ def _eigen_dense(system: System) -> tuple[np.ndarray, np.ndarray]:
     L = np.linalg.cholesky(system.mass_matrix)
     Linv = np.linalg.inv(L)
     C = Linv @ K @ Linv.T
-    lam, v = np.linalg.eigh((C + C.T) / 2)
+    lam, v = np.linalg.eigh(C / 2 + C.T / 2)
     return lam, Linv.T @ v
 
 
@@ -471,8 +479,12 @@ def _polynomial(system: System, lam: np.ndarray) -> tuple[Fraction | float, ...]
     if system.exact_mass_ratio is not None and system.exact_stiffness_ratio is not None:
         return exact_characteristic_polynomial(system.exact_mass_ratio, system.exact_stiffness_ratio)
     if system.n <= EXACT_MAX_DOF and len(lam) == system.n:
-        return numeric_characteristic_polynomial(lam / system.omega0**2,
-                                                 system.mass_matrix / system.reference.mass)
+        with np.errstate(all="ignore"):
+            poly = numeric_characteristic_polynomial(lam / system.omega0**2,
+                                                     system.mass_matrix / system.reference.mass)
+        # values spanning beyond double range (a body of 1e308 kg beside one of 5): det(M/m) and the
+        # products of the λᵢ overflow or underflow; None (the frequencies are computed all the same)
+        return poly if all(math.isfinite(c) for c in poly) else None
     return None
 
 

@@ -67,7 +67,7 @@ def symmetric(a: object, name: str = "", n: int | None = None, key: str | None =
         r, c = np.unravel_index(int(np.argmax(asym)), arr.shape)
         raise ModelError(f"{what}must be symmetric: entry [{r}][{c}] = {arr[r, c]:g} "
                          f"but [{c}][{r}] = {arr[c, r]:g}", key)
-    return (arr + arr.T) / 2
+    return arr / 2 + arr.T / 2  # halves first: (1e308 + 1e308)/2 is inf
 
 
 def positive_definite(a: np.ndarray, name: str = "", key: str | None = None) -> np.ndarray:

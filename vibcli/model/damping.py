@@ -169,4 +169,4 @@ def modal_damping(M: object, mode_shapes: object, omega_n: object, ratios: objec
                          f"(φᵀMφ = {gram[i, j]:.3g} after normalization)")
     mp = M @ phi
     C = (mp * (2 * zeta * omega)) @ mp.T
-    return (C + C.T) / 2
+    return C / 2 + C.T / 2  # halves first: no overflow where C is near the top of double range

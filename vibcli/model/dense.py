@@ -104,7 +104,7 @@ def dense_rigid_shapes(given_m: Sequence[Sequence[Number]], given_k: Sequence[Se
         null = _exact_null_space(given_m, given_k, M, K, null)
     if null.shape[1]:  # M-orthogonal
         gram = null.T @ M @ null
-        _, u = np.linalg.eigh((gram + gram.T) / 2)
+        _, u = np.linalg.eigh(gram / 2 + gram.T / 2)
         null = null @ u
     return null
 

@@ -178,6 +178,10 @@ class Ramp(_Signal):
             if not self.until > self.start:
                 raise ModelError(f"until ({self.until:g} s) must come after start ({self.start:g} s)",
                                  f"{key}.ramp.until")
+            if not math.isfinite(self.slope * (self.until - self.start)):
+                raise ModelError(f"the value it is held at, slope × (until − start) = {self.slope:g} × "
+                                 f"{self.until - self.start:g} s, is beyond double range",
+                                 f"{key}.ramp.slope")
 
     def describe(self) -> dict:
         end = "" if self.until is None else f" until {_g(self.until)} s, then held"

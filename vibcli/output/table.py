@@ -59,9 +59,13 @@ def render_modes(console: Any, result: ModalResult, data: dict, *, matrices: boo
         console.print(f"Characteristic equation det(K/k - (ω/ω₀)²·M/{s.units.mass_symbol}) = 0:",
                       highlight=False)
         console.print(f"  {format_polynomial(poly)}", highlight=False)
-    else:
+    elif s.n > 12:
         console.print(f"Characteristic polynomial not shown for {s.n} > 12 DOF "
                       "(its coefficients are ill-conditioned; the frequencies are not).", highlight=False)
+    else:
+        console.print("Characteristic polynomial not shown: its coefficients are beyond double range (the "
+                      "system's values span too many orders of magnitude; the frequencies are not).",
+                      highlight=False)
     inline = s.n <= _SHAPE_COLUMNS
     console.print(_modes_table(result, digits, damped, inline, freq_unit))
     _more(console, len(result.omega_n), "modes")
