@@ -370,3 +370,33 @@ def test_closed_form_whose_coefficients_are_beyond_range_says_so(vib):
             "forces: {f1: {on: m1, periodic: {series: [[1.0], [0.5, 0.2]], frequency_hz: 0.5}}}\n")
     note = json.loads(ok(vib("response", "-", "--solution", "--format", "json", input=text)))["note"]
     assert "its coefficients on t ≥ 0 s are beyond double range" in note
+
+
+# -- the hand methods ----------------------------------------------------------------------------------
+
+def test_hand_methods_on_a_mass_of_1e154(vib):
+    """Rayleigh's xᵀMx of the static deflection (2.5e154 m on 1e154 kg) overflowed: nan, or a
+    division by zero; the quotient is formed on x, K and M scaled by powers of two.  ω = √(4/1e154)."""
+    data = json.loads(ok(vib("estimate", "-", "--format", "json",
+                             input="masses: {m: 1e154}\nsprings: {k: {between: [ground, m], k: 4}}\n")))
+    got = {e["method"]: e["estimate_rad_s"][0] for e in data["estimates"]}
+    assert set(got) == {"dunkerley", "rayleigh", "holzer", "iteration", "jacobi"}
+    for method, omega in got.items():
+        assert omega == pytest.approx(2e-77, rel=1e-2 if method == "holzer" else 1e-14), method
+
+
+def test_hand_methods_that_break_down_say_so_in_one_line(assert_one_line_error, vib):
+    """A strut of 1e300 N/m beside springs of 1e4: K is singular to double precision (exit 70 from
+    numpy's inverse, the LDLᵀ of inf, a root finder's NaN); each method is named with how it broke."""
+    text = ("bodies: {car: {mass: 1000, inertia: 810, position: [0, 0]},\n"
+            "        box: {mass: 5, position: [2, 0.5]}}\n"
+            "springs: {a: {between: [ground, car], k: 18000, at: [1, 0], direction: y},\n"
+            "          b: {between: [ground, car], k: 22000, at: [-1.5, 0], direction: y},\n"
+            "          c: {between: [ground, car], k: 5000, at: [0, 0], direction: x},\n"
+            "          d: {between: [car, box], k: 1e300, from: [1, 0], to: [2, 0.5]},\n"
+            "          e: {between: [ground, box], k: [100, 200], at: [2, 0.5]}}\n")
+    assert_one_line_error(vib("estimate", "-", input=text), 1, "no hand method applies: holzer: Holzer's "
+                          "method needs a chain", "; the others break down in double precision (dunkerley: a "
+                          "matrix singular to double precision, rayleigh: ", "rescale the units")
+    assert_one_line_error(vib("estimate", "-", "--method", "iteration", input=text), 1,
+                          "iteration breaks down in double precision")

@@ -26,8 +26,8 @@ import numpy as np
 from ..errors import ModelError, ParameterError, VibError
 from ..model.system import System
 
-__all__ = ["METHODS", "MAX_DOF", "Estimate", "estimate", "check_size", "dunkerley", "rayleigh", "holzer",
-           "matrix_iteration", "jacobi"]
+__all__ = ["METHODS", "MAX_DOF", "Estimate", "estimate", "check_size", "Breakdown", "dunkerley", "rayleigh",
+           "holzer", "matrix_iteration", "jacobi"]
 
 METHODS = ("dunkerley", "rayleigh", "holzer", "iteration", "jacobi")
 #: Largest system the hand methods take (dense matrices, and every exact mode beside them).
@@ -132,10 +132,20 @@ def rayleigh(system: System, shape: np.ndarray | None = None) -> Estimate:
             raise ParameterError("shape", f"must be {n} finite numbers, not all 0, got {shape!r}")
         note = "x: the shape given"
     kx, mx = float(x @ K @ x), float(x @ M @ x)
-    omega = math.sqrt(max(kx / mx, 0.0))
+    quotient = f"ω² = xᵀKx / xᵀMx = {kx:.6g} / {mx:.6g}"
+    if not (math.isfinite(kx) and math.isfinite(mx) and mx > 0):  # the quotient is free of the scales
+        xs = np.ldexp(x, -math.frexp(float(np.abs(x).max()))[1])  # of x and of K and M: each brought to
+        sk = math.frexp(float(np.abs(K).max()))[1]  # about 1 by a power of two, exactly
+        sm = math.frexp(float(np.abs(M).max()))[1]
+        ratio = float(xs @ np.ldexp(K, -sk) @ xs) / float(xs @ np.ldexp(M, -sm) @ xs)
+        omega = math.sqrt(max(ratio, 0.0)) * math.sqrt(math.ldexp(1.0, sk - sm))
+        quotient = f"ω² = xᵀKx / xᵀMx = {omega * omega:.6g} (formed on x, K and M scaled: their products " \
+                   "are beyond double range)"
+    else:
+        omega = math.sqrt(max(kx / mx, 0.0))
     steps = [(d, float(x[i])) for i, d in enumerate(system.dofs)]
     return Estimate("rayleigh", np.array([omega]), _exact(system)[:1], (1,), "upper", ("DOF", "x"), steps,
-                    (note, f"ω² = xᵀKx / xᵀMx = {kx:.6g} / {mx:.6g}"))
+                    (note, quotient))
 
 
 def _chain(system: System) -> tuple[list[int], np.ndarray, np.ndarray, np.ndarray]:
@@ -425,14 +435,42 @@ def estimate(system: System, method: str, shape: object = None,
         Matrix iteration: how many modes.
     """
     check_size(system)
-    if method == "dunkerley":
-        return dunkerley(system)
-    if method == "rayleigh":
-        return rayleigh(system, None if shape is None else np.asarray(shape, dtype=float))
-    if method == "holzer":
-        return holzer(system, omega_range, points)
-    if method == "iteration":
-        return matrix_iteration(system, count)
-    if method == "jacobi":
-        return jacobi(system)
-    raise ParameterError("method", f"unknown method '{method}' (valid: {', '.join(METHODS)})")
+    runs = {"dunkerley": lambda: dunkerley(system),
+            "rayleigh": lambda: rayleigh(system, None if shape is None else np.asarray(shape, dtype=float)),
+            "holzer": lambda: holzer(system, omega_range, points),
+            "iteration": lambda: matrix_iteration(system, count), "jacobi": lambda: jacobi(system)}
+    if method not in runs:
+        raise ParameterError("method", f"unknown method '{method}' (valid: {', '.join(METHODS)})")
+    try:
+        with np.errstate(all="ignore"):
+            result = runs[method]()
+    except VibError:  # a ValueError too: the method's own refusals (a rigid-body mode, not a chain)
+        raise
+    except np.linalg.LinAlgError:
+        raise _breakdown(system, method, "a matrix singular to double precision") from None
+    except ZeroDivisionError:
+        raise _breakdown(system, method, "a division by a value rounded to 0") from None
+    except (OverflowError, FloatingPointError, ValueError):  # math's domain, a root finder's NaN
+        raise _breakdown(system, method, "a value beyond double range") from None
+    numbers = [v for row in result.steps for v in row if isinstance(v, float)]
+    frequencies = (result.estimate_rad_s, result.exact_rad_s)
+    if not (all(np.isfinite(f).all() for f in frequencies) and all(math.isfinite(v) for v in numbers)):
+        raise _breakdown(system, method, "a value beyond double range")
+    return result
+
+
+class Breakdown(ModelError):
+    """A hand method overflowed or divided by a rounded zero on values spanning many orders of
+    magnitude (``what``: how; ``span``: the range of the diagonals of M and K)."""
+
+    def __init__(self, method: str, what: str, span: str) -> None:
+        super().__init__(f"{method} breaks down in double precision ({what}; {span}): rescale the units")
+        self.method, self.what, self.span = method, what, span
+
+
+def _breakdown(system: System, method: str, what: str) -> Breakdown:
+    values = np.abs(np.concatenate([np.diag(system.mass_matrix), np.diag(system.stiffness_matrix)]))
+    values = values[values > 0]
+    span = f"the diagonals of M and K run from {values.min():.3g} to {values.max():.3g}" if values.size \
+        else ""
+    return Breakdown(method, what, span)

@@ -82,10 +82,10 @@ def command(system: str | None, method: str, steps: bool, shape: list[float] | N
     if count is not None and count > model.n:
         raise click.BadParameter(f"{count} is more than the {model.n} DOFs of this system",
                                  param_hint="'--count'")
-    from vibcli.analysis.hand import check_size
+    from vibcli.analysis.hand import Breakdown, check_size
 
     check_size(model)  # before any method: each would be skipped
-    results, skipped = [], []
+    results, skipped, errors = [], [], []
     for name in _METHODS[1:] if method == "all" else (method,):
         try:
             results.append(vibcli.estimate(model, name, shape=shape, omega_range=omega_range, points=points,
@@ -94,5 +94,13 @@ def command(system: str | None, method: str, steps: bool, shape: list[float] | N
             if method != "all":
                 raise
             skipped.append(f"{name}: {e}")
+            errors.append(e)
+    if not results:  # every method was skipped: say why (one line), rather than print an empty table
+        broke = [e for e in errors if isinstance(e, Breakdown)]
+        other = [text for text, e in zip(skipped, errors) if not isinstance(e, Breakdown)]
+        parts = other + ([("the others break" if other else "every hand method breaks") + " down in double "
+                          "precision (" + ", ".join(f"{e.method}: {e.what}" for e in broke)
+                          + f"; {broke[0].span}): rescale the units"] if broke else [])
+        raise vibcli.ModelError("no hand method applies: " + "; ".join(parts))
     emit(estimate_report(model, results, skipped=skipped, steps=steps, source=source(system), digits=digits),
          fmt, outputs())
