@@ -400,3 +400,24 @@ def test_hand_methods_that_break_down_say_so_in_one_line(assert_one_line_error, 
                           "matrix singular to double precision, rayleigh: ", "rescale the units")
     assert_one_line_error(vib("estimate", "-", "--method", "iteration", input=text), 1,
                           "iteration breaks down in double precision")
+
+
+# -- the static deflection -------------------------------------------------------------------------
+
+def test_static_deflection_on_a_spring_of_1e_154(vib):
+    """1 + 1e-154 rounds to 1: K of a chain on a 1e-154 N/m spring is singular to double precision
+    (numpy's solve: exit 70).  It is not in fact: solved exactly on the values as given, x = F/k."""
+    text = ("masses: {m1: 1, m2: 2}\nsprings: {k1: {between: [ground, m1], k: 1e-154}, "
+            "k2: {between: [m1, m2], k: 1}}\nforces: {f: {on: m2, step: 4}}\n")
+    x = json.loads(ok(vib("static", "-", "--format", "json", input=text)))["displacement"]
+    assert x == [4e154, 4e154 + 4]  # the second is 4e154 in doubles: exactly, with the rounding of 4e154
+
+
+def test_static_deflection_singular_to_double_precision_is_one_line(assert_one_line_error, vib):
+    """Beyond 12 DOFs there is no exact form to solve: one line (it was numpy's LinAlgError)."""
+    masses = ", ".join(f"m{i}: 1" for i in range(1, 14))
+    springs = ", ".join(f"k{i + 1}: {{between: [m{i}, m{i + 1}], k: 1}}" for i in range(1, 13))
+    text = (f"masses: {{{masses}}}\nsprings: {{k1: {{between: [ground, m1], k: 1e-154}}, {springs}}}\n"
+            "forces: {f: {on: m13, step: 4}}\n")
+    assert_one_line_error(vib("static", "-", input=text), 1, "the stiffness matrix is singular to double "
+                          "precision (its diagonal runs from 1 to 2)", "rescale the units")

@@ -20,7 +20,7 @@ from fractions import Fraction
 
 import numpy as np
 
-__all__ = ["EXACT_RANK_MAX", "exact_nullity", "rayleigh_ritz_exact", "exact_residuals"]
+__all__ = ["EXACT_RANK_MAX", "exact_nullity", "rayleigh_ritz_exact", "exact_residuals", "exact_solve"]
 
 #: Largest n for which :func:`exact_nullity` runs (O(n³) integer work: ~0.6 s at 500).
 EXACT_RANK_MAX = 500
@@ -150,3 +150,28 @@ def exact_residuals(K: np.ndarray | Sequence[Sequence[Fraction]],
         lj = Fraction(float(lam[j]))
         out[:, j] = [float(a - lj * b) for a, b in zip(kc, mc)]
     return out
+
+
+def exact_solve(a: Sequence[Sequence[Fraction]], b: Sequence[float]) -> list[Fraction]:
+    """x with a·x = b exactly (Gauss–Jordan on Fractions; b's doubles taken exactly), for a system
+    singular to double precision but not in fact (a spring of 1e-154 N/m beside one of 1 N/m).
+
+    Raises
+    ------
+    ZeroDivisionError
+        ``a`` is singular.
+    """
+    n = len(a)
+    aug = [[Fraction(v) for v in row] + [Fraction(float(bi))] for row, bi in zip(a, b)]
+    for col in range(n):
+        pivot = max(range(col, n), key=lambda r: abs(aug[r][col]))
+        if aug[pivot][col] == 0:
+            raise ZeroDivisionError("singular matrix")
+        aug[col], aug[pivot] = aug[pivot], aug[col]
+        p = aug[col][col]
+        aug[col] = [v / p for v in aug[col]]
+        for r in range(n):
+            if r != col and aug[r][col] != 0:
+                f = aug[r][col]
+                aug[r] = [v - f * w for v, w in zip(aug[r], aug[col])]
+    return [row[n] for row in aug]

@@ -98,5 +98,40 @@ def static(system: System, at: float | None = None) -> StaticResult:
                          "(give a time)")
         if load.static_note:
             notes.append(load.static_note)
-    x = np.linalg.solve(system.stiffness_matrix, force)
+    x = _solve(system, force)
     return StaticResult(system, at, force, x, tuple(notes))
+
+
+def _solve(system: System, force: np.ndarray) -> np.ndarray:
+    """K x = F: in doubles, or exactly on the values as given where K is singular to double
+    precision (a spring of 1e-154 N/m beside springs of 1 N/m: 1 + 1e-154 rounds to 1)."""
+    from ..model.checks import dense_size
+
+    dense_size(system, "the static deflection")
+    K = system.stiffness_matrix
+    exact = system.exact_stiffness_ratio  # K/k as given, exactly (small systems of exact values)
+    try:
+        x = np.linalg.solve(K, force)
+        solved = bool(np.isfinite(x).all())
+    except np.linalg.LinAlgError:
+        x, solved = None, False
+    if solved and (exact is None or np.linalg.cond(K) < 1e12):
+        return x
+    if exact is not None and system.reference.stiffness > 0:
+        from fractions import Fraction
+
+        from .exact import exact_solve
+
+        try:
+            ratio = exact_solve(exact, force)
+        except ZeroDivisionError:  # singular in fact: the rigid-body modes are refused before
+            ratio = None
+        if ratio is not None:
+            k_ref = Fraction(system.reference.stiffness)
+            values = [float(v / k_ref) for v in ratio]  # OverflowError: beyond double range
+            if all(np.isfinite(values)):
+                return np.array(values)
+    values = np.abs(np.diag(K))
+    raise ModelError(f"the stiffness matrix is singular to double precision (its diagonal runs from "
+                     f"{values.min():.3g} to {values.max():.3g}): the static deflection cannot be solved; "
+                     "rescale the units")
