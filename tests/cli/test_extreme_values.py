@@ -421,3 +421,47 @@ def test_static_deflection_singular_to_double_precision_is_one_line(assert_one_l
             "forces: {f: {on: m13, step: 4}}\n")
     assert_one_line_error(vib("static", "-", input=text), 1, "the stiffness matrix is singular to double "
                           "precision (its diagonal runs from 1 to 2)", "rescale the units")
+
+
+# -- figures and drawings near the top of double range ---------------------------------------------
+
+def test_report_leaves_out_a_response_that_overflows(vib, tmp_path):
+    """A step of 1e308 N on 0.25 N/m reaches 8e308 m: the figure's save raised (exit 70); the
+    report is written without it, saying why."""
+    path = tmp_path / "big.yaml"
+    path.write_text("masses: {m: 1}\nsprings: {k: {between: [ground, m], k: 0.25}}\n"
+                    "forces: {f: {on: m, step: 1e308}}\n")
+    out = tmp_path / "r.html"
+    assert "left out: 1" in ok(vib("report", str(path), "-o", str(out)))
+    assert "The response figure: the response to the time-domain loads overflows double precision" in \
+        out.read_text(encoding="utf-8")
+
+
+def test_figure_of_values_near_1e308_is_one_line(assert_one_line_error, vib, tmp_path):
+    """x up to 1.5e308 m is finite, but matplotlib's transforms overflow on it (exit 70)."""
+    pytest.importorskip("matplotlib")
+    path = tmp_path / "big.yaml"
+    path.write_text("masses: {m: 1}\nsprings: {k: {between: [ground, m], k: 0.4}}\n"
+                    "forces: {f: {on: m, step: 3e307}}\n")
+    result = vib("response", str(path), "--plot", str(tmp_path / "x.png"), "-o", str(tmp_path / "x.csv"),
+                 "--t-end", "10", "--samples", "50")
+    assert_one_line_error(result, 1, "cannot be drawn: its values are beyond what the plotting library")
+    assert not (tmp_path / "x.csv").exists()
+
+
+def test_drawing_of_bodies_1e200_m_apart_is_one_line(assert_one_line_error, vib, tmp_path):
+    text = ("bodies: {car: {mass: 1000, inertia: 810, position: [0, 0]},\n"
+            "        box: {mass: 5, position: [1e200, 0.5]}}\n"
+            "springs: {a: {between: [ground, car], k: 18000, at: [1, 0], direction: y},\n"
+            "          b: {between: [ground, car], k: 22000, at: [-1.5, 0], direction: y},\n"
+            "          c: {between: [ground, car], k: 5000, at: [0, 0], direction: x},\n"
+            "          e: {between: [ground, box], k: [100, 200], at: [1e200, 0.5]}}\n")
+    assert_one_line_error(vib("animate", "-", "-o", str(tmp_path / "a.svg"), input=text), 1,
+                          "the drawing reaches beyond double range (its positions far apart): it cannot be "
+                          "scaled to pixels")
+
+
+def test_participation_of_a_total_mass_beyond_range_is_one_line(assert_one_line_error, vib):
+    """Three masses of 1e308 kg: rᵀMr is inf; the table printed nan for every mode."""
+    assert_one_line_error(vib("modes", "-", "--participation", input="chain: {n: 3, m: 1e308, k: 5}\n"), 1,
+                          "the total mass rᵀMr moved by the ground is beyond double range")

@@ -138,6 +138,8 @@ def participation(system: System, direction: str | None = None, *, modes=None) -
     phi = modes.mode_shapes
     m_r = system.mass_times(r)
     total = float(r @ m_r)
+    if not np.isfinite(total):  # three masses of 1e308 kg
+        raise ModelError("the total mass rᵀMr moved by the ground is beyond double range: rescale the units")
     if not total > 0:
         raise ModelError("no DOF moves with the ground in this direction: nothing participates"
                          if system.geometry is not None else
@@ -147,6 +149,9 @@ def participation(system: System, direction: str | None = None, *, modes=None) -
     gamma = coupling / modal_mass
     effective = coupling * gamma
     fraction = effective / total
+    if not (np.isfinite(gamma).all() and np.isfinite(effective).all()):
+        raise ModelError("the participation factors are beyond double range (masses near its top): rescale "
+                         "the units")
     cumulative = np.cumsum(fraction)
     reached = np.flatnonzero(cumulative >= CODE_FRACTION * (1 - 1e-12))
     count = int(reached[0]) + 1 if reached.size else None

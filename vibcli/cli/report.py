@@ -44,6 +44,8 @@ def _figures(model, omitted: list[str]) -> list[tuple[str, str]]:
         omitted.append("The response and FRF figures: matplotlib is not installed "
                        '(pip install "vibcli[plot]").')
         return []
+    import numpy as np
+
     import vibcli
     from vibcli.output.plot import plot_frf, plot_response
 
@@ -55,9 +57,14 @@ def _figures(model, omitted: list[str]) -> list[tuple[str, str]]:
     t = grid.times() if grid.samples <= 20_000 else solution.grid(grid.t_end, None, 20_000).times()
     response = solution.evaluate(t, derivatives=0)
     unit = model.units.coordinate
-    out = [(f"The response x(t), {TITLE[solution.kind]}.",
-            _figure(lambda name, stream: plot_response(response, model.dofs, unit, name, title=model.name,
-                                                       stream=stream), "response.svg"))]
+    out = []
+    if np.isfinite(response.displacement).all():
+        def draw(name, stream):
+            plot_response(response, model.dofs, unit, name, title=model.name, stream=stream)
+
+        out.append((f"The response x(t), {TITLE[solution.kind]}.", _figure(draw, "response.svg")))
+    else:  # the page still holds everything else
+        omitted.append(f"The response figure: {solution.overflow_message(t)}.")
     given = [load for load in model.loads if load.section == "forces" and getattr(load, "dof", None)]
     forces = [load for load in given if load.dof in model.dofs]  # a force at a point of a body is no DOF's
     base = any(load.section == "base" for load in model.loads)

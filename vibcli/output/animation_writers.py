@@ -63,7 +63,19 @@ def animation_format(path: str) -> str:
 
 
 def layout(frames: Frames, columns: int = 1) -> Layout:
-    """The common pixel scale of the panels (``columns`` per row) within MAX_WIDTH × MAX_HEIGHT."""
+    """The common pixel scale of the panels (``columns`` per row) within MAX_WIDTH × MAX_HEIGHT.
+
+    Raises
+    ------
+    VibError
+        The drawing cannot be scaled to pixels: it spans beyond double range, or so far that its
+        parts are below a pixel's rounding (bodies at 1e200 m and at 1 m).
+    """
+    extent = max(float(np.abs(np.concatenate([p.lo, p.hi])).max()) for p in frames.panels)
+    if not extent < 1e150:  # nan too: the drawing's coordinates overflowed on the way
+        reach = f"reaches {extent:.3g} m" if math.isfinite(extent) else "reaches beyond double range"
+        raise VibError(f"the drawing {reach} (its positions far apart): it cannot be scaled to pixels; "
+                       "rescale the units")
     spans = [(p.hi - p.lo) for p in frames.panels]
     unit = min(min(_CELL_WIDTH / s[0], _CELL_HEIGHT / s[1]) for s in spans)
     rows = math.ceil(len(spans) / columns)

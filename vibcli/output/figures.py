@@ -149,6 +149,10 @@ def save(fig: Figure, path: str | os.PathLike[str], fmt: str, stream: IO[bytes] 
             fig.savefig(outputs.file(os.fspath(path)), format=fmt, dpi=DPI, metadata=metadata)
     except OSError as e:
         raise VibError(f"cannot write '{os.fspath(path)}': {e.strerror or e}") from None
+    except (OverflowError, ValueError):  # matplotlib's transforms on values near 1e308
+        raise VibError(f"the figure '{os.fspath(path)}' cannot be drawn: its values are beyond what the "
+                       "plotting library's transforms hold (near the top of double range); rescale the "
+                       "units") from None
 
 
 def escape_text(s: str) -> str:
