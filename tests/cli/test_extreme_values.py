@@ -465,3 +465,52 @@ def test_participation_of_a_total_mass_beyond_range_is_one_line(assert_one_line_
     """Three masses of 1e308 kg: rᵀMr is inf; the table printed nan for every mode."""
     assert_one_line_error(vib("modes", "-", "--participation", input="chain: {n: 3, m: 1e308, k: 5}\n"), 1,
                           "the total mass rᵀMr moved by the ground is beyond double range")
+
+
+# -- options at the edges of double range ------------------------------------------------------------
+
+@pytest.mark.parametrize("option, value", [("--f-min", "5e-324"), ("--f-min", "1e-310"),
+                                           ("--f-max", "1e-310")])
+def test_srs_frequency_below_1e_150_hz_is_refused(assert_one_line_error, vib, examples, option, value):
+    """An oscillator at 1e-310 Hz: its ω² underflows (nan in the spectrum, or a division by zero)."""
+    result = vib("srs", str(examples / "half_sine.csv"), option, value, "--points", "5")
+    assert_one_line_error(result, 2, f"'{option}'", "must be at least 1e-150 Hz")
+
+
+def test_srs_of_an_oscillator_at_1e_100_hz_is_the_velocity_change(vib, examples):
+    """Far below the pulse's frequencies an oscillator is left with the base's velocity change Δv =
+    ∫a dt as its relative velocity: z = (Δv/ω_d)·e^(−ζωt)·sin(ω_d t), whose largest value makes the
+    pseudo-velocity ω·z_max = Δv·exp(−ζ·atan(√(1−ζ²)/ζ)/√(1−ζ²)) (ζ = 0.05: 0.927 Δv)."""
+    data = json.loads(ok(vib("srs", str(examples / "half_sine.csv"), "--f-min", "1e-100", "--f-max", "1e-90",
+                             "--points", "2", "--format", "json")))
+    text = (examples / "half_sine.csv").read_text().splitlines()
+    rows = np.loadtxt([line for line in text if not line.startswith("#")][1:], delimiter=",")
+    dv = float(np.trapezoid(rows[:, 1], rows[:, 0]))
+    zeta = 0.05
+    s = math.sqrt(1 - zeta**2)
+    expected = dv * math.exp(-zeta * math.atan(s / zeta) / s)
+    np.testing.assert_allclose(data["pseudo_velocity"], [expected, expected], rtol=1e-6)
+
+
+@pytest.mark.parametrize("vary", [["--vary", "springs.k2.k=1e308..1", "--points", "3"],
+                                  ["--vary", "springs.k2.k", "--values", "1,1e308"]])
+def test_sweep_to_a_stiffness_of_1e308_is_refused(assert_one_line_error, vib, examples, vary):
+    """ω² of 1e308 N/m on 1 kg is 2e308: eigh refused the matrices (exit 70)."""
+    assert_one_line_error(vib("sweep", str(examples / "two_dof.yaml"), *vary), 2, "'--vary'",
+                          "ω² (a stiffness over a mass) is beyond double range")
+
+
+def test_sweep_notes_a_mode_below_the_rounding_level(vib, examples):
+    """k2 = 1e307 beside k1 = 1: ω₁² ≈ 0.5 is far below the rounding of ω₂² ≈ 2e307 and was printed
+    as 0 without a word."""
+    out = ok(vib("sweep", str(examples / "two_dof.yaml"), "--vary", "springs.k2.k", "--values", "1,1e307"))
+    assert "at 1 point(s) a mode's ω² is below the rounding level of the largest" in " ".join(out.split())
+
+
+def test_tune_over_a_range_reaching_1e308_is_refused(assert_one_line_error, vib, examples):
+    """ω₂ = inf at the range's far end steered the root finder to the near end: it printed k2 = 0.1
+    as the stiffness giving ω₂ = 1e10 rad/s (ω₂ is 1.05 there)."""
+    args = ("tune", str(examples / "two_dof.yaml"), "--target", "omega_2=1e10", "--vary")
+    assert_one_line_error(vib(*args, "springs.k2.k=0.1..1e308"), 2, "'--vary'", "beyond double range")
+    out = ok(vib(*args, "springs.k2.k=0.1..1e30"))
+    assert "springs.k2.k = 5e+19" in out  # ω₂² = 2·k2/1 kg for k2 ≫ 1: k2 = 1e20/2

@@ -40,6 +40,8 @@ MAX_WORK = 2 * 10**9
 MAX_ROWS = 2 * 10**7
 #: Most oscillator frequencies of one spectrum (nine result arrays of this length).
 MAX_POINTS = 1_000_000
+#: Lowest oscillator frequency (Hz): ω² and 1/ω of the filters stay in double range.
+MIN_F_HZ = 1e-150
 
 
 @dataclass(frozen=True, eq=False)
@@ -105,9 +107,12 @@ def srs_frequencies(t: np.ndarray, f_min: float | None = None, f_max: float | No
         f_min = max(1.0 / duration, 1e-3)
         f_min = f_min if f_min < f_max else f_max / 100
     points = (100 if log else 200) if points is None else points
-    for name, value in (("f_min", f_min), ("f_max", f_max)):
+    for name, value in (("f_max", f_max), ("f_min", f_min)):  # f_max first: f_min may follow from it
         if not (math.isfinite(value) and value > 0):
             raise ParameterError(name, f"must be a positive frequency (Hz), got {value:g}")
+        if value < MIN_F_HZ:  # ω² of 1e-310 Hz underflows in the oscillators' filters
+            raise ParameterError(name, f"must be at least {MIN_F_HZ:g} Hz (an oscillator's ω² stays in "
+                                 f"double range), got {value:g}")
     if not f_max > f_min:
         raise ParameterError("f_max", f"{{f_max}} ({f_max:g} Hz) must exceed {{f_min}} ({f_min:g} Hz)")
     if isinstance(points, bool) or not isinstance(points, (int, np.integer)) or not 1 <= points <= MAX_POINTS:
@@ -153,8 +158,8 @@ def srs(t: np.ndarray, a: np.ndarray, f_hz: np.ndarray | None = None, damping: f
     check_record(t, a)
     check_damping(damping)
     f = srs_frequencies(t) if f_hz is None else np.atleast_1d(np.asarray(f_hz, dtype=float))
-    if f.size == 0 or not (np.isfinite(f).all() and (f > 0).all()):
-        raise ParameterError("f_hz", "oscillator frequencies must be positive and finite")
+    if f.size == 0 or not (np.isfinite(f).all() and (f >= MIN_F_HZ).all()):
+        raise ParameterError("f_hz", f"oscillator frequencies must be finite and at least {MIN_F_HZ:g} Hz")
     if f.size > MAX_POINTS:
         raise ParameterError("points", f"{f.size:,} oscillator frequencies; at most {MAX_POINTS:.0e}")
     work, rows = _work(t, f)

@@ -241,8 +241,12 @@ def mass_scaled(M: np.ndarray, K: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     except np.linalg.LinAlgError:
         raise ModelError("the mass matrix is not positive definite at some point of the sweep") from None
     Linv = np.linalg.inv(L)
-    A = Linv @ K @ np.swapaxes(Linv, 1, 2)
-    return 0.5 * (A + np.swapaxes(A, 1, 2)), Linv
+    with np.errstate(over="ignore", invalid="ignore"):
+        A = Linv @ K @ np.swapaxes(Linv, 1, 2)
+        A = 0.5 * A + 0.5 * np.swapaxes(A, 1, 2)
+    if not np.isfinite(A).all():  # a stiffness of 1e308 on a mass of 1: ω² is beyond double range
+        raise _beyond_range()
+    return A, Linv
 
 
 def _clusters(lam: np.ndarray, scale: float) -> np.ndarray:
@@ -346,24 +350,38 @@ def _veering(name: str, v: np.ndarray, omega: np.ndarray, i: int, j: int, k: int
             f"(ω ≈ {lo:.6g} and {hi:.6g} rad/s at the nearest point)")
 
 
-def _accuracy_note(lam: np.ndarray) -> list[str]:
-    """A warning when rounding bounds the accuracy of the lowest (non-rigid) frequencies."""
+def _accuracy_note(lam: np.ndarray, rigid: int = 0) -> list[str]:
+    """A warning when rounding bounds the accuracy of the lowest (non-rigid) frequencies, and when
+    more modes than the system's ``rigid`` rigid-body modes fall below the rounding level."""
     eps = np.finfo(float).eps
     top = np.max(np.abs(lam), axis=1, keepdims=True)
     positive = lam > 1e3 * lam.shape[1] * eps * top
+    notes = []
+    lost = (~positive).sum(axis=1) > rigid
+    if lost.any():  # a stiffness of 1e307 beside one of 1: ω² = 0.5 is below the rounding of 2e307
+        notes.append(f"at {int(lost.sum())} point(s) a mode's ω² is below the rounding level of the largest "
+                     "(stiffness scales differing by more than 1e16): its frequency is printed as 0, not "
+                     "computed")
     with np.errstate(divide="ignore", invalid="ignore"):
         error = np.where(positive, 0.5 * lam.shape[1] * eps * top / lam, 0.0)
     worst = float(np.max(error)) if error.size else 0.0
     if worst > 1e-6:
-        return [f"the lowest frequencies are accurate to about {worst:.1e} (relative) only: the stiffness "
-                "scales differ widely"]
-    return []
+        notes.append(f"the lowest frequencies are accurate to about {worst:.1e} (relative) only: the "
+                     "stiffness scales differ widely")
+    return notes
 
 
 def _undamped(M: np.ndarray, K: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     A, Linv = mass_scaled(M, K)
     lam, psi = np.linalg.eigh(A)
+    if not np.isfinite(lam).all():
+        raise _beyond_range()
     return lam, psi, Linv
+
+
+def _beyond_range() -> ParameterError:
+    return ParameterError("vary", "ω² (a stiffness over a mass) is beyond double range at some values of the "
+                          "range: narrow it")
 
 
 def sweep(system: Any, vary: Sequence[tuple[Any, Any]], *, points: int = 50, log: bool = False,
@@ -439,7 +457,7 @@ def sweep(system: Any, vary: Sequence[tuple[Any, Any]], *, points: int = 50, log
     rows = np.arange(len(grid))[:, None]
     lam_t = lam[rows, perm]
     omega = np.sqrt(np.clip(lam_t, 0.0, None))
-    notes = _accuracy_note(lam)
+    notes = _accuracy_note(lam, model.rigid_modes)
     names = tuple(_dotted(p) for p in paths)
     if order == "shape" and len(shape) == 1:
         notes += _veering_notes(names[0], grid[:, 0], omega)

@@ -123,7 +123,11 @@ def tune(system: Any, path: Any, bounds: Any, *, peak: Any = None, input: Any = 
 
 
 def _omega(M: np.ndarray, K: np.ndarray) -> np.ndarray:
-    return np.sqrt(np.clip(np.linalg.eigvalsh(mass_scaled(M, K)[0])[0], 0.0, None))
+    lam = np.linalg.eigvalsh(mass_scaled(M, K)[0])[0]
+    if not np.isfinite(lam).all():  # inf at the far end of the range would steer the root finder wrong
+        raise ParameterError("vary", "ω² (a stiffness over a mass) is beyond double range at some values of "
+                             "the range: narrow it")
+    return np.sqrt(np.clip(lam, 0.0, None))
 
 
 def _target(name: str, a: float, b: float, target: tuple[int, float], model: Any, matrices: Any,
