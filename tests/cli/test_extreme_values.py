@@ -277,7 +277,11 @@ def oscillator_moments(top: float, g: float) -> dict:
     oscillator under base acceleration of flat PSD g from 1 Hz to ``top``, by mpmath's quadrature."""
     import mpmath
 
-    mpmath.mp.dps = 30
+    with mpmath.workdps(20):
+        return _moments_mp(mpmath, top, g)
+
+
+def _moments_mp(mpmath, top: float, g: float) -> dict:
     wn, zeta = 2 * mpmath.pi * 10, mpmath.mpf("0.05")
 
     def h(f):  # relative displacement per unit base acceleration, and the transmissibility
@@ -285,12 +289,14 @@ def oscillator_moments(top: float, g: float) -> dict:
         d = wn**2 - w**2 + 2j * zeta * wn * w
         return w, 1 / d, (wn**2 + 2j * zeta * wn * w) / d
 
-    cuts = [1, 9, 10, 11] + [mpmath.mpf(10) ** k for k in range(2, int(mpmath.log10(top)) + 1)]
+    # in u = ln f (df = f du), where every integrand is smooth: cut at the resonance and by decades
+    cuts = [mpmath.log(c) for c in (1, 9, 10, 11, 100)] + [k * mpmath.log(10) for k in range(5, 101, 5)
+                                                             if k <= mpmath.log10(top)]
     out = {}
     terms = {"m0": lambda f: abs(h(f)[1]) ** 2, "m2": lambda f: (h(f)[0] * abs(h(f)[1])) ** 2,
              "m4": lambda f: (h(f)[0] ** 2 * abs(h(f)[1])) ** 2, "a2": lambda f: abs(h(f)[2]) ** 2}
     for name, term in terms.items():
-        out[name] = float(g * mpmath.quad(term, cuts))
+        out[name] = float(g * mpmath.quad(lambda u, term=term: term(mpmath.exp(u)) * mpmath.exp(u), cuts))
     return out
 
 
