@@ -22,10 +22,11 @@ class _SrsCommand(VibCommand):
 @click.option("--q", "q", type=float, default=None, callback=finite,
               help="Quality factor Q = 1/(2ζ) instead of --damping (Q > 0.5).")
 @click.option("--f-min", type=float, default=None, callback=finite,
-              help="Lowest oscillator frequency (Hz). Default: 1/record length.")
+              help="Lowest oscillator frequency (Hz), at least 1e-150. Default: 1/record length.")
 @click.option("--f-max", type=float, default=None, callback=finite,
               help="Highest oscillator frequency (Hz). Default: a tenth of the sampling rate.")
-@click.option("--points", type=int, default=None, help="Number of frequencies (default 100 log, 200 linear).")
+@click.option("--points", type=int, default=None,
+              help="Number of frequencies, at most 1e6 (default 100 log, 200 linear).")
 @click.option("--log/--linear", "log", default=True, show_default=True, help="Frequency spacing.")
 @click.option("--all", "every", is_flag=True,
               help="Also the positive and negative primary and residual spectra (CSV columns).")
