@@ -520,3 +520,31 @@ def test_tune_over_a_range_reaching_1e308_is_refused(assert_one_line_error, vib,
     assert_one_line_error(vib(*args, "springs.k2.k=0.1..1e308"), 2, "'--vary'", "beyond double range")
     out = ok(vib(*args, "springs.k2.k=0.1..1e30"))
     assert "springs.k2.k = 5e+19" in out  # ω₂² = 2·k2/1 kg for k2 ≫ 1: k2 = 1e20/2
+
+
+# -- records near the top of double range ---------------------------------------------------------------
+
+def test_srs_of_a_record_of_1e300_is_1e300_times_that_of_1(vib, tmp_path):
+    """The spectrum is linear in the record: ±1e308 printed nan, ±1e300 lost nothing but must stay so."""
+    for name, a in (("big", "1e300"), ("one", "1")):
+        (tmp_path / f"{name}.csv").write_text(f"t,a\n0,{a}\n1,-{a}\n2,0\n")
+    big, one = (json.loads(ok(vib("srs", str(tmp_path / f"{n}.csv"), "--points", "3", "--format", "json")))
+                for n in ("big", "one"))
+    for key in ("absolute_acceleration", "relative_displacement", "pseudo_velocity"):
+        np.testing.assert_allclose(big[key], np.array(one[key]) * 1e300, rtol=1e-14)
+
+
+def test_srs_beyond_double_range_names_the_record(assert_one_line_error, vib, tmp_path, examples):
+    (tmp_path / "rec.csv").write_text("t,a\n0,1e308\n1,-1e308\n2,0\n")
+    assert_one_line_error(vib("srs", str(tmp_path / "rec.csv"), "--points", "3"), 1,
+                          "rec.csv: the spectrum is beyond double range (the record reaches 1e+308")
+    # the floor's spectrum: "Invalid value for '--a'" (no such option) said the floor overflowed
+    assert_one_line_error(vib("srs", str(tmp_path / "rec.csv"), "--points", "3", "--system",
+                              str(examples / "shear_frame.yaml"), "--dof", "1"), 1,
+                          "rec.csv: the spectrum is beyond double range")
+
+
+def test_srs_default_f_max_below_the_limit_says_so(assert_one_line_error, vib, tmp_path):
+    (tmp_path / "rec.csv").write_text("t,a\n0,0\n1e300,1\n")
+    assert_one_line_error(vib("srs", str(tmp_path / "rec.csv")), 2, "the default --f-max, a tenth of the "
+                          "record's mean sampling rate, is 1e-301 Hz")

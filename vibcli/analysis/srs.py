@@ -32,7 +32,7 @@ from .oscillators import (
 )
 
 __all__ = ["SrsResult", "srs", "srs_frequencies", "SAMPLES_PER_PERIOD", "oscillator_response", "floor_srs",
-           "floor_acceleration"]
+           "floor_acceleration", "RecordRangeError", "MIN_F_HZ"]
 
 #: Most samples (rows after the exact subdivision, times oscillators) one spectrum may take, and
 #: most rows one oscillator may (the subdivided record is held in memory: ~1 GB).
@@ -102,6 +102,7 @@ def srs_frequencies(t: np.ndarray, f_min: float | None = None, f_max: float | No
     """
     duration = float(t[-1] - t[0])
     h = duration / (len(t) - 1)  # the mean step: one short interval does not set the range
+    default = f_max is None
     f_max = 0.1 / h if f_max is None else f_max
     if f_min is None:  # a record of fewer than ten rows: two decades below f_max
         f_min = max(1.0 / duration, 1e-3)
@@ -110,6 +111,10 @@ def srs_frequencies(t: np.ndarray, f_min: float | None = None, f_max: float | No
     for name, value in (("f_max", f_max), ("f_min", f_min)):  # f_max first: f_min may follow from it
         if not (math.isfinite(value) and value > 0):
             raise ParameterError(name, f"must be a positive frequency (Hz), got {value:g}")
+        if value < MIN_F_HZ and name == "f_max" and default:  # rows 1e300 s apart
+            raise ParameterError(name, f"the default {{f_max}}, a tenth of the record's mean sampling rate, "
+                                 f"is {value:g} Hz, below {MIN_F_HZ:g} Hz: give {{f_min}} and {{f_max}}",
+                                 depends_on_input=True)
         if value < MIN_F_HZ:  # ω² of 1e-310 Hz underflows in the oscillators' filters
             raise ParameterError(name, f"must be at least {MIN_F_HZ:g} Hz (an oscillator's ω² stays in "
                                  f"double range), got {value:g}")
@@ -157,6 +162,9 @@ def srs(t: np.ndarray, a: np.ndarray, f_hz: np.ndarray | None = None, damping: f
     t, a = np.asarray(t, dtype=float), np.asarray(a, dtype=float)
     check_record(t, a)
     check_damping(damping)
+    scale = _record_scale(a)
+    if scale != 1.0:  # the spectrum is linear in the record: computed on it scaled by a power of two
+        return _rescaled(srs(t, a / scale, f_hz, damping), scale, a)
     f = srs_frequencies(t) if f_hz is None else np.atleast_1d(np.asarray(f_hz, dtype=float))
     if f.size == 0 or not (np.isfinite(f).all() and (f >= MIN_F_HZ).all()):
         raise ParameterError("f_hz", f"oscillator frequencies must be finite and at least {MIN_F_HZ:g} Hz")
@@ -203,6 +211,34 @@ def srs(t: np.ndarray, a: np.ndarray, f_hz: np.ndarray | None = None, damping: f
                      relative_displacement=relative, pseudo_velocity=2 * np.pi * f * relative,
                      primary_positive=hi, primary_negative=-lo, residual_positive=res_hi,
                      residual_negative=res_lo, duration=float(t[-1] - t[0]), method=method, notes=notes)
+
+
+class RecordRangeError(VibError):
+    """The spectrum of a record is beyond double range (the record's values are near its top)."""
+
+
+def _record_scale(a: np.ndarray) -> float:
+    """A power of two near the record's largest |value| when that is beyond 1e150 or below 1e-150
+    (the oscillators' sums would overflow, or lose digits to subnormals), else 1."""
+    big = float(np.abs(a).max(initial=0.0))
+    if big == 0 or 1e-150 <= big <= 1e150:
+        return 1.0
+    return math.ldexp(1.0, math.frexp(big)[1] - 1)
+
+
+def _rescaled(result: SrsResult, scale: float, a: np.ndarray) -> SrsResult:
+    """``result`` of the record divided by ``scale``, in the record's units; refused beyond range."""
+    from dataclasses import replace
+
+    fields = ("absolute_acceleration", "relative_displacement", "pseudo_velocity", "primary_positive",
+              "primary_negative", "residual_positive", "residual_negative")
+    with np.errstate(over="ignore"):
+        values = {name: getattr(result, name) * scale for name in fields}
+    if not all(np.isfinite(v).all() for v in values.values()):
+        raise RecordRangeError(f"the spectrum is beyond double range (the record reaches "
+                               f"{float(np.abs(a).max()):.3g}, and an oscillator amplifies it): rescale the "
+                               "record")
+    return replace(result, **values)
 
 
 #: Periods of the model's lowest mode for which its response is followed after the record.
@@ -289,6 +325,9 @@ def floor_srs(system, dof, t: np.ndarray, a: np.ndarray, f_hz: np.ndarray | None
     t, a = np.asarray(t, dtype=float), np.asarray(a, dtype=float)
     check_record(t, a)
     check_damping(damping)
+    scale = _record_scale(a)
+    if scale != 1.0:  # linear in the record, as the plain spectrum
+        return _rescaled(floor_srs(system, dof, t, a / scale, f_hz, damping), scale, a)
     f = srs_frequencies(t) if f_hz is None else f_hz
     grid, acc, tail = floor_acceleration(system, dof, t, a)
     result = srs(grid, acc, f, damping)

@@ -73,15 +73,20 @@ def command(record: str, damping: float | None, q: float | None, f_min: float | 
         a = a * G
     f = srs_module.srs_frequencies(t, f_min, f_max, points, log)
     where = ""
-    if model is not None:
-        from .options import dof_name
+    try:
+        if model is not None:
+            from .options import dof_name
 
-        system = load_system(model)
-        name = dof_name(dof, system.dofs, "--dof")
-        result = srs_module.floor_srs(system, name, t, a, f, damping)
-        where = f"{name} of {one_line(model)}"
-    else:
-        result = srs_module.srs(t, a, f, damping)
+            system = load_system(model)
+            name = dof_name(dof, system.dofs, "--dof")
+            result = srs_module.floor_srs(system, name, t, a, f, damping)
+            where = f"{name} of {one_line(model)}"
+        else:
+            result = srs_module.srs(t, a, f, damping)
+    except srs_module.RecordRangeError as e:  # about the record: named as its other errors are
+        from vibcli.errors import InputError
+
+        raise InputError(f"{one_line(record)}: {e}") from None
     report = srs_report(result, source=one_line(record), every=every, digits=digits, where=where)
     if plot:
         from vibcli.output.plot_structural import plot_srs
