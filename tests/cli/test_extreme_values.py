@@ -548,3 +548,38 @@ def test_srs_default_f_max_below_the_limit_says_so(assert_one_line_error, vib, t
     (tmp_path / "rec.csv").write_text("t,a\n0,0\n1e300,1\n")
     assert_one_line_error(vib("srs", str(tmp_path / "rec.csv")), 2, "the default --f-max, a tenth of the "
                           "record's mean sampling rate, is 1e-301 Hz")
+
+
+# -- response spectra near the top of double range -----------------------------------------------------
+
+def _rsa(vib, examples, tmp_path, reference: str, spectrum: str) -> dict:
+    model = tmp_path / "frame.yaml"
+    model.write_text((examples / "shear_frame.yaml").read_text().replace("reference: {m: 10000.0, k: 2.0e7}",
+                                                                         reference))
+    return json.loads(ok(vib("rsa", str(model), "--spectrum", spectrum, "--format", "json")))
+
+
+def test_rsa_of_a_frame_of_1e200_kg_is_1e200_times_that_of_1_kg(vib, examples, tmp_path):
+    """Its storey forces are 1e200 N: their SRSS squared them (∞ printed); each combination now
+    scales its column by a power of two first.  (ω is that of the frame of 1 kg on 2e3 N/m.)"""
+    spectrum = str(examples / "design_spectrum.csv")
+    big = _rsa(vib, examples, tmp_path, "reference: {m: 1.0e200, k: 2.0e203}", spectrum)
+    one = _rsa(vib, examples, tmp_path, "reference: {m: 1.0, k: 2.0e3}", spectrum)
+    assert big["combined"]["base_shear"] == pytest.approx(1e200 * one["combined"]["base_shear"], rel=1e-13)
+
+
+def test_rsa_of_a_spectrum_of_1e300_is_1e300_times_that_of_1(vib, examples, tmp_path):
+    results = []
+    for sa in ("1e300", "1"):
+        (tmp_path / "sp.csv").write_text(f"period_s,acceleration\n0,{sa}\n4,{sa}\n")
+        results.append(_rsa(vib, examples, tmp_path, "reference: {m: 10000.0, k: 2.0e7}",
+                            str(tmp_path / "sp.csv")))
+    big, one = (r["combined"]["base_shear"] for r in results)
+    assert big == pytest.approx(1e300 * one, rel=1e-13)
+
+
+def test_rsa_of_a_spectrum_of_1e308_is_one_line(assert_one_line_error, vib, examples, tmp_path):
+    """Its base shear is 4e312 N: a table of nan."""
+    (tmp_path / "sp.csv").write_text("period_s,acceleration\n0,1e308\n4,1e308\n")
+    result = vib("rsa", str(examples / "shear_frame.yaml"), "--spectrum", str(tmp_path / "sp.csv"))
+    assert_one_line_error(result, 1, "sp.csv: the responses are beyond double range")

@@ -18,6 +18,7 @@ Each response quantity is combined over the modes by
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -77,6 +78,21 @@ class RsaResult:
     notes: tuple[str, ...] = ()
 
 
+def _rescaled(result: RsaResult, scale: float) -> RsaResult:
+    """The responses of a spectrum divided by ``scale``, in its own units; refused beyond range."""
+    from dataclasses import replace
+
+    names = ("sa", "modal_coordinate", "displacement", "spring_forces", "base_shear", "combined_displacement",
+             "combined_spring_forces", "combined_base_shear")
+    with np.errstate(over="ignore"):
+        values = {name: getattr(result, name) * scale for name in names}
+    values["combined_base_shear"] = float(values["combined_base_shear"])
+    if not all(np.isfinite(v).all() for v in values.values()):
+        raise ParameterError("spectrum", "the responses are beyond double range (the spectrum's "
+                             "accelerations are near its top): rescale them")
+    return replace(result, **values)
+
+
 def cqc_correlation(omega: np.ndarray, zeta: np.ndarray) -> np.ndarray:
     """Der Kiureghian's modal correlation coefficients ρᵢⱼ, shape (m, m) (ρᵢᵢ = 1).
 
@@ -107,6 +123,13 @@ def combine(values: np.ndarray, method: str, rho: np.ndarray | None = None) -> n
     rho : ndarray, shape (m, m), optional
         The correlation matrix CQC needs.
     """
+    values = np.asarray(values, dtype=float)
+    big = np.abs(values).max(axis=0, initial=0.0)
+    if method in ("srss", "cqc") and np.any((big > 1e150) | ((big > 0) & (big < 1e-150))):
+        # the squares of 1e200 overflow though their root does not: each column scaled by a power
+        # of two near its largest value first (exactly), and back
+        scale = np.ldexp(1.0, np.frexp(np.where(big > 0, big, 1.0))[1])
+        return combine(values / scale, method, rho) * scale
     if method == "srss":
         return np.sqrt(np.sum(values**2, axis=0))
     if method == "abs":
@@ -203,6 +226,10 @@ def rsa(system, periods: np.ndarray, sa: np.ndarray, direction: str | None = Non
 
     periods, sa = np.asarray(periods, dtype=float), np.asarray(sa, dtype=float)
     _check_spectrum(periods, sa)
+    top = float(sa.max(initial=0.0))
+    if top > 1e150:  # every response is linear in Sa: computed on it scaled by a power of two, and back
+        scale = math.ldexp(1.0, math.frexp(top)[1] - 1)
+        return _rescaled(rsa(system, periods, sa / scale, direction, combination), scale)
     if combination not in COMBINATIONS:
         raise ParameterError("combination",
                              f"unknown combination '{combination}' (valid: {', '.join(COMBINATIONS)})")
