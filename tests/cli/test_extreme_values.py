@@ -583,3 +583,11 @@ def test_rsa_of_a_spectrum_of_1e308_is_one_line(assert_one_line_error, vib, exam
     (tmp_path / "sp.csv").write_text("period_s,acceleration\n0,1e308\n4,1e308\n")
     result = vib("rsa", str(examples / "shear_frame.yaml"), "--spectrum", str(tmp_path / "sp.csv"))
     assert_one_line_error(result, 1, "sp.csv: the responses are beyond double range")
+
+
+def test_static_deflection_beyond_double_range_is_one_line(assert_one_line_error, vib):
+    """1.7e308 N on springs of 3 and 1 N/m in series: x₂ = 2.3e308 m.  The exact solve's float()
+    overflowed (exit 70)."""
+    text = ("masses: {m1: 1, m2: 2}\nsprings: {k1: {between: [ground, m1], k: 3}, "
+            "k2: {between: [m1, m2], k: 1}}\nforces: {f: {on: m2, step: 1.7e308}}\n")
+    assert_one_line_error(vib("static", "-", input=text), 1, "the static deflection is beyond double range")

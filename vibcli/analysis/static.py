@@ -128,10 +128,18 @@ def _solve(system: System, force: np.ndarray) -> np.ndarray:
             ratio = None
         if ratio is not None:
             k_ref = Fraction(system.reference.stiffness)
-            values = [float(v / k_ref) for v in ratio]  # OverflowError: beyond double range
-            if all(np.isfinite(values)):
-                return np.array(values)
+            try:
+                return np.array([float(v / k_ref) for v in ratio])
+            except OverflowError:
+                raise _beyond_range() from None
+    if x is not None and np.linalg.cond(K) < 1e12:  # solved, well conditioned, and not finite
+        raise _beyond_range()
     values = np.abs(np.diag(K))
     raise ModelError(f"the stiffness matrix is singular to double precision (its diagonal runs from "
                      f"{values.min():.3g} to {values.max():.3g}): the static deflection cannot be solved; "
                      "rescale the units")
+
+
+def _beyond_range() -> ModelError:
+    return ModelError("the static deflection is beyond double range (the loads' held values over the "
+                      "stiffnesses): rescale the units")
