@@ -116,7 +116,7 @@ def test_commands_without_units_say_they_write_si(examples, run):
     r = run("estimate", str(examples / "us_press.yaml"), "--format", "json")
     assert r.exit_code == 0
     assert r.stderr == ("Warning: the file asks for US output units; vib estimate writes SI "
-                        "(--units is on vib modes, static, frf, check and response)\n")
+                        "(--units is on vib modes, static, frf, check, response, srs, rsa and random)\n")
     assert run("modes", str(examples / "us_press.yaml")).stderr == ""
 
 
@@ -150,3 +150,10 @@ def test_response_samples_in_inches(examples, run):
     assert rows_us[0, 3] == pytest.approx(G_IN, rel=1e-14)
     r = run("response", str(examples / "us_press.yaml"), "--solution", "--t-end", "1")
     assert r.exit_code == 0 and "the closed form is printed in SI (m)" in r.stderr
+
+
+def test_units_option_takes_either_case(examples, run):
+    upper = run("static", str(examples / "us_press.yaml"), "--units", "US", "--format", "csv")
+    lower = run("static", str(examples / "us_press.yaml"), "--units", "us", "--format", "csv")
+    assert upper.exit_code == lower.exit_code == 0, lower.stderr
+    assert lower.stdout == upper.stdout and lower.stdout.startswith("dof,force_lbf,displacement_in")

@@ -88,8 +88,9 @@ def samples(result) -> np.ndarray:
 
 def test_table_stepping_1e10_newtons_in_1e_300_seconds_is_the_step_response(vib, tmp_path):
     """Its slope, 1e10/1e-300, overflows: the march took s·τ²φ₂ = inf·0 (refused as "not finite").
-    The ramp's rise over τ multiplies τφ₂ instead: the response is F/k·(1 − cos ωt) to rounding."""
-    path = with_table(tmp_path, "0,0\n1e-300,1e10\n")
+    The ramp's rise over τ multiplies τφ₂ instead: the response is F/k·(1 − cos ωt) to rounding.
+    (The row at 10 s holds the step through t_end: a table is 0 after its last row.)"""
+    path = with_table(tmp_path, "0,0\n1e-300,1e10\n10,1e10\n")
     x = samples(vib("response", path, "--t-end", "3", "--samples", "31"))
     t = x[:, 0]
     np.testing.assert_allclose(x[:, 1], 1e10 / 4 * (1 - np.cos(2 * t)), rtol=1e-13, atol=1e-3)
@@ -97,7 +98,7 @@ def test_table_stepping_1e10_newtons_in_1e_300_seconds_is_the_step_response(vib,
 
 def test_damped_table_near_step_equals_the_step(vib, tmp_path):
     damped = ONE + "damping: {ratio: 0.1}\n"
-    near = samples(vib("response", with_table(tmp_path, "0,0\n1e-310,3\n", damped), "--t-end", "5",
+    near = samples(vib("response", with_table(tmp_path, "0,0\n1e-310,3\n10,3\n", damped), "--t-end", "5",
                        "--samples", "26", "--velocity"))
     step = tmp_path / "step.yaml"
     step.write_text(damped + "forces: {f: {on: m, step: 3}}\n")
@@ -111,8 +112,8 @@ DEFECTIVE = ("dofs: [a, b]\nmass_matrix: [[1, 0], [0, 1]]\nstiffness_matrix: [[1
 
 def test_table_near_step_on_defective_modes_equals_the_step(vib, tmp_path):
     """The matrix-exponential path (defective damped modes): the ramp per its rise over τ."""
-    near = samples(vib("response", with_table(tmp_path, "0,0\n1e-310,2\n", DEFECTIVE, "a"), "--t-end", "4",
-                       "--samples", "9"))
+    near = samples(vib("response", with_table(tmp_path, "0,0\n1e-310,2\n10,2\n", DEFECTIVE, "a"),
+                       "--t-end", "4", "--samples", "9"))
     step = tmp_path / "step.yaml"
     step.write_text(DEFECTIVE + "forces: {f: {on: a, step: 2}}\n")
     exact = samples(vib("response", str(step), "--t-end", "4", "--samples", "9"))
@@ -121,7 +122,7 @@ def test_table_near_step_on_defective_modes_equals_the_step(vib, tmp_path):
 
 def test_base_acceleration_near_step_is_the_step(vib, tmp_path):
     """Support acceleration a = A for t > 1e-310 s: u = −A/ω²·(1 − cos ωt) relative to the ground."""
-    (tmp_path / "record.csv").write_text("t,a\n0,0\n1e-310,5\n")
+    (tmp_path / "record.csv").write_text("t,a\n0,0\n1e-310,5\n10,5\n")
     path = tmp_path / "base.yaml"
     path.write_text(ONE + "base: {acceleration: {table: record.csv}}\n")
     x = samples(vib("response", str(path), "--relative", "--t-end", "3", "--samples", "13"))
@@ -130,7 +131,7 @@ def test_base_acceleration_near_step_is_the_step(vib, tmp_path):
     np.testing.assert_allclose(absolute[:, 1], x[:, 1] + 5 * x[:, 0] ** 2 / 2, rtol=1e-13, atol=1e-15)
 
 
-TINY = "0,0\n1e-310,1\n"
+TINY = "0,0\n1e-310,1\n10,1\n"  # a step, held through every t_end here (0 after the last row)
 
 
 @pytest.mark.parametrize("command", ["response", "spectrum"])
@@ -141,6 +142,13 @@ def test_default_grid_of_a_table_step_of_1e_310_seconds_names_the_rows(assert_on
     path = with_table(tmp_path, TINY)
     assert_one_line_error(vib(command, path), 2, "'--t-end'", "forces.f (table load.csv: its rows at t = 0 "
                           "and 1e-310 s)", "more than 1e308 samples")
+
+
+def test_default_grid_of_rows_5e_324_seconds_apart_is_refused(assert_one_line_error, vib, tmp_path):
+    """The default step, a short decimal of the rows' spacing, divided by 10^-326 = 0 (exit 70)."""
+    path = with_table(tmp_path, "0,0\n5e-324,1\n10,1\n")
+    assert_one_line_error(vib("response", path), 2, "'--t-end'", "its rows at t = 0 and 4.94066e-324 s",
+                          "more than 1e308 samples")
 
 
 def test_table_step_of_1e_310_seconds_with_a_grid_is_the_step_response(vib, tmp_path):
@@ -160,7 +168,7 @@ def test_an_overflowing_load_is_named_as_the_cause(assert_one_line_error, vib, t
     """"reduce the initial conditions" was said whatever overflowed; the system starts at rest (1e308 N
     on 0.25 N/m: x reaches 8e308 m)."""
     soft = "masses: {m: 1}\nsprings: {k: {between: [ground, m], k: 0.25}}\n"
-    path = with_table(tmp_path, "0,0\n1,1e308\n", soft)
+    path = with_table(tmp_path, "0,0\n1,1e308\n10,1e308\n", soft)
     for command in (("response", "--t-end", "4", "--samples", "5"), ("animate", "--response", "-o",
                                                                      str(tmp_path / "a.svg"))):
         assert_one_line_error(vib(command[0], path, *command[1:]), 1, "the response to the time-domain loads "

@@ -57,14 +57,28 @@ def test_srs_points_times_rows_refused_before_the_frequencies_are_formed(assert_
 
 def test_floor_srs_too_long_to_sample_is_refused_before_the_grid(assert_one_line_error, vib, tmp_path):
     # a model with modes at 1e-3 and 1e3 rad/s: 10 periods of the lowest (6e4 s) at 64 samples per
-    # period of the highest is 6e8 samples (4.8 GB of grid), over the 2e7 limit
+    # period of the highest is 6e8 samples (4.8 GB of grid), over the 2e7 limit of floor_acceleration;
+    # vib srs --system follows the floor by its exact cascade (no sampled grid): its work, 6e5 s after
+    # the record, is refused naming the option that sets it, before anything of that size is formed
+    from vibcli import load
+    from vibcli.analysis.srs import floor_acceleration
+    from vibcli.errors import VibError
+
     model = tmp_path / "wide.yaml"
     model.write_text("masses: {a: 1, b: 1e-6}\nsprings: {s: {between: [ground, a], k: 1e-6}, "
                      "t: {between: [ground, b], k: 1}}\ndamping: {ratio: 0.05}\n")
     record = tmp_path / "record.csv"
     record.write_text("t,a\n0,0\n0.01,1\n0.02,0\n")
-    refused(assert_one_line_error, vib, 1, ("wide.yaml: the floor response would need", "at most 2e+07"),
+    refused(assert_one_line_error, vib, 2, ("'--f-max'", "oscillator-samples are needed", "s after it"),
             "srs", str(record), "--system", str(model), "--dof", "a", "--points", "3")
+    tracemalloc.start()
+    try:
+        with pytest.raises(VibError, match="the floor response would need .* at most 2e\\+07"):
+            floor_acceleration(load(str(model)), "a", np.array([0, 0.01, 0.02]), np.array([0, 1.0, 0]))
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < BOUND, f"{peak / MB:.0f} MB traced before the refusal"
 
 
 def test_floor_srs_of_a_record_with_one_short_step_is_computed(vib, tmp_path):

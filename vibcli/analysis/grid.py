@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterator
 from dataclasses import dataclass
+from fractions import Fraction
 
 import numpy as np
 
@@ -22,23 +23,51 @@ __all__ = ["TimeGrid", "default_time_grid", "time_grid", "MIN_DT", "MAX_SAMPLES"
 
 @dataclass(frozen=True)
 class TimeGrid:
-    """Uniform sample times t_k = k·dt, k = 0 … samples − 1 (s)."""
+    """Uniform sample times t_k = k·dt, k = 0 … samples − 1 (s).
+
+    ``step`` is dt exactly, a fraction: by default the decimal dt is written as (0.02 is 1/50), or
+    t_end/(samples − 1) for a grid of so many samples over a decimal t_end.  Each t_k is the double
+    nearest the exact k·step, which prints as the grid's own short decimal (0.3, not
+    0.30000000000000004 = 3 × 0.1 in floating point); the responses are computed at exactly those
+    doubles.  A step whose numerator times the last k does not fit in 53 bits (an irrational dt,
+    say) gives t_k = k·dt.
+    """
 
     dt: float
     samples: int
+    step: Fraction | None = None
+
+    def _exact(self) -> tuple[int, int] | None:
+        step = self.step if self.step is not None else Fraction(repr(float(self.dt)))
+        p, q = step.numerator, step.denominator
+        return (p, q) if q < _EXACT and p * max(self.samples - 1, 1) < _EXACT else None
+
+    def _at(self, k: np.ndarray) -> np.ndarray:
+        exact = self._exact()
+        if exact is None:
+            return k * self.dt
+        p, q = exact
+        return (k * p).astype(float) / float(q)  # both exact in double: one correct rounding
 
     @property
     def t_end(self) -> float:
-        return self.dt * (self.samples - 1)
+        exact = self._exact()
+        if exact is None:  # (also a grid too long to sample, whose size is only reported)
+            return self.dt * (self.samples - 1)
+        return float((self.samples - 1) * exact[0]) / float(exact[1])
 
     def times(self) -> np.ndarray:
         """Sample times, shape (samples,), in s."""
-        return np.arange(self.samples) * self.dt
+        return self._at(np.arange(self.samples, dtype=np.int64))
 
     def blocks(self, size: int = 65536) -> Iterator[np.ndarray]:
         """The sample times in consecutive blocks of ``size``: constant memory for long runs."""
         for start in range(0, self.samples, size):
-            yield np.arange(start, min(start + size, self.samples)) * self.dt
+            yield self._at(np.arange(start, min(start + size, self.samples), dtype=np.int64))
+
+
+#: Integers below this are exact in double precision (2⁵³).
+_EXACT = 2**53
 
 
 #: Default coverage: periods of the slowest elastic mode, samples per period of the fastest.
@@ -46,8 +75,23 @@ DEFAULT_PERIODS = 20
 DEFAULT_SAMPLES_PER_PERIOD = 20
 
 
+def short_step(dt: float) -> TimeGrid:
+    """The largest decimal of 3 significant digits not above ``dt`` (s), as a grid step: a default
+    step is a short decimal, so that every default time stamp prints short (0.194, 0.388, …)."""
+    if not (math.isfinite(dt) and dt >= MIN_DT):  # below MIN_DT a grid is refused; 10.0**exponent
+        return TimeGrid(dt, 2)  # would underflow to 0 (a table's rows 5e-324 s apart: exit 70)
+    exponent = math.floor(math.log10(dt)) - 2
+    digits = math.floor(dt / 10.0 ** exponent * (1 + 1e-12))
+    step = Fraction(digits) * Fraction(10) ** exponent
+    while float(step) > dt * (1 + 1e-12) and digits > 100:  # log10's rounding at a power of ten
+        digits -= 1
+        step = Fraction(digits) * Fraction(10) ** exponent
+    return TimeGrid(float(step), 2, step)
+
+
 def default_time_grid(modal: ModalResult) -> TimeGrid:
-    """At least 20 periods of the slowest elastic mode, ≥ 20 samples per period of the fastest.
+    """At least 20 periods of the slowest elastic mode, ≥ 20 samples per period of the fastest,
+    stepping by a short decimal (3 significant digits, rounded down).
 
     A system with only rigid-body modes gets 10 s at 100 samples per second.
 
@@ -57,12 +101,14 @@ def default_time_grid(modal: ModalResult) -> TimeGrid:
         Naming ``t_end``: the modes span so many orders of magnitude that the number of samples
         is beyond double range.
     """
-    t_end, dt = _modal_default(modal)
-    return TimeGrid(dt, _steps(t_end, dt, MODAL_DEFAULT) + 1)
+    span, dt = _modal_default(modal)
+    step = short_step(dt).dt
+    return TimeGrid(step, _steps(span, step, MODAL_DEFAULT) + 1)
 
 
 def _modal_default(modal: ModalResult) -> tuple[float, float]:
-    """(t_end, dt) of the default grid before its t_end is rounded up to whole steps."""
+    """(t_end, dt) of the default grid before dt is made a short decimal and t_end is rounded up
+    to whole steps."""
     elastic = modal.omega_n[modal.omega_n > 0]
     if elastic.size == 0:
         return 10.0, 0.01
@@ -124,13 +170,12 @@ def time_grid(modal: ModalResult, t_end: float | None = None, dt: float | None =
     """
     _check_options(t_end, dt, samples)
     if t_end is not None and samples is not None:
-        return _checked(TimeGrid(t_end / (samples - 1), samples), "{t_end} over {samples}")
+        return _checked(_over(t_end, samples), "{t_end} over {samples}")
     if t_end is not None and dt is not None:
         return _stepped(t_end, dt, None)
     default = _default_with_forcing(modal, forcing, events)
     if samples is not None:
-        return _checked(TimeGrid(default.t_end / (samples - 1), samples),
-                        "the default {t_end} over {samples}")
+        return _checked(_over(default.t_end, samples), "the default {t_end} over {samples}")
     return _stepped(default.t_end if t_end is None else t_end, default.dt if dt is None else dt,
                     default.why if dt is None else None)
 
@@ -148,6 +193,11 @@ def _stepped(t_end: float, step: float, why: str | None) -> TimeGrid:
         raise _grid_error("dt", f"{{t_end}} = {t_end:g} s at {{dt}} = {step:g} s makes {many} samples; "
                           f"at most {MAX_SAMPLES:.0e}")
     return _checked(TimeGrid(step, math.floor(count) + 1), "dt")
+
+
+def _over(t_end: float, samples: int) -> TimeGrid:
+    """``samples`` from 0 to ``t_end`` inclusive: the step t_end/(samples − 1) of the decimal t_end."""
+    return TimeGrid(t_end / (samples - 1), samples, Fraction(repr(float(t_end))) / (samples - 1))
 
 
 def _check_options(t_end: float | None, dt: float | None, samples: int | None) -> None:
@@ -170,17 +220,19 @@ class _Default:
     why: str
 
     def refined(self, dt: float, span: float, why: str) -> _Default:
-        """A finer dt over ``span`` (s), t_end rounded up to whole steps of it where it can be."""
+        """A finer dt over ``span`` (s), t_end rounded up to whole steps of it where it can be (the
+        decimal t_end of so many steps of the decimal dt, as :class:`TimeGrid` makes it)."""
         count = span / dt if dt > 0 else math.inf
-        t_end = dt * math.ceil(count - 1e-9) if math.isfinite(count) else span
+        t_end = TimeGrid(dt, math.ceil(count - 1e-9) + 1).t_end if math.isfinite(count) else span
         return _Default(t_end, dt, why)
 
 
 def _default_with_forcing(modal: ModalResult, forcing: tuple[float, ...],
                           events: tuple | None = None) -> _Default:
     """The default grid, refined to 20 samples per period of the fastest forcing too, and past the
-    loads' last event (sampling their finest time scale)."""
+    loads' last event (sampling their finest time scale); each finer dt a short decimal."""
     span, dt = _modal_default(modal)
+    dt = short_step(dt).dt
     default = _Default(span, dt, MODAL_DEFAULT).refined(dt, span, MODAL_DEFAULT)
     if events is not None:
         last, scale = events[0], events[1]
@@ -188,13 +240,13 @@ def _default_with_forcing(modal: ModalResult, forcing: tuple[float, ...],
         if scale is not None and scale < default.dt:
             where = f": {events[2]}" if len(events) > 2 and events[2] else ""
             why = f"{MODAL_DEFAULT}, and the loads' finest time scale, {scale:.3g} s{where}"
-        dt = default.dt if scale is None else min(default.dt, scale)
+        dt = default.dt if scale is None or scale >= default.dt else short_step(scale).dt
         default = default.refined(dt, max(last, 0.0) + default.t_end, why)
     if forcing:
         finest = 2 * math.pi / max(forcing) / DEFAULT_SAMPLES_PER_PERIOD
         if finest < default.dt:
             why = f"{default.why}, and 20 samples per period of the fastest forcing, {max(forcing):.4g} rad/s"
-            default = default.refined(finest, default.t_end, why)
+            default = default.refined(short_step(finest).dt, default.t_end, why)
     return default
 
 

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..model.primitives import PeriodicWave, PiecewiseLinear, WindowedSine
+from .damped import damping_matrix
 
 __all__ = ["Interval", "Term", "intervals", "NoClosedForm", "MAX_INTERVALS"]
 
@@ -94,12 +95,13 @@ def _name(names: list[str] | None, i: int) -> str:
     return names[i] if names and i < len(names) else "a load"
 
 
-def term_names(system) -> list[str]:
-    """The key of the load of each of ``time_terms(system)``, in its order (``forces.f1``, ``base``)."""
+def term_names(system, C: np.ndarray | None = None) -> list[str]:
+    """The key of the load of each of ``time_terms(system, C)``, in its order (``forces.f1``, ``base``;
+    ``C``: the damping matrix, for support motion)."""
     out: list[str] = []
     for load in system.loads:
         key = load.section if load.name == load.section else f"{load.section}.{load.name}"
-        out += [key] * len(load.time_terms(system))
+        out += [key] * len(load.time_terms(system, C))
     return out
 
 
@@ -255,8 +257,9 @@ def intervals(solution) -> list[Interval]:
     from ..model.loads import harmonic_terms
 
     system = solution.system
-    names = term_names(system)
-    harmonic = harmonic_terms(system)
+    C = damping_matrix(system) if system.is_damped else None
+    names = term_names(system, C)
+    harmonic = harmonic_terms(system, C)
     harmonic_names = [next((f"{load.section}.{load.name}" if load.name != load.section else load.section
                             for load in system.loads if w in load.frequencies), "a harmonic load")
                       for _, w in harmonic]

@@ -88,8 +88,8 @@ def _rescaled(result: RsaResult, scale: float) -> RsaResult:
         values = {name: getattr(result, name) * scale for name in names}
     values["combined_base_shear"] = float(values["combined_base_shear"])
     if not all(np.isfinite(v).all() for v in values.values()):
-        raise ParameterError("spectrum", "the responses are beyond double range (the spectrum's "
-                             "accelerations are near its top): rescale them")
+        raise ParameterError("spectrum", "the responses are beyond double range (about 1.8e308): the "
+                             "spectrum's accelerations are too large; rescale them")
     return replace(result, **values)
 
 
@@ -113,7 +113,9 @@ def cqc_correlation(omega: np.ndarray, zeta: np.ndarray) -> np.ndarray:
 
 
 def combine(values: np.ndarray, method: str, rho: np.ndarray | None = None) -> np.ndarray:
-    """Combine per-mode peaks (rows) into one peak per column.
+    """Combine per-mode peaks (rows) into one peak per column, each column scaled by a power of
+    two near its largest magnitude before squaring (no overflow or underflow however large or small
+    the peaks are).
 
     Parameters
     ----------
@@ -122,25 +124,37 @@ def combine(values: np.ndarray, method: str, rho: np.ndarray | None = None) -> n
     method : {"srss", "cqc", "abs"}
     rho : ndarray, shape (m, m), optional
         The correlation matrix CQC needs.
+
+    Raises
+    ------
+    ParameterError
+        (``spectrum``) when a combined peak is beyond double range (ABS of peaks near 1e308).
     """
+    if method not in COMBINATIONS:
+        raise ParameterError("combine", f"unknown combination '{method}' (valid: {', '.join(COMBINATIONS)})")
     values = np.asarray(values, dtype=float)
     big = np.abs(values).max(axis=0, initial=0.0)
-    if method in ("srss", "cqc") and np.any((big > 1e150) | ((big > 0) & (big < 1e-150))):
-        # the squares of 1e200 overflow though their root does not: each column scaled by a power
-        # of two near its largest value first (exactly), and back
-        scale = np.ldexp(1.0, np.frexp(np.where(big > 0, big, 1.0))[1])
-        return combine(values / scale, method, rho) * scale
+    # the squares of 1e200 overflow though their root does not: each column divided by a power of
+    # two near its largest value (exactly: the combination of peaks of ordinary size is unchanged)
+    scale = np.ldexp(1.0, np.frexp(np.where(big > 0, big, 1.0))[1] - 1)  # x in [1, 2): 1e308 too
+    x = values / scale
     if method == "srss":
-        return np.sqrt(np.sum(values**2, axis=0))
-    if method == "abs":
-        return np.sum(np.abs(values), axis=0)
-    if method == "cqc":
-        return np.sqrt(np.maximum(np.einsum("ik,ij,jk->k", values, rho, values), 0.0))
-    raise ParameterError("combine", f"unknown combination '{method}' (valid: {', '.join(COMBINATIONS)})")
+        out = np.sqrt(np.sum(x**2, axis=0))
+    elif method == "abs":
+        out = np.sum(np.abs(x), axis=0)
+    else:
+        out = np.sqrt(np.maximum(np.einsum("ik,ij,jk->k", x, rho, x), 0.0))
+    with np.errstate(over="ignore"):
+        out = out * scale
+    if not np.isfinite(out).all():
+        raise ParameterError("spectrum", "the combined peaks are beyond double range (about 1.8e308): "
+                             "the spectrum's accelerations are too large")
+    return out
 
 
 def spectral_acceleration(period_rows: np.ndarray, sa_rows: np.ndarray, periods: np.ndarray) -> np.ndarray:
-    """Sa at ``periods``, linear in period between the rows; a period outside them is an error.
+    """Sa at ``periods``, linear in period between the rows; a period outside them (by more than
+    1e-12 of the longest row's: rounding) is an error.
 
     Parameters
     ----------
@@ -149,6 +163,9 @@ def spectral_acceleration(period_rows: np.ndarray, sa_rows: np.ndarray, periods:
     periods : ndarray, shape (m,)
         The modes' periods (s).
     """
+    ends = 1e-12 * period_rows[-1]  # a period at an end to rounding (1/f of an f_hz row) is at it
+    periods = np.clip(periods, np.where(periods >= period_rows[0] - ends, period_rows[0], -np.inf),
+                      np.where(periods <= period_rows[-1] + ends, period_rows[-1], np.inf))
     outside = (periods < period_rows[0]) | (periods > period_rows[-1])
     if outside.any():
         j = int(np.argmax(outside))
@@ -247,7 +264,7 @@ def rsa(system, periods: np.ndarray, sa: np.ndarray, direction: str | None = Non
     omega, phi, gamma = omega[keep], phi[:, keep], gamma[keep]
     period = 2 * np.pi / omega
     sa_modes = spectral_acceleration(periods, sa, period)
-    q = gamma * sa_modes / omega**2
+    q = gamma * (sa_modes / omega**2)  # divided first: Sa up to the largest double stays finite
     u = (phi * q[None, :]).T  # (m, n)
     notes = []
     if system.is_damped:
@@ -259,8 +276,12 @@ def rsa(system, periods: np.ndarray, sa: np.ndarray, direction: str | None = Non
         zeta = np.full(len(omega), DEFAULT_ZETA)
         if combination == "cqc":
             notes.append(f"undamped model: CQC takes ζ = {DEFAULT_ZETA:g} for every mode")
-    names, forces = _springs(system, u)
-    shear = system.stiffness_times(u.T).T @ r
+    with np.errstate(over="ignore", invalid="ignore"):
+        names, forces = _springs(system, u)
+        shear = system.stiffness_times(u.T).T @ r
+    if not (np.isfinite(u).all() and np.isfinite(forces).all() and np.isfinite(shear).all()):
+        raise ParameterError("spectrum", "the modes' peak responses are beyond double range (about "
+                             "1.8e308): the spectrum's accelerations are too large")
     rho = cqc_correlation(omega, zeta) if combination == "cqc" else None
     c_u = combine(u, combination, rho)
     c_f = combine(forces, combination, rho)

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import click
 
-from .app import CONTEXT, VibCommand
-from .options import digits_option, format_option, output_option, outputs, plot_option, source
+from ..errors import VibError
+from .app import CONTEXT, INPUT_FILE, VibCommand
+from .options import digits_option, format_option, output_option, outputs, plot_option, protect_system, source
 
 
 def vary_items(items: tuple[str, ...], values: str | None) -> list[tuple[str, object]]:
@@ -35,8 +36,38 @@ def vary_items(items: tuple[str, ...], values: str | None) -> list[tuple[str, ob
     return out
 
 
+def value_units(fam, model, paths) -> list[str]:
+    """The SI unit of the value at each key path (``N/m`` for a spring's k, ``kg`` for a mass,
+    ``N·s/m`` for a damper's c; "" where it has none or is the user's, as in a matrix)."""
+    u = model.units
+    out = []
+    for path in paths:
+        key = fam.path(path)
+        symbol = fam.symbol(key)
+        unit = {"m": u.mass, "J": u.mass, "k": u.stiffness}.get(symbol, "")
+        if symbol is None and key[0] == "dampers" and key[-1] == "c":
+            unit = u.damping
+        out.append("" if unit == "SI" else unit)
+    return out
+
+
+def receptance_unit(model) -> str:
+    """|H| of a force's response: ``m/N`` (``rad/N·m`` for a shaft); "" for bodies and matrices."""
+    u = model.units
+    if model.geometry is not None or "SI" in (u.coordinate, u.force):
+        return ""
+    return f"{u.coordinate}/{u.force}"
+
+
+def warn_si(model, command: str, what: str) -> None:
+    """The file asks for US output, which ``command`` does not write: say what stays SI."""
+    if model.output_units != "SI":
+        outputs().warn(f"the file asks for {model.output_units} output units; vib {command} writes SI "
+                       f"({what})")
+
+
 @click.command(cls=VibCommand, context_settings=CONTEXT)
-@click.argument("system", metavar="SYSTEM.yaml")
+@click.argument("system", metavar="SYSTEM.yaml", type=INPUT_FILE)
 @click.option("--vary", "vary", multiple=True, metavar="PATH=START..STOP",
               help="The value to vary, by its key path in the file (as errors name it), and its range; "
                    "ends written as the file writes values (0.1k..10k in a stiffness). Twice: a 2-D grid.")
@@ -63,9 +94,10 @@ def command(system, vary, values, points, log_spacing, what, input_dof, response
             digits, plot) -> None:
     """Natural frequencies (or damping ratios, or the FRF peak) over a range of an input value.
 
-    CSV: each varied path, then omega_1_rad_s ... omega_n_rad_s (zeta_i with --what damping;
-    peak_magnitude, peak_f_hz with --what frf-peak), one row per point.  Modes are tracked by
-    shape: crossings and veerings are reported in notes.
+    CSV: each varied path named with its unit (springs.k2.k_N_per_m), then omega_1_rad_s ...
+    omega_n_rad_s (zeta_i with --what damping; peak_magnitude_m_per_N, peak_f_hz with --what
+    frf-peak), one row per point, in SI.  Modes are tracked by shape: crossings and veerings are
+    reported in notes.
 
     \b
     Example:
@@ -85,22 +117,38 @@ def command(system, vary, values, points, log_spacing, what, input_dof, response
         raise click.UsageError("--input and --response go with --what frf-peak")
     name = source(system)
     fam = vibcli.family(system)
+    try:
+        model = fam.system({})  # the file as written: the files it reads are never written
+    except VibError:
+        if what == "frf-peak":
+            raise
+        model = None  # invalid only where the sweep varies it (k: 0 swept from 1): checked at a point
+    else:
+        protect_system(model)
     dofs_of = None
     if what == "frf-peak":
         from .options import dof_name
 
-        model = fam.system({})
         dofs_of = model.dofs
         input_dof = dof_name(input_dof, dofs_of, "--input") if input_dof is not None else None
         response_dof = dof_name(response_dof, dofs_of, "--response") if response_dof is not None else None
     result = vibcli.sweep(fam, items, points=points, log=log_spacing, what=what, order=order, input=input_dof,
                           response=response_dof)
+    if model is None:
+        model = fam.system({fam.path(p): float(v) for p, v in zip(result.parameters, result.values[0])})
+        protect_system(model)
+    named = value_units(fam, model, [path for path, _ in items])
+    magnitude = receptance_unit(model) if what == "frf-peak" else ""
+    shown = ", ".join(f"{path} in {unit}" for (path, _), unit in zip(items, named) if unit)
+    warn_si(model, "sweep", (shown + ", " if shown else "") + "ω in rad/s"
+            + (f", |H| in {magnitude}" if magnitude else ""))
     title = fam.data.get("name", name) if isinstance(fam.data, dict) else name
-    report = sweep_report(result, name=str(title), source=name, digits=digits)
+    report = sweep_report(result, name=str(title), source=name, digits=digits, units=named,
+                          magnitude=magnitude)
     if plot:
         from vibcli.output.plot_sweep import plot_sweep
 
-        units = fam.system({}).units
+        units = model.units
         symbol = fam.symbol(fam.path(items[0][0]))
         unit = {"k": units.stiffness, "m": units.mass, "J": units.mass}.get(symbol, "")
         plot_sweep(result, plot, title=f"{title}: natural frequencies", log=log_spacing,

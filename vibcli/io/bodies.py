@@ -23,7 +23,7 @@ from ..model.elements import COORDINATES, Line, PointDamper, PointSpring, RigidB
 from ..model.system import EXACT_MAX_DOF, MATRIX, System
 from ..text import shown
 from .schema import _between, _check_scale, _entries, _harmonic, _initial, _reference, _references
-from .values import SchemaError, Values, check_keys, name, type_name
+from .values import SchemaError, Values, check_keys, name, not_a_mapping, type_name
 
 __all__ = ["BODY_KEYS", "SPRING_KEYS", "DAMPER_KEYS", "POINT_FORCE_KEYS", "bodies_form", "point_force"]
 
@@ -173,7 +173,7 @@ def _bodies(doc: Doc, values: Values, planar: bool) -> list[RigidBody]:
         raise SchemaError(("bodies",), "the system has no bodies")
     if not isinstance(raw, dict):
         raise SchemaError(("bodies",), f"must map names to {{mass: m, position: [x, y], dofs: [...]}}, got "
-                          f"{type_name(raw)}")
+                          f"{not_a_mapping(raw)}")
     return [_body(key, spec, values, planar) for key, spec in raw.items()]
 
 
@@ -198,10 +198,14 @@ def _points(spec: Doc, path: Path, values: Values) -> tuple[tuple | None, tuple 
 
 
 def _translation_lines(spec: Doc, path: Path, values: Values, field: str, label: str) -> list[Line]:
+    """The terms of ``k`` (``c``) along a line or per axis.  Without a point (no ``at``, ``from``,
+    ``to``) a line with a direction is left unplaced: on point masses the point does not matter, and
+    the model places it at the masses (or refuses it on a body that rotates)."""
     start, end = _points(spec, path, values)
-    if start is None:
+    if start is None and not isinstance(spec[field], list) and _direction(spec, path, values) is None:
         raise SchemaError(path, f"{label} needs 'at' (the attachment point, both ends there: a mount) or "
-                          f"'from' and 'to' (its line of action between them)")
+                          f"'from' and 'to' (its line of action between them); between point masses, "
+                          f"a 'direction' alone")
     raw = spec[field]
     if isinstance(raw, list):
         if "direction" in spec or "angle_deg" in spec:
@@ -283,12 +287,6 @@ def bodies_form(doc: Doc, title: str) -> System:
     elements = [*_bodies(doc, values, planar), *_point_elements(doc, "springs", values, planar),
                 *_point_elements(doc, "dampers", values, planar)]
     system = assemble(title, elements, **_references(ref, has_ref, values, "m"), **_initial(doc))
-    K, M = system.stiffness_matrix, system.mass_matrix
-    for i, dof in enumerate(system.dofs):
-        k = float(abs(K[i]).sum())
-        if k > 0:
-            body, _, coordinate = dof.rpartition(".")
-            _check_scale(k, float(M[i, i]), ("bodies", body), MATRIX, f"Σ|K[{dof}]| / M[{dof}]")
     _check_scale(system.reference.stiffness, system.reference.mass,
                  ("reference",) if has_ref else ("bodies",), MATRIX, "ω₀² = k/m")
     return system

@@ -15,7 +15,7 @@ import numpy as np
 from ..errors import ModelError
 
 __all__ = ["symmetric", "positive_definite", "semidefinite", "vector", "nonnegative", "frequencies",
-           "times", "dense_size", "MAX_DENSE_DOF"]
+           "times", "dense_size", "MAX_DENSE_DOF", "scale"]
 
 _TINY = np.finfo(float).tiny
 #: Largest system a dense solve per frequency takes (M, K, C and a factorization: 0.3 GB at 3000 DOFs).
@@ -137,3 +137,30 @@ def times(t: object) -> np.ndarray:
     if not np.isfinite(t).all():
         raise ModelError("times must be finite")
     return t
+
+
+def scale(M: np.ndarray, K: np.ndarray, dofs: Sequence[str], key: str) -> None:
+    """Refuse, before any eigensolver sees them, a DOF whose Σⱼ|Kᵢⱼ| / Mᵢᵢ (a bound of its ω²) is
+    outside the range of double precision.
+
+    Such a ratio makes the mass-scaled K overflow or a natural frequency ∞ or 0: a mass of 5e-324
+    kg (a subnormal) on a bearing, or k = 1e300 N/m on m = 1e-300 kg; stiffnesses whose sum is
+    beyond range say so.  ``key``: ``"bodies"`` (the body of the DOF is named) or
+    ``"stiffness_matrix"`` (its row).
+    """
+    rows = np.abs(K).sum(axis=1)
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        ratio = rows / np.diag(M)
+    bad = (rows > 0) & ~((ratio >= _TINY) & (ratio < np.inf))
+    if not bad.any():
+        return
+    i = int(np.argmax(bad))
+    name = f"K[{dofs[i]}]" if key == "bodies" else f"K[{i}][j]"
+    where = f"bodies.{dofs[i].rpartition('.')[0]}" if key == "bodies" else f"stiffness_matrix.{i}"
+    mass = f"M[{dofs[i]}]" if key == "bodies" else f"M[{i}][{i}]"
+    how = "overflows" if ratio[i] > 1 else "underflows"
+    if not np.isfinite(rows[i]):
+        raise ModelError(f"Σ|{name}|: the stiffnesses add up beyond double precision; rescale the units",
+                         where)
+    raise ModelError(f"Σ|{name}| / {mass} = ({rows[i]:g})/({M[i, i]:g}) {how} double precision; rescale the "
+                     "units", where)

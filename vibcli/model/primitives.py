@@ -76,15 +76,20 @@ class PiecewiseLinear:
                    zero if impulses is None else _float(impulses), None if rises is None else _float(rises))
 
     @classmethod
-    def table(cls, times: np.ndarray, values: np.ndarray) -> PiecewiseLinear:
-        """Linear between the rows (t_k, F_k), 0 before the first, the last value held after."""
+    def table(cls, times: np.ndarray, values: np.ndarray, hold: bool = False) -> PiecewiseLinear:
+        """Linear between the rows (t_k, F_k), 0 before the first; after the last row 0 (the
+        value drops to 0 at the last row's time, just after its value is reached), or with
+        ``hold`` the last value held."""
         t, f = _float(times), _float(values)
         rises = np.zeros_like(f)
         rises[:-1] = np.diff(f)
         slopes = np.zeros_like(f)
         with np.errstate(over="ignore"):
             slopes[:-1] = rises[:-1] / np.diff(t)
-        return cls(t, f, slopes, np.zeros_like(t), rises)
+        after = f.copy()
+        if not hold:
+            after[-1] = 0.0
+        return cls(t, after, slopes, np.zeros_like(t), rises)
 
     def ramp(self, k: np.ndarray, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(c, w) with c·w = slopes[k]·tau, the rise over ``tau`` (s) into piece ``k``, in a form that
