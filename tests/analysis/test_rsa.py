@@ -142,7 +142,7 @@ def test_combination_is_scaled_before_squaring(method, size):
 
 
 def test_responses_beyond_double_precision_are_refused():
-    with pytest.raises(ParameterError, match="beyond double precision"):
+    with pytest.raises(ParameterError, match="beyond double range"):
         rsa(_sdof(10.0, 1e9), PERIODS, np.full(PERIODS.size, 1e308))  # m·Sa = 1e309
-    with pytest.raises(ParameterError, match="beyond double precision"):
+    with pytest.raises(ParameterError, match="beyond double range"):
         combine(np.array([[1e308], [1e308]]), "abs")

@@ -178,6 +178,10 @@ class Ramp(_Signal):
             if not self.until > self.start:
                 raise ModelError(f"until ({self.until:g} s) must come after start ({self.start:g} s)",
                                  f"{key}.ramp.until")
+            if not math.isfinite(self.slope * (self.until - self.start)):
+                raise ModelError(f"the value it is held at, slope × (until − start) = {self.slope:g} × "
+                                 f"{self.until - self.start:g} s, is beyond double range",
+                                 f"{key}.ramp.slope")
 
     def describe(self) -> dict:
         end = "" if self.until is None else f" until {_g(self.until)} s, then held"
@@ -209,6 +213,9 @@ class Pulse(_Signal):
 
     def events(self) -> tuple[float, float | None]:
         return (self.start + self.duration, self.duration / 20)
+
+    def scale_text(self) -> str:
+        return f"a 20th of the pulse's {self.duration:.3g} s"
 
     def check(self, key: str) -> None:
         _finite(self.amplitude, f"{key}.pulse.amplitude", "amplitude")
@@ -250,7 +257,9 @@ class Table(_Signal):
         to 0 coming just after it), linear between rows, 0 before the first."""
         t = np.atleast_1d(np.asarray(t, dtype=float))
         inside = (t >= self.times[0]) & ((t <= self.times[-1]) | self.hold)
-        return np.where(inside, np.interp(t, self.times, self.values), 0.0)
+        # each piece by its rise (PiecewiseLinear.ramp): a near-step's slope may be beyond double range
+        held = PiecewiseLinear.table(self.times, self.values, hold=True)
+        return np.where(inside, held.value(t), 0.0)
 
     @property
     def drops(self) -> bool:
@@ -273,6 +282,10 @@ class Table(_Signal):
         # the finest row spacing to 12 digits: rows at 0.02 s differ by 0.019999999999999574 in
         # floating point, and a default grid stepping by that would print such times
         return (float(self.times[-1]), float(f"{float(np.diff(self.times).min()):.12g}"))
+
+    def scale_text(self) -> str:
+        i = int(np.argmin(np.diff(self.times)))
+        return f"table {self.source}: its rows at t = {self.times[i]:.6g} and {self.times[i + 1]:.6g} s"
 
     def describe(self) -> dict:
         after = "held" if self.hold else "0"
@@ -331,6 +344,9 @@ class Periodic(_Signal):
 
     def events(self) -> tuple[float, float | None]:
         return (0.0, self.period / 40 if self.series is None else None)
+
+    def scale_text(self) -> str:
+        return f"a 40th of the {self.period:.3g} s period"
 
     def check(self, key: str) -> None:
         _positive(self.omega, f"{key}.periodic.frequency_hz", "frequency")
