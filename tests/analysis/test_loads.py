@@ -404,3 +404,13 @@ def test_the_dense_path_equals_the_modal_one():
     b = dense_load_response(M, Cm, K, terms).evaluate(t)
     for u, w in zip(a, b):
         np.testing.assert_allclose(u, w, rtol=0, atol=1e-11 * np.abs(w).max())
+
+
+@pytest.mark.parametrize("hold", [False, True])
+def test_table_value_inside_a_near_step_is_its_rise_over_the_piece(hold):
+    """A table rising 1e10 in 1e-310 s has a slope beyond double range: interpolating by it gave
+    ∞ halfway up the rise (and vib static --at there printed it, or refused it as overflowing); the
+    value is the rise over the piece times the fraction of it, as the response marches it."""
+    table = Table(np.array([0.0, 1e-310, 1.0]), np.array([0.0, 1e10, 1e10]), hold=hold)
+    values = table.value([0.0, 5e-311, 1e-310, 0.5, 1.0, 2.0])
+    np.testing.assert_allclose(values, [0.0, 5e9, 1e10, 1e10, 1e10, 1e10 if hold else 0.0], rtol=1e-12)

@@ -78,8 +78,8 @@ DEFAULT_SAMPLES_PER_PERIOD = 20
 def short_step(dt: float) -> TimeGrid:
     """The largest decimal of 3 significant digits not above ``dt`` (s), as a grid step: a default
     step is a short decimal, so that every default time stamp prints short (0.194, 0.388, …)."""
-    if not (math.isfinite(dt) and dt > 0):
-        return TimeGrid(dt, 2)
+    if not (math.isfinite(dt) and dt >= MIN_DT):  # below MIN_DT a grid is refused; 10.0**exponent
+        return TimeGrid(dt, 2)  # would underflow to 0 (a table's rows 5e-324 s apart: exit 70)
     exponent = math.floor(math.log10(dt)) - 2
     digits = math.floor(dt / 10.0 ** exponent * (1 + 1e-12))
     step = Fraction(digits) * Fraction(10) ** exponent
@@ -89,24 +89,45 @@ def short_step(dt: float) -> TimeGrid:
     return TimeGrid(float(step), 2, step)
 
 
-def _covering(step: TimeGrid, t_end: float) -> TimeGrid:
-    """Samples of ``step`` from 0 up to at least ``t_end``."""
-    count = math.ceil(t_end / step.dt - 1e-9) + 1 if math.isfinite(t_end / step.dt) else MAX_SAMPLES + 1
-    return TimeGrid(step.dt, count, step.step)
-
-
 def default_time_grid(modal: ModalResult) -> TimeGrid:
     """At least 20 periods of the slowest elastic mode, ≥ 20 samples per period of the fastest,
     stepping by a short decimal (3 significant digits, rounded down).
 
     A system with only rigid-body modes gets 10 s at 100 samples per second.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``t_end``: the modes span so many orders of magnitude that the number of samples
+        is beyond double range.
     """
+    span, dt = _modal_default(modal)
+    step = short_step(dt).dt
+    return TimeGrid(step, _steps(span, step, MODAL_DEFAULT) + 1)
+
+
+def _modal_default(modal: ModalResult) -> tuple[float, float]:
+    """(t_end, dt) of the default grid before dt is made a short decimal and t_end is rounded up
+    to whole steps."""
     elastic = modal.omega_n[modal.omega_n > 0]
     if elastic.size == 0:
-        return TimeGrid(0.01, 1001)
-    t_end = DEFAULT_PERIODS * 2 * math.pi / float(elastic.min())
-    dt = 2 * math.pi / float(elastic.max()) / DEFAULT_SAMPLES_PER_PERIOD
-    return _covering(short_step(dt), t_end)
+        return 10.0, 0.01
+    return (DEFAULT_PERIODS * 2 * math.pi / float(elastic.min()),
+            2 * math.pi / float(elastic.max()) / DEFAULT_SAMPLES_PER_PERIOD)
+
+
+#: What sets the default grid, for messages.
+MODAL_DEFAULT = "20 periods of the slowest mode, 20 samples per period of the fastest"
+
+
+def _steps(span: float, dt: float, why: str) -> int:
+    """The whole steps of ``dt`` covering ``span`` (s), for a default grid set by ``why``."""
+    count = span / dt if dt > 0 else math.inf
+    if not math.isfinite(count):
+        raise _grid_error("t_end", f"the default time grid ({why}) needs more samples than a double "
+                          f"counts ({span:.3g} s at dt = {dt:.3g} s): give {{t_end}} with {{dt}}, or "
+                          "{samples}", depends_on_input=True)
+    return math.ceil(count - 1e-9)
 
 
 #: Finest sampling interval accepted (s): below it 1/dt or π/dt (the spectrum's ω) overflow.
@@ -129,38 +150,47 @@ def _checked(grid: TimeGrid, how: str) -> TimeGrid:
 
 def time_grid(modal: ModalResult, t_end: float | None = None, dt: float | None = None,
               samples: int | None = None, forcing: tuple[float, ...] = (),
-              events: tuple[float, float | None] | None = None) -> TimeGrid:
+              events: tuple | None = None) -> TimeGrid:
     """The sample grid from ``t_end`` and ``dt`` or ``samples`` (defaults as above).
 
     With ``samples``, the grid runs from 0 to ``t_end`` inclusive; with ``dt``,
     it steps by ``dt`` up to the last sample not beyond ``t_end``.  With only
     ``t_end``, the default sampling interval is kept.  ``forcing``: frequencies
-    (rad/s) of harmonic loads, also sampled 20 times per period by default.
+    (rad/s) of harmonic loads, also sampled 20 times per period by default.  ``events``: the
+    loads' (last event s, finest time scale s or None[, what sets that scale]) — the default
+    grid runs past the last event and samples the finest scale.  The default is computed only
+    where an option does not give the grid.
 
     Raises
     ------
     ParameterError
         Naming ``t_end``, ``dt`` or ``samples``: not positive or not finite, both ``dt`` and
-        ``samples``, ``dt`` longer than ``t_end`` or below ``MIN_DT``, more than ``MAX_SAMPLES``.
+        ``samples``, ``dt`` longer than ``t_end`` or below ``MIN_DT``, more than ``MAX_SAMPLES``
+        (the default grid's, naming what sets it).
     """
     _check_options(t_end, dt, samples)
-    default = _default_with_forcing(modal, forcing, events)
-    if t_end is None:
-        if samples is not None:
-            return _checked(_over(default.t_end, samples), "the default {t_end} over {samples}")
-        t_end = default.t_end
-    if samples is not None:
+    if t_end is not None and samples is not None:
         return _checked(_over(t_end, samples), "{t_end} over {samples}")
-    step = default.dt if dt is None else dt
+    if t_end is not None and dt is not None:
+        return _stepped(t_end, dt, None)
+    default = _default_with_forcing(modal, forcing, events)
+    if samples is not None:
+        return _checked(_over(default.t_end, samples), "the default {t_end} over {samples}")
+    return _stepped(default.t_end if t_end is None else t_end, default.dt if dt is None else dt,
+                    default.why if dt is None else None)
+
+
+def _stepped(t_end: float, step: float, why: str | None) -> TimeGrid:
+    """Steps of ``step`` up to ``t_end``; ``why``: what set a default step (None: ``dt`` given)."""
     if step > t_end:
         raise _grid_error("dt", f"{{dt}} = {step:g} s is longer than {{t_end}} = {t_end:g} s")
-    count = t_end / step * (1 + 1e-12)
-    if not count < MAX_SAMPLES and dt is None:
-        raise _grid_error("t_end", f"the default time grid (20 periods of the slowest mode, 20 samples per "
-                          f"period of the fastest) needs {count:.3g} samples: give {{t_end}} with {{dt}}, "
-                          "or {samples}", depends_on_input=True)
+    count = t_end / step * (1 + 1e-12) if step > 0 else math.inf
+    many = f"{count:.3g}" if math.isfinite(count) else "more than 1e308"
+    if not count < MAX_SAMPLES and why is not None:
+        raise _grid_error("t_end", f"the default time grid ({why}) needs {many} samples: give {{t_end}} "
+                          "with {dt}, or {samples}", depends_on_input=True)
     if not count < MAX_SAMPLES:
-        raise _grid_error("dt", f"{{t_end}} = {t_end:g} s at {{dt}} = {step:g} s makes {count:.3g} samples; "
+        raise _grid_error("dt", f"{{t_end}} = {t_end:g} s at {{dt}} = {step:g} s makes {many} samples; "
                           f"at most {MAX_SAMPLES:.0e}")
     return _checked(TimeGrid(step, math.floor(count) + 1), "dt")
 
@@ -180,19 +210,43 @@ def _check_options(t_end: float | None, dt: float | None, samples: int | None) -
         raise _grid_error("samples", f"must be between 2 and {MAX_SAMPLES:.0e}, got {samples}")
 
 
+@dataclass(frozen=True)
+class _Default:
+    """The default grid's t_end and dt (s), and what sets them (for messages); t_end is rounded
+    up to whole steps of each finer dt in turn, where that many steps can be counted."""
+
+    t_end: float
+    dt: float
+    why: str
+
+    def refined(self, dt: float, span: float, why: str) -> _Default:
+        """A finer dt over ``span`` (s), t_end rounded up to whole steps of it where it can be (the
+        decimal t_end of so many steps of the decimal dt, as :class:`TimeGrid` makes it)."""
+        count = span / dt if dt > 0 else math.inf
+        t_end = TimeGrid(dt, math.ceil(count - 1e-9) + 1).t_end if math.isfinite(count) else span
+        return _Default(t_end, dt, why)
+
+
 def _default_with_forcing(modal: ModalResult, forcing: tuple[float, ...],
-                          events: tuple[float, float | None] | None = None) -> TimeGrid:
+                          events: tuple | None = None) -> _Default:
     """The default grid, refined to 20 samples per period of the fastest forcing too, and past the
-    loads' last event (sampling their finest time scale)."""
-    default = default_time_grid(modal)
+    loads' last event (sampling their finest time scale); each finer dt a short decimal."""
+    span, dt = _modal_default(modal)
+    dt = short_step(dt).dt
+    default = _Default(span, dt, MODAL_DEFAULT).refined(dt, span, MODAL_DEFAULT)
     if events is not None:
-        last, scale = events
-        step = default if scale is None or scale >= default.dt else short_step(scale)
-        default = _covering(step, max(last, 0.0) + default.t_end)
+        last, scale = events[0], events[1]
+        why = default.why
+        if scale is not None and scale < default.dt:
+            where = f": {events[2]}" if len(events) > 2 and events[2] else ""
+            why = f"{MODAL_DEFAULT}, and the loads' finest time scale, {scale:.3g} s{where}"
+        dt = default.dt if scale is None or scale >= default.dt else short_step(scale).dt
+        default = default.refined(dt, max(last, 0.0) + default.t_end, why)
     if forcing:
         finest = 2 * math.pi / max(forcing) / DEFAULT_SAMPLES_PER_PERIOD
         if finest < default.dt:
-            default = _covering(short_step(finest), default.t_end)
+            why = f"{default.why}, and 20 samples per period of the fastest forcing, {max(forcing):.4g} rad/s"
+            default = default.refined(short_step(finest).dt, default.t_end, why)
     return default
 
 

@@ -111,13 +111,23 @@ class ModalResult:
         each column sums to 1, a decoupled mode has 1 in one coordinate (an entry may be negative
         where M couples coordinates, as a product of inertia does)."""
         phi = self.mode_shapes
-        m_phi = self.system.mass_times(phi)
+        system = self.system
+        diagonal = system.mass_diagonal if system.mass_diagonal is not None else np.diag(system.mass_matrix)
+        e_phi = np.frexp(np.abs(phi).max(axis=0, initial=0.0))[1]  # each mode's
+        e_m = math.frexp(float(np.abs(diagonal).max(initial=0.0)))[1]
+        if abs(e_m) > 250 or (np.abs(e_phi) > 250).any():  # φᵢ(Mφ)ᵢ near the edge of double range (M
+            phi = np.ldexp(phi, -e_phi)  # of 1e308 kg): the ratio is free of the scales of each mode and
+            m_phi = system.mass_times(np.ldexp(phi, -e_m))  # of M, each brought to about 1 exactly
+        else:
+            m_phi = system.mass_times(phi)
         return phi * m_phi / np.einsum("ij,ij->j", phi, m_phi)
 
 
 #: Largest system solved densely by default; larger ones get the lowest DEFAULT_COUNT modes.
 DENSE_MAX = 3000
 DEFAULT_COUNT = 20
+#: Most values (doubles) a modal solution may hold: 2·count·n Lanczos vectors, or n² dense (0.8 GB).
+MAX_MODE_VALUES = 100_000_000
 #: Estimated relative error of ω² above which a mode is flagged.
 ACCURACY_TOL = 1e-6
 
@@ -138,7 +148,7 @@ def _eigen_dense(system: System) -> tuple[np.ndarray, np.ndarray]:
     L = np.linalg.cholesky(system.mass_matrix)
     Linv = np.linalg.inv(L)
     C = Linv @ K @ Linv.T
-    lam, v = np.linalg.eigh((C + C.T) / 2)
+    lam, v = np.linalg.eigh(C / 2 + C.T / 2)
     return lam, Linv.T @ v
 
 
@@ -393,7 +403,16 @@ def _plan(system: System, count: int | None, notes: list[str]) -> tuple[int | No
     if count is None and n > DENSE_MAX:
         count = DEFAULT_COUNT
         notes.append(f"{n} DOF: only the lowest {count} modes were computed (ask for more with count)")
-    return count, count is not None and n > 200 and count < n // 2
+    sparse = count is not None and n > 200 and count < n // 2
+    held = 2 * count * n if sparse else n * n  # Lanczos vectors, or the dense matrices
+    if held > MAX_MODE_VALUES:  # before the solver allocates them
+        from ..errors import ParameterError
+
+        what = (f"{count:,} modes of {n:,} DOFs hold {held:.3g} values (Lanczos vectors)" if sparse else
+                f"{count or n:,} of {n:,} modes are found densely, from {n:,}² = {held:.3g} values")
+        raise ParameterError("count", f"{what}; at most {MAX_MODE_VALUES:.0e}: ask for fewer modes",
+                             depends_on_input=True)
+    return count, sparse
 
 
 def _with_rigid_shapes(system: System, lam: np.ndarray, phi: np.ndarray, r: int) -> tuple[np.ndarray,
@@ -460,8 +479,12 @@ def _polynomial(system: System, lam: np.ndarray) -> tuple[Fraction | float, ...]
     if system.exact_mass_ratio is not None and system.exact_stiffness_ratio is not None:
         return exact_characteristic_polynomial(system.exact_mass_ratio, system.exact_stiffness_ratio)
     if system.n <= EXACT_MAX_DOF and len(lam) == system.n:
-        return numeric_characteristic_polynomial(lam / system.omega0**2,
-                                                 system.mass_matrix / system.reference.mass)
+        with np.errstate(all="ignore"):
+            poly = numeric_characteristic_polynomial(lam / system.omega0**2,
+                                                     system.mass_matrix / system.reference.mass)
+        # values spanning beyond double range (a body of 1e308 kg beside one of 5): det(M/m) and the
+        # products of the λᵢ overflow or underflow; None (the frequencies are computed all the same)
+        return poly if all(math.isfinite(c) for c in poly) else None
     return None
 
 

@@ -88,6 +88,7 @@ def step_slacks(osc: Oscillator, drive: Drive, h: np.ndarray, eta0: np.ndarray, 
                                                        + (osc.sigma + osc.omega_d) * np.abs(A))
     chord = osc.omega2 * homogeneous * h * h / 8
     acc, z = abs(osc.acc_weight) * chord, abs(osc.z_weight) * chord
+    top_in = np.maximum(np.abs(ain0), np.abs(ain1))  # max |a_in| over the step (+ the remainder's, below)
     if drive.size:
         nu, gain = drive.nu[None, :], drive.gain[None, :]
         rate, size = np.abs(nu), np.abs(gain)
@@ -102,7 +103,18 @@ def step_slacks(osc: Oscillator, drive: Drive, h: np.ndarray, eta0: np.ndarray, 
         remainder = h * h / 8 * curvature
         acc = acc + 2 * abs(osc.acc_weight) * h * remainder
         z = z + 2 * np.minimum(h / osc.omega_d, h * h / 2) * remainder
-    return acc, z
+        top_in = top_in + remainder
+    return acc, np.minimum(z, _direct_z(osc, h, np.abs(eta0.real) + np.abs(eta0.imag), top_in))
+
+
+def _direct_z(osc: Oscillator, h, state, top_in):
+    """A second bound of |z| above the larger of its end values on a step: z'' = Im(λ²η)/ω_d − a_in
+    and |η| ≤ |η₀| + h·max|a_in| on it, so |z''| ≤ ω²(|η₀| + h·max|a_in|)/ω_d + max|a_in| (``state``
+    bounds |η₀|, ``top_in`` max|a_in|).  Free of the particular solution, whose 1/ω² parts make the
+    chord bound above useless for an oscillator far below the record's frequencies (1e-100 Hz: its
+    bound of 1e93 m never fell below the peak, and the splitting ran out of memory)."""
+    curvature = osc.omega2 * (state + h * top_in) / osc.omega_d + top_in
+    return curvature * h * h / 8 * (1 + 8 * _EPS)
 
 
 class _Best:
@@ -258,4 +270,6 @@ def _common_slacks(osc: Oscillator, drive: Drive, h: float, eta: np.ndarray, w: 
         remainder = h * h / 8 * float(np.sum(np.abs(drive.coupling) * crude))
         acc += 2 * abs(osc.acc_weight) * h * remainder
         z += 2 * min(h / osc.omega_d, h * h / 2) * remainder
-    return acc, z
+    else:
+        remainder = 0.0
+    return acc, min(z, float(_direct_z(osc, h, state, float(np.abs(ain).max()) + remainder)))

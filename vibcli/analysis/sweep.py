@@ -18,6 +18,7 @@ arbitrary, and the last shapes from outside the cluster are kept for the compari
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -112,8 +113,7 @@ def sweep_values(fam: Any, path: Any, given: Any, points: int = 50, log: bool = 
         if given.count("..") != 1 or "..." in given or not start.strip() or not stop.strip():
             raise ParameterError("vary", f"'{_dotted(key)}={given}' is not PATH=START..STOP")
         a, b = fam.value(key, start.strip()), fam.value(key, stop.strip())
-        if type(points) is not int or points < 2:
-            raise ParameterError("points", f"a range needs at least 2 points, got {points}")
+        _check_points(points)
         if log:
             if not (a > 0 and b > 0):
                 raise ParameterError("log", f"spaces values logarithmically: the range of {_dotted(key)} "
@@ -127,6 +127,14 @@ def sweep_values(fam: Any, path: Any, given: Any, points: int = 50, log: bool = 
     if values.size == 0:
         raise ParameterError("values", "no values given")
     return values
+
+
+def _check_points(points: Any) -> None:
+    if type(points) is not int or points < 2:
+        raise ParameterError("points", f"a range needs at least 2 points, got {points}")
+    if points > MAX_BATCH:  # before any value is formed: even one DOF holds P·n² ≥ P entries
+        raise ParameterError("points", f"{points:,} points are more than a sweep holds ({MAX_BATCH:,} matrix "
+                             "entries at one DOF); ask for fewer points")
 
 
 class Evaluator:
@@ -233,8 +241,12 @@ def mass_scaled(M: np.ndarray, K: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     except np.linalg.LinAlgError:
         raise ModelError("the mass matrix is not positive definite at some point of the sweep") from None
     Linv = np.linalg.inv(L)
-    A = Linv @ K @ np.swapaxes(Linv, 1, 2)
-    return 0.5 * (A + np.swapaxes(A, 1, 2)), Linv
+    with np.errstate(over="ignore", invalid="ignore"):
+        A = Linv @ K @ np.swapaxes(Linv, 1, 2)
+        A = 0.5 * A + 0.5 * np.swapaxes(A, 1, 2)
+    if not np.isfinite(A).all():  # a stiffness of 1e308 on a mass of 1: ω² is beyond double range
+        raise _beyond_range()
+    return A, Linv
 
 
 def _clusters(lam: np.ndarray, scale: float) -> np.ndarray:
@@ -338,24 +350,38 @@ def _veering(name: str, v: np.ndarray, omega: np.ndarray, i: int, j: int, k: int
             f"(ω ≈ {lo:.6g} and {hi:.6g} rad/s at the nearest point)")
 
 
-def _accuracy_note(lam: np.ndarray) -> list[str]:
-    """A warning when rounding bounds the accuracy of the lowest (non-rigid) frequencies."""
+def _accuracy_note(lam: np.ndarray, rigid: int = 0) -> list[str]:
+    """A warning when rounding bounds the accuracy of the lowest (non-rigid) frequencies, and when
+    more modes than the system's ``rigid`` rigid-body modes fall below the rounding level."""
     eps = np.finfo(float).eps
     top = np.max(np.abs(lam), axis=1, keepdims=True)
     positive = lam > 1e3 * lam.shape[1] * eps * top
+    notes = []
+    lost = (~positive).sum(axis=1) > rigid
+    if lost.any():  # a stiffness of 1e307 beside one of 1: ω² = 0.5 is below the rounding of 2e307
+        notes.append(f"at {int(lost.sum())} point(s) a mode's ω² is below the rounding level of the largest "
+                     "(stiffness scales differing by more than 1e16): its frequency is printed as 0, not "
+                     "computed")
     with np.errstate(divide="ignore", invalid="ignore"):
         error = np.where(positive, 0.5 * lam.shape[1] * eps * top / lam, 0.0)
     worst = float(np.max(error)) if error.size else 0.0
     if worst > 1e-6:
-        return [f"the lowest frequencies are accurate to about {worst:.1e} (relative) only: the stiffness "
-                "scales differ widely"]
-    return []
+        notes.append(f"the lowest frequencies are accurate to about {worst:.1e} (relative) only: the "
+                     "stiffness scales differ widely")
+    return notes
 
 
 def _undamped(M: np.ndarray, K: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     A, Linv = mass_scaled(M, K)
     lam, psi = np.linalg.eigh(A)
+    if not np.isfinite(lam).all():
+        raise _beyond_range()
     return lam, psi, Linv
+
+
+def _beyond_range() -> ParameterError:
+    return ParameterError("vary", "ω² (a stiffness over a mass) is beyond double range at some values of the "
+                          "range: narrow it")
 
 
 def sweep(system: Any, vary: Sequence[tuple[Any, Any]], *, points: int = 50, log: bool = False,
@@ -409,23 +435,29 @@ def sweep(system: Any, vary: Sequence[tuple[Any, Any]], *, points: int = 50, log
     paths = [fam.path(p) for p, _ in vary]
     if len(set(paths)) < len(paths):
         raise ParameterError("vary", f"'{_dotted(paths[0])}' is varied twice")
-    axes = [sweep_values(fam, p, g, points, log) for p, (_, g) in zip(paths, vary)]
-    shape = tuple(len(a) for a in axes)
-    grid = _grid(axes)
-    evaluator = Evaluator(fam, paths, [a.min() for a in axes], [a.max() for a in axes],
+    ends = [sweep_values(fam, p, g, 2, log) if isinstance(g, str) else sweep_values(fam, p, g)
+            for p, (_, g) in zip(paths, vary)]  # a range's two ends: no value of the grid yet
+    evaluator = Evaluator(fam, paths, [a.min() for a in ends], [a.max() for a in ends],
                           damping=what != "modes")
     model = evaluator.system
     n = model.n
-    if grid.shape[0] * n * n > MAX_BATCH:
-        raise ParameterError("points", f"{grid.shape[0]:,} points of {n} DOFs are more than a sweep holds "
+    if any(isinstance(g, str) for _, g in vary):
+        _check_points(points)
+    shape = tuple(points if isinstance(g, str) else len(a) for (_, g), a in zip(vary, ends))
+    total = math.prod(shape)
+    if total * n * n > MAX_BATCH:
+        raise ParameterError("points", f"{total:,} points of {n} DOFs are more than a sweep holds "
                              f"({MAX_BATCH:,} matrix entries); ask for fewer points", depends_on_input=True)
+    axes = [sweep_values(fam, p, g, points, log) if isinstance(g, str) else a
+            for p, (_, g), a in zip(paths, vary, ends)]
+    grid = _grid(axes)
     M, K, C = evaluator.matrices(grid)
     lam, psi, Linv = _undamped(M, K)
     perm = track(lam, psi, _parents(shape)) if order == "shape" else np.tile(np.arange(n), (len(grid), 1))
     rows = np.arange(len(grid))[:, None]
     lam_t = lam[rows, perm]
     omega = np.sqrt(np.clip(lam_t, 0.0, None))
-    notes = _accuracy_note(lam)
+    notes = _accuracy_note(lam, model.rigid_modes)
     names = tuple(_dotted(p) for p in paths)
     if order == "shape" and len(shape) == 1:
         notes += _veering_notes(names[0], grid[:, 0], omega)

@@ -18,7 +18,7 @@ import numpy as np
 from ..errors import ModelError
 from . import checks
 from .build import _initial_state, _reference
-from .elements import Number
+from .elements import Number, length_scale, unit_vector
 from .matrices import Dense
 from .system import EXACT_MAX_DOF, MATRIX, PLANAR, SPATIAL, Contribution, Geometry, System
 
@@ -82,7 +82,7 @@ def dense_rigid_shapes(given_m: Sequence[Sequence[Number]], given_k: Sequence[Se
         null = _exact_null_space(given_m, given_k, M, K, null)
     if null.shape[1]:  # M-orthogonal
         gram = null.T @ M @ null
-        _, u = np.linalg.eigh((gram + gram.T) / 2)
+        _, u = np.linalg.eigh(gram / 2 + gram.T / 2)
         null = null @ u
     return null
 
@@ -135,6 +135,7 @@ def matrix_system(name: str, dofs: Sequence[str], mass_matrix: Sequence[Sequence
     M = checks.symmetric(mass_matrix, n=n, key="mass_matrix")
     K = checks.symmetric(stiffness_matrix, n=n, key="stiffness_matrix")
     checks.positive_definite(M, key="mass_matrix")
+    checks.scale(M, K, dofs, "stiffness_matrix")
     null = dense_rigid_shapes(mass_matrix, stiffness_matrix, M, K)
     if reference_mass is None or reference_stiffness is None:
         reference_source = "first diagonal entries of mass_matrix and stiffness_matrix"
@@ -232,13 +233,13 @@ def _floats(assembly, exact: Exact, matrix: str) -> np.ndarray:
 def _contributions(assembly, n: int) -> tuple[Contribution, ...]:
     out = []
     for matrix, element, indices, g, _, _, line in assembly.terms:
-        length = float(line.length_squared) ** 0.5
+        scale, length = length_scale(line.direction)  # |d| = scale·length, in range for any d
         full = np.zeros(n)
         for i, v in zip(indices, g):
-            full[i] += float(v) / length
+            full[i] += float(_exact(v) / scale) / length
         points = (None, None) if line.rotation else \
             tuple(tuple(float(c) for c in p) for p in (line.start, line.end))
-        unit = tuple(float(c) / length for c in line.direction)
+        unit = unit_vector(line.direction)
         out.append(Contribution(element.name, element.section, line.label, matrix, float(line.value), full,
                                 tuple(element.bodies), points, unit))
     return tuple(out)
@@ -295,10 +296,7 @@ def body_system(name: str, assembly, elements: Sequence, *, reference_mass: Numb
     square, ground, exact = _matrices(assembly, n)
     M, K, C = (_floats(assembly, square[m], m) for m in ("mass", "stiffness", "damping"))
     checks.positive_definite(M, key="bodies")
-    for i, dof in enumerate(dofs):  # before any eigen-solve: an ω² beyond double range is the input's
-        k = float(np.abs(K[i]).sum())
-        if k > 0:
-            checks.scale(k, float(M[i, i]), f"bodies.{dof.rpartition('.')[0]}", f"Σ|K[{dof}]| / M[{dof}]")
+    checks.scale(M, K, dofs, "bodies")  # before any eigen-solve: an ω² beyond double range is the input's
     null = dense_rigid_shapes(square["mass"], square["stiffness"], M, K, key="springs")
     if reference_mass is None or reference_stiffness is None:
         body = next(iter(assembly.bodies.values()))[0]

@@ -111,18 +111,16 @@ def _panels(system, q: np.ndarray, titles: list[str], scale: float,
         if layout == "bodies":
             largest = max((float(np.abs(np.einsum("fn,pcn->fpc", q[p], m)).max(initial=0)) for m in points),
                           default=0.0)
-            factor = scale * size / largest if largest > 0 else 0.0
-            drawn[p] = factor * q[p]
+            drawn[p] = _scaled(q[p], scale * size, largest)
             panels += [bodies_panel(system, drawn[p], titles[p] + suffix, view, size, bodies, links,
                                     reach=scale * size) for view, suffix in views]
         else:
             largest = max(float(np.abs(q[p]).max(initial=0.0)),
                           0.0 if ground is None else float(np.abs(ground).max(initial=0.0)))
             unit = math.pi if layout == "discs" else 1.0
-            factor = scale * unit / largest if largest > 0 else 0.0
-            drawn[p] = factor * q[p]
+            drawn[p] = _scaled(q[p], scale * unit, largest)
             panels.append(line_panel(system, drawn[p], titles[p], layout == "discs",
-                                      None if ground is None else factor * ground))
+                                      None if ground is None else _scaled(ground, scale * unit, largest)))
     count = len(views) if layout == "bodies" else 1
     for v in range(count):  # one extent per view
         view = panels[v::count]
@@ -130,6 +128,12 @@ def _panels(system, q: np.ndarray, titles: list[str], scale: float,
         hi = np.max([panel.hi for panel in view], axis=0)
         panels[v::count] = [replace(panel, lo=lo, hi=hi) for panel in view]
     return tuple(panels), drawn
+
+
+def _scaled(v: np.ndarray, size: float, largest: float) -> np.ndarray:
+    """v drawn so that ``largest`` is ``size``: v/largest first, so that a motion of 1e-310 (whose
+    reciprocal is beyond double range) is drawn as well as one of 1."""
+    return size * (v / largest) if largest > 0 else 0.0 * v
 
 
 def _mode_title(result, j: int) -> str:
@@ -250,8 +254,7 @@ def response_frames(system, *, frames: int | None = None, fps: float = DEFAULT_F
     x = solution.evaluate(t, derivatives=0, relative=support is not None and not moving).displacement
     ground = support.motion(t)[0] if moving else None
     if not (np.isfinite(x).all() and (ground is None or np.isfinite(ground).all())):
-        raise ModelError("the response overflows double precision: reduce the initial conditions "
-                         "(or the loads)")
+        raise ModelError(solution.overflow_message(t))
     if not np.abs(x).max(initial=0.0) and (ground is None or not np.abs(ground).max(initial=0.0)):
         raise ModelError("nothing moves: the system starts at rest and no load acts (give initial "
                          "conditions in the file's initial block)")
