@@ -13,7 +13,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import vibcli
-from vibcli import Spring, network_system
+from vibcli import Reference, Spring, network_system
 from vibcli.analysis.charpoly import exact_characteristic_polynomial
 from vibcli.analysis.derive import OMEGA, derive
 from vibcli.errors import VibError
@@ -122,7 +122,7 @@ def test_random_exact_chains_round_trip(pairs):
     springs = [Spring(f"k{i + 1}", (a, b), Fraction(k)) for i, ((_, k), a, b) in
                enumerate(zip(pairs, bodies, bodies[1:]))]
     s = network_system("c", {nm: Fraction(m) for nm, (m, _) in zip(names, pairs)}, springs,
-                       reference_mass=1, reference_stiffness=1)
+                       reference=Reference(1, 1))
     d = derive(s)
     np.testing.assert_allclose(_numbers(d, d.stiffness_matrix), s.stiffness_matrix, rtol=1e-15)
     lam = np.sort(np.roots([float(c) for c in d.normalized]).real)

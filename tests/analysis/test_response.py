@@ -25,6 +25,7 @@ from vibcli.analysis.free import free_vibration
 from vibcli.analysis.grid import default_time_grid, time_grid
 from vibcli.analysis.modal import modal_analysis
 from vibcli.model.build import with_loads_and_damping
+from vibcli.model.system import Initial
 
 W1, W2 = (math.sqrt(5) - 1) / 2, (math.sqrt(5) + 1) / 2
 
@@ -154,8 +155,7 @@ ABC_SPRINGS = [Spring("s1", ("ground", "a"), 1.0), Spring("s2", ("a", "b"), 1.0)
 def test_initial_state_precedence():
     # a file's initial block sets the DOFs it names, the others start at 0; x0/v0 {name: value}
     # override entries of that default
-    given = network_system("abc", ABC_MASSES, ABC_SPRINGS, initial_displacement={"b": 0.5},
-                           initial_velocity={"c": 2.0})
+    given = network_system("abc", ABC_MASSES, ABC_SPRINGS, initial=Initial({"b": 0.5}, {"c": 2.0}, True))
     x0, v0 = initial_state(given, {"a": 0.0}, {"c": -1.0})
     np.testing.assert_array_equal(x0, [0.0, 0.5, 0.0])
     np.testing.assert_array_equal(v0, [0.0, 0.0, -1.0])

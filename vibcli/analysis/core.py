@@ -134,14 +134,14 @@ def undamped_modes(core: Core) -> tuple[np.ndarray, np.ndarray, int, np.ndarray]
     if r is None:
         r = small
         if small:
-            from .exact import EXACT_RANK_MAX, exact_nullity
+            from ..model.exact import EXACT_RANK_MAX, exact_nullity
 
             if core.n <= EXACT_RANK_MAX:
                 r = min(small, exact_nullity(core.K))
     w2 = w2.copy()
     refined = np.zeros(core.n, dtype=bool)
     if small > r and core.n <= _EXACT_REFINE_MAX:
-        from .exact import rayleigh_ritz_exact
+        from ..model.exact import rayleigh_ritz_exact
 
         try:
             with np.errstate(all="raise"):

@@ -289,7 +289,7 @@ def _refine_exactly(system: System, lam: np.ndarray, shapes: np.ndarray, ref: np
     exact input ratios K/k and M/m where the file's values were exact, else on the doubles) gives
     ω² to the accuracy of the shapes; the residual, also formed exactly, bounds the error.
     """
-    from .exact import exact_residuals, rayleigh_ritz_exact
+    from ..model.exact import exact_residuals, rayleigh_ritz_exact
 
     exact = system.exact_stiffness_ratio is not None and system.exact_mass_ratio is not None
     K = system.exact_stiffness_ratio if exact else system.stiffness_matrix

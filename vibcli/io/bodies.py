@@ -20,9 +20,9 @@ from typing import Any
 
 from ..model.build import assemble
 from ..model.elements import COORDINATES, Line, PointDamper, PointSpring, RigidBody
-from ..model.system import EXACT_MAX_DOF, MATRIX, System
+from ..model.system import EXACT_MAX_DOF, System
 from ..text import shown
-from .schema import _between, _check_scale, _entries, _harmonic, _initial, _reference, _references
+from . import sections
 from .values import SchemaError, Values, check_keys, name, not_a_mapping, type_name
 
 __all__ = ["BODY_KEYS", "SPRING_KEYS", "DAMPER_KEYS", "POINT_FORCE_KEYS", "bodies_form", "point_force"]
@@ -251,10 +251,10 @@ def _point_elements(doc: Doc, section: str, values: Values, planar: bool) -> lis
     kind, keys, field = (PointSpring, SPRING_KEYS, "k") if section == "springs" else \
         (PointDamper, DAMPER_KEYS, "c")
     out = []
-    for ename, spec, path in _entries(doc, section, keys, ("between",),
+    for ename, spec, path in sections.entries(doc, section, keys, ("between",),
                                       f"{{between: [body, body], {field}: value, at: [x, y], direction: y}}"):
         label = f"{kind.what} '{ename}'"
-        bodies = _between(spec, path)
+        bodies = sections.between(spec, path)
         if field not in spec and f"{field}r" not in spec:
             raise SchemaError(path, f"{label} needs '{field}' (or '{field}r' on a rotation)")
         lines = _translation_lines(spec, path, values, field, label) if field in spec else []
@@ -282,14 +282,12 @@ def bodies_form(doc: Doc, title: str) -> System:
                           "springs); a model of bodies takes it in the frequency response (frf with base "
                           "along an axis)")
     planar = _planar(doc)
-    ref, has_ref = _reference(doc, "m")
+    ref, has_ref = sections.reference(doc, "m")
     values = Values(isinstance(doc["bodies"], dict) and len(doc["bodies"]) <= EXACT_MAX_DOF, ref)
     elements = [*_bodies(doc, values, planar), *_point_elements(doc, "springs", values, planar),
                 *_point_elements(doc, "dampers", values, planar)]
-    system = assemble(title, elements, **_references(ref, has_ref, values, "m"), **_initial(doc))
-    _check_scale(system.reference.stiffness, system.reference.mass,
-                 ("reference",) if has_ref else ("bodies",), MATRIX, "ω₀² = k/m")
-    return system
+    return assemble(title, elements, reference=sections.references(ref, has_ref, values, "m"),
+                    initial=sections.initial(doc))
 
 
 def point_force(fname: str, spec: Doc, path: Path, signal: Any = None) -> Any:
@@ -310,4 +308,4 @@ def point_force(fname: str, spec: Doc, path: Path, signal: Any = None) -> Any:
     point = None if at is None else tuple(float(c) for c in at) + ((0.0,) if len(at) == 2 else ())
     if signal is not None:
         return PointSignalForce(fname, spec["on"], signal, at=point, direction=unit)
-    return PointForce(fname, spec["on"], *_harmonic(spec, path), at=point, direction=unit)
+    return PointForce(fname, spec["on"], *sections.harmonic(spec, path), at=point, direction=unit)

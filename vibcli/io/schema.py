@@ -11,23 +11,20 @@ here plus its class in :mod:`vibcli.model`.
 
 from __future__ import annotations
 
-import math
-import sys
 from collections.abc import Callable
 from fractions import Fraction
 from typing import Any
-
-import numpy as np
 
 from ..model import damping as damping_kinds
 from ..model import loads as load_kinds
 from ..model.build import chain_system, network_system, with_loads_and_damping
 from ..model.dense import matrix_system
 from ..model.elements import Damper, Shaft, Spring
-from ..model.system import EXACT_MAX_DOF, GROUND, MATRIX, TORSIONAL, TRANSLATIONAL, System, Units
+from ..model.system import EXACT_MAX_DOF, GROUND, TORSIONAL, TRANSLATIONAL, System, Units
 from ..text import shown
+from . import sections
+from .bodies import bodies_form, point_force
 from .signal_schema import HARMONIC_KEYS, SIGNALS
-from .signal_schema import omega as omega_of
 from .signal_schema import signal as signal_of
 from .values import (
     NOTES,
@@ -40,7 +37,6 @@ from .values import (
     name,
     not_a_mapping,
     number,
-    quantity,
     type_name,
 )
 
@@ -55,95 +51,6 @@ DAMPING_KEYS = ("ratio", "ratios", "alpha", "beta")
 FORCE_KEYS = ("on", "amplitude", "frequency_hz", "omega_rad_s", "phase_deg", "at", "direction", "angle_deg",
               "frequency")
 BASE_KEYS = ("amplitude", "frequency_hz", "omega_rad_s", "phase_deg", "frequency")
-INITIAL_KEYS = ("displacement", "velocity")
-
-
-# -- shared pieces ------------------------------------------------------------------------------
-
-def _reference(doc: Doc, mass_symbol: str) -> tuple[dict[str, Fraction], bool]:
-    ref = {mass_symbol: Fraction(1), "k": Fraction(1)}
-    if "reference" not in doc:
-        return ref, False
-    block = check_keys(doc["reference"], ("reference",), (mass_symbol, "k"), "reference")
-    for key, value in block.items():
-        v, _ = quantity(value, ("reference", key), None)
-        if v <= 0:
-            raise SchemaError(("reference", key), f"must be positive, got {value}")
-        ref[key] = v
-    return ref, True
-
-
-def _initial(doc: Doc) -> dict[str, Any]:
-    """The ``initial`` block as keyword arguments of the builders."""
-    if "initial" not in doc:
-        return {"initial_given": False}
-    block = check_keys(doc["initial"], ("initial",), INITIAL_KEYS, "initial")
-    out: dict[str, Any] = {"initial_given": True}
-    for key in INITIAL_KEYS:
-        values = block.get(key)
-        if values is None:
-            continue
-        if not isinstance(values, dict):
-            raise SchemaError(("initial", key), f"must map DOF names to numbers, got {not_a_mapping(values)}")
-        out[f"initial_{key}"] = {str(n): float(quantity(v, ("initial", key, n), None)[0])
-                                 for n, v in values.items()}
-    return out
-
-
-def _references(ref: dict[str, Fraction], has_ref: bool, values: Values, symbol: str) -> dict[str, Any]:
-    """The reference keyword arguments of the builders (``assumed``: symbols with no values)."""
-    use = has_ref or values.symbolic
-    return {"reference_mass": ref[symbol] if use else None, "reference_stiffness": ref["k"] if use else None,
-            "reference_source": "reference" if has_ref else "default reference",
-            "reference_assumed": values.symbolic and not has_ref}
-
-
-def _check_scale(k: float, m: float, path: tuple[Any, ...], units: Units, what: str) -> None:
-    """Refuse a stiffness-to-mass ratio (an ω²) outside the range of double precision.
-
-    Such a ratio makes ω₀ or a natural frequency ∞ or 0: m = 1e-310 kg (a subnormal) on k = 1 N/m,
-    or k = 1e300 N/m on m = 1e-300 kg.
-    """
-    ratio = k / m
-    if not sys.float_info.min <= ratio < math.inf:
-        ku, mu = ("", "") if units is MATRIX else (f" {units.stiffness}", f" {units.mass}")
-        raise SchemaError(path, f"{what} = ({k:g}{ku})/({m:g}{mu}) "
-                          f"{'overflows' if ratio > 1 else 'underflows'} double precision; rescale the units")
-
-
-def _between(spec: Doc, path: tuple[Any, ...]) -> tuple[str, str]:
-    between = spec["between"]
-    if type(between) is list and len(between) == 2 and type(between[0]) is str and type(between[1]) is str:
-        return between[0], between[1]
-    if not isinstance(between, list):
-        raise SchemaError((*path, "between"), f"must be a list of two body names, got {type_name(between)}")
-    if len(between) != 2:
-        listed = ", ".join(shown(b, 20) for b in between[:4]) + (", ..." if len(between) > 4 else "")
-        raise SchemaError((*path, "between"), f"must name two bodies, got {len(between)}"
-                          + (f": [{listed}]" if between else ""))
-    for i, b in enumerate(between):
-        if not isinstance(b, str):
-            raise SchemaError((*path, "between", i),
-                              f"must be a body name (a mass or ground), got {type_name(b)}")
-    return between[0], between[1]  # pragma: no cover
-
-
-def _entries(doc: Doc, section: str, allowed: tuple[str, ...], required: tuple[str, ...], shape: str):
-    """(name, spec, path) of each entry of a ``section: {name: {...}}`` block, keys checked."""
-    raw = doc.get(section)
-    if raw is None:
-        return
-    if not isinstance(raw, dict):
-        raise SchemaError((section,), f"must map names to {shape}, got {not_a_mapping(raw)}")
-    what = section.rstrip("s")
-    for key, spec in raw.items():
-        path = (section, key)
-        entry = name(key, path, what)
-        spec = check_keys(spec, path, allowed, f"{what} '{entry}'")
-        for needed in required:
-            if needed not in spec:
-                raise SchemaError(path, f"{what} '{entry}' needs '{needed}'")
-        yield entry, spec, path
 
 
 # -- the forms ------------------------------------------------------------------------------------
@@ -156,25 +63,16 @@ def _network(doc: Doc, title: str) -> System:
     for wrong in ("springs", "shafts", "dofs", "mass_matrix", "stiffness_matrix", "masses"):
         if wrong in doc and wrong not in (msec, ssec):
             raise SchemaError((wrong,), f"'{wrong}' cannot be combined with '{msec}'")
-    ref, has_ref = _reference(doc, units.mass_symbol)
+    ref, has_ref = sections.reference(doc, units.mass_symbol)
     values = Values(isinstance(doc[msec], dict) and len(doc[msec]) <= EXACT_MAX_DOF, ref)
     masses = _masses(doc, msec, values, units, "inertia" if torsional else "mass")
     springs = _springs(doc, ssec, values, Shaft if torsional else Spring)
-    dampers = [Damper(dname, _between(spec, path), number(spec["c"], (*path, "c")))
-               for dname, spec, path in _entries(doc, "dampers", DAMPER_KEYS, ("between", "c"),
+    dampers = [Damper(dname, sections.between(spec, path), number(spec["c"], (*path, "c")))
+               for dname, spec, path in sections.entries(doc, "dampers", DAMPER_KEYS, ("between", "c"),
                                                  "{between: [body, body], c: value}")]
-    system = network_system(title, masses, [*springs, *dampers], units=units,
-                            **_references(ref, has_ref, values, units.mass_symbol), **_initial(doc))
-    with np.errstate(divide="ignore", over="ignore"):
-        ratio = system.stiffness_diagonal / system.mass_diagonal
-    outside = ~((ratio >= sys.float_info.min) & (ratio < math.inf))
-    for i in np.flatnonzero(outside)[:1]:  # name the first offender
-        dof = system.dofs[i]
-        _check_scale(float(system.stiffness_diagonal[i]), float(masses[dof]), (msec, dof), units,
-                     "k/m (its springs over its mass)")
-    _check_scale(system.reference.stiffness, system.reference.mass,
-                 ("reference",) if has_ref else (msec, system.dofs[0]), units, "ω₀² = k/m")
-    return system
+    return network_system(title, masses, [*springs, *dampers], units=units,
+                          reference=sections.references(ref, has_ref, values, units.mass_symbol),
+                          initial=sections.initial(doc))
 
 
 def _masses(doc: Doc, msec: str, values: Values, units: Units, what: str) -> dict[str, float | Fraction]:
@@ -210,7 +108,7 @@ def _springs(doc: Doc, ssec: str, values: Values, kind: type) -> list:
             for required in SPRING_KEYS:
                 if required not in spec:
                     raise SchemaError(path, f"spring '{sname}' needs '{required}'")
-        bodies = _between(spec, path)
+        bodies = sections.between(spec, path)
         k = values.get(spec["k"], (*path, "k"), "k")
         if k <= 0:
             raise SchemaError((*path, "k"), f"stiffness must be positive, got {shown(spec['k'])}")
@@ -237,7 +135,7 @@ def _chain(doc: Doc, title: str) -> System:
     n = block["n"]
     if type(n) is not int or n < 1:
         raise SchemaError(("chain", "n"), f"must be a whole number ≥ 1, got {shown(n)}")
-    ref, has_ref = _reference(doc, sym)
+    ref, has_ref = sections.reference(doc, sym)
     values = Values(n <= EXACT_MAX_DOF, ref)
     mass = values.get(block[sym], ("chain", sym), sym)
     stiffness = values.get(block["k"], ("chain", "k"), "k")
@@ -246,7 +144,8 @@ def _chain(doc: Doc, title: str) -> System:
         raise SchemaError(("chain", "prefix"), f"must start with a letter, got {shown(prefix)}")
     name(prefix + "1", ("chain", "prefix"), "prefix")
     return chain_system(title, n, mass, stiffness, ends=block.get("ends", "fixed-free"), prefix=prefix,
-                        units=units, **_references(ref, has_ref, values, sym), **_initial(doc))
+                        units=units, reference=sections.references(ref, has_ref, values, sym),
+                        initial=sections.initial(doc))
 
 
 def _matrix(doc: Doc, title: str) -> System:
@@ -266,7 +165,7 @@ def _matrix(doc: Doc, title: str) -> System:
     if not isinstance(dofs, list) or not dofs:
         raise SchemaError(("dofs",), f"must be a list of DOF names, got {type_name(dofs)}")
     names = [name(d, ("dofs", i), "DOF") for i, d in enumerate(dofs)]
-    ref, has_ref = _reference(doc, "m")
+    ref, has_ref = sections.reference(doc, "m")
     values = Values(len(names) <= EXACT_MAX_DOF, ref)
     mats = []
     for key, symbol in (("mass_matrix", "m"), ("stiffness_matrix", "k")):
@@ -275,15 +174,9 @@ def _matrix(doc: Doc, title: str) -> System:
             raise SchemaError((key,), f"must be a list of rows (a list of lists), got {type_name(rows)}")
         mats.append([[values.get(v, (key, i, j), symbol) for j, v in enumerate(r)] for i,
                      r in enumerate(rows)])
-    system = matrix_system(title, names, mats[0], mats[1], **_references(ref, has_ref, values, "m"),
-                           **_initial(doc))
-    for i, (m_row, k_row) in enumerate(zip(mats[0], mats[1])):
-        k = sum(abs(float(v)) for v in k_row)
-        if k > 0:  # a row of zeros is a rigid-body DOF
-            _check_scale(k, float(m_row[i]), ("stiffness_matrix", i), MATRIX, f"Σ|K[{i}][j]| / M[{i}][{i}]")
-    _check_scale(system.reference.stiffness, system.reference.mass,
-                 ("reference",) if has_ref else ("mass_matrix",), MATRIX, "ω₀² = k/m")
-    return system
+    return matrix_system(title, names, mats[0], mats[1],
+                         reference=sections.references(ref, has_ref, values, "m"),
+                         initial=sections.initial(doc))
 
 
 # -- damping and loads ------------------------------------------------------------------------------
@@ -316,15 +209,6 @@ def _damping_matrix(doc: Doc) -> Any:
                                         for i, r in enumerate(rows)])
 
 
-def _harmonic(spec: Doc, path: tuple[Any, ...]) -> tuple[float, float, float]:
-    """(amplitude, Ω rad/s, phase rad) of a forcing or base-motion entry."""
-    if "amplitude" not in spec:
-        raise SchemaError(path, "needs 'amplitude'")
-    omega = omega_of(spec, path)
-    phase = math.radians(number(spec["phase_deg"], (*path, "phase_deg"))) if "phase_deg" in spec else 0.0
-    return number(spec["amplitude"], (*path, "amplitude")), omega, phase
-
-
 #: The time-domain entries' keys (one kind per entry, :mod:`vibcli.io.signal_schema`), and where a
 #: base motion goes.
 SIGNAL_KEYS = tuple(SIGNALS)
@@ -335,11 +219,9 @@ SUPPORT_KEYS = (*BASE_KEYS, "displacement", "acceleration")
 
 def _forces(doc: Doc, directory: str | None) -> list:
     out = []
-    for fname, spec, path in _entries(doc, "forces", LOAD_KEYS, ("on",),
+    for fname, spec, path in sections.entries(doc, "forces", LOAD_KEYS, ("on",),
                                       "{on: body, amplitude: F, frequency_hz: f} or {on: body, step: F}"):
         if any(k in spec for k in ("at", "direction", "angle_deg")):  # at a point of a rigid body
-            from .bodies import point_force
-
             out.append(point_force(fname, spec, path, signal_of(spec, path, directory)))
             continue
         if not isinstance(spec["on"], str):
@@ -349,7 +231,7 @@ def _forces(doc: Doc, directory: str | None) -> list:
             and SYSTEM_KIND.get() == "bodies" else None
         try:
             signal = signal_of(spec, path, directory)
-            harmonic = _harmonic(spec, path) if signal is None else None
+            harmonic = sections.harmonic(spec, path) if signal is None else None
         finally:
             if token is not None:
                 SYSTEM_KIND.reset(token)
@@ -366,7 +248,7 @@ def _base(doc: Doc, directory: str | None) -> list:
     spec = check_keys(doc["base"], ("base",), SUPPORT_KEYS, "base")
     motions = [k for k in ("displacement", "acceleration") if k in spec]
     if not motions:
-        return [load_kinds.BaseMotion(*_harmonic(spec, ("base",)))]
+        return [load_kinds.BaseMotion(*sections.harmonic(spec, ("base",)))]
     if len(motions) > 1 or any(k in spec for k in HARMONIC_KEYS):
         raise SchemaError(("base",), "give one support motion: {displacement: {...}}, {acceleration: {...}} "
                           "or a harmonic {amplitude, frequency_hz}")
@@ -378,7 +260,7 @@ def _base(doc: Doc, directory: str | None) -> list:
         if kind == "acceleration":
             raise SchemaError(path, "a harmonic support motion is given as a displacement "
                               "(base: {amplitude, frequency_hz})")
-        return [load_kinds.BaseMotion(*_harmonic(inner, path))]
+        return [load_kinds.BaseMotion(*sections.harmonic(inner, path))]
     make = load_kinds.BaseDisplacement if kind == "displacement" else load_kinds.BaseAcceleration
     return [make(signal)]
 
@@ -387,8 +269,6 @@ def _base(doc: Doc, directory: str | None) -> list:
 
 def _bodies(doc: Doc, title: str) -> System:
     """``bodies`` with ``springs`` and ``dampers`` at points (:mod:`vibcli.io.bodies`)."""
-    from .bodies import bodies_form
-
     return bodies_form(doc, title)
 
 

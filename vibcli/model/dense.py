@@ -4,25 +4,25 @@
 from what its elements contributed to the :class:`~vibcli.model.build.Assembler`: M from the
 bodies' mass blocks, K and C as Σ value·g gᵀ over the terms of the springs and dampers at points,
 formed in exact rational arithmetic (a double is an exact binary fraction), so that the number of
-rigid-body modes is the exact nullity of K as given (:mod:`vibcli.analysis.exact`), as for the
+rigid-body modes is the exact nullity of K as given (:mod:`vibcli.model.exact`), as for the
 matrix form.  Geometry models are small: dense is fine.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from fractions import Fraction
 
 import numpy as np
 
 from ..errors import ModelError
 from . import checks
-from .build import _initial_state, _reference
+from .assembly import Assembler, initial_state, resolve_reference
 from .elements import Number
 from .matrices import Dense
-from .system import EXACT_MAX_DOF, MATRIX, PLANAR, SPATIAL, Contribution, Geometry, System
+from .system import EXACT_MAX_DOF, MATRIX, PLANAR, SPATIAL, Contribution, Geometry, Initial, Reference, System
 
-__all__ = ["matrix_system", "body_system", "dense_rigid_shapes"]
+__all__ = ["matrix_system", "body_system", "dense_rigid_shapes", "contributions"]
 
 
 def _exact_null_space(given_m, given_k, M: np.ndarray, K: np.ndarray, candidates: np.ndarray) -> np.ndarray:
@@ -34,7 +34,7 @@ def _exact_null_space(given_m, given_k, M: np.ndarray, K: np.ndarray, candidates
     vectors are the lowest Ritz vectors of the candidates' span with the projections formed
     exactly.  Beyond ``EXACT_RANK_MAX`` DOF every candidate is kept (numerical decision).
     """
-    from ..analysis.exact import EXACT_RANK_MAX, exact_nullity, rayleigh_ritz_exact
+    from .exact import EXACT_RANK_MAX, exact_nullity, rayleigh_ritz_exact
 
     if len(K) > EXACT_RANK_MAX:
         return candidates
@@ -88,12 +88,8 @@ def dense_rigid_shapes(given_m: Sequence[Sequence[Number]], given_k: Sequence[Se
 
 
 def matrix_system(name: str, dofs: Sequence[str], mass_matrix: Sequence[Sequence[Number]],
-                  stiffness_matrix: Sequence[Sequence[Number]], *, reference_mass: Number | None = None,
-                  reference_stiffness: Number | None = None, reference_source: str = "reference",
-                  reference_assumed: bool = False,
-                  initial_displacement: Mapping[str, float] | None = None,
-                  initial_velocity: Mapping[str, float] | None = None, initial_given: bool | None = None,
-                  description: str = "") -> System:
+                  stiffness_matrix: Sequence[Sequence[Number]], *, reference: Reference | None = None,
+                  initial: Initial | None = None, description: str = "") -> System:
     """A system given by its matrices (coupled coordinates, e.g. bounce and pitch).
 
     Parameters
@@ -105,18 +101,11 @@ def matrix_system(name: str, dofs: Sequence[str], mass_matrix: Sequence[Sequence
         Symmetric positive definite.
     stiffness_matrix : (n, n) nested sequence
         Symmetric positive semi-definite.
-    reference_mass, reference_stiffness : number, optional
-        Default: the first diagonal entries of M and of K (the first positive one).
-    reference_source : str
-        How the given reference values were chosen (shown in the output).
-    reference_assumed : bool
-        Whether the input used the symbols m and k without giving their values (1 kg, 1 N/m
-        were assumed: the command line warns).
-    initial_displacement, initial_velocity : mapping of str to float, optional
+    reference : Reference, optional
+        The symbols m and k; a value left None is the first diagonal entry of M (of K, the first
+        positive one).
+    initial : Initial, optional
         Per-DOF initial conditions (m and m/s, or rad and rad/s).
-    initial_given : bool, optional
-        Whether the input had an ``initial`` block (then the DOFs it does not name start at 0);
-        default: whether any initial condition is named.
     description : str
         Free text about the system.
 
@@ -135,28 +124,28 @@ def matrix_system(name: str, dofs: Sequence[str], mass_matrix: Sequence[Sequence
     M = checks.symmetric(mass_matrix, n=n, key="mass_matrix")
     K = checks.symmetric(stiffness_matrix, n=n, key="stiffness_matrix")
     checks.positive_definite(M, key="mass_matrix")
+    for i in range(n):  # before any eigen-solve: an ω² beyond double range is the input's
+        k = float(np.abs(K[i]).sum())
+        if k > 0:  # a row of zeros is a rigid-body DOF
+            checks.scale(k, float(M[i, i]), f"stiffness_matrix.{i}", f"Σ|K[{i}][j]| / M[{i}][{i}]")
     null = dense_rigid_shapes(mass_matrix, stiffness_matrix, M, K)
-    if reference_mass is None or reference_stiffness is None:
-        reference_source = "first diagonal entries of mass_matrix and stiffness_matrix"
-        if reference_mass is None:
-            reference_mass = mass_matrix[0][0]
-        if reference_stiffness is None:
-            positive = [stiffness_matrix[i][i] for i in range(n) if float(stiffness_matrix[i][i]) > 0]
-            reference_stiffness = positive[0] if positive else Fraction(1)
-    reference = _reference(reference_mass, reference_stiffness, reference_source, reference_assumed)
+    positive = [stiffness_matrix[i][i] for i in range(n) if float(stiffness_matrix[i][i]) > 0]
+    m_ref, k_ref, resolved = resolve_reference(reference, mass_matrix[0][0], positive[0] if positive else
+                                               Fraction(1),
+                                               "first diagonal entries of mass_matrix and stiffness_matrix")
+    key = "reference" if reference is not None and reference.mass is not None else "mass_matrix"
+    checks.scale(resolved.stiffness, resolved.mass, key, "ω₀² = k/m")
     exact_m = exact_k = None
     flat = [v for rows in (mass_matrix, stiffness_matrix) for row in rows for v in row]
-    if n <= EXACT_MAX_DOF and all(isinstance(v, Fraction) for v in (*flat, reference_mass,
-                                                                    reference_stiffness)):
-        m_ref, k_ref = Fraction(reference_mass), Fraction(reference_stiffness)
+    if n <= EXACT_MAX_DOF and all(isinstance(v, Fraction) for v in (*flat, m_ref, k_ref)):
+        m_ref, k_ref = Fraction(m_ref), Fraction(k_ref)
         exact_m = tuple(tuple(mass_matrix[i][j] / m_ref for j in range(n)) for i in range(n))
         exact_k = tuple(tuple(stiffness_matrix[i][j] / k_ref for j in range(n)) for i in range(n))
         if any(exact_m[i][j] != exact_m[j][i] or exact_k[i][j] != exact_k[j][i]
                for i in range(n) for j in range(n)):
             exact_m = exact_k = None  # symmetric only to rounding: no exact form
-    return System(name=name, units=MATRIX, dofs=dofs, mass=Dense(M), stiffness=Dense(K), reference=reference,
-                  rigid_body_shapes=null,
-                  initial=_initial_state(initial_displacement, initial_velocity, dofs, initial_given),
+    return System(name=name, units=MATRIX, dofs=dofs, mass=Dense(M), stiffness=Dense(K), reference=resolved,
+                  rigid_body_shapes=null, initial=initial_state(initial, dofs),
                   exact_mass_ratio=exact_m, exact_stiffness_ratio=exact_k, description=description)
 
 
@@ -177,13 +166,14 @@ def _matrices(assembly, n: int) -> tuple[dict[str, Exact], dict[str, Exact], boo
     zero = Fraction(0)
     square = {m: [[zero] * n for _ in range(n)] for m in ("mass", "stiffness", "damping")}
     ground = {m: [[zero] * 6 for _ in range(n)] for m in ("stiffness", "damping")}
-    for start, block in assembly.blocks:
+    for start, block in assembly.mass_blocks:
         for i, row in enumerate(block):
             for j, v in enumerate(row):
                 square["mass"][start + i][start + j] = _exact(v)
-    for matrix, _, indices, g, value, ground_row, _ in assembly.terms:
-        value = _exact(value)
-        gq = [_exact(v) for v in g]
+    for term in assembly.terms:
+        matrix, indices, ground_row = term.matrix, term.indices, term.ground
+        value = _exact(term.value)
+        gq = [_exact(v) for v in term.g]
         target = square[matrix]
         for a, ga in zip(indices, gq):
             if not ga:
@@ -204,7 +194,8 @@ def _exact_inputs(assembly) -> bool:
         inertia = [v for row in body.inertia or () for v in row]
         if not all(_is_exact(v) for v in (body.mass, *inertia, *body.position)):
             return False
-    for *_, line in assembly.terms:
+    for term in assembly.terms:
+        line = term.line
         points = [c for p in (line.start, line.end) if p is not None for c in p]
         if not all(_is_exact(v) for v in (line.value, *line.direction, *points)):
             return False
@@ -219,19 +210,20 @@ def _floats(assembly, exact: Exact, matrix: str) -> np.ndarray:
         pass
     key = {"mass": "bodies", "stiffness": "springs", "damping": "dampers"}[matrix]
     for t in assembly.terms:  # the first term whose own entries overflow
-        if t[0] == matrix:
+        if t.matrix == matrix:
             try:
-                float(_exact(t[4]) * max((abs(_exact(v)) for v in t[3]), default=0) ** 2)
+                float(_exact(t.value) * max((abs(_exact(v)) for v in t.g), default=0) ** 2)
             except OverflowError:
-                key = f"{t[1].section}.{t[1].name}"
+                key = f"{t.element.section}.{t.element.name}"
                 break
     raise ModelError(f"the {matrix} matrix overflows double precision (positions or values too large: "
                      "rescale the units)", key)
 
 
-def _contributions(assembly, n: int) -> tuple[Contribution, ...]:
+def contributions(assembly: Assembler, n: int) -> tuple[Contribution, ...]:
     out = []
-    for matrix, element, indices, g, _, _, line in assembly.terms:
+    for term in assembly.terms:
+        matrix, element, indices, g, line = term.matrix, term.element, term.indices, term.g, term.line
         length = float(line.length_squared) ** 0.5
         full = np.zeros(n)
         for i, v in zip(indices, g):
@@ -248,19 +240,16 @@ def _check_attached(assembly) -> None:
     for e, _, _ in (*assembly.links["stiffness"], *assembly.links["damping"]):
         raise ModelError(f"a {e.what} between bodies needs its geometry: 'at' (a mount), or 'from' and 'to'",
                          f"{e.section}.{e.name}")
-    attached = {b for _, e, *_ in assembly.terms for b in e.bodies}
+    attached = {b for t in assembly.terms for b in t.element.bodies}
     for name in assembly.bodies:
         if name not in attached:
             raise ModelError(f"'{name}' is attached to no spring or damper", f"bodies.{name}")
-    if not any(t[0] == "stiffness" for t in assembly.terms):
+    if not any(t.matrix == "stiffness" for t in assembly.terms):
         raise ModelError("the system has no springs", "springs")
 
 
-def body_system(name: str, assembly, elements: Sequence, *, reference_mass: Number | None = None,
-                reference_stiffness: Number | None = None, reference_source: str = "reference",
-                reference_assumed: bool = False, initial_displacement: Mapping[str, float] | None = None,
-                initial_velocity: Mapping[str, float] | None = None, initial_given: bool | None = None,
-                description: str = "") -> System:
+def body_system(name: str, assembly: Assembler, elements: Sequence, *, reference: Reference | None = None,
+                initial: Initial | None = None, description: str = "") -> System:
     """The system of rigid bodies an :class:`~vibcli.model.build.Assembler` collected.
 
     Parameters
@@ -271,16 +260,11 @@ def body_system(name: str, assembly, elements: Sequence, *, reference_mass: Numb
         After every element contributed: the bodies' mass blocks and the rank-one terms.
     elements : sequence of elements
         The elements (kept in the system).
-    reference_mass, reference_stiffness : number, optional
-        The symbols m and k; default the first body's mass and the first spring's rate.
-    reference_source : str
-        How the given reference values were chosen (shown in the output).
-    reference_assumed : bool
-        Whether the symbols were used without their values.
-    initial_displacement, initial_velocity : mapping of str to float, optional
+    reference : Reference, optional
+        The symbols m and k; a value left None is the first body's mass and the first spring's
+        largest rate.
+    initial : Initial, optional
         Per-DOF initial conditions (m and m/s, rad and rad/s), by DOF name (``car.y``).
-    initial_given : bool, optional
-        Whether the input had an ``initial`` block.
     description : str
         Free text about the system.
 
@@ -300,33 +284,31 @@ def body_system(name: str, assembly, elements: Sequence, *, reference_mass: Numb
         if k > 0:
             checks.scale(k, float(M[i, i]), f"bodies.{dof.rpartition('.')[0]}", f"Σ|K[{dof}]| / M[{dof}]")
     null = dense_rigid_shapes(square["mass"], square["stiffness"], M, K, key="springs")
-    if reference_mass is None or reference_stiffness is None:
-        body = next(iter(assembly.bodies.values()))[0]
-        spring = next(t[1] for t in assembly.terms if t[0] == "stiffness")
-        lines = [line for line in spring.lines if not line.rotation] or list(spring.lines)
-        rate = max((line.value for line in lines), key=float)  # a mount's largest rate, not a tiny one
-        reference_source = f"first body {body.name} and first spring {spring.name}"
-        reference_mass = body.mass if reference_mass is None else reference_mass
-        reference_stiffness = rate if reference_stiffness is None else reference_stiffness
-    reference = _reference(reference_mass, reference_stiffness, reference_source, reference_assumed)
+    body = next(iter(assembly.bodies.values()))[0]
+    spring = next(t.element for t in assembly.terms if t.matrix == "stiffness")
+    lines = [line for line in spring.lines if not line.rotation] or list(spring.lines)
+    rate = max((line.value for line in lines), key=float)  # a mount's largest rate, not a tiny one
+    m_ref, k_ref, resolved = resolve_reference(reference, body.mass, rate,
+                                               f"first body {body.name} and first spring {spring.name}")
+    key = "reference" if reference is not None and reference.mass is not None else "bodies"
+    checks.scale(resolved.stiffness, resolved.mass, key, "ω₀² = k/m")
     exact_m = exact_k = None
-    if n <= EXACT_MAX_DOF and exact and _is_exact(reference_mass) and _is_exact(reference_stiffness):
-        m_ref, k_ref = Fraction(reference_mass), Fraction(reference_stiffness)
+    if n <= EXACT_MAX_DOF and exact and _is_exact(m_ref) and _is_exact(k_ref):
+        m_ref, k_ref = Fraction(m_ref), Fraction(k_ref)
         exact_m = tuple(tuple(v / m_ref for v in row) for row in square["mass"])
         exact_k = tuple(tuple(v / k_ref for v in row) for row in square["stiffness"])
     damping = None
-    if any(t[0] == "damping" for t in assembly.terms):
+    if any(t.matrix == "damping" for t in assembly.terms):
         from .damping import DamperSet
 
         damping = DamperSet(Dense(C))
     bodies = tuple(b for b, _ in assembly.bodies.values())
     planar = all(c in ("x", "y", "rz") for b in bodies for c in b.dofs)
     to_ground = {m: _floats(assembly, ground[m], m) for m in ground}
-    geometry = Geometry(bodies, planar, _contributions(assembly, n), to_ground["stiffness"],
+    geometry = Geometry(bodies, planar, contributions(assembly, n), to_ground["stiffness"],
                         to_ground["damping"])
     return System(name=name, units=PLANAR if planar else SPATIAL, dofs=dofs, mass=Dense(M),
-                  stiffness=Dense(K),
-                  reference=reference, rigid_body_shapes=null, damping=damping,
-                  initial=_initial_state(initial_displacement, initial_velocity, dofs, initial_given),
+                  stiffness=Dense(K), reference=resolved, rigid_body_shapes=null, damping=damping,
+                  initial=initial_state(initial, dofs),
                   exact_mass_ratio=exact_m, exact_stiffness_ratio=exact_k, elements=tuple(elements),
                   description=description, geometry=geometry, warnings=tuple(assembly.warnings))

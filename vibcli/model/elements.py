@@ -21,17 +21,22 @@ pre-load and no geometric stiffness: the springs are linear about the drawn conf
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import numbers
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import TYPE_CHECKING, Any, ClassVar
 
 from ..errors import ModelError
 
-__all__ = ["Number", "Vector", "Element", "Assembly", "Mass", "Disc", "Spring", "Shaft", "Damper",
-           "COORDINATES", "RigidBody", "Line", "PointSpring", "PointDamper", "body_row", "rotation_row",
-           "exact"]
+if TYPE_CHECKING:
+    from .protocols import Assembly
+
+__all__ = ["Number", "Vector", "vector", "ORIGIN", "Parameter", "BaseElement", "Mass", "Disc", "Spring",
+           "Shaft", "Damper", "COORDINATES", "RigidBody", "Line", "PointSpring", "PointDamper", "body_row",
+           "rotation_row", "support_row", "exact"]
 
 Number = float | Fraction
 Vector = tuple[Number, Number, Number]
@@ -41,55 +46,69 @@ COORDINATES = ("x", "y", "z", "rx", "ry", "rz")
 ROTATIONS = COORDINATES[3:]
 
 
-class Assembly:
-    """What elements contribute to: the interface :class:`vibcli.model.build.Assembler` implements.
+@dataclass(frozen=True)
+class Parameter:
+    """A parameter of an element that ``vib derive`` writes as a symbol: the dataclass ``field``
+    holding it, the symbol's ``prefix`` (used when the element's name clashes with another
+    symbol) and the ``reference`` value it is a multiple of (``"mass"``, ``"stiffness"`` or "")."""
 
-    (A plain class rather than a ``typing.Protocol``: the protocol costs a millisecond of every
-    start-up to create.)
+    field: str
+    prefix: str
+    reference: str = ""
+
+
+class BaseElement:
+    """The defaults of the element protocol (:mod:`vibcli.model.protocols`).
+
+    An element is a frozen dataclass with a ``name`` and these class attributes: ``section`` (the
+    input section it comes from), ``what`` (what it is, in messages), ``drawing`` (how it is drawn:
+    a key of the output's drawing registry), ``linear`` (False: an internal force that linear
+    analyses refuse), ``declares_dof`` (it makes DOFs, so it contributes before the others),
+    ``parameters`` (what ``vib derive`` writes as symbols).  It implements ``contribute``.
     """
 
-    def add_dof(self, element: Element, value: Number) -> None:
-        """A new DOF named after ``element`` with its mass (inertia) on the diagonal of M."""
+    section: ClassVar[str] = ""
+    what: ClassVar[str] = "element"
+    drawing: ClassVar[str] = ""
+    linear: ClassVar[bool] = True
+    declares_dof: ClassVar[bool] = False
+    parameters: ClassVar[tuple[Parameter, ...]] = ()
 
-    def add_link(self, matrix: str, element: Element, bodies: tuple[str, str], value: Number) -> None:
-        """``value``·ggᵀ with g = e_a − e_b on ``matrix`` ("stiffness" or "damping")."""
-
-    def add_body(self, element: Element, coordinates: tuple[str, ...],
-                 block: Sequence[Sequence[Number]]) -> None:
-        """DOFs ``name.coordinate`` for each of ``coordinates``, with the mass block (its rows and
-        columns in that order) on M."""
-
-    def coordinates(self, body: str, key: str) -> tuple[RigidBody | None, dict[str, int]]:
-        """The body named ``body`` (None for ground) and the DOF index of each coordinate it has;
-        ModelError at ``key`` when there is no such body."""
+    def contribute(self, assembly: Assembly) -> None:  # pragma: no cover - every element has its own
         raise NotImplementedError
 
-    def add_rank_one(self, matrix: str, element: Element, indices: Sequence[int], g: Sequence[Number],
-                     value: Number, ground: Sequence[Number] | None = None, line: Line | None = None) -> None:
-        """``value``·g gᵀ on ``matrix`` ("stiffness" or "damping") at the DOFs ``indices``;
-        ``ground``: the row (6,) of the ground end over its rigid motion (x, y, z, rx, ry, rz about
-        the origin), for support motion; ``line``: the term it comes from (for the report)."""
+    def describe(self) -> list[dict[str, Any]]:
+        """One record per term: ``name``, ``kind`` (``what``), ``section``, ``bodies`` (what it joins,
+        or the body it is), and the numbers (``values``: parameter name → SI value), JSON-ready;
+        elements at points add ``points``, ``direction`` and ``rotation``."""
+        values = {p.field: float(getattr(self, p.field)) for p in self.parameters}
+        bodies = list(getattr(self, "bodies", ()))
+        return [{"name": self.name, "kind": self.what, "section": self.section, "bodies": bodies,
+                 "values": values}]
 
-
-class Element:
-    """The element protocol: a name, the input section it comes from, its contribution."""
-
-    name: str
-    section: str
-
-    def contribute(self, assembly: Assembly) -> None:
-        """Add this element's terms to the assembly."""
+    def symbolic(self, symbol: Callable[[Any, Parameter], Any]) -> Any:
+        """A copy with ``symbol(self, parameter)`` in place of each of its ``parameters`` (itself
+        when it has none: its numbers enter the derivation as they are)."""
+        if not self.parameters:
+            return self
+        return dataclasses.replace(self, **{p.field: symbol(self, p) for p in self.parameters})
 
 
 @dataclass(frozen=True, eq=False)
-class Mass:
+class Mass(BaseElement):
     """A point mass (kg) moving along its own coordinate: one DOF named ``name``."""
 
     name: str
     value: Number
     section = "masses"
     what = "mass"
+    drawing = "mass"
     declares_dof = True
+    parameters = (Parameter("value", "m", "mass"),)
+
+    def describe(self) -> list[dict[str, Any]]:
+        return [{"name": self.name, "kind": self.what, "section": self.section, "bodies": [self.name],
+                 "values": {"m": float(self.value)}}]
 
     def contribute(self, assembly: Assembly) -> None:
         assembly.add_dof(self, self.value)
@@ -101,10 +120,16 @@ class Disc(Mass):
 
     section = "inertias"
     what = "inertia"
+    drawing = "disc"
+    parameters = (Parameter("value", "J", "mass"),)
+
+    def describe(self) -> list[dict[str, Any]]:
+        return [{"name": self.name, "kind": self.what, "section": self.section, "bodies": [self.name],
+                 "values": {"J": float(self.value)}}]
 
 
 @dataclass(frozen=True, eq=False)
-class Spring:
+class Spring(BaseElement):
     """A linear spring (N/m) between two bodies: DOF names or ``"ground"``."""
 
     name: str
@@ -112,7 +137,8 @@ class Spring:
     k: Number
     section = "springs"
     what = "spring"
-    declares_dof = False
+    drawing = "spring"
+    parameters = (Parameter("k", "k", "stiffness"),)
 
     def contribute(self, assembly: Assembly) -> None:
         assembly.add_link("stiffness", self, self.bodies, self.k)
@@ -124,10 +150,11 @@ class Shaft(Spring):
 
     section = "shafts"
     what = "shaft"
+    drawing = "shaft"
 
 
 @dataclass(frozen=True, eq=False)
-class Damper:
+class Damper(BaseElement):
     """A viscous dashpot (N·s/m, or N·m·s/rad) between two bodies (or a body and ground)."""
 
     name: str
@@ -135,7 +162,8 @@ class Damper:
     c: Number
     section = "dampers"
     what = "damper"
-    declares_dof = False
+    drawing = "damper"
+    parameters = (Parameter("c", "c"),)
 
     def contribute(self, assembly: Assembly) -> None:
         assembly.add_link("damping", self, self.bodies, self.c)
@@ -143,7 +171,7 @@ class Damper:
 
 # -- geometry: rigid bodies, springs and dampers at points ---------------------------------------
 
-def _vector(value: Sequence[Number], key: str, what: str) -> Vector:
+def vector(value: Sequence[Number], key: str, what: str) -> Vector:
     """A point or direction of 2 (z = 0) or 3 finite numbers."""
     v = tuple(value)
     if len(v) not in (2, 3):
@@ -187,8 +215,24 @@ def rotation_row(axis: Vector) -> tuple[Number, ...]:
     return (0, 0, 0, *(exact(c) for c in axis))
 
 
+def support_row(point: Vector, coordinate: str) -> tuple[Number, ...]:
+    """∂(coordinate of a point held by the support)/∂(x, y, z, rx, ry, rz) of a rigid motion of the
+    ground about the origin, shape (6,): a translation along e moves by e·t + θ·(p × e), a
+    rotation about e by e·θ (exact)."""
+    e = [Fraction(0)] * 3
+    e["xyz".index(coordinate[-1])] = Fraction(1)
+    if coordinate.startswith("r"):
+        return (Fraction(0), Fraction(0), Fraction(0), *e)
+    p = tuple(exact(c) for c in point)
+    return (*e, *_cross(p, (e[0], e[1], e[2])))
+
+
+def _added(a: list[Number] | None, b: list[Number]) -> list[Number]:
+    return list(b) if a is None else [x + y for x, y in zip(a, b)]
+
+
 @dataclass(frozen=True, eq=False)
-class RigidBody:
+class RigidBody(BaseElement):
     """A rigid body (or a point mass: no ``inertia``, no rotations) moving by small motions of its
     reference point, its centre of mass.
 
@@ -216,11 +260,19 @@ class RigidBody:
     dofs: Sequence[str] = ("x", "y", "z")
     section = "bodies"
     what = "body"
+    drawing = "body"
     declares_dof = True
+
+    def describe(self) -> list[dict[str, Any]]:
+        values: dict[str, Any] = {"m": float(self.mass)}
+        if self.inertia is not None:
+            values["inertia"] = [[float(v) for v in row] for row in self.inertia]
+        return [{"name": self.name, "kind": self.what, "section": self.section, "bodies": [self.name],
+                 "position": [float(c) for c in self.position], "dofs": list(self.dofs), "values": values}]
 
     def __post_init__(self) -> None:
         key = f"{self.section}.{self.name}"
-        object.__setattr__(self, "position", _vector(self.position, f"{key}.position", "position"))
+        object.__setattr__(self, "position", vector(self.position, f"{key}.position", "position"))
         object.__setattr__(self, "dofs", tuple(self.dofs))
         object.__setattr__(self, "inertia", _inertia(self.inertia, f"{key}.inertia"))
         for i, c in enumerate(self.dofs):
@@ -338,11 +390,11 @@ class Line:
     label: str = ""
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "direction", _vector(self.direction, "direction", "direction"))
+        object.__setattr__(self, "direction", vector(self.direction, "direction", "direction"))
         for name in ("start", "end"):
             point = getattr(self, name)
             if point is not None:
-                object.__setattr__(self, name, _vector(point, name, f"point '{name}'"))
+                object.__setattr__(self, name, vector(point, name, f"point '{name}'"))
         if self.end is None:
             object.__setattr__(self, "end", self.start)
 
@@ -354,7 +406,7 @@ class Line:
 
 
 @dataclass(frozen=True, eq=False)
-class PointSpring:
+class PointSpring(BaseElement):
     """A linear spring between two bodies (or a body and ``"ground"``) at points, as one or more
     :class:`Line` terms: along a line of action, along each global axis (a three-axis isolator
     mount), or on a relative rotation (``kr``).
@@ -373,9 +425,20 @@ class PointSpring:
     lines: Sequence[Line]
     section = "springs"
     what = "spring"
-    declares_dof = False
+    drawing = "spring"
     matrix = "stiffness"
     field = "k"
+
+    def describe(self) -> list[dict[str, Any]]:
+        """One record per :class:`Line` term, ``name`` with its label (``mount.x``)."""
+        out = []
+        for line in self.lines:
+            points = None if line.start is None else [[float(c) for c in p] for p in (line.start, line.end)]
+            out.append({"name": self.name + (f".{line.label}" if line.label else ""), "kind": self.what,
+                        "section": self.section, "bodies": list(self.bodies), "points": points,
+                        "direction": [float(c) for c in line.direction], "rotation": line.rotation,
+                        "values": {f"{self.field}r" if line.rotation else self.field: float(line.value)}})
+        return out
 
     def contribute(self, assembly: Assembly) -> None:
         key = f"{self.section}.{self.name}"
@@ -388,7 +451,7 @@ class PointSpring:
                 line = self._placed(line, ends, key)
             indices: list[int] = []
             g: list[Number] = []
-            ground = None
+            ground: list[Number] | None = None
             for (body, index), point, sign in zip(ends, (line.start, line.end), (-1, 1)):
                 if line.rotation:
                     row = rotation_row(line.direction)
@@ -398,12 +461,18 @@ class PointSpring:
                                          f"{key}.at")
                     row = body_row(ORIGIN if body is None else body.position, point, line.direction)
                 if body is None:
-                    ground = tuple(sign * r for r in row)
+                    ground = _added(ground, [sign * r for r in row])
                     continue
                 for c, r in zip(COORDINATES, row):
-                    if c in index:
-                        indices.append(index[c])
-                        g.append(sign * r)
+                    i = index.get(c)
+                    if i is None:
+                        continue
+                    if i < 0:  # a coordinate the support holds moves with the ground
+                        if r:
+                            ground = _added(ground, [sign * r * v for v in support_row(body.position, c)])
+                        continue
+                    indices.append(i)
+                    g.append(sign * r)
             rate = exact(line.value) / line.length_squared
             assembly.add_rank_one(self.matrix, self, indices, g, rate, ground, line)
 
@@ -440,5 +509,6 @@ class PointDamper(PointSpring):
 
     section = "dampers"
     what = "damper"
+    drawing = "damper"
     matrix = "damping"
     field = "c"

@@ -5,6 +5,8 @@
   indices with ``n`` standing for ground, ``values`` (s,).  Never formed as a dense n×n matrix
   unless asked: products go through the link differences, so a 100,000-mass chain costs O(s).
 * :class:`Dense` — any symmetric matrix (the matrix form, rigid bodies, springs at angles).
+* :class:`Sparse` — a large assembled matrix (finite elements): scipy.sparse CSR, never formed
+  densely unless asked.
 
 Each gives ``dense()``, ``times(x)`` (the product with x of shape (n,) or (n, m)), ``diagonal()``,
 ``abs_times(x)`` (|A||x|), ``rounding_scale(x)`` (what bounds the rounding error of ``times``),
@@ -84,6 +86,40 @@ class Dense:
         import scipy.sparse as sp
 
         return sp.csc_matrix(self.array)
+
+
+class Sparse:
+    """A large symmetric (or, for G, skew) matrix as scipy.sparse CSR ``matrix`` (n, n).
+
+    scipy is imported by whoever builds one (the assembler of a large model), never at start-up.
+    """
+
+    def __init__(self, matrix) -> None:
+        self.matrix = matrix.tocsr()
+        self.n = self.matrix.shape[0]
+
+    @cached_property
+    def is_diagonal(self) -> bool:
+        coo = self.matrix.tocoo()
+        return bool(np.all((coo.row == coo.col) | (coo.data == 0)))
+
+    def dense(self) -> np.ndarray:
+        return self.matrix.toarray()
+
+    def diagonal(self) -> np.ndarray:
+        return np.asarray(self.matrix.diagonal(), dtype=float)
+
+    def times(self, x: np.ndarray) -> np.ndarray:
+        return np.asarray(self.matrix @ x)
+
+    def abs_times(self, x: np.ndarray) -> np.ndarray:
+        return np.asarray(abs(self.matrix) @ np.abs(x))
+
+    def rounding_scale(self, x: np.ndarray) -> np.ndarray:
+        return self.abs_times(x)
+
+    def sparse(self):
+        return self.matrix.tocsc()
 
 
 class Links:
@@ -234,4 +270,4 @@ def components(n: int, nodes: np.ndarray) -> np.ndarray:
     return first[labels]
 
 
-Operator = Diagonal | Links | Dense
+Operator = Diagonal | Links | Dense | Sparse

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import ParameterError
+from ..errors import ModelError, ParameterError
 from .matrices import Diagonal, Links, Operator
 
 __all__ = ["GROUND", "EXACT_MAX_DOF", "Units", "TRANSLATIONAL", "TORSIONAL", "MATRIX", "PLANAR", "SPATIAL",
@@ -95,11 +95,14 @@ class Reference:
 
     ``source`` says how they were chosen (shown in the output); ``assumed`` is True when the
     file used the symbols without a ``reference`` block, so m = 1 kg and k = 1 N/m were taken.
+    A System's reference holds floats; the reference a reader or a caller gives a builder may
+    hold exact Fractions, or None for a value the builder takes from the system (its first
+    mass and spring: ``source`` then says so).
     """
 
-    mass: float
-    stiffness: float
-    source: str
+    mass: Any
+    stiffness: Any
+    source: str = "reference"
     assumed: bool = False
 
 
@@ -166,6 +169,9 @@ class Geometry:
         K_qg and C_qg: the coupling of the DOFs to a rigid motion w = (x, y, z, rx, ry, rz) of the
         ground about the origin (N/m, N, N·m/rad ...), so that ground motion w(t) loads the system
         with f = −K_qg w − C_qg ẇ.
+    ground_mass : ndarray, shape (n, 6), or None
+        M_qg, the consistent mass of finite elements coupling the DOFs to held coordinates (the
+        load −M_qg ẅ of an accelerating support); None where no element couples them.
     """
 
     bodies: tuple
@@ -173,6 +179,7 @@ class Geometry:
     contributions: tuple[Contribution, ...]
     ground_stiffness: np.ndarray
     ground_damping: np.ndarray
+    ground_mass: np.ndarray | None = None
 
     def base_vectors(self, axis: str) -> tuple[np.ndarray, np.ndarray]:
         """(k_g, c_g), each (n,): the loads −K_qg w and −C_qg w of a unit rigid translation of the
@@ -221,6 +228,12 @@ class System:
         The files the system was read from, as opened: the system file (none from standard input
         or a string) and every table it reads (``table: load.csv``), in reading order; set by the
         reader (:func:`vibcli.load`).  The command line never writes an output onto one of them.
+    gyroscopic : Dense or Sparse or None
+        G per unit spin speed (N·m·s/rad per rad/s, skew-symmetric): spinning at Ω rad/s the
+        equations are M ẍ + (C + Ω G) ẋ + K x = f.  None: nothing spins.
+    nonlinear : tuple
+        The internal forces of nonlinear elements (:class:`~vibcli.model.protocols.NonlinearForce`):
+        M ẍ + C ẋ + K x = f + Σ f_nl(x, ẋ), K the tangent stiffness about x = 0 of the rest.
     """
 
     name: str
@@ -241,11 +254,32 @@ class System:
     warnings: tuple[str, ...] = ()
     output_units: str = "SI"
     sources: tuple[str, ...] = ()
+    gyroscopic: Operator | None = None
+    nonlinear: tuple = ()
 
     @property
     def n(self) -> int:
         """Number of degrees of freedom."""
         return len(self.dofs)
+
+    @property
+    def is_linear(self) -> bool:
+        """Whether every element is linear (no nonlinear internal force)."""
+        return not self.nonlinear
+
+    def require_linear(self, what: str) -> None:
+        """Refuse a nonlinear system in an analysis ``what`` that needs a linear one (one line,
+        naming the first nonlinear element)."""
+        if self.nonlinear:
+            element = self.nonlinear[0].element
+            raise ModelError(f"{what} needs a linear system; the {element.what} '{element.name}' is "
+                             "nonlinear", f"{element.section}.{element.name}")
+
+    def require_not_spinning(self, what: str) -> None:
+        """Refuse a system with gyroscopic terms in an analysis ``what`` that assumes symmetric
+        damping (one line)."""
+        if self.gyroscopic is not None:
+            raise ModelError(f"{what} does not take gyroscopic (spinning) terms")
 
     @property
     def omega0(self) -> float:

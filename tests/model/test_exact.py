@@ -9,7 +9,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from vibcli.analysis.exact import exact_nullity
+from vibcli.model.exact import exact_nullity
 
 
 def _rank_sympy(rows):

@@ -1,0 +1,103 @@
+"""What every form of the system file shares: the reference, the initial block, the entries of a
+section, the two ends of an element, a harmonic load's amplitude, frequency and phase.
+
+Used by :mod:`vibcli.io.schema` (the network, chain and matrix forms) and :mod:`vibcli.io.bodies`.
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+from typing import Any
+
+from ..model.system import Initial, Reference
+from ..text import shown
+from .signal_schema import omega as omega_of
+from .values import SchemaError, Values, check_keys, name, not_a_mapping, number, quantity, type_name
+
+__all__ = ["Doc", "INITIAL_KEYS", "reference", "initial", "references", "between", "entries", "harmonic"]
+
+Doc = dict[str, Any]
+INITIAL_KEYS = ("displacement", "velocity")
+
+
+def reference(doc: Doc, mass_symbol: str) -> tuple[dict[str, Fraction], bool]:
+    ref = {mass_symbol: Fraction(1), "k": Fraction(1)}
+    if "reference" not in doc:
+        return ref, False
+    block = check_keys(doc["reference"], ("reference",), (mass_symbol, "k"), "reference")
+    for key, value in block.items():
+        v, _ = quantity(value, ("reference", key), None)
+        if v <= 0:
+            raise SchemaError(("reference", key), f"must be positive, got {value}")
+        ref[key] = v
+    return ref, True
+
+
+def initial(doc: Doc) -> Initial | None:
+    """The ``initial`` block (None when the file has none)."""
+    if "initial" not in doc:
+        return None
+    block = check_keys(doc["initial"], ("initial",), INITIAL_KEYS, "initial")
+    given: dict[str, dict[str, float]] = {"displacement": {}, "velocity": {}}
+    for key in INITIAL_KEYS:
+        values = block.get(key)
+        if values is None:
+            continue
+        if not isinstance(values, dict):
+            raise SchemaError(("initial", key), f"must map DOF names to numbers, got {not_a_mapping(values)}")
+        given[key] = {str(n): float(quantity(v, ("initial", key, n), None)[0]) for n, v in values.items()}
+    return Initial(given["displacement"], given["velocity"], True)
+
+
+def references(ref: dict[str, Fraction], has_ref: bool, values: Values, symbol: str) -> Reference | None:
+    """The reference the file gives (``assumed``: the symbols used with no values: 1 and 1), or
+    None: the builder takes the system's first mass and spring."""
+    if not (has_ref or values.symbolic):
+        return None
+    return Reference(ref[symbol], ref["k"], "reference" if has_ref else "default reference",
+                     values.symbolic and not has_ref)
+
+
+def between(spec: Doc, path: tuple[Any, ...]) -> tuple[str, str]:
+    between = spec["between"]
+    if type(between) is list and len(between) == 2 and type(between[0]) is str and type(between[1]) is str:
+        return between[0], between[1]
+    if not isinstance(between, list):
+        raise SchemaError((*path, "between"), f"must be a list of two body names, got {type_name(between)}")
+    if len(between) != 2:
+        listed = ", ".join(shown(b, 20) for b in between[:4]) + (", ..." if len(between) > 4 else "")
+        raise SchemaError((*path, "between"), f"must name two bodies, got {len(between)}"
+                          + (f": [{listed}]" if between else ""))
+    for i, b in enumerate(between):
+        if not isinstance(b, str):
+            raise SchemaError((*path, "between", i),
+                              f"must be a body name (a mass or ground), got {type_name(b)}")
+    return between[0], between[1]  # pragma: no cover
+
+
+def entries(doc: Doc, section: str, allowed: tuple[str, ...], required: tuple[str, ...], shape: str):
+    """(name, spec, path) of each entry of a ``section: {name: {...}}`` block, keys checked."""
+    raw = doc.get(section)
+    if raw is None:
+        return
+    if not isinstance(raw, dict):
+        raise SchemaError((section,), f"must map names to {shape}, got {not_a_mapping(raw)}")
+    what = section.rstrip("s")
+    for key, spec in raw.items():
+        path = (section, key)
+        entry = name(key, path, what)
+        spec = check_keys(spec, path, allowed, f"{what} '{entry}'")
+        for needed in required:
+            if needed not in spec:
+                raise SchemaError(path, f"{what} '{entry}' needs '{needed}'")
+        yield entry, spec, path
+
+
+def harmonic(spec: Doc, path: tuple[Any, ...]) -> tuple[float, float, float]:
+    """(amplitude, Ω rad/s, phase rad) of a forcing or base-motion entry."""
+    if "amplitude" not in spec:
+        raise SchemaError(path, "needs 'amplitude'")
+    omega = omega_of(spec, path)
+    phase = math.radians(number(spec["phase_deg"], (*path, "phase_deg"))) if "phase_deg" in spec else 0.0
+    return number(spec["amplitude"], (*path, "amplitude")), omega, phase

@@ -1,0 +1,195 @@
+"""Structures: bodies, nodes and finite elements assembled in floating point, dense or sparse.
+
+An assembly with dense blocks (finite elements), gyroscopic blocks or nonlinear forces is built
+here: M, K and C are summed from triplets (each body's mass block, each block's rows and columns
+at its free DOFs, each rank-one term value·g gᵀ) into a :class:`~vibcli.model.matrices.Dense`
+matrix for a small model and a :class:`~vibcli.model.matrices.Sparse` one (scipy.sparse) for a
+large one.  A coordinate the support holds has no DOF: what a block couples to it is the
+structure's coupling to a rigid motion of the ground (``Geometry.ground_stiffness``,
+``ground_damping`` and ``ground_mass``, each (n, 6)), so that support motion loads it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from ..errors import ModelError
+from . import checks
+from .assembly import Assembler, initial_state, resolve_reference
+from .dense import contributions, dense_rigid_shapes
+from .matrices import Dense, Operator, Sparse
+from .system import PLANAR, SPATIAL, Geometry, Initial, Reference, System
+
+__all__ = ["structure_system", "DENSE_MAX"]
+
+#: Models with at most this many DOFs are assembled densely (LAPACK); larger ones sparse.
+DENSE_MAX = 600
+
+
+class _Triplets:
+    """Rows, columns and values of one matrix, summed when the matrix is formed."""
+
+    def __init__(self) -> None:
+        self.rows: list[np.ndarray] = []
+        self.cols: list[np.ndarray] = []
+        self.values: list[np.ndarray] = []
+
+    def add(self, indices: Sequence[int], block: np.ndarray) -> None:
+        index = np.asarray(indices, dtype=np.intp)
+        keep = index >= 0
+        if not keep.any():
+            return
+        index = index[keep]
+        block = np.asarray(block, dtype=float)[np.ix_(keep, keep)]
+        self.rows.append(np.repeat(index, len(index)))
+        self.cols.append(np.tile(index, len(index)))
+        self.values.append(block.ravel())
+
+    @property
+    def empty(self) -> bool:
+        return not self.values or not any(np.any(v) for v in self.values)
+
+    def operator(self, n: int, sparse: bool) -> Operator:
+        rows = np.concatenate(self.rows) if self.rows else np.zeros(0, dtype=np.intp)
+        cols = np.concatenate(self.cols) if self.cols else np.zeros(0, dtype=np.intp)
+        values = np.concatenate(self.values) if self.values else np.zeros(0)
+        if sparse:
+            import scipy.sparse as sp
+
+            return Sparse(sp.coo_matrix((values, (rows, cols)), shape=(n, n)).tocsr())
+        out = np.zeros((n, n))
+        np.add.at(out, (rows, cols), values)
+        return Dense(out)
+
+
+def _ground_coupling(block: np.ndarray, indices: Sequence[int], ground: np.ndarray | None,
+                     target: np.ndarray) -> None:
+    """Add block[free, held] @ ground[held] to the rows of ``target`` (n, 6) at the free DOFs."""
+    if ground is None:
+        return
+    index = np.asarray(indices)
+    free, held = np.flatnonzero(index >= 0), np.flatnonzero(index < 0)
+    if len(free) and len(held):
+        np.add.at(target, index[free], block[np.ix_(free, held)] @ ground[held])
+
+
+def structure_system(name: str, assembly: Assembler, elements: Sequence, *,
+                     reference: Reference | None = None, initial: Initial | None = None,
+                     description: str = "") -> System:
+    """The system of a structure an :class:`~vibcli.model.assembly.Assembler` collected.
+
+    Parameters
+    ----------
+    name : str
+        The system's name.
+    assembly : Assembler
+        After every element contributed (bodies and nodes, blocks, rank-one terms, gyroscopic
+        blocks, nonlinear forces).
+    elements : sequence of elements
+        The elements (kept in the system).
+    reference : Reference, optional
+        The symbols m and k; a value left None is M[0][0] and K[0][0], the first DOF's.
+    initial : Initial, optional
+        Per-DOF initial conditions, by DOF name (``B.y``).
+    description : str
+        Free text about the system.
+
+    Raises
+    ------
+    ModelError
+        Links of a network between bodies (they need points), a coordinate with no mass, an
+        ω² beyond double range, an indefinite M or K.
+    """
+    for e, _, _ in (*assembly.links["stiffness"], *assembly.links["damping"]):
+        raise ModelError(f"a {e.what} between bodies or nodes needs its geometry: 'at' (a mount), or 'from' "
+                         "and 'to'", f"{e.section}.{e.name}")
+    dofs = tuple(assembly.dofs)
+    n = len(dofs)
+    sparse = n > DENSE_MAX
+    matrices = {m: _Triplets() for m in ("mass", "stiffness", "damping")}
+    ground = {m: np.zeros((n, 6)) for m in ("mass", "stiffness", "damping")}
+    for start, block in assembly.mass_blocks:
+        values = np.array([[float(v) for v in row] for row in block], dtype=float).reshape(len(block), -1)
+        matrices["mass"].add(range(start, start + len(values)), values)
+    for term in assembly.terms:
+        g = np.array([float(v) for v in term.g])
+        value = float(term.value)
+        matrices[term.matrix].add(term.indices, value * np.outer(g, g))
+        if term.ground is not None:
+            np.add.at(ground[term.matrix], np.asarray(term.indices, dtype=np.intp),
+                      value * g[:, None] * np.array([float(v) for v in term.ground])[None, :])
+    for block in assembly.blocks:
+        matrices[block.matrix].add(block.indices, block.values)
+        _ground_coupling(block.values, block.indices, block.ground, ground[block.matrix])
+    M = matrices["mass"].operator(n, sparse)
+    K = matrices["stiffness"].operator(n, sparse)
+    _check_masses(M, K, dofs)
+    rigid = _rigid_shapes(M, K)
+    damping = None
+    if not matrices["damping"].empty:
+        from .damping import DamperSet
+
+        damping = DamperSet(matrices["damping"].operator(n, sparse))
+    gyroscopic = None
+    if assembly.gyroscopic:
+        G = _Triplets()
+        for block in assembly.gyroscopic:
+            G.add(block.indices, block.values)
+        gyroscopic = G.operator(n, sparse)
+    diagonal_m, diagonal_k = M.diagonal(), K.diagonal()
+    positive = np.flatnonzero(diagonal_k > 0)
+    _, _, resolved = resolve_reference(reference, float(diagonal_m[0]),
+                                       float(diagonal_k[positive[0]]) if len(positive) else 1.0,
+                                       "the first DOF's mass and stiffness")
+    key = "reference" if reference is not None and reference.mass is not None else _key(dofs[0])
+    checks.scale(resolved.stiffness, resolved.mass, key, "ω₀² = k/m")
+    bodies = tuple(b for b, _ in assembly.bodies.values())
+    planar = all(c in ("x", "y", "rz") for b in bodies for c in b.dofs)
+    geometry = Geometry(bodies, planar, contributions(assembly, n), ground["stiffness"], ground["damping"],
+                        ground["mass"])
+    return System(name=name, units=PLANAR if planar else SPATIAL, dofs=dofs, mass=M, stiffness=K,
+                  reference=resolved, rigid_body_shapes=rigid, damping=damping,
+                  initial=initial_state(initial, dofs), elements=tuple(elements), description=description,
+                  geometry=geometry, warnings=tuple(assembly.warnings), gyroscopic=gyroscopic,
+                  nonlinear=tuple(assembly.nonlinear))
+
+
+def _key(dof: str) -> str:
+    """The input key of a DOF's body or node (``nodes.B`` for ``B.y``)."""
+    return dof.rpartition(".")[0] or dof
+
+
+def _check_masses(M: Operator, K: Operator, dofs: Sequence[str]) -> None:
+    """Every DOF has mass, and its ω² (Σ|K_i·| / M_ii) is within double range."""
+    m = M.diagonal()
+    for i in np.flatnonzero(~(m > 0))[:1]:
+        raise ModelError(f"the coordinate {dofs[i]} has no mass (a node that only massless elements "
+                         "reach, or a lumped mass with no rotary inertia)", _key(dofs[i]))
+    k = K.abs_times(np.ones(len(dofs)))
+    for i in np.flatnonzero(k > 0):
+        if not np.finfo(float).tiny <= k[i] / m[i] < np.inf:
+            checks.scale(float(k[i]), float(m[i]), _key(dofs[i]), f"Σ|K[{dofs[i]}]| / M[{dofs[i]}]")
+
+
+def _rigid_shapes(M: Operator, K: Operator) -> np.ndarray:
+    """The null space of K (rigid-body modes and mechanisms), M-orthogonal, shape (n, r)."""
+    if isinstance(M, Dense):
+        Mx, Kx = M.dense(), K.dense()
+        checks.positive_definite(Mx, key="bodies")
+        return dense_rigid_shapes(Mx, Kx, Mx, Kx, key="springs")
+    from scipy.sparse.linalg import eigsh
+
+    n = M.n
+    count = min(12, n - 1)
+    scale = float(np.max(np.abs(K.diagonal()) / M.diagonal()))
+    rng = np.random.default_rng(0)
+    lam, vecs = eigsh(K.sparse(), k=count, M=M.sparse(), sigma=-1e-3 * scale, which="LM",
+                      v0=rng.standard_normal(n))
+    null = vecs[:, np.abs(lam) <= 1e3 * n * np.finfo(float).eps * scale]
+    if null.shape[1]:
+        gram = null.T @ M.times(null)
+        _, u = np.linalg.eigh((gram + gram.T) / 2)
+        null = null @ u
+    return null
