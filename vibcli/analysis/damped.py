@@ -358,6 +358,7 @@ def damped_modes(system: object, C: object = None, K: object = None, rigid: int 
     if isinstance(system, System):
         from .numerics import solver_errors
 
+        system.require_linear("the damped modes")
         M, K, rigid = system.mass_matrix, system.stiffness_matrix, system.rigid_modes
         with solver_errors():
             C = damping_matrix(system)

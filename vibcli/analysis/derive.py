@@ -296,6 +296,7 @@ def derive(system: System) -> Derivation:
         At most ``DOF_LIMIT`` (12) DOFs; the determinant, polynomial and ratio formulas are in
         symbols up to ``SYMBOLIC_DOF_LIMIT`` (4) DOFs, numbers beyond.
     """
+    system.require_linear("the derivation")
     from .modal import modal_analysis
 
     n = system.n

@@ -290,6 +290,7 @@ def frf(system, input: str | int | None = None, f_hz: object = None, base: bool 
     >>> H.real.round(6).tolist()  # the static compliance K⁻¹ e₁ (m/N)
     [[1.0, 1.0]]
     """
+    system.require_linear("the frequency response")
     from ..errors import ParameterError
     from .numerics import solver_errors
 

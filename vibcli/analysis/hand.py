@@ -457,6 +457,7 @@ def estimate(system: System, method: str, shape: object = None,
     count : int, optional
         Matrix iteration: how many modes.
     """
+    system.require_linear("the hand methods")
     if method == "dunkerley":
         return dunkerley(system)
     if method == "rayleigh":

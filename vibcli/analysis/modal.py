@@ -494,4 +494,5 @@ def modes(system: System, count: int | None = None, normalize: str = "last") -> 
     >>> [round(w, 3) for w in r.omega_n]
     [0.618, 1.618]
     """
+    system.require_linear("the modal analysis")
     return modal_analysis(system, normalization=normalize, count=count)

@@ -130,6 +130,7 @@ def participation(system: System, direction: str | None = None, *, modes=None) -
     -------
     Participation
     """
+    system.require_linear("the participation factors")
     r = influence_vector(system, direction)
     if modes is None:
         from .modal import modes as modal

@@ -280,6 +280,7 @@ def random_response(system, f_hz: np.ndarray, psd: np.ndarray, input: str | int 
     -------
     RandomResult
     """
+    system.require_linear("random vibration")
     f_rows, g_rows = np.asarray(f_hz, dtype=float), np.asarray(psd, dtype=float)
     _check_psd(f_rows, g_rows, loglog)
     if not g_rows.any():

@@ -218,6 +218,7 @@ def rsa(system, periods: np.ndarray, sa: np.ndarray, direction: str | None = Non
     -------
     RsaResult
     """
+    system.require_linear("response-spectrum analysis")
     from .damped import damping_matrix
     from .modal import modes
     from .participation import _direction, influence_vector

@@ -195,6 +195,7 @@ def solve(system: System, x0: InitialValues = None, v0: InitialValues = None,
     modal : ModalResult, optional
         The system's undamped modes, if already computed.
     """
+    system.require_linear("the exact response")
     from .damped import damping_matrix
 
     modal = modal_analysis(system) if modal is None else modal

@@ -258,6 +258,7 @@ def spectrum(system, t_end: float | None = None, dt: float | None = None, sample
     SpectrumResult
         A sinusoid of amplitude A shows a peak of height A; peaks are refined between bins.
     """
+    system.require_linear("the spectrum")
     from ..errors import ParameterError
     from .simulate import solve
 

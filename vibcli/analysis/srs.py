@@ -374,6 +374,7 @@ def floor_srs(system, dof, t: np.ndarray, a: np.ndarray, f_hz: np.ndarray | None
         every peak within :data:`PEAK_TOLERANCE` of it of the exact one; a note says how long the
         response was followed.
     """
+    system.require_linear("a floor spectrum")
     t, a = np.asarray(t, dtype=float), np.asarray(a, dtype=float)
     check_record(t, a)
     check_damping(damping)

@@ -74,6 +74,7 @@ def static(system: System, at: float | None = None) -> StaticResult:
     >>> vibcli.static(s).displacement.tolist()
     [0.5]
     """
+    system.require_linear("the static deflection")
     if at is not None and not np.isfinite(at):
         raise ParameterError("at", f"must be a finite time in s, got {at}")
     if not system.loads:

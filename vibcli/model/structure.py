@@ -18,11 +18,12 @@ import numpy as np
 from ..errors import ModelError
 from . import checks
 from .assembly import Assembler, initial_state, resolve_reference
-from .dense import contributions, dense_rigid_shapes
+from .dense import contributions
+from .elements import support_row
 from .matrices import Dense, Operator, Sparse
 from .system import PLANAR, SPATIAL, Geometry, Initial, Reference, System
 
-__all__ = ["structure_system", "DENSE_MAX"]
+__all__ = ["structure_system", "rigid_motions", "DENSE_MAX"]
 
 #: Models with at most this many DOFs are assembled densely (LAPACK); larger ones sparse.
 DENSE_MAX = 600
@@ -111,8 +112,9 @@ def structure_system(name: str, assembly: Assembler, elements: Sequence, *,
     matrices = {m: _Triplets() for m in ("mass", "stiffness", "damping")}
     ground = {m: np.zeros((n, 6)) for m in ("mass", "stiffness", "damping")}
     for start, block in assembly.mass_blocks:
-        values = np.array([[float(v) for v in row] for row in block], dtype=float).reshape(len(block), -1)
-        matrices["mass"].add(range(start, start + len(values)), values)
+        if len(block):
+            values = np.array([[float(v) for v in row] for row in block], dtype=float)
+            matrices["mass"].add(range(start, start + len(values)), values)
     for term in assembly.terms:
         g = np.array([float(v) for v in term.g])
         value = float(term.value)
@@ -126,7 +128,9 @@ def structure_system(name: str, assembly: Assembler, elements: Sequence, *,
     M = matrices["mass"].operator(n, sparse)
     K = matrices["stiffness"].operator(n, sparse)
     _check_masses(M, K, dofs)
-    rigid = _rigid_shapes(M, K)
+    if isinstance(M, Dense):
+        checks.positive_definite(M.dense(), key="bodies")
+    rigid = _rigid_shapes(M, K, rigid_motions(assembly))
     damping = None
     if not matrices["damping"].empty:
         from .damping import DamperSet
@@ -173,21 +177,40 @@ def _check_masses(M: Operator, K: Operator, dofs: Sequence[str]) -> None:
             checks.scale(float(k[i]), float(m[i]), _key(dofs[i]), f"Σ|K[{dofs[i]}]| / M[{dofs[i]}]")
 
 
-def _rigid_shapes(M: Operator, K: Operator) -> np.ndarray:
-    """The null space of K (rigid-body modes and mechanisms), M-orthogonal, shape (n, r)."""
-    if isinstance(M, Dense):
-        Mx, Kx = M.dense(), K.dense()
-        checks.positive_definite(Mx, key="bodies")
-        return dense_rigid_shapes(Mx, Kx, Mx, Kx, key="springs")
-    from scipy.sparse.linalg import eigsh
+def rigid_motions(assembly: Assembler) -> np.ndarray:
+    """The six rigid motions of every body and node (x, y, z, rx, ry, rz of all of them together
+    about the origin) at the DOFs, shape (n, 6): row i is how DOF i moves per unit rigid motion."""
+    R = np.zeros((len(assembly.dofs), 6))
+    for body, index in assembly.bodies.values():
+        for c, i in index.items():
+            if i >= 0:
+                R[i] = [float(v) for v in support_row(body.position, c)]
+    return R
 
-    n = M.n
-    count = min(12, n - 1)
-    scale = float(np.max(np.abs(K.diagonal()) / M.diagonal()))
-    rng = np.random.default_rng(0)
-    lam, vecs = eigsh(K.sparse(), k=count, M=M.sparse(), sigma=-1e-3 * scale, which="LM",
-                      v0=rng.standard_normal(n))
-    null = vecs[:, np.abs(lam) <= 1e3 * n * np.finfo(float).eps * scale]
+
+def _rigid_shapes(M: Operator, K: Operator, R: np.ndarray) -> np.ndarray:
+    """The rigid-body modes: the combinations of the rigid motions ``R`` (n, 6) that K annihilates,
+    M-orthogonal, shape (n, r).
+
+    A rigid motion that moves a held coordinate or stretches a spring to ground is resisted at
+    those DOFs: K·r there is of the order of |K|·|r|, while an admissible one leaves only the
+    rounding of the element matrices (each is exact on rigid motions to rounding).  (Deciding it
+    from K's eigenvalues fails on a fine mesh: its condition number exceeds 1/ε.)
+    """
+    keep = np.flatnonzero(np.abs(R).max(axis=0) > 0)
+    R = R[:, keep]
+    if not R.shape[1]:
+        return np.zeros((R.shape[0], 0))
+    residual = K.times(R)
+    scale = K.abs_times(np.abs(R)).max(axis=1)
+    rows = scale > 0
+    if not rows.any():
+        null = R
+    else:
+        W = residual[rows] / scale[rows, None]
+        _, sigma, vt = np.linalg.svd(W, full_matrices=True)
+        sigma = np.concatenate([sigma, np.zeros(vt.shape[0] - len(sigma))])
+        null = R @ vt[sigma <= 1e3 * np.finfo(float).eps * np.sqrt(R.shape[0])].T
     if null.shape[1]:
         gram = null.T @ M.times(null)
         _, u = np.linalg.eigh((gram + gram.T) / 2)
