@@ -164,7 +164,8 @@ def test_a_nonlinear_element_is_refused_by_a_linear_analysis_in_one_line():
     assert not s.is_linear and s.nonlinear[0].indices == (s.dofs.index("b.y"),)
     f, dfdx, _ = s.nonlinear[0].force(np.array([1e-3]), np.zeros(1))
     assert f[0] == pytest.approx(-1e9 * 1e-9) and dfdx[0, 0] == pytest.approx(-3e9 * 1e-6)
-    with pytest.raises(vibcli.ModelError, match="vib modes needs a linear system; the spring 'k3' is nonlinear"):
+    message = "vib modes needs a linear system; the spring 'k3' is nonlinear"
+    with pytest.raises(vibcli.ModelError, match=message):
         s.require_linear("vib modes")
     with pytest.raises(vibcli.ModelError, match="nonlinear"):
         vibcli.modes(s)
@@ -189,7 +190,8 @@ def test_a_gyroscopic_block_is_kept_skew_beside_symmetric_k_and_m():
     from vibcli.model.elements import RigidBody
 
     body = RigidBody("b", 2.0, (0.1, 0.05, 0.05), (1.0, 0.0, 0.0), dofs=("y", "z", "ry", "rz"))
-    spring = PointSpring("s", ("ground", "b"), (Line(1e4, (0, 1, 0), (1, 0, 0)), Line(1e4, (0, 0, 1), (1, 0, 0)),
+    spring = PointSpring("s", ("ground", "b"), (Line(1e4, (0, 1, 0), (1, 0, 0)),
+                                                Line(1e4, (0, 0, 1), (1, 0, 0)),
                                                 Line(1e3, (0, 0, 1), rotation=True),
                                                 Line(1e3, (0, 1, 0), rotation=True)))
     s = vibcli.assemble("rotor", [body, spring, _SpinningDisc("d", "b", 0.3)])
