@@ -2,8 +2,9 @@
 and polynomial, its ω/ω₀ form, and each mode's amplitude ratio.
 
 Symbols are the element names (the seed's ``m1``, ``k1``, ``k2``): a network system's M, C and K
-are assembled here from its elements again, symbolically, beside the numeric assembly of
-:mod:`vibcli.model.build` (the tests check one against the other).  Systems given by matrices
+are assembled by its elements' own ``contribute`` again, on an assembly whose entries are sympy
+expressions (each element's ``symbolic`` copy puts its symbols in place of its values), beside
+the numeric assembly of :mod:`vibcli.model.build` (the tests check one against the other).  Systems given by matrices
 (and rigid bodies, whose matrices mix geometry into every entry) are derived with the numbers of
 their matrices in their own coordinates.  sympy is imported by this module only (``vib derive``).
 
@@ -126,40 +127,97 @@ class _Symbols:
         return symbol
 
 
-def _network(system: System, coordinates: tuple[str, ...]):
-    """M, C, K in the element symbols (masses, springs, dampers)."""
-    from ..model import elements as el
+class _SymbolicAssembly:
+    """The assembly protocol with sympy entries: the elements' own ``contribute`` writes M, K and C
+    in their symbols (``element.symbolic``), and the links to ground their coupling to the
+    support's motion y(t) (kept per DOF: K_g, C_g)."""
 
-    n = system.n
-    table = _Symbols({*coordinates, "ω", "t", "s", "λ", "y"})
-    M, K, C = sp.zeros(n, n), sp.zeros(n, n), sp.zeros(n, n)
-    index = {d: i for i, d in enumerate(system.dofs)}
-    dampers = False
-    for e in system.elements:
-        if isinstance(e, el.Mass):
-            i = index[e.name]
-            M[i, i] += table.add(e.name, "m", e.value, system.reference.mass)
-            continue
-        if isinstance(e, el.Spring):
-            matrix, symbol = K, table.add(e.name, "k", e.k, system.reference.stiffness)
-        elif isinstance(e, el.Damper):
-            matrix, symbol, dampers = C, table.add(e.name, "c", e.c, 1.0), True
-        else:
-            return None
-        ends = [index.get(b) for b in e.bodies]
+    def __init__(self, system: System) -> None:
+        n = system.n
+        self.index = {d: i for i, d in enumerate(system.dofs)}
+        self.matrices = {"mass": sp.zeros(n, n), "stiffness": sp.zeros(n, n), "damping": sp.zeros(n, n)}
+        self.ground = {"stiffness": [sp.Integer(0)] * n, "damping": [sp.Integer(0)] * n}
+        self.bodies: dict = {}
+
+    def add_dof(self, element, value) -> None:
+        i = self.index[element.name]
+        self.matrices["mass"][i, i] += _entry(value)
+
+    def add_link(self, matrix: str, element, bodies: tuple[str, str], value) -> None:
+        ends = [self.index.get(b) for b in bodies]
+        value = _entry(value)
+        target = self.matrices[matrix]
         for a in ends:
             if a is not None:
-                matrix[a, a] += symbol
+                target[a, a] += value
         if None not in ends and ends[0] != ends[1]:
-            matrix[ends[0], ends[1]] -= symbol
-            matrix[ends[1], ends[0]] -= symbol
-    return table, M, (C if dampers else None), K
+            target[ends[0], ends[1]] -= value
+            target[ends[1], ends[0]] -= value
+        elif None in ends:
+            other = next(a for a in ends if a is not None)
+            self.ground[matrix][other] += value
+
+    def add_body(self, element, coordinates, block, held=()) -> None:
+        index = {c: self.index[f"{element.name}.{c}"] for c in coordinates}
+        index.update({c: -1 for c in held})
+        self.bodies[element.name] = (element, index)
+        for a, row in zip(coordinates, block):
+            for b, v in zip(coordinates, row):
+                self.matrices["mass"][index[a], index[b]] += _entry(v)
+
+    def coordinates(self, body: str, key: str):
+        return (None, {}) if body == "ground" else self.bodies[body]
+
+    def add_rank_one(self, matrix, element, indices, g, value, ground=None, line=None) -> None:
+        target, value = self.matrices[matrix], _entry(value)
+        for a, ga in zip(indices, g):
+            for b, gb in zip(indices, g):
+                target[a, b] += value * _entry(ga) * _entry(gb)
+
+    def add_block(self, matrix, element, indices, block, ground=None) -> None:
+        target = self.matrices[matrix]
+        for a, row in zip(indices, np.asarray(block, dtype=float)):
+            for b, v in zip(indices, row):
+                if a >= 0 and b >= 0:
+                    target[a, b] += _entry(float(v))
+
+    def add_gyroscopic(self, element, indices, block) -> None:
+        raise VibError("vib derive does not write gyroscopic terms")
+
+    def add_nonlinear(self, force) -> None:  # pragma: no cover - refused by require_linear first
+        raise VibError("vib derive writes linear systems only")
 
 
-def _loads(system: System, table: _Symbols | None):
+def _entry(value) -> sp.Expr:
+    """A matrix entry in sympy: an expression as it is, a number exactly (see :func:`_exact`)."""
+    return value if isinstance(value, sp.Basic) else _exact(value)
+
+
+def _assembled(system: System, letter: str):
+    """(symbols, M, C, K, ground couplings) of a system of elements that have symbolic parameters
+    (masses, springs, dampers: each its own symbol), assembled by the elements themselves; None
+    when no element has one (the numbers of the system's matrices are then the derivation's)."""
+    if not any(e.parameters for e in system.elements):
+        return None
+    n = system.n
+    table = _Symbols({*(f"{letter}{i + 1}" for i in range(n)), "ω", "t", "s", "λ", "y"})
+    reference = {"mass": system.reference.mass, "stiffness": system.reference.stiffness, "": 1.0}
+
+    def symbol(element, parameter):
+        return table.add(element.name, parameter.prefix, getattr(element, parameter.field),
+                         reference[parameter.reference])
+
+    assembly = _SymbolicAssembly(system)
+    symbolic = [e.symbolic(symbol) for e in system.elements]
+    for element in (*[e for e in symbolic if e.declares_dof], *[e for e in symbolic if not e.declares_dof]):
+        element.contribute(assembly)
+    C = assembly.matrices["damping"]
+    return (table, assembly.matrices["mass"], C if any(C) else None, assembly.matrices["stiffness"],
+            assembly.ground)
+
+
+def _loads(system: System, table: _Symbols | None, ground: dict | None):
     """The right-hand sides, and what each load symbol is."""
-    from ..model import elements as el
-
     n = system.n
     t = sp.Symbol("t")
     rhs = [sp.Integer(0)] * n
@@ -168,15 +226,11 @@ def _loads(system: System, table: _Symbols | None):
         if getattr(load, "section", "") == "base":
             y = sp.Function("y")(t)
             definitions.append(("y(t)", _describe(load)))
-            if table is None:
+            if ground is None:
                 definitions.append(("", "support motion acts through the ground connections of K and C"))
                 continue
-            for e in system.elements:
-                if isinstance(e, el.Spring | el.Damper) and "ground" in e.bodies:
-                    other = next(b for b in e.bodies if b != "ground")
-                    i = system.dofs.index(other)
-                    symbol = table.by_name[e.name]
-                    rhs[i] += symbol * (y if isinstance(e, el.Spring) else sp.Derivative(y, t))
+            for i in range(n):
+                rhs[i] += ground["stiffness"][i] * y + ground["damping"][i] * sp.Derivative(y, t)
             continue
         dof = getattr(load, "dof", None)
         if dof in system.dofs:
@@ -304,21 +358,20 @@ def derive(system: System) -> Derivation:
         raise VibError(f"vib derive writes out systems of at most {DOF_LIMIT} DOFs; this one has {n} "
                        "(vib modes gives its frequencies and shapes)")
     letter = "θ" if system.units.kind == "torsional" else "x"
-    network = system.is_network and system.elements
-    coordinates = tuple(f"{letter}{i + 1}" for i in range(n)) if network else tuple(system.dofs)
-    assembled = _network(system, coordinates) if network else None
+    assembled = _assembled(system, letter)
+    coordinates = tuple(f"{letter}{i + 1}" for i in range(n)) if assembled else tuple(system.dofs)
     notes: list[str] = []
     if assembled is None:
-        table, C = None, None
+        table, C, ground = None, None, None
         M, K = _numeric(system)
         notes.append("M and K as numbers: the system is given by matrices (or bodies), not by named "
                      "springs")
     else:
-        table, M, C, K = assembled
+        table, M, C, K, ground = assembled
     if system.damping is not None and C is None:
         notes.append(f"damping ({system.damping.kind}) is not element-wise: the equations show the undamped "
                      "system (C·ẋ not written)")
-    forcing, definitions = _loads(system, table)
+    forcing, definitions = _loads(system, table, ground)
     modal = modal_analysis(system)
     symbolic = n <= SYMBOLIC_DOF_LIMIT
     if not symbolic:
