@@ -4,9 +4,9 @@ and polynomial, its ω/ω₀ form, and each mode's amplitude ratio.
 Symbols are the element names (the seed's ``m1``, ``k1``, ``k2``): a network system's M, C and K
 are assembled by its elements' own ``contribute`` again, on an assembly whose entries are sympy
 expressions (each element's ``symbolic`` copy puts its symbols in place of its values), beside
-the numeric assembly of :mod:`vibcli.model.build` (the tests check one against the other).  Systems given by matrices
-(and rigid bodies, whose matrices mix geometry into every entry) are derived with the numbers of
-their matrices in their own coordinates.  sympy is imported by this module only (``vib derive``).
+the numeric assembly of :mod:`vibcli.model.build` (the tests check one against the other).
+Systems given by matrices (and rigid bodies, whose matrices mix geometry into every entry) are
+derived with the numbers of their matrices in their own coordinates.  sympy is imported by this module only (``vib derive``).
 
 Coordinates are x1 … xn (θ1 … θn for torsional chains) in the order of the DOFs; matrix-form
 systems use their DOF names.

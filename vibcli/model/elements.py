@@ -430,11 +430,11 @@ class PointSpring(BaseElement):
     field = "k"
 
     def describe(self) -> list[dict[str, Any]]:
-        """One record per :class:`Line` term, ``name`` with its label (``mount.x``)."""
+        """One record per :class:`Line` term (``label``: which term, ``"x"`` of a three-axis mount)."""
         out = []
         for line in self.lines:
             points = None if line.start is None else [[float(c) for c in p] for p in (line.start, line.end)]
-            out.append({"name": self.name + (f".{line.label}" if line.label else ""), "kind": self.what,
+            out.append({"name": self.name, "label": line.label, "kind": self.what,
                         "section": self.section, "bodies": list(self.bodies), "points": points,
                         "direction": [float(c) for c in line.direction], "rotation": line.rotation,
                         "values": {f"{self.field}r" if line.rotation else self.field: float(line.value)}})

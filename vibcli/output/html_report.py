@@ -100,7 +100,8 @@ def _matrix(title: str, matrix: Sequence[Sequence[float]] | None, dofs: Sequence
 
 
 def element_rows(system) -> list[list[str]]:
-    """The element table: (name, kind, connects / at, value) per element of the file.
+    """The element table: (name, kind, connects / at, value) per term of each element of the file,
+    from what each element says of itself (``describe()``).
 
     Parameters
     ----------
@@ -109,29 +110,37 @@ def element_rows(system) -> list[list[str]]:
     Returns
     -------
     list of list of str
-        One row per element, in file order; values as the file gave them (SI units).
+        One row per term, in file order; values as the file gave them (SI units).
     """
-    rows = []
-    for e in system.elements:
-        what = getattr(e, "what", e.section)
-        if hasattr(e, "lines"):  # a spring or damper at points: one row per term
-            for line in e.lines:
-                where = f"{' – '.join(e.bodies)} at {_point(line.start)}" + (
-                    f" – {_point(line.end)}" if tuple(line.end) != tuple(line.start) else "")
-                label = f" ({line.label})" if line.label else ""
-                along = "rotation about " if line.rotation else "along "
-                rows.append([e.name + label, what, f"{where}, {along}{_point(line.direction)}",
-                             f"{getattr(e, 'field', 'k')} = {format_number(float(line.value), 6)}"])
-        elif hasattr(e, "mass") and hasattr(e, "position"):
-            inertia = "" if e.inertia is None else f", inertia {_inertia(e.inertia)}"
-            rows.append([e.name, what, f"at {_point(e.position)}, DOFs {', '.join(e.dofs)}",
-                         f"m = {format_number(float(e.mass), 6)}{inertia}"])
-        elif hasattr(e, "bodies"):
-            symbol, value = ("c", e.c) if hasattr(e, "c") else ("k", e.k)
-            rows.append([e.name, what, " – ".join(e.bodies), f"{symbol} = {format_number(float(value), 6)}"])
-        else:
-            rows.append([e.name, what, "its own coordinate", format_number(float(e.value), 6)])
-    return rows
+    return [_element_row(record) for e in system.elements for record in e.describe()]
+
+
+def _element_row(r: dict) -> list[str]:
+    values = r.get("values", {})
+
+    def shown(key: str, v) -> str:
+        return f"{key} = {format_number(float(v), 6)}"
+
+    if "direction" in r:  # a term of a spring or damper at points
+        points = r.get("points")
+        where = " – ".join(r["bodies"])
+        if points:
+            end = f" – {_point(points[1])}" if points[1] != points[0] else ""
+            where += f" at {_point(points[0])}{end}"
+        along = "rotation about " if r.get("rotation") else "along "
+        label = f" ({r['label']})" if r.get("label") else ""
+        return [r["name"] + label, r["kind"], f"{where}, {along}{_point(r['direction'])}",
+                ", ".join(shown(k, v) for k, v in values.items())]
+    if "position" in r:  # a body or a node
+        inertia = f", inertia {_inertia(values['inertia'])}" if values.get("inertia") is not None else ""
+        held = f", held {', '.join(r['held'])}" if r.get("held") else ""
+        mass = shown("m", values["m"]) + inertia if "m" in values else ""
+        return [r["name"], r["kind"], f"at {_point(r['position'])}, DOFs {', '.join(r['dofs'])}{held}", mass]
+    if r["bodies"] == [r["name"]]:  # a point mass or disc: its own coordinate
+        value = float(next(iter(values.values())))
+        return [r["name"], r["kind"], "its own coordinate", format_number(value, 6)]
+    numbers = ", ".join(shown(k, v) for k, v in values.items() if isinstance(v, (int, float)))
+    return [r["name"], r["kind"], " – ".join(r["bodies"]), numbers]
 
 
 def _point(p) -> str:
