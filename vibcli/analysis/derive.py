@@ -6,7 +6,8 @@ are assembled by its elements' own ``contribute`` again, on an assembly whose en
 expressions (each element's ``symbolic`` copy puts its symbols in place of its values), beside
 the numeric assembly of :mod:`vibcli.model.build` (the tests check one against the other).
 Systems given by matrices (and rigid bodies, whose matrices mix geometry into every entry) are
-derived with the numbers of their matrices in their own coordinates.  sympy is imported by this module only (``vib derive``).
+derived with the numbers of their matrices in their own coordinates.  sympy is imported by this
+module only (``vib derive``).
 
 Coordinates are x1 … xn (θ1 … θn for torsional chains) in the order of the DOFs; matrix-form
 systems use their DOF names.
