@@ -11,8 +11,8 @@ import pytest
 
 import vibcli
 import vibcli.output.plot as vplot
+from vibcli.output.drawing import SCALE, BodyDrawing, hull
 from vibcli.output.figures import DPI, modes_figure_size
-from vibcli.output.plot_bodies import SCALE, _Drawing, _hull
 
 
 def _ink(path) -> float:
@@ -42,7 +42,7 @@ def test_svg_of_a_planar_model_is_valid_and_names_the_modes(examples, tmp_path):
 
 def test_the_drawn_displacement_is_the_rigid_motion_of_the_point(examples):
     s = vibcli.load(str(examples / "engine_mounts.yaml"))
-    drawing = _Drawing(s)
+    drawing = BodyDrawing(s)
     rng = np.random.default_rng(3)
     phi = rng.normal(size=6)
     r, p = np.array([0.35, -0.25, 0.0]), np.array([0.0, 0.0, 0.2])
@@ -56,9 +56,9 @@ def test_the_drawn_displacement_is_the_rigid_motion_of_the_point(examples):
 
 
 def test_hull_of_points_in_a_line_is_the_segment_between_the_extremes():
-    np.testing.assert_array_equal(_hull(np.array([[0.0, 0.0], [1.0, 0.0], [-1.5, 0.0]])),
+    np.testing.assert_array_equal(hull(np.array([[0.0, 0.0], [1.0, 0.0], [-1.5, 0.0]])),
                                   [[-1.5, 0.0], [1.0, 0.0]])
-    square = _hull(np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0.5, 0.5]], float))
+    square = hull(np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0.5, 0.5]], float))
     assert len(square) == 5 and np.array_equal(square[0], square[-1])  # closed, the inner point dropped
 
 

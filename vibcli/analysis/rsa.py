@@ -172,31 +172,6 @@ def _check_spectrum(periods: np.ndarray, sa: np.ndarray) -> None:
                              f"{periods[i]:g} s")
 
 
-def _springs(system, u: np.ndarray) -> tuple[tuple[str, ...], np.ndarray]:
-    """Spring names and their forces for the displacements u (m, n): k·(u_a − u_b) per spring
-    (network), or rate·(g·u) per spring term (bodies)."""
-    if system.geometry is not None:
-        terms = [c for c in system.geometry.contributions if c.matrix == "stiffness"]
-        names = tuple(c.element + (f".{c.label}" if c.label else "") for c in terms)
-        if not terms:
-            return (), np.zeros((u.shape[0], 0))
-        g = np.array([c.g for c in terms], dtype=float)
-        rate = np.array([c.rate for c in terms], dtype=float)
-        return names, (u @ g.T) * rate[None, :]
-    springs = [e for e in system.elements if getattr(e, "section", "") in ("springs", "shafts")]
-    index = {d: i for i, d in enumerate(system.dofs)}
-    names, forces = [], []
-    for s in springs:
-        a, b = s.bodies
-
-        def at(body: str) -> np.ndarray:
-            return u[:, index[body]] if body in index else np.zeros(u.shape[0])
-
-        names.append(s.name)
-        forces.append(float(s.k) * (at(b) - at(a)))
-    return tuple(names), (np.column_stack(forces) if forces else np.zeros((u.shape[0], 0)))
-
-
 def rsa(system, periods: np.ndarray, sa: np.ndarray, direction: str | None = None,
         combination: str = "srss") -> RsaResult:
     """Peak responses of every mode to a pseudo-acceleration spectrum, and their combination.
@@ -255,7 +230,7 @@ def rsa(system, periods: np.ndarray, sa: np.ndarray, direction: str | None = Non
         if combination == "cqc":
             notes.append(f"undamped model: CQC takes ζ = {DEFAULT_ZETA:g} for every mode")
     with np.errstate(over="ignore", invalid="ignore"):
-        names, forces = _springs(system, u)
+        names, forces = system.spring_forces(u)
         shear = system.stiffness_times(u.T).T @ r
     if not (np.isfinite(u).all() and np.isfinite(forces).all() and np.isfinite(shear).all()):
         raise ParameterError("spectrum", "the modes' peak responses are beyond double precision (about "

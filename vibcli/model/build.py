@@ -136,7 +136,7 @@ def _network_system(name: str, assembly: Assembler, elements: Sequence, units: U
     if not attached[:n].all():
         lonely = dofs[int(np.argmin(attached[:n]))]
         raise ModelError(f"'{lonely}' is attached to no spring", f"{section}.{lonely}")
-    stiffness = Links(n, nodes, k)
+    stiffness = Links(n, nodes, k, tuple(e.name for e, _, _ in assembly.links["stiffness"]))
     _check_ratios(stiffness.diagonal(), mass, dofs, section, units)
     what, link = ("inertia", "shaft") if units is TORSIONAL else ("mass", "spring")
     first = assembly.links["stiffness"][0]

@@ -232,7 +232,7 @@ def contributions(assembly: Assembler, n: int) -> tuple[Contribution, ...]:
             tuple(tuple(float(c) for c in p) for p in (line.start, line.end))
         unit = tuple(float(c) / length for c in line.direction)
         out.append(Contribution(element.name, element.section, line.label, matrix, float(line.value), full,
-                                tuple(element.bodies), points, unit))
+                                tuple(element.bodies), points, unit, element.drawing))
     return tuple(out)
 
 

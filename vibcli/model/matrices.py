@@ -133,14 +133,17 @@ class Links:
         The two ends of each link, ``n`` for ground.
     values : ndarray, shape (s,)
         Stiffness (N/m) or damping (N·s/m) of each link.
+    names : tuple of str, optional
+        The element each link is (a spring's name), for the reports; empty for a chain.
     """
 
     is_diagonal = False
 
-    def __init__(self, n: int, nodes: np.ndarray, values: np.ndarray) -> None:
+    def __init__(self, n: int, nodes: np.ndarray, values: np.ndarray, names: tuple[str, ...] = ()) -> None:
         self.n = n
         self.nodes = np.asarray(nodes, dtype=np.intp).reshape(-1, 2)
         self.values = np.asarray(values, dtype=float)
+        self.names = tuple(names)
 
     @property
     def _large(self) -> bool:

@@ -141,6 +141,8 @@ class Contribution:
         The attachment points (global, m, 3 components); None for a rotation.
     direction : (float, float, float)
         The unit line of action (the axis of a rotation), global.
+    drawing : str
+        How its element is drawn (the element's ``drawing``: ``"spring"``, ``"damper"``).
     """
 
     element: str
@@ -152,6 +154,7 @@ class Contribution:
     bodies: tuple[str, str]
     points: tuple
     direction: tuple[float, float, float]
+    drawing: str = "spring"
 
 
 @dataclass(frozen=True, eq=False)
@@ -327,6 +330,23 @@ class System:
     def stiffness_diagonal(self) -> np.ndarray:
         """The diagonal of K, shape (n,): the total stiffness at each DOF."""
         return self.stiffness.diagonal()
+
+    def spring_forces(self, u: np.ndarray) -> tuple[tuple[str, ...], np.ndarray]:
+        """Each spring's (shaft's, each term's of a spring at points) name and force for the
+        displacements ``u`` (m, n): k·(u_b − u_a) for a spring between bodies a and b of a network,
+        rate·(g·u) for a term of a spring at points (its elongation g·u); shape (m, s), N (N·m)."""
+        u = np.atleast_2d(u)
+        if self.geometry is not None:
+            terms = [c for c in self.geometry.contributions if c.matrix == "stiffness"]
+            if not terms:
+                return (), np.zeros((u.shape[0], 0))
+            g = np.array([c.g for c in terms], dtype=float)
+            rate = np.array([c.rate for c in terms], dtype=float)
+            return tuple(c.element + (f".{c.label}" if c.label else "") for c in terms), (u @ g.T) * rate
+        links = self.stiffness
+        if not isinstance(links, Links) or not links.names:
+            return (), np.zeros((u.shape[0], 0))
+        return links.names, -(links.differences(u.T) * links.values[:, None]).T
 
     def stiffness_times(self, x: np.ndarray) -> np.ndarray:
         """K @ x for x of shape (n,) or (n, m), without forming K for networks."""

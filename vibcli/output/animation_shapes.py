@@ -15,6 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ModelError
+from . import drawing as drawn
+from .drawing import LINKS, BodyDrawing, link
 
 __all__ = ["Shape", "Panel", "layout_of", "line_panel", "body_maps", "bodies_panel", "zigzag", "dashpot",
            "hatch", "BLOCK", "DISC_RADIUS", "MAX_LINE_DOF"]
@@ -165,7 +167,7 @@ def _line_links(system):
     index = {d: i for i, d in enumerate(system.dofs)}
     out = []
     for e in system.elements:
-        if e.section not in ("springs", "shafts", "dampers"):
+        if e.drawing not in LINKS:
             continue
         ends = [index.get(b) for b in e.bodies]
         if ends[0] is None and ends[1] is None:
@@ -176,8 +178,7 @@ def _line_links(system):
             a, b = (wall, i) if wall == -1 else (i, wall)
         else:
             a, b = sorted(ends)
-        kind = {"springs": "spring", "shafts": "shaft", "dampers": "damper"}[e.section]
-        out.append((e.name, kind, a, b))
+        out.append((e.name, e.drawing, a, b))
     return out
 
 
@@ -272,12 +273,13 @@ def _legs(points: np.ndarray, x: np.ndarray, a: int, b: int, half: float) -> np.
 
 def _link_shapes(kind: str, name: str, a: np.ndarray, b: np.ndarray, width: float,
                  rest: float) -> list[Shape]:
-    if kind == "damper":
+    shape = link(kind).shape
+    if shape == "dashpot":
         cylinder, piston = dashpot(a, b, width, rest)
-        return [Shape("damper", cylinder, False, name), Shape("damper", piston, False, name)]
-    if kind == "shaft":
-        return [Shape("shaft", np.stack([a, b], axis=1), False, name)]
-    return [Shape("spring", zigzag(a, b, width), False, name)]
+        return [Shape(kind, cylinder, False, name), Shape(kind, piston, False, name)]
+    if shape == "line":
+        return [Shape(kind, np.stack([a, b], axis=1), False, name)]
+    return [Shape(kind, zigzag(a, b, width), False, name)]
 
 
 # -- rigid bodies ------------------------------------------------------------------------------
@@ -285,9 +287,7 @@ def _link_shapes(kind: str, name: str, a: np.ndarray, b: np.ndarray, width: floa
 def body_maps(system):
     """For each body: its reference point, its outline points (P, 3) and the linear maps (P, 3, n)
     from q to their displacements; for each spring/damper: its ends' (body, point, map)."""
-    from .plot_bodies import _Drawing, _outline
-
-    drawing = _Drawing(system)
+    drawing = BodyDrawing(system)
     planar = system.geometry.planar
     eye = np.eye(system.n)
 
@@ -297,19 +297,19 @@ def body_maps(system):
     bodies = []
     for body in drawing.bodies:
         position = np.array(body.position, float)
-        outline = _outline(np.array([position, *drawing.points[body.name]]), planar)
-        bodies.append((body.name, position, linear(body.name, position), outline,
-                       np.stack([linear(body.name, p) for p in outline])))
+        shape = drawn.outline(np.array([position, *drawing.points[body.name]]), planar)
+        bodies.append((body.name, position, linear(body.name, position), shape,
+                       np.stack([linear(body.name, p) for p in shape])))
     links = []
     directions = {}
     for c in system.geometry.contributions:
         if c.points[0] is not None:
-            directions.setdefault((c.element, c.section), np.array(c.direction, float))
-    for (body_a, point_a), (body_b, point_b), section in drawing.links:
-        name = next((c.element for c in system.geometry.contributions if c.section == section
+            directions.setdefault((c.element, c.drawing), np.array(c.direction, float))
+    for (body_a, point_a), (body_b, point_b), kind in drawing.links:
+        name = next((c.element for c in system.geometry.contributions if c.drawing == kind
                      and c.points[0] is not None and np.allclose(c.points[0], point_a)
-                     and np.allclose(c.points[1], point_b)), section)
-        direction = directions.get((name, section), np.array([0.0, 1.0, 0.0]))
+                     and np.allclose(c.points[1], point_b)), kind)
+        direction = directions.get((name, kind), np.array([0.0, 1.0, 0.0]))
         if (body_a is None) != (body_b is None):
             # a mount at one point is drawn from an anchor at −d (ground first) or +d (ground second):
             # d is turned so that the anchor is on the side away from the body's centre
@@ -317,7 +317,7 @@ def body_maps(system):
             out = point - next(np.array(b.position, float) for b in drawing.bodies if b.name == body)
             if (-1.0 if body_a is None else 1.0) * float(direction @ out) < 0:
                 direction = -direction
-        links.append((name, "damper" if section == "dampers" else "spring",
+        links.append((name, kind,
                       (point_a, linear(body_a, point_a)), (point_b, linear(body_b, point_b)),
                       direction, body_a is None, body_b is None))
     return drawing.size, bodies, links

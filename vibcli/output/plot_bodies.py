@@ -17,6 +17,7 @@ from typing import IO, TYPE_CHECKING
 
 import numpy as np
 
+from .drawing import SCALE, BodyDrawing, link, outline
 from .figures import (
     FONT_PT,
     MAX_MODE_PANELS,
@@ -36,116 +37,14 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = ["SCALE", "plot_body_modes"]
 
 #: The largest displacement drawn, as a fraction of the drawing's size.
-SCALE = 0.15
 _GHOST = {"color": "0.6", "linestyle": "--", "linewidth": 0.9}
 
 
-class _Drawing:
-    """The points of a model of bodies and how a mode shape moves them."""
-
-    def __init__(self, system) -> None:
-        geometry = system.geometry
-        self.system = system
-        self.bodies = geometry.bodies
-        self.index = {b.name: {c: system.dofs.index(f"{b.name}.{c}") for c in b.dofs} for b in self.bodies}
-        self.points: dict[str, list[np.ndarray]] = {b.name: [] for b in self.bodies}
-        self.links: list[tuple[tuple[str | None, np.ndarray], tuple[str | None, np.ndarray], str]] = []
-        seen = set()
-        for c in geometry.contributions:
-            if c.points[0] is None:  # a rotational spring: nothing to draw
-                continue
-            ends = tuple((None if b == "ground" else b, np.array(p, float))
-                         for b, p in zip(c.bodies, c.points))
-            key = (c.element, c.section, *(tuple(p) for _, p in ends))
-            for body, point in ends:
-                if body is not None and not any(np.array_equal(point, q) for q in self.points[body]):
-                    self.points[body].append(point)
-            if key not in seen:
-                seen.add(key)
-                self.links.append((*ends, c.section))
-        every = [np.array(b.position, float) for b in self.bodies] + [p for _, p in
-                                                                     ((e[0], e[1]) for link in self.links
-                                                                      for e in link[:2])]
-        span = np.ptp(np.array(every), axis=0)
-        self.size = float(np.linalg.norm(span)) or 1.0
-
-    def extent(self) -> tuple[np.ndarray, np.ndarray]:
-        """The lowest and highest coordinates of every drawn point, each (3,)."""
-        every = [np.array(b.position, float) for b in self.bodies] + \
-            [p for b in self.bodies for p in self.points[b.name]] + \
-            [e[1] for link in self.links for e in link[:2]]
-        return np.min(every, axis=0), np.max(every, axis=0)
-
-    def aspect(self) -> float:
-        """Width over height of the planar drawing with its margins."""
-        lo, hi = self.extent()
-        pad = 2 * (SCALE + 0.12) * self.size
-        return float((hi[0] - lo[0] + pad) / (hi[1] - lo[1] + pad))
-
-    def move(self, body: str | None, point: np.ndarray, phi: np.ndarray) -> np.ndarray:
-        """The displacement u + θ × (r − p) of ``point`` of ``body`` (ground: 0) in the shape ``phi``."""
-        if body is None:
-            return np.zeros(3)
-        index = self.index[body]
-        q = np.array([phi[index[c]] if c in index else 0.0 for c in ("x", "y", "z", "rx", "ry", "rz")])
-        position = np.array(next(b.position for b in self.bodies if b.name == body), float)
-        return q[:3] + np.cross(q[3:], point - position)
-
-    def scale(self, phi: np.ndarray) -> float:
-        """The factor that makes the largest drawn displacement SCALE of the drawing."""
-        largest = 0.0
-        for b in self.bodies:
-            for p in [np.array(b.position, float), *self.points[b.name]]:
-                largest = max(largest, float(np.linalg.norm(self.move(b.name, p, phi))))
-        return SCALE * self.size / largest if largest > 0 else 0.0
-
-
-def _hull(points: np.ndarray) -> np.ndarray:
-    """The convex hull (counter-clockwise, closed) of 2-D points; their extremes when in one line."""
-    pts = sorted(set(map(tuple, np.round(points, 12))))
-    if len(pts) <= 2:
-        return np.array(pts)
-
-    def cross(o, a, b):
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-    lower: list = []
-    upper: list = []
-    for p in pts:
-        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
-            lower.pop()
-        lower.append(p)
-    for p in reversed(pts):
-        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
-            upper.pop()
-        upper.append(p)
-    hull = lower[:-1] + upper[:-1]
-    if len(hull) <= 2:  # collinear: the segment between the extremes
-        return np.array([pts[0], pts[-1]])
-    return np.array([*hull, hull[0]])
-
-
-def _outline(points: np.ndarray, planar: bool) -> np.ndarray:
-    """The outline through a body's points: its hull in the plane; in space the hull of the points
-    projected on their best-fit plane, in 3-D (the points in that order)."""
-    if planar or len(points) < 3:
-        hull2 = _hull(points[:, :2]) if planar else None
-        if planar:
-            return np.column_stack([hull2, np.zeros(len(hull2))])
-        return points
-    centre = points.mean(axis=0)
-    _, _, vt = np.linalg.svd(points - centre)
-    flat = (points - centre) @ vt[:2].T
-    order = []
-    for p in _hull(flat):
-        i = int(np.argmin(np.linalg.norm(flat - p, axis=1)))
-        order.append(i)
-    return points[order]
-
-
-def _draw_body(ax, drawing: _Drawing, body, phi: np.ndarray, factor: float, planar: bool, color: str) -> None:
+def _draw_body(ax, drawing: BodyDrawing, body, phi: np.ndarray, factor: float, planar: bool,
+               color: str) -> None:
     position = np.array(body.position, float)
     points = np.array([position, *drawing.points[body.name]])
-    shape = _outline(points, planar)
+    shape = outline(points, planar)
     moved = shape + factor * np.array([drawing.move(body.name, p, phi) for p in shape])
     centre = position + factor * drawing.move(body.name, position, phi)
     dims = 2 if planar else 3
@@ -166,13 +65,13 @@ def _draw_body(ax, drawing: _Drawing, body, phi: np.ndarray, factor: float, plan
     ax.plot(*centre[:dims], "o", color=color, markersize=7 if body.inertia is None else 5, zorder=6)
 
 
-def _draw_links(ax, drawing: _Drawing, phi: np.ndarray, factor: float, planar: bool) -> None:
+def _draw_links(ax, drawing: BodyDrawing, phi: np.ndarray, factor: float, planar: bool) -> None:
     dims = 2 if planar else 3
-    for (body_a, point_a), (body_b, point_b), section in drawing.links:
+    for (body_a, point_a), (body_b, point_b), kind in drawing.links:
         a = point_a + factor * drawing.move(body_a, point_a, phi)
         b = point_b + factor * drawing.move(body_b, point_b, phi)
-        style = {"color": "C1" if section == "springs" else "C2", "linewidth": 1.1,
-                 "linestyle": "-" if section == "springs" else ":"}
+        drawn = link(kind)
+        style = {"color": drawn.color, "linewidth": drawn.linewidth, "linestyle": drawn.linestyle}
         if np.linalg.norm(point_a - point_b) > 0:
             ax.plot(*np.array([point_a, point_b])[:, :dims].T, color="0.75", linewidth=0.8, zorder=1)
         ax.plot(*np.array([a, b])[:, :dims].T, **style, zorder=3)
@@ -182,7 +81,7 @@ def _draw_links(ax, drawing: _Drawing, phi: np.ndarray, factor: float, planar: b
                         linestyle="none")
 
 
-def _panel(ax, drawing: _Drawing, result: ModalResult, j: int, planar: bool, two_line: bool) -> None:
+def _panel(ax, drawing: BodyDrawing, result: ModalResult, j: int, planar: bool, two_line: bool) -> None:
     phi = result.mode_shapes[:, j]
     factor = drawing.scale(phi)
     rigid = j < result.rigid_body_modes or result.omega_n[j] == 0.0
@@ -201,7 +100,7 @@ def _panel(ax, drawing: _Drawing, result: ModalResult, j: int, planar: bool, two
     _frame(ax, drawing, planar)
 
 
-def _frame(ax, drawing: _Drawing, planar: bool) -> None:
+def _frame(ax, drawing: BodyDrawing, planar: bool) -> None:
     """Equal scales on every axis, with room for the displaced drawing."""
     lo, hi = drawing.extent()
     pad = (SCALE + 0.12) * drawing.size
@@ -244,7 +143,7 @@ def plot_body_modes(result: ModalResult, path: str | os.PathLike[str],
     fmt = output_format(path)
     system = result.system
     planar = system.geometry.planar
-    drawing = _Drawing(system)
+    drawing = BodyDrawing(system)
     n_modes = len(result.omega_n)
     shown = min(n_modes, MAX_MODE_PANELS)
     rows, cols = panel_grid(shown)

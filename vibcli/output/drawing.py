@@ -1,0 +1,151 @@
+"""How a model is drawn: what each element is drawn as, and the points of a model of bodies.
+
+Elements name their drawing kind (``element.drawing``: ``"spring"``, ``"damper"``, ``"shaft"``,
+``"beam"``, ``"mass"``, ``"disc"``, ``"body"``, ``"node"``); :data:`LINKS` is the one registry of
+how a two-ended kind is drawn — its figure style (colour, line style and width in matplotlib's
+terms) and its animated shape (a zig-zag that stretches, a dashpot that slides, a straight line) —
+so a new element with a new kind is one entry here.  :class:`BodyDrawing` holds the points of a
+model of rigid bodies (their reference points and the points where springs attach) and how a
+shape ``q`` moves them; the figures (:mod:`vibcli.output.plot_bodies`) and the animations
+(:mod:`vibcli.output.animation_shapes`) both draw from it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Link", "LINKS", "link", "BodyDrawing", "hull", "outline", "SCALE"]
+
+#: The largest drawn displacement of a mode, as a fraction of the drawing's size.
+SCALE = 0.15
+
+
+@dataclass(frozen=True)
+class Link:
+    """How a two-ended element is drawn: ``shape`` in animations (``"zigzag"``, ``"dashpot"``,
+    ``"line"``) and its figure style."""
+
+    shape: str
+    color: str
+    linestyle: str = "-"
+    linewidth: float = 1.1
+
+
+#: Drawing kind → how it is drawn.
+LINKS = {
+    "spring": Link("zigzag", "C1"),
+    "damper": Link("dashpot", "C2", ":"),
+    "shaft": Link("line", "C0"),
+    "beam": Link("line", "0.25", "-", 2.0),
+}
+
+
+def link(kind: str) -> Link:
+    """The drawing of a two-ended element of ``kind`` (a spring's when the kind is not drawn
+    otherwise)."""
+    return LINKS.get(kind, LINKS["spring"])
+
+
+class BodyDrawing:
+    """The points of a model of bodies and how a mode shape moves them."""
+
+    def __init__(self, system) -> None:
+        geometry = system.geometry
+        self.system = system
+        self.bodies = geometry.bodies
+        self.index = {b.name: {c: system.dofs.index(f"{b.name}.{c}") for c in b.dofs} for b in self.bodies}
+        self.points: dict[str, list[np.ndarray]] = {b.name: [] for b in self.bodies}
+        # each link: (body, point) of both ends and the element's drawing kind
+        self.links: list[tuple[tuple[str | None, np.ndarray], tuple[str | None, np.ndarray], str]] = []
+        seen = set()
+        for c in geometry.contributions:
+            if c.points[0] is None:  # a rotational spring: nothing to draw
+                continue
+            ends = tuple((None if b == "ground" else b, np.array(p, float))
+                         for b, p in zip(c.bodies, c.points))
+            key = (c.element, c.drawing, *(tuple(p) for _, p in ends))
+            for body, point in ends:
+                if body is not None and not any(np.array_equal(point, q) for q in self.points[body]):
+                    self.points[body].append(point)
+            if key not in seen:
+                seen.add(key)
+                self.links.append((*ends, c.drawing))
+        every = [np.array(b.position, float) for b in self.bodies] + [p for _, p in
+                                                                     ((e[0], e[1]) for link in self.links
+                                                                      for e in link[:2])]
+        span = np.ptp(np.array(every), axis=0)
+        self.size = float(np.linalg.norm(span)) or 1.0
+
+    def extent(self) -> tuple[np.ndarray, np.ndarray]:
+        """The lowest and highest coordinates of every drawn point, each (3,)."""
+        every = [np.array(b.position, float) for b in self.bodies] + \
+            [p for b in self.bodies for p in self.points[b.name]] + \
+            [e[1] for link in self.links for e in link[:2]]
+        return np.min(every, axis=0), np.max(every, axis=0)
+
+    def aspect(self) -> float:
+        """Width over height of the planar drawing with its margins."""
+        lo, hi = self.extent()
+        pad = 2 * (SCALE + 0.12) * self.size
+        return float((hi[0] - lo[0] + pad) / (hi[1] - lo[1] + pad))
+
+    def move(self, body: str | None, point: np.ndarray, phi: np.ndarray) -> np.ndarray:
+        """The displacement u + θ × (r − p) of ``point`` of ``body`` (ground: 0) in the shape ``phi``."""
+        if body is None:
+            return np.zeros(3)
+        index = self.index[body]
+        q = np.array([phi[index[c]] if c in index else 0.0 for c in ("x", "y", "z", "rx", "ry", "rz")])
+        position = np.array(next(b.position for b in self.bodies if b.name == body), float)
+        return q[:3] + np.cross(q[3:], point - position)
+
+    def scale(self, phi: np.ndarray) -> float:
+        """The factor that makes the largest drawn displacement SCALE of the drawing."""
+        largest = 0.0
+        for b in self.bodies:
+            for p in [np.array(b.position, float), *self.points[b.name]]:
+                largest = max(largest, float(np.linalg.norm(self.move(b.name, p, phi))))
+        return SCALE * self.size / largest if largest > 0 else 0.0
+
+
+def hull(points: np.ndarray) -> np.ndarray:
+    """The convex hull (counter-clockwise, closed) of 2-D points; their extremes when in one line."""
+    pts = sorted(set(map(tuple, np.round(points, 12))))
+    if len(pts) <= 2:
+        return np.array(pts)
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    lower: list = []
+    upper: list = []
+    for p in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    for p in reversed(pts):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    hull = lower[:-1] + upper[:-1]
+    if len(hull) <= 2:  # collinear: the segment between the extremes
+        return np.array([pts[0], pts[-1]])
+    return np.array([*hull, hull[0]])
+
+
+def outline(points: np.ndarray, planar: bool) -> np.ndarray:
+    """The outline through a body's points: its hull in the plane; in space the hull of the points
+    projected on their best-fit plane, in 3-D (the points in that order)."""
+    if planar or len(points) < 3:
+        hull2 = hull(points[:, :2]) if planar else None
+        if planar:
+            return np.column_stack([hull2, np.zeros(len(hull2))])
+        return points
+    centre = points.mean(axis=0)
+    _, _, vt = np.linalg.svd(points - centre)
+    flat = (points - centre) @ vt[:2].T
+    order = []
+    for p in hull(flat):
+        i = int(np.argmin(np.linalg.norm(flat - p, axis=1)))
+        order.append(i)
+    return points[order]
