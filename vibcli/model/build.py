@@ -21,7 +21,7 @@ import numpy as np
 
 from ..errors import ModelError
 from . import checks
-from .assembly import Assembler, check_value, initial_state, non_negative, resolve_reference
+from .assembly import Assembler, check_value, initial_state, resolve_reference
 from .dense import body_system
 from .elements import Disc, Mass, Number, Spring
 from .matrices import Diagonal, Links, components
@@ -287,24 +287,8 @@ def with_loads_and_damping(system: System, *, damping=None, loads: Sequence = ()
         raise ModelError(f"give one of 'dampers', 'damping' or 'damping_matrix', not "
                          f"{system.damping.section} and {damping.section}: each says what the damping "
                          "matrix is", damping.section)
-    from .damping import DampingMatrix, ModalDamping, RayleighDamping
-
-    if isinstance(damping, ModalDamping):
-        if damping.ratio is not None:
-            non_negative(damping.ratio, "damping.ratio", "damping ratio")
-        if damping.ratios is not None:
-            if len(damping.ratios) != n:
-                raise ModelError(f"needs one ratio per mode ({n}), got {len(damping.ratios)}",
-                                 "damping.ratios")
-            for i, z in enumerate(damping.ratios):
-                non_negative(z, f"damping.ratios.{i}", "damping ratio")
-    elif isinstance(damping, RayleighDamping):
-        non_negative(damping.alpha, "damping.alpha", "alpha")
-        non_negative(damping.beta, "damping.beta", "beta")
-    elif isinstance(damping, DampingMatrix):
-        C = checks.symmetric(damping.array, n=n, key="damping_matrix")
-        checks.semidefinite(C, what="negative damping", key="damping_matrix")
-        damping = DampingMatrix(C)
+    if damping is not None:
+        damping = damping.checked(n)
     changed = dataclasses.replace(system, damping=damping if damping is not None else system.damping,
                                   loads=tuple(loads))
     for load in loads:

@@ -23,6 +23,7 @@ import numpy as np
 
 from ..errors import ModelError
 from . import checks
+from .assembly import non_negative
 from .matrices import Links
 
 __all__ = ["DamperSet", "DampingMatrix", "ModalDamping", "RayleighDamping", "rayleigh_damping",
@@ -46,6 +47,10 @@ class DamperSet:
     def matrix(self, system, modes: Modes | None = None) -> np.ndarray:
         return self.links.dense()
 
+    def checked(self, n: int) -> DamperSet:
+        """Itself: the dampers were checked when they were assembled."""
+        return self
+
     def to_ground(self) -> np.ndarray:
         """Total damping constant from each DOF to ground, shape (n,)."""
         return self.links.to_ground()
@@ -63,6 +68,12 @@ class DampingMatrix:
 
     def matrix(self, system, modes: Modes | None = None) -> np.ndarray:
         return self.array
+
+    def checked(self, n: int) -> DampingMatrix:
+        """C symmetric n×n and positive semi-definite (ModelError at ``damping_matrix``)."""
+        C = checks.symmetric(self.array, n=n, key="damping_matrix")
+        checks.semidefinite(C, what="negative damping", key="damping_matrix")
+        return DampingMatrix(C)
 
 
 @dataclass(frozen=True, eq=False)
@@ -84,6 +95,17 @@ class ModalDamping:
         return modal_damping(system.mass_matrix, shapes, omega, np.broadcast_to(zeta, omega.shape),
                              orthogonality_tol=None)
 
+    def checked(self, n: int) -> ModalDamping:
+        """Ratios non-negative and finite, one per mode (ModelError at ``damping.ratio(s)``)."""
+        if self.ratio is not None:
+            non_negative(self.ratio, "damping.ratio", "damping ratio")
+        if self.ratios is not None:
+            if len(self.ratios) != n:
+                raise ModelError(f"needs one ratio per mode ({n}), got {len(self.ratios)}", "damping.ratios")
+            for i, z in enumerate(self.ratios):
+                non_negative(z, f"damping.ratios.{i}", "damping ratio")
+        return self
+
 
 @dataclass(frozen=True, eq=False)
 class RayleighDamping:
@@ -98,6 +120,12 @@ class RayleighDamping:
 
     def matrix(self, system, modes: Modes | None = None) -> np.ndarray:
         return rayleigh_damping(system.mass_matrix, system.stiffness_matrix, self.alpha, self.beta)
+
+    def checked(self, n: int) -> RayleighDamping:
+        """α and β non-negative and finite (ModelError at ``damping.alpha``, ``damping.beta``)."""
+        non_negative(self.alpha, "damping.alpha", "alpha")
+        non_negative(self.beta, "damping.beta", "beta")
+        return self
 
 
 def rayleigh_damping(M: object, K: object, alpha: float, beta: float) -> np.ndarray:
