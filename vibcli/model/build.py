@@ -22,6 +22,7 @@ import numpy as np
 from ..errors import ModelError
 from . import checks
 from .assembly import Assembler, check_value, initial_state, resolve_reference
+from .damping import DamperSet
 from .dense import body_system
 from .elements import Disc, Mass, Number, Spring
 from .matrices import Diagonal, Links, components
@@ -147,8 +148,6 @@ def _network_system(name: str, assembly: Assembler, elements: Sequence, units: U
                                     m_ref, k_ref)
     damping = None
     if assembly.links["damping"]:
-        from .damping import DamperSet
-
         d_nodes, c = assembly.link_arrays("damping")
         damping = DamperSet(Links(n, d_nodes, c))
     return System(name=name, units=units, dofs=dofs, mass=Diagonal(mass), stiffness=stiffness,

@@ -18,7 +18,9 @@ import numpy as np
 from ..errors import ModelError
 from . import checks
 from .assembly import Assembler, initial_state, resolve_reference
+from .damping import DamperSet
 from .elements import Number
+from .exact import EXACT_RANK_MAX, exact_nullity, rayleigh_ritz_exact
 from .matrices import Dense
 from .system import EXACT_MAX_DOF, MATRIX, PLANAR, SPATIAL, Contribution, Geometry, Initial, Reference, System
 
@@ -34,8 +36,6 @@ def _exact_null_space(given_m, given_k, M: np.ndarray, K: np.ndarray, candidates
     vectors are the lowest Ritz vectors of the candidates' span with the projections formed
     exactly.  Beyond ``EXACT_RANK_MAX`` DOF every candidate is kept (numerical decision).
     """
-    from .exact import EXACT_RANK_MAX, exact_nullity, rayleigh_ritz_exact
-
     if len(K) > EXACT_RANK_MAX:
         return candidates
     exact = all(isinstance(v, Fraction) for row in [*given_k, *given_m] for v in row)
@@ -299,8 +299,6 @@ def body_system(name: str, assembly: Assembler, elements: Sequence, *, reference
         exact_k = tuple(tuple(v / k_ref for v in row) for row in square["stiffness"])
     damping = None
     if any(t.matrix == "damping" for t in assembly.terms):
-        from .damping import DamperSet
-
         damping = DamperSet(Dense(C))
     bodies = tuple(b for b, _ in assembly.bodies.values())
     planar = all(c in ("x", "y", "rz") for b in bodies for c in b.dofs)

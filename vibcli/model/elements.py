@@ -29,6 +29,8 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any, ClassVar
 
+import numpy as np
+
 from ..errors import ModelError
 
 if TYPE_CHECKING:
@@ -314,8 +316,6 @@ class RigidBody(BaseElement):
         block = self.mass_block()
         rot = [i for i, c in enumerate(self.dofs) if c in ROTATIONS]
         if rot:
-            import numpy as np
-
             sub = np.array([[float(block[i][j]) for j in rot] for i in rot])
             if not (np.isfinite(sub).all() and np.all(np.linalg.eigvalsh(sub) > 0)):
                 axes = ", ".join(self.dofs[i][1] for i in rot)

@@ -40,6 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ModelError
+from .elements import COORDINATES, body_row
 from .matrices import Links, components
 from .primitives import WindowedSine
 from .signals import (  # noqa: F401 - the signals are part of this module's interface too
@@ -276,8 +277,6 @@ class _AtPoint:
     body's name, ``at`` the point (m, global; None: the body's reference point)."""
 
     def vector(self, system) -> np.ndarray:
-        from .elements import COORDINATES, body_row
-
         body = next(b for b in system.geometry.bodies if b.name == self.dof)
         row = body_row(body.position, body.position if self.at is None else self.at, self.direction)
         vec = np.zeros(system.n)

@@ -18,6 +18,7 @@ import numpy as np
 from ..errors import ModelError
 from . import checks
 from .assembly import Assembler, initial_state, resolve_reference
+from .damping import DamperSet
 from .dense import contributions
 from .elements import support_row
 from .matrices import Dense, Operator, Sparse
@@ -133,8 +134,6 @@ def structure_system(name: str, assembly: Assembler, elements: Sequence, *,
     rigid = _rigid_shapes(M, K, rigid_motions(assembly))
     damping = None
     if not matrices["damping"].empty:
-        from .damping import DamperSet
-
         damping = DamperSet(matrices["damping"].operator(n, sparse))
     gyroscopic = None
     if assembly.gyroscopic:

@@ -378,13 +378,9 @@ class System:
         if isinstance(dof, (int, np.integer)) and not isinstance(dof, bool):
             if 0 <= dof < self.n:
                 return int(dof)
-            from ..errors import ParameterError
-
             raise ParameterError(parameter, f"DOF index {dof} is out of range (valid: 0..{self.n - 1})")
         try:
             return self.dofs.index(dof)
         except ValueError:
-            from ..errors import ParameterError
-
             raise ParameterError(parameter, f"unknown DOF '{dof}' (valid: {', '.join(self.dofs[:12])}"
                                  f"{', ...' if self.n > 12 else ''})") from None
