@@ -27,6 +27,12 @@ def article(word: str) -> str:
     return f"{'an' if word[:1].lower() in 'aeiou' else 'a'} {word}"
 
 
+def key_text(path) -> str:
+    """A key path as the files and the messages write it: ``("springs", "k2", "k")`` →
+    ``springs.k2.k`` (list indices as numbers: ``mass_matrix.0.0``)."""
+    return ".".join(str(p) for p in path)
+
+
 def dotted(name: str, count: int) -> str:
     """A coordinate's time derivative as the notes write it: ``count`` (1 or 2) dots over the last
     letter of its leading letters, after a body's prefix — ``x1`` → ``ẍ1``, ``rz`` → ``rz̈``,

@@ -196,7 +196,7 @@ def test_unit_errors_are_one_line_naming_the_key(text, message):
 def test_files_without_units_never_import_pint(examples):
     code = ("import sys; from vibcli.cli import main; "
             f"main(['modes', {str(examples / 'two_dof.yaml')!r}, '--format', 'csv'], standalone_mode=False); "
-            "print('LOADED', sorted(m for m in sys.modules if m.startswith(('pint', 'vibcli.io.units'))))")
+            "print('LOADED', sorted(m for m in sys.modules if m.split('.')[0] == 'pint'))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip().endswith("LOADED []")

@@ -25,12 +25,11 @@ from typing import Any
 import numpy as np
 
 from ..errors import ModelError, ParameterError
+from ..text import key_text
+from .batched import mass_scaled
+from .sweep_response import damping_ratios, frf_peaks
 
 __all__ = ["SweepResult", "sweep", "sweep_values", "Evaluator"]
-
-def _dotted(path: tuple) -> str:
-    return ".".join(str(p) for p in path)
-
 
 #: Largest P·n² of the batched matrices (doubles), some 160 MB.
 MAX_BATCH = 20_000_000
@@ -110,13 +109,13 @@ def sweep_values(fam: Any, path: Any, given: Any, points: int = 50, log: bool = 
     if isinstance(given, str):
         start, sep, stop = given.partition("..")
         if given.count("..") != 1 or "..." in given or not start.strip() or not stop.strip():
-            raise ParameterError("vary", f"'{_dotted(key)}={given}' is not PATH=START..STOP")
+            raise ParameterError("vary", f"'{key_text(key)}={given}' is not PATH=START..STOP")
         a, b = fam.value(key, start.strip()), fam.value(key, stop.strip())
         if type(points) is not int or points < 2:
             raise ParameterError("points", f"a range needs at least 2 points, got {points}")
         if log:
             if not (a > 0 and b > 0):
-                raise ParameterError("log", f"spaces values logarithmically: the range of {_dotted(key)} "
+                raise ParameterError("log", f"spaces values logarithmically: the range of {key_text(key)} "
                                      f"must be positive, got {a:g}..{b:g}")
             out = np.geomspace(a, b, points)
         else:
@@ -224,17 +223,6 @@ class Evaluator:
         damped = built[0][2] is not None
         return [np.stack([b[0] for b in built]), np.stack([b[1] for b in built]),
                 np.stack([b[2] for b in built]) if damped else None]
-
-
-def mass_scaled(M: np.ndarray, K: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(A, Linv): A = L⁻¹KL⁻ᵀ with M = LLᵀ, each (P, n, n)."""
-    try:
-        L = np.linalg.cholesky(M)
-    except np.linalg.LinAlgError:
-        raise ModelError("the mass matrix is not positive definite at some point of the sweep") from None
-    Linv = np.linalg.inv(L)
-    A = Linv @ K @ np.swapaxes(Linv, 1, 2)
-    return 0.5 * (A + np.swapaxes(A, 1, 2)), Linv
 
 
 def _clusters(lam: np.ndarray, scale: float) -> np.ndarray:
@@ -358,14 +346,15 @@ def _undamped(M: np.ndarray, K: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.
     return lam, psi, Linv
 
 
-def sweep(system: Any, vary: Sequence[tuple[Any, Any]], *, points: int = 50, log: bool = False,
+def sweep(fam: Any, vary: Sequence[tuple[Any, Any]], *, points: int = 50, log: bool = False,
           what: str = "modes", order: str = "shape", input: Any = None, response: Any = None) -> SweepResult:
     """The natural frequencies (damping ratios, FRF peak) over a grid of values of input keys.
 
     Parameters
     ----------
-    system : str, path-like, mapping or Family
-        The system file (or a parsed document): parsed once; each point substitutes its values.
+    fam : Family
+        The system file's family (:func:`vibcli.family` of a file or a parsed document: parsed
+        once; each point substitutes its values).  :func:`vibcli.sweep` takes the file itself.
     vary : sequence of (path, values)
         One or two varied keys: a dotted key path of the file (``"springs.k2.k"``, the paths of
         the error messages) and its values: ``"A..B"`` (a range, ends written as the file writes
@@ -392,23 +381,19 @@ def sweep(system: Any, vary: Sequence[tuple[Any, Any]], *, points: int = 50, log
     Examples
     --------
     >>> import vibcli
-    >>> r = vibcli.sweep({"masses": {"m1": 1}, "springs": {"k1": {"between": ["ground", "m1"], "k": 4}}},
-    ...                  [("springs.k1.k", [1, 4, 9])])
-    >>> r.omega_n[:, 0].tolist()
+    >>> fam = vibcli.family({"masses": {"m1": 1}, "springs": {"k1": {"between": ["ground", "m1"], "k": 4}}})
+    >>> sweep(fam, [("springs.k1.k", [1, 4, 9])]).omega_n[:, 0].tolist()
     [1.0, 2.0, 3.0]
     """
     if what not in WHATS:
         raise ParameterError("what", f"must be one of {', '.join(WHATS)}, got '{what}'")
     if order not in ("shape", "rank"):
         raise ParameterError("order", f"must be shape or rank, got '{order}'")
-    from ..io.vary import family  # only to open a file or a document: the rest works on the Family
-
-    fam = family(system)
     if not 1 <= len(vary) <= 2:
         raise ParameterError("vary", f"give one or two varied keys, got {len(vary)}")
     paths = [fam.path(p) for p, _ in vary]
     if len(set(paths)) < len(paths):
-        raise ParameterError("vary", f"'{_dotted(paths[0])}' is varied twice")
+        raise ParameterError("vary", f"'{key_text(paths[0])}' is varied twice")
     axes = [sweep_values(fam, p, g, points, log) for p, (_, g) in zip(paths, vary)]
     shape = tuple(len(a) for a in axes)
     grid = _grid(axes)
@@ -426,17 +411,13 @@ def sweep(system: Any, vary: Sequence[tuple[Any, Any]], *, points: int = 50, log
     lam_t = lam[rows, perm]
     omega = np.sqrt(np.clip(lam_t, 0.0, None))
     notes = _accuracy_note(lam)
-    names = tuple(_dotted(p) for p in paths)
+    names = tuple(key_text(p) for p in paths)
     if order == "shape" and len(shape) == 1:
         notes += _veering_notes(names[0], grid[:, 0], omega)
     zeta = peak = peak_f = None
     if what == "damping":
-        from .sweep_response import damping_ratios
-
         zeta = damping_ratios(np.take_along_axis(psi, perm[:, None, :], axis=2), lam_t, Linv, C)
     elif what == "frf-peak":
-        from .sweep_response import frf_peaks
-
         i_in = model.dof_index(input if input is not None else 0, "input")
         i_out = model.dof_index(response, "response") if response is not None else i_in
         peak, peak_w = frf_peaks(M, K, C, i_in, i_out)

@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import ModelError
-from .sweep import mass_scaled
+from .batched import mass_scaled
 
 __all__ = ["damping_ratios", "frf_peaks", "receptance"]
 

@@ -13,7 +13,9 @@ from typing import Any
 import numpy as np
 
 from ..errors import ParameterError
-from .sweep import Evaluator, _dotted, mass_scaled, sweep_values
+from ..text import key_text
+from .batched import mass_scaled
+from .sweep import Evaluator, sweep_values
 
 __all__ = ["TuneResult", "tune"]
 
@@ -51,14 +53,14 @@ class TuneResult:
     notes: tuple[str, ...] = ()
 
 
-def tune(system: Any, path: Any, bounds: Any, *, peak: Any = None, input: Any = None,
+def tune(fam: Any, path: Any, bounds: Any, *, peak: Any = None, input: Any = None,
          target: tuple[int, float] | None = None) -> TuneResult:
     """The value of one input in a range that minimises an FRF peak or gives a natural frequency.
 
     Parameters
     ----------
-    system : str, path-like, mapping or Family
-        The system file (or a parsed document).
+    fam : Family
+        The system file's family (:func:`vibcli.family`); :func:`vibcli.tune` takes the file itself.
     path : str or tuple
         The key path of the value to tune (``"springs.k2.k"``).
     bounds : str or (a, b)
@@ -78,16 +80,13 @@ def tune(system: Any, path: Any, bounds: Any, *, peak: Any = None, input: Any = 
     """
     if (peak is None) == (target is None):
         raise ParameterError("minimize", "give one goal: a peak to minimize, or a target frequency")
-    from ..io.vary import family  # only to open a file or a document: the rest works on the Family
-
-    fam = family(system)
     key = fam.path(path)
     if isinstance(bounds, str):
         a, b = (float(x) for x in sweep_values(fam, key, bounds, points=2))
     else:
         a, b = (fam.value(key, x) for x in bounds)
     if not a < b:
-        raise ParameterError("vary", f"the range of {_dotted(key)} must be increasing, got {a:g}..{b:g}")
+        raise ParameterError("vary", f"the range of {key_text(key)} must be increasing, got {a:g}..{b:g}")
     evaluator = Evaluator(fam, [key], [a], [b], damping=target is None)
     model = evaluator.system
     count = [0]
@@ -97,7 +96,7 @@ def tune(system: Any, path: Any, bounds: Any, *, peak: Any = None, input: Any = 
         return evaluator.matrices(np.array([[v]]))
 
     notes: list[str] = []
-    name = _dotted(key)
+    name = key_text(key)
     if target is not None:
         return _target(name, a, b, target, model, matrices, count)
     from scipy.optimize import minimize_scalar

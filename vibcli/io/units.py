@@ -9,7 +9,7 @@ dimension as its rotational counterpart (:data:`TORSIONAL`).  Keys whose name ca
 (``frequency_hz``, ``phase_deg``) and dimensionless keys are absent: they take plain numbers.
 
 This module imports pint only in :func:`convert`, which :mod:`vibcli.io.values` calls for a value
-that is not a plain number or symbol multiple; a file without units never imports either.
+that is not a plain number or symbol multiple; a file without units never imports pint.
 Conversion is exact: the registry reads its definitions as Fractions (``1 lbf/in`` is exactly
 ``0.45359237·9.80665/0.0254`` N/m), so ``18 kN/m`` is 18000 exactly.
 """
@@ -23,7 +23,8 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
-from ..text import article, shown
+from ..text import article, one_line, shown
+from .literals import SYMBOLS, SchemaError, decimal, finite, note, scan_number
 
 __all__ = ["DIMENSIONS", "KEY_DIMENSIONS", "SIGNAL_DIMENSIONS", "TORSIONAL", "Dimension", "dimension_of",
            "convert"]
@@ -265,11 +266,9 @@ def _exponent_text(tokens: list[str], i: int) -> tuple[str | None, int]:
 
 def _split(text: str) -> tuple[str, str] | None:
     """(the number, the unit) of ``"18 kN/m"``, ``"-1/3 m"``, ``"2*kg"``; None without a number."""
-    from .values import _scan_number
-
     s = text.strip()
     i = 1 if s[:1] in "+-" else 0
-    j = _scan_number(s, i)
+    j = scan_number(s, i)
     if j == i:
         return None
     while True:  # "1/3 m": further factors of the number
@@ -280,7 +279,7 @@ def _split(text: str) -> tuple[str, str] | None:
             e = k + 1
             while e < len(s) and s[e] == " ":
                 e += 1
-            end = _scan_number(s, e)
+            end = scan_number(s, e)
             if end > e:
                 j = end
                 continue
@@ -292,13 +291,11 @@ def _split(text: str) -> tuple[str, str] | None:
 
 
 def _magnitude(number: str, path: Path, text: str) -> Fraction:
-    from .values import SchemaError, _decimal
-
     sign = -1 if number.startswith("-") else 1
     parts = re.split(r"\s*([*/])\s*", number.lstrip("+-").strip())
-    value = Fraction(sign) * _decimal(parts[0], path, text)
+    value = Fraction(sign) * decimal(parts[0], path, text)
     for op, part in zip(parts[1::2], parts[2::2]):
-        factor = _decimal(part, path, text)
+        factor = decimal(part, path, text)
         if op == "/" and factor == 0:
             raise SchemaError(path, f"'{shown(text)}' divides by zero")
         value = value * factor if op == "*" else value / factor
@@ -325,8 +322,6 @@ def _factor(unit: str, si: str) -> tuple[Fraction | None, str, bool]:
     try:
         q = reg.Quantity(Fraction(1), unit)
     except Exception as e:  # pint raises many kinds for a bad expression
-        from ..text import one_line
-
         message = one_line(str(e) if str(e) else type(e).__name__)
         return None, f"'{shown(unit)}' is not a unit pint knows ({shown(message, 80)})", False
     try:
@@ -349,8 +344,6 @@ def convert(text: str, path: Path, dimension: Dimension) -> Fraction:
     :class:`~vibcli.io.values.SchemaError` at ``path`` for a missing number, an unknown unit or a
     unit of another dimension.
     """
-    from .values import SYMBOLS, SchemaError, _finite, note
-
     parts = _split(text)
     if parts is None or not parts[1]:
         raise SchemaError(path, f"expected {article(dimension.name)}: a number, optionally with a unit "
@@ -381,5 +374,5 @@ def convert(text: str, path: Path, dimension: Dimension) -> Fraction:
     value = _magnitude(number, path, text) * factor
     if dimension.name == "frequency" and not angular:
         value = Fraction(2 * math.pi * float(value))  # cycles per second → rad/s
-    _finite(value, path, text)
+    finite(value, path, text)
     return value

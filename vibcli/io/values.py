@@ -18,65 +18,36 @@ import datetime
 import math
 import re
 import unicodedata
-from contextvars import ContextVar
 from fractions import Fraction
 from typing import Any
 
 from ..text import shown
+from .literals import (
+    NOTES,
+    SOURCES,
+    SYMBOLS,
+    SYSTEM_KIND,
+    Path,
+    SchemaError,
+    decimal,
+    dotted,
+    finite,
+    note,
+    read_from,
+    scan_number,
+)
+from .units import convert, dimension_of
 
 __all__ = ["SchemaError", "type_name", "not_a_mapping", "check_keys", "dotted", "quantity", "number", "name",
            "Values", "SYMBOLS", "SYSTEM_KIND", "NOTES", "note", "SOURCES", "read_from",
            "angular_frequency"]
 
-#: Symbols of the format and what each stands for, for hints on a symbol used in the wrong place.
-SYMBOLS = {"m": "mass", "J": "inertia", "k": "stiffness"}
-#: The kind of system being read (set while :func:`vibcli.io.schema.build` runs): how the
-#: dimension of a key is read (:func:`vibcli.io.units.dimension_of`: a torsional system's force is
-#: a torque).
-SYSTEM_KIND: ContextVar[str] = ContextVar("vibcli_system_kind", default="translational")
-#: The notes on how values were read, ``(key path, message)``, collected while
-#: :func:`vibcli.io.schema.build` runs (None elsewhere: a note is then dropped); the System carries
-#: them as warnings.
-NOTES: ContextVar[list[tuple[Any, str]] | None] = ContextVar("vibcli_notes", default=None)
-#: The files read while :func:`vibcli.io.schema.build` runs (the tables), as opened; the System
-#: carries them in ``sources``.
-SOURCES: ContextVar[list[str] | None] = ContextVar("vibcli_sources", default=None)
 _SYMBOL_DIMENSIONS = ("mass", "inertia", "stiffness", "rotational stiffness")
 #: Other names of keys: a key written so suggests the key (with what it is), whatever difflib finds.
 SYNONYMS = {"zeta": ("ratio", "the damping ratio ζ"), "ζ": ("ratio", "the damping ratio ζ"),
             "xi": ("ratio", "the damping ratio ζ"), "damping_ratio": ("ratio", "the damping ratio ζ"),
             "zetas": ("ratios", "one damping ratio per mode"),
             "damping_ratios": ("ratios", "one damping ratio per mode")}
-
-Path = tuple[Any, ...]
-
-
-class SchemaError(Exception):
-    """A schema error at a key path (the loader adds the file and line)."""
-
-    def __init__(self, path: Path, message: str) -> None:
-        super().__init__(message)
-        self.path = path
-        self.message = message
-
-
-def dotted(path: Path) -> str:
-    return ".".join(shown(p) for p in path)
-
-
-def read_from(path: str) -> None:
-    """Record that the system being built reads the file ``path`` (see :data:`SOURCES`)."""
-    sources = SOURCES.get()
-    if sources is not None and path not in sources:
-        sources.append(path)
-
-
-def note(path: Path, message: str) -> None:
-    """Note how the value at ``path`` was read (a warning line of the System; see :data:`NOTES`)."""
-    notes = NOTES.get()
-    if notes is not None and (path, message) not in notes:
-        notes.append((path, message))
-
 
 def type_name(v: Any) -> str:
     """How a value of the wrong type is described in a message."""
@@ -126,60 +97,6 @@ def check_keys(value: Any, path: Path, allowed: tuple[str, ...], what: str) -> d
     return value
 
 
-def _finite(value: Fraction, path: Path, text: str) -> float:
-    try:
-        f = float(value)
-    except OverflowError:
-        f = math.inf
-    if not math.isfinite(f):
-        raise SchemaError(path, f"{shown(text)} is not a finite number")
-    if f == 0 and value != 0:
-        raise SchemaError(path, f"{shown(text)} is too small for double precision (it would be 0)")
-    return f
-
-
-def _decimal(text: str, path: Path, what: str) -> Fraction:
-    """The exact value of a decimal literal such as ``"1.5e3"`` (``what``: the value as written).
-
-    A literal far outside the range of floats is refused before its exact value is built:
-    ``Fraction("1e999999999")`` would compute a billion-digit power of ten, and ``int`` refuses
-    literals of more than 4,300 digits.
-    """
-    approx = float(text)  # fast at any length: inf or 0 when out of range
-    if math.isinf(approx):
-        raise SchemaError(path, f"{shown(what)} is not a finite number")
-    if approx == 0:
-        if text.lower().partition("e")[0].strip("+-0."):
-            raise SchemaError(path, f"{shown(what)} is too small for double precision (it would be 0)")
-        return Fraction(0)
-    if len(text) > 100:  # a hundred digits are more than a float holds
-        return Fraction(approx)
-    return Fraction(text)
-
-
-def _scan_number(s: str, i: int) -> int:
-    """End of the decimal literal starting at ``s[i]`` (digits, '.', exponent), or i if none."""
-    j, n = i, len(s)
-    while j < n and s[j].isdigit() and s[j].isascii():
-        j += 1
-    if j < n and s[j] == ".":
-        j += 1
-        while j < n and s[j].isdigit() and s[j].isascii():
-            j += 1
-    if j == i or s[i:j] == ".":
-        return i
-    if j < n and s[j] in "eE":
-        k = j + 1
-        if k < n and s[k] in "+-":
-            k += 1
-        e = k
-        while e < n and s[e].isdigit() and s[e].isascii():
-            e += 1
-        if e > k:
-            j = e
-    return j
-
-
 def _tokens(s: str) -> list[tuple[str, str]] | None:
     """("num", text) | ("sym", letters) | ("op", "*" or "/") tokens of a value; None if it is not one."""
     out: list[tuple[str, str]] = []
@@ -193,7 +110,7 @@ def _tokens(s: str) -> list[tuple[str, str]] | None:
             out.append(("op", c))
             i += 1
             continue
-        j = _scan_number(s, i)
+        j = scan_number(s, i)
         if j > i:
             out.append(("num", s[i:j]))
             i = j
@@ -219,7 +136,7 @@ def _symbol_factor(text: str, path: Path, tok: str, symbol: str | None, op: str)
 
 
 def _number_factor(text: str, path: Path, tok: str, coef: Fraction, op: str) -> Fraction:
-    value = _decimal(tok, path, text)
+    value = decimal(tok, path, text)
     if op != "/":
         return coef * value
     if value == 0:
@@ -261,8 +178,6 @@ def _parse_expression(text: str, path: Path) -> tuple[Fraction, str | None] | No
 
 
 def _dimension(path: Path) -> Any:
-    from .units import dimension_of
-
     return dimension_of(path, SYSTEM_KIND.get())
 
 
@@ -271,7 +186,7 @@ def _carries_unit(value: str, path: Path, symbol: str | None) -> bool:
     (decided without pint: letters other than one symbol, or characters the grammar has not)."""
     s = value.strip()
     s = s[1:] if s[:1] in "+-" else s
-    if _scan_number(s, 0) == 0:  # "fast", "inf": no number to carry a unit
+    if scan_number(s, 0) == 0:  # "fast", "inf": no number to carry a unit
         return False
     tokens = _tokens(s)
     if tokens is None:
@@ -305,8 +220,6 @@ def _unit_value(value: Any, path: Path, symbol: str | None) -> Fraction | None:
     dim = _dimension(path)
     if dim is None:
         raise _plain_only(value, path)
-    from .units import convert
-
     return convert(value, path, dim)
 
 
@@ -332,7 +245,7 @@ def quantity(value: Any, path: Path, symbol: str | None) -> tuple[Fraction, bool
         raise SchemaError(path, f"expected {what}, got {type_name(value)}")
     if isinstance(value, int):
         coef = Fraction(value)
-        _finite(coef, path, str(value) if value.bit_length() < 200 else f"a {value.bit_length()}-bit integer")
+        finite(coef, path, str(value) if value.bit_length() < 200 else f"a {value.bit_length()}-bit integer")
         return coef, False
     if isinstance(value, float):
         if not math.isfinite(value):
@@ -342,7 +255,7 @@ def quantity(value: Any, path: Path, symbol: str | None) -> tuple[Fraction, bool
     if parsed is not None:
         coef, used = parsed
         if used is None or (symbol is not None and used == symbol):
-            _finite(coef, path, value)
+            finite(coef, path, value)
             return coef, used is not None
         hint = ""
         if used in SYMBOLS:
@@ -408,5 +321,5 @@ class Values:
         if sym:
             self.symbolic = True
             coef = coef * self.ref[symbol]
-            _finite(coef, path, f"{shown(value)} with {symbol} = {float(self.ref[symbol]):g}")
+            finite(coef, path, f"{shown(value)} with {symbol} = {float(self.ref[symbol]):g}")
         return coef if self.exact else float(coef)

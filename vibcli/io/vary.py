@@ -21,7 +21,7 @@ import numpy as np
 
 from ..errors import InputError, ModelError, ParameterError
 from ..model.system import System
-from ..text import one_line
+from ..text import key_text, one_line
 
 __all__ = ["Family", "family", "key_path"]
 
@@ -32,10 +32,6 @@ def key_path(path: str | Sequence[Any]) -> Path:
     """A dotted path (``"springs.k2.k"``) as a key tuple; list indices become ints."""
     parts = path.split(".") if isinstance(path, str) else list(path)
     return tuple(int(p) if isinstance(p, str) and p.isdigit() else p for p in parts)
-
-
-def _dotted(path: Path) -> str:
-    return ".".join(str(p) for p in path)
 
 
 def _numeric(value: Any, path: Path = ()) -> bool:
@@ -110,15 +106,15 @@ class Family:
         if key and node is not None and _numeric(node, key):
             return key
         if key and isinstance(node, (str, bool)):
-            raise ParameterError(parameter, f"'{one_line(_dotted(key))}' is not a number of the file (it is "
+            raise ParameterError(parameter, f"'{one_line(key_text(key))}' is not a number of the file (it is "
                                  f"'{one_line(str(node))[:40]}')", depends_on_input=True)
         raise ParameterError(parameter, self._no_value(key), depends_on_input=True)
 
     def _no_value(self, key: Path) -> str:
         import difflib
 
-        leaves = [_dotted(p) for p in _leaves(self.data)]
-        text = one_line(_dotted(key))
+        leaves = [key_text(p) for p in _leaves(self.data)]
+        text = one_line(key_text(key))
         close = difflib.get_close_matches(text, leaves, n=1, cutoff=0.5)
         if close:
             return f"'{text}' names no value of the file; did you mean '{close[0]}'?"
@@ -140,7 +136,7 @@ class Family:
         """A value given for the key at ``path`` (a number, or text such as ``"0.1k"``), in SI."""
         if isinstance(given, (int, float)) and not isinstance(given, bool):
             if not math.isfinite(given):
-                raise ParameterError(parameter, f"{_dotted(path)}: {given} is not a finite number")
+                raise ParameterError(parameter, f"{key_text(path)}: {given} is not a finite number")
             return float(given)
         from .values import SchemaError, quantity
 
@@ -148,7 +144,7 @@ class Family:
         try:
             coef, used = quantity(given, path, symbol)
         except SchemaError as e:
-            raise ParameterError(parameter, f"{_dotted(path)}: {e.message}") from None
+            raise ParameterError(parameter, f"{key_text(path)}: {e.message}") from None
         if not used:
             return float(coef)
         reference = self.data.get("reference") if isinstance(self.data, dict) else None
@@ -182,10 +178,10 @@ class Family:
 
     def _error(self, path: Path, message: str, values: Mapping[Path, float]) -> InputError:
         """The error of a variant: naming the varied value when it is at fault, else the file's line."""
-        key = f" {_dotted(path)}:" if path else ""
+        key = f" {key_text(path)}:" if path else ""
         varied = [p for p in values if path[:len(p)] == p or p[:len(path)] == path and path]
         if varied:
-            given = ", ".join(f"{_dotted(p)} = {values[p]:.10g}" for p in varied)
+            given = ", ".join(f"{key_text(p)} = {values[p]:.10g}" for p in varied)
             key = "" if len(varied) == 1 and varied[0] == path else key
             return InputError(f"{self.source}: {given} (a varied value):{key} {one_line(message)}")
         line = self.document.line(path) if self.document is not None else None
