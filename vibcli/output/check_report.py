@@ -13,18 +13,11 @@ import numpy as np
 
 from ..model.system import System, Units
 from ..text import dotted
-from .reports import Report, column_unit, format_number, matrix_data, system_fields
+from .notation import coordinate_symbols, format_number
+from .reports import Report, column_unit, matrix_data, system_fields
+from .table import render_check
 
 __all__ = ["check_report", "equations_of_motion", "coordinate_symbols"]
-
-
-def coordinate_symbols(system: System) -> tuple[str, ...]:
-    """How the equations name the DOFs: the coordinates alone (``y``, ``rz``) for one body, as the
-    notes write them, else the DOF names (``car.y``)."""
-    geometry = system.geometry
-    if geometry is not None and len(geometry.bodies) == 1:
-        return tuple(d.rpartition(".")[2] for d in system.dofs)
-    return system.dofs
 
 
 def _terms(row: np.ndarray, symbols: Sequence[str], first: bool) -> tuple[list[str], bool]:
@@ -154,8 +147,6 @@ def check_report(system: System, *, source: str = "", units: Units | None = None
     rows = [[d, float(mass[i]), float(k_diag[i])] for i, d in enumerate(system.dofs)]
 
     def render(console: Any) -> None:
-        from .table import render_check
-
         render_check(console, system, data, units=u)
 
     return Report(data, header, rows, render, tuple(warnings))

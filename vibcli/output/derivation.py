@@ -16,7 +16,9 @@ from sympy.printing.str import StrPrinter
 
 from ..analysis.derive import OMEGA, Derivation
 from ..text import dotted
-from .reports import Report, format_number, format_polynomial
+from .notation import format_number, format_polynomial
+from .reports import Report
+from .table import render_title
 
 __all__ = ["derivation_report", "text", "latex"]
 
@@ -373,8 +375,6 @@ def derivation_report(d: Derivation, *, source: str = "", digits: int = 4) -> Re
     }
 
     def render(console: Any) -> None:
-        from .table import render_title
-
         render_title(console, s.name, " — derivation")
         for line in lines(d, digits):
             console.print(line, highlight=False, soft_wrap=True)

@@ -9,7 +9,9 @@ from typing import Any
 
 from ..analysis.hand import Estimate
 from ..model.system import System
-from .reports import Report, format_number, omega0_text
+from .notation import format_number, omega0_text
+from .reports import Report
+from .table import MAX_ROWS, render_title
 
 __all__ = ["estimate_report"]
 
@@ -70,8 +72,6 @@ def _render(console: Any, system: System, estimates: Sequence[Estimate], rows: l
             skipped: Sequence[str], steps: bool, digits: int) -> None:
     from rich import box
     from rich.table import Table
-
-    from .table import MAX_ROWS, render_title
 
     fmt = lambda v: "—" if v is None else format_number(float(v), digits)  # noqa: E731
     render_title(console, system.name, " — approximate methods")

@@ -16,7 +16,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from .reports import format_number, format_polynomial
+from .notation import format_number, format_polynomial
 
 __all__ = ["ReportInputs", "render_html", "element_rows"]
 

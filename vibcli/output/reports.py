@@ -15,6 +15,8 @@ import numpy as np
 
 from ..analysis.modal import ModalResult
 from ..model.system import System, Units
+from .notation import format_coefficient, format_number, format_polynomial, omega0_text
+from .table import render_frf, render_modes, render_peaks, render_static
 
 __all__ = [
     "Report",
@@ -32,7 +34,6 @@ __all__ = [
     "system_fields",
 ]
 
-_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
 
 
 @dataclass(frozen=True, eq=False)
@@ -63,64 +64,6 @@ class Report:
     render: Callable[[Any], None]
     warnings: Sequence[str] = field(default_factory=tuple)
     extra: dict[str, Callable[[], str]] = field(default_factory=dict)
-
-
-def format_number(x: float, digits: int = 4) -> str:
-    """``digits`` significant figures, trailing zeros dropped; ``∞`` for inf."""
-    if math.isinf(x):
-        return "∞" if x > 0 else "-∞"
-    if x == 0:
-        return "0"
-    return f"{x:.{digits}g}"
-
-
-def format_coefficient(c: Fraction | float, digits: int = 6) -> str:
-    """An exact Fraction as ``p`` or ``p/q``; a float to ``digits`` figures."""
-    if isinstance(c, Fraction):
-        return str(c.numerator) if c.denominator == 1 else f"{c.numerator}/{c.denominator}"
-    return format_number(float(c), digits)
-
-
-def format_polynomial(coefficients: Sequence[Fraction | float], variable: str = "(ω/ω₀)",
-                      digits: int = 6) -> str:
-    """``[1, -3, 1]`` → ``(ω/ω₀)⁴ - 3(ω/ω₀)² + 1 = 0`` (coefficients of λ = (ω/ω₀)²)."""
-    n = len(coefficients) - 1
-    terms: list[str] = []
-    for i, c in enumerate(coefficients):
-        power = 2 * (n - i)
-        if c == 0:
-            continue
-        negative = c < 0
-        mag = -c if negative else c
-        text = format_coefficient(mag, digits)
-        if power:
-            var = variable + (str(power).translate(_SUPERSCRIPT) if power > 1 else "")
-            if text == "1":
-                text = var
-            elif "/" in text or "e" in text:
-                text = f"({text}){var}"
-            else:
-                text = f"{text}{var}"
-        sign = "-" if negative else "+"
-        terms.append(("-" if negative else "") + text if not terms else f" {sign} {text}")
-    return ("".join(terms) or "0") + " = 0"
-
-
-def _unit(unit: str) -> str:
-    return "" if unit == "SI" else f" {unit}"
-
-
-def omega0_text(system: System, digits: int = 4, units: Units | None = None) -> str:
-    """``ω₀ = √(k/m) = 1 rad/s, from the reference m = 1 kg, k = 1 N/m`` (m and k in ``units``,
-    default the system's)."""
-    u = units or system.units
-    sym = u.mass_symbol
-    values = (f"{sym} = {format_number(u.value('mass', system.reference.mass), 6)}{_unit(u.mass)}, "
-              f"k = {format_number(u.value('stiffness', system.reference.stiffness), 6)}{_unit(u.stiffness)}")
-    head = f"ω₀ = √(k/{sym}) = {format_number(system.omega0, digits)} rad/s"
-    if system.reference.source in ("reference", "default reference"):
-        return f"{head}, from the {system.reference.source} {values}"
-    return f"{head}, from {values} ({system.reference.source})"
 
 
 def _json_float(x: float) -> float | None:
@@ -248,8 +191,6 @@ def modes_report(result: ModalResult, *, matrices: bool = False, source: str = "
     rows = NumericRows([[j + 1] for j in range(len(omega))], block)
 
     def render(console: Any) -> None:
-        from .table import render_modes
-
         render_modes(console, result, data, matrices=matrices, digits=digits, damped=damped, units=u,
                      freq_unit=freq_unit)
 
@@ -299,8 +240,6 @@ def peaks_report(result: Any, *, source: str = "", digits: int = 4) -> Report:
              p["relative_difference"]] for p in peak_data]
 
     def render(console: Any) -> None:
-        from .table import render_peaks
-
         render_peaks(console, spectrum, peaks, system, digits)
 
     return Report(data, header, rows, render)
@@ -344,8 +283,6 @@ def frf_report(system: System, f_hz: np.ndarray, features: Sequence[Any], *, inp
     rows = [[e["dof"], e["type"], e["f_hz"], e["omega_rad_s"], e["magnitude"], e["exact"]] for e in extrema]
 
     def render(console: Any) -> None:
-        from .table import render_frf
-
         render_frf(console, system, data, digits)
 
     return Report(data, header, rows, render)
@@ -381,8 +318,6 @@ def static_report(result: Any, *, source: str = "", digits: int = 4, units: Unit
     rows = [[d, force[i], x[i]] for i, d in enumerate(system.dofs)]
 
     def render(console: Any) -> None:
-        from .table import render_static
-
         render_static(console, result, data, digits)
 
     return Report(data, header, rows, render)

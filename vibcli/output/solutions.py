@@ -13,12 +13,13 @@ from typing import Any
 
 import numpy as np
 
-from .reports import Report, format_number
+from .notation import NO_INTERVALS, ROUNDING, format_number
+from .reports import Report
+from .table import render_load_solution, render_solution
 
 __all__ = ["solution_report", "free_formulas", "damped_formulas", "interval_formulas", "ROUNDING"]
 
 #: Relative to the problem's largest amplitude, what is rounding noise.
-ROUNDING = 1e3 * float(np.finfo(float).eps)
 
 
 def _vector(values: np.ndarray) -> list[float]:
@@ -208,10 +209,6 @@ def _load_report(solution: Any) -> tuple[dict, list[str], list[list]]:
 
 
 #: What --solution says when the loads have no printed closed form.
-NO_INTERVALS = ("no closed form printed: the loads have too many breakpoints (a long table), are "
-                "periodic waves, or drive a resonance; the samples of vib response are exact all the same")
-
-
 def solution_report(solution: Any, *, source: str = "", digits: int = 4) -> Report:
     """The report of ``vib response --solution`` for any :class:`~vibcli.analysis.simulate.Solution`.
 
@@ -235,8 +232,6 @@ def solution_report(solution: Any, *, source: str = "", digits: int = 4) -> Repo
             "initial_velocity": _vector(solution.initial_velocity), **body}
 
     def render(console: Any) -> None:
-        from .table import render_load_solution, render_solution
-
         if loaded:
             from ..analysis.intervals import intervals
 

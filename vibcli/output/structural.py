@@ -13,7 +13,9 @@ from typing import Any
 import numpy as np
 
 from ..model.system import TRANSLATIONAL
-from .reports import NumericRows, Report, column_unit, format_number
+from .notation import format_number
+from .reports import NumericRows, Report, column_unit
+from .table import render_rows
 
 __all__ = ["with_participation", "srs_report", "random_report", "response_psd_table", "rsa_report",
            "motion_units"]
@@ -48,8 +50,6 @@ def with_participation(report: Report, part: Any, digits: int = 4, units: Any = 
     render_modes = report.render
 
     def render(console: Any) -> None:
-        from .table import render_rows
-
         render_modes(console)
         where = f"ground motion {part.direction}" if part.direction else "unit ground motion"
         cells = [[str(j + 1), format_number(float(g), digits), format_number(float(e), digits),
@@ -111,8 +111,6 @@ def srs_report(result: Any, *, source: str, every: bool = False, digits: int = 4
                             "notes": list(result.notes)}
 
     def render(console: Any) -> None:
-        from .table import render_rows
-
         acc = units["acceleration"]
         titles = ["f (Hz)", f"accel ({acc})", f"rel. disp ({length})", f"pseudo-vel ({units['velocity']})",
                   f"pseudo-acc ({acc})", *((f"+prim ({acc})", f"-prim ({acc})", f"+resid ({acc})",
@@ -217,8 +215,6 @@ def random_report(result: Any, *, source: str, psd_source: str, digits: int = 4,
     rows = NumericRows([[d] for d in result.dofs], np.where(np.isfinite(block), block, np.nan))
 
     def render(console: Any) -> None:
-        from .table import render_rows
-
         cells = [[dof, *(format_number(float(v), digits) if np.isfinite(v) else "-" for v in row)]
                  for dof, row in zip(result.dofs, block)]
         what = "base acceleration" if result.base else f"a random force at {result.input}"
@@ -317,8 +313,6 @@ def rsa_report(result: Any, *, source: str, spectrum: str, digits: int = 4, unit
     rows.append(["combined", "", "", *c_disp.tolist(), *c_springs.tolist(), float(c_base)])
 
     def render(console: Any) -> None:
-        from .table import render_rows
-
         def fmt(v: float) -> str:
             return format_number(float(v), digits)
 

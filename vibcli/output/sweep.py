@@ -7,6 +7,7 @@ from typing import Any
 import numpy as np
 
 from .reports import NumericRows, Report, column_unit
+from .table import render_sweep, render_tune
 
 __all__ = ["sweep_header", "sweep_report", "tune_report"]
 
@@ -77,8 +78,6 @@ def sweep_report(result: Any, *, name: str = "", source: str = "", digits: int =
         titles[-2] = _titled("peak_magnitude", magnitude)
 
     def render(console: Any) -> None:
-        from .table import render_sweep
-
         render_sweep(console, result, name, titles, _block(result), digits)
 
     return Report(data, header, rows, render)
@@ -105,8 +104,6 @@ def tune_report(result: Any, *, name: str = "", source: str = "", digits: int = 
     rows = [[result.parameter, result.value, result.objective]]
 
     def render(console: Any) -> None:
-        from .table import render_tune
-
         render_tune(console, result, name, digits, unit=unit, objective_unit=objective_unit)
 
     return Report(data, header, rows, render)

@@ -1,18 +1,25 @@
-"""Human-readable tables (rich): imported only for ``--format table``."""
+"""Human-readable tables, drawn by rich (imported in the functions that draw: only for ``--format table``)."""
 
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from rich import box
-from rich.table import Table
-from rich.text import Text
 
 from ..analysis.modal import ModalResult
 from ..text import one_line
-from .reports import format_number, format_polynomial, omega0_text
+from .notation import (
+    NO_INTERVALS,
+    ROUNDING,
+    coordinate_symbols,
+    format_number,
+    format_polynomial,
+    omega0_text,
+)
+
+if TYPE_CHECKING:
+    from rich.table import Table
 
 __all__ = ["render_modes", "render_matrix"]
 
@@ -27,15 +34,25 @@ def _more(console: Any, count: int, what: str) -> None:
                       highlight=False)
 
 
+def _table() -> Any:
+    """An empty table in the house style (rich's simple head, no edge)."""
+    from rich import box
+    from rich.table import Table
+
+    return Table(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False)
+
+
 def render_title(console: Any, name: str, rest: str = "") -> None:
     """The system's name in bold (escaped: no markup, no control characters), then ``rest``."""
+    from rich.text import Text
+
     console.print(Text.assemble((one_line(name), "bold"), rest), highlight=False)
 
 
 def render_matrix(console: Any, title: str, a: np.ndarray, names: tuple[str, ...]) -> None:
     """Print a labelled matrix with 6 significant figures."""
     console.print(title, highlight=False)
-    table = Table(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False)
+    table = _table()
     table.add_column("")
     for n in names:
         table.add_column(n, justify="right")
@@ -125,7 +142,7 @@ def _shape_tables(console: Any, result: ModalResult, digits: int) -> None:
     for start in range(0, count, _SHAPE_COLUMNS):
         stop = min(start + _SHAPE_COLUMNS, count)
         console.print(f"Mode shapes, modes {start + 1}-{stop}", highlight=False)
-        shapes = Table(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False)
+        shapes = _table()
         shapes.add_column("DOF")
         for j in range(start, stop):
             shapes.add_column(f"mode {j + 1}", justify="right")
@@ -168,7 +185,7 @@ def _percent(fraction: float) -> str:
 
 
 def _plain_table(*columns: str) -> Table:
-    table = Table(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False)
+    table = _table()
     for title in columns:
         table.add_column(title, justify="right")
     return table
@@ -193,8 +210,6 @@ def _solution_header(console: Any, solution: Any, digits: int) -> Any:
 
 def render_solution(console: Any, solution: Any, formulas: list[str] | None, digits: int) -> None:
     """``vib response --solution``: x(0), ẋ(0), per-mode amplitudes and phases (undamped), xᵢ(t)."""
-    from .solutions import ROUNDING
-
     fmt = _solution_header(console, solution, digits)
     system, u = solution.system, solution.system.units.coordinate
     free = solution.free
@@ -222,8 +237,6 @@ def render_solution(console: Any, solution: Any, formulas: list[str] | None, dig
 
 def render_load_solution(console: Any, solution: Any, intervals: list | None, digits: int) -> None:
     """``vib response --solution`` with time-domain loads: x(0), ẋ(0), then each interval's xᵢ(t)."""
-    from .solutions import NO_INTERVALS
-
     _solution_header(console, solution, digits)
     if intervals is None:
         console.print(NO_INTERVALS[0].upper() + NO_INTERVALS[1:] + ".", highlight=False)
@@ -315,7 +328,7 @@ def _contributions(console: Any, system: Any) -> None:
     """Each term of K (C) of a model of rigid bodies: its rate and its g vector."""
     console.print("Contributions: K += k·g·gᵀ, C += c·g·gᵀ, g the elongation per unit of each DOF "
                   "(δ = g·q)", highlight=False)
-    table = Table(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False)
+    table = _table()
     for title in ("element", "k or c", *system.dofs):
         table.add_column(title, justify="left" if title == "element" else "right")
     terms = system.geometry.contributions
@@ -329,8 +342,6 @@ def _contributions(console: Any, system: Any) -> None:
 
 
 def _equations(console: Any, system: Any, lines: list[str]) -> None:
-    from .check_report import coordinate_symbols
-
     console.print("Equations of motion (M·q̈ + C·q̇ + K·q = f):", highlight=False)
     for line in lines[:MAX_ROWS]:
         console.print(f"  {line}", highlight=False)
