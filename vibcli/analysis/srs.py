@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import ParameterError
+from ..errors import ParameterError, VibError
 from .floor import floor_drive
 from .oscillators import (
     BASE,
@@ -38,12 +38,16 @@ from .oscillators import (
 from .peaks import PEAK_TOLERANCE, certify
 
 __all__ = ["SrsResult", "srs", "srs_frequencies", "SAMPLES_PER_PERIOD", "oscillator_response", "floor_srs",
-           "floor_acceleration", "PEAK_TOLERANCE"]
+           "floor_acceleration", "RecordRangeError", "MIN_F_HZ", "PEAK_TOLERANCE"]
 
 #: Most samples (rows after the exact subdivision, times oscillators, times the floor's coordinates
 #: and one) one spectrum may take, and most rows one oscillator may (~1 GB held at once).
 MAX_WORK = 2 * 10**9
 MAX_ROWS = 2 * 10**7
+#: Most oscillator frequencies of one spectrum (nine result arrays of this length).
+MAX_POINTS = 1_000_000
+#: Lowest oscillator frequency (Hz): ω² and 1/ω of the filters stay in double range.
+MIN_F_HZ = 1e-150
 #: Samples per period of the floor's fastest coordinate (|λ|·h ≤ 2π/8 < 1: the divided
 #: differences by their series).
 FLOOR_SAMPLES = 8
@@ -115,18 +119,30 @@ def srs_frequencies(t: np.ndarray, f_min: float | None = None, f_max: float | No
     """
     duration = float(t[-1] - t[0])
     h = duration / (len(t) - 1)  # the mean step: one short interval does not set the range
+    default = f_max is None
     f_max = 0.1 / h if f_max is None else f_max
     if f_min is None:  # a record of fewer than ten rows: two decades below f_max
         f_min = max(1.0 / duration, 1e-3)
         f_min = f_min if f_min < f_max else f_max / 100
     points = (100 if log else 200) if points is None else points
-    for name, value in (("f_min", f_min), ("f_max", f_max)):
+    for name, value in (("f_max", f_max), ("f_min", f_min)):  # f_max first: f_min may follow from it
         if not (math.isfinite(value) and value > 0):
             raise ParameterError(name, f"must be a positive frequency (Hz), got {value:g}")
+        if value < MIN_F_HZ and name == "f_max" and default:  # rows 1e300 s apart
+            raise ParameterError(name, f"the default {{f_max}}, a tenth of the record's mean sampling rate, "
+                                 f"is {value:g} Hz, below {MIN_F_HZ:g} Hz: give {{f_min}} and {{f_max}}",
+                                 depends_on_input=True)
+        if value < MIN_F_HZ:  # ω² of 1e-310 Hz underflows in the oscillators' filters
+            raise ParameterError(name, f"must be at least {MIN_F_HZ:g} Hz (an oscillator's ω² stays in "
+                                 f"double range), got {value:g}")
     if not f_max > f_min:
         raise ParameterError("f_max", f"{{f_max}} ({f_max:g} Hz) must exceed {{f_min}} ({f_min:g} Hz)")
-    if points < 1:
-        raise ParameterError("points", f"must be at least 1, got {points}")
+    if isinstance(points, bool) or not isinstance(points, (int, np.integer)) or not 1 <= points <= MAX_POINTS:
+        raise ParameterError("points", f"must be a whole number from 1 to {MAX_POINTS:.0e}, got {points}")
+    if points * len(t) > MAX_WORK:  # each oscillator steps through every row at least
+        raise ParameterError("points", f"{points:,} oscillators over {len(t):,} rows are "
+                             f"{points * len(t):.3g} oscillator-samples; at most {MAX_WORK:.0e}: ask for "
+                             "fewer points")
     if points == 1:
         return np.array([f_min])
     return np.geomspace(f_min, f_max, points) if log else np.linspace(f_min, f_max, points)
@@ -174,8 +190,10 @@ def _check_work(t: np.ndarray, f: np.ndarray, drive: Drive = BASE) -> None:
 
 def _frequencies(t: np.ndarray, f_hz) -> np.ndarray:
     f = srs_frequencies(t) if f_hz is None else np.atleast_1d(np.asarray(f_hz, dtype=float))
-    if f.size == 0 or not (np.isfinite(f).all() and (f > 0).all()):
-        raise ParameterError("f_hz", "oscillator frequencies must be positive and finite")
+    if f.size == 0 or not (np.isfinite(f).all() and (f >= MIN_F_HZ).all()):
+        raise ParameterError("f_hz", f"oscillator frequencies must be finite and at least {MIN_F_HZ:g} Hz")
+    if f.size > MAX_POINTS:
+        raise ParameterError("points", f"{f.size:,} oscillator frequencies; at most {MAX_POINTS:.0e}")
     return f
 
 
@@ -228,6 +246,9 @@ def srs(t: np.ndarray, a: np.ndarray, f_hz: np.ndarray | None = None, damping: f
     t, a = np.asarray(t, dtype=float), np.asarray(a, dtype=float)
     check_record(t, a)
     check_damping(damping)
+    scale = _record_scale(a)
+    if scale != 1.0:  # the spectrum is linear in the record: computed on it scaled by a power of two
+        return _rescaled(srs(t, a / scale, f_hz, damping), scale, a)
     f = _frequencies(t, f_hz)
     _check_work(t, f)
     n = len(f)
@@ -256,6 +277,34 @@ def srs(t: np.ndarray, a: np.ndarray, f_hz: np.ndarray | None = None, damping: f
                      primary_positive=hi, primary_negative=-lo, residual_positive=res_hi,
                      residual_negative=res_lo, duration=float(t[-1] - t[0]),
                      method="smallwood" if step is not None else "exact-march", notes=notes)
+
+
+class RecordRangeError(VibError):
+    """The spectrum of a record is beyond double range (the record's values are near its top)."""
+
+
+def _record_scale(a: np.ndarray) -> float:
+    """A power of two near the record's largest |value| when that is beyond 1e150 or below 1e-150
+    (the oscillators' sums would overflow, or lose digits to subnormals), else 1."""
+    big = float(np.abs(a).max(initial=0.0))
+    if big == 0 or 1e-150 <= big <= 1e150:
+        return 1.0
+    return math.ldexp(1.0, math.frexp(big)[1] - 1)
+
+
+def _rescaled(result: SrsResult, scale: float, a: np.ndarray) -> SrsResult:
+    """``result`` of the record divided by ``scale``, in the record's units; refused beyond range."""
+    from dataclasses import replace
+
+    fields = ("absolute_acceleration", "relative_displacement", "pseudo_velocity", "pseudo_acceleration",
+              "primary_positive", "primary_negative", "residual_positive", "residual_negative")
+    with np.errstate(over="ignore"):
+        values = {name: getattr(result, name) * scale for name in fields}
+    if not all(np.isfinite(v).all() for v in values.values()):
+        raise RecordRangeError(f"the spectrum is beyond double range (the record reaches "
+                               f"{float(np.abs(a).max()):.3g}, and an oscillator amplifies it): rescale the "
+                               "record")
+    return replace(result, **values)
 
 
 #: Periods of the model's lowest mode :func:`floor_acceleration` follows after the record, and its
@@ -300,8 +349,16 @@ def floor_acceleration(system, dof, t: np.ndarray, a: np.ndarray) -> tuple[np.nd
     modal = modes(model)
     omega = modal.omega_n[modal.omega_n > 0]
     tail = SAMPLED_TAIL_PERIODS * 2 * math.pi / float(omega.min())
-    step = min(float(np.diff(times).min()), 2 * math.pi / (SAMPLED_PER_PERIOD * float(omega.max())))
+    mean = float(times[-1] - times[0]) / (len(times) - 1)  # one short interval does not set it: every
+    step = min(mean, 2 * math.pi / (SAMPLED_PER_PERIOD * float(omega.max())))  # row is a sample all the same
     end = float(times[-1]) + tail
+    count = end / step + len(times)
+    if not count <= MAX_ROWS:  # before the grid is formed
+        why = (f"the record's mean step, {step:.3g} s" if step == mean else f"{SAMPLED_PER_PERIOD} samples "
+               f"per period of the model's highest mode ({float(omega.max()):.4g} rad/s)")
+        raise VibError(f"the floor response would need {count:.3g} samples over {end:.4g} s (the record and "
+                       f"{SAMPLED_TAIL_PERIODS} periods of the model's lowest mode) at {why}; at most "
+                       f"{MAX_ROWS:.0e}")
     grid = np.union1d(times, np.linspace(0.0, end, int(math.ceil(end / step)) + 1))
     solution = solve(model, x0=np.zeros(model.n), v0=np.zeros(model.n), modal=modal)
     acc = solution.evaluate(grid, derivatives=2).acceleration[:, index]
@@ -378,6 +435,9 @@ def floor_srs(system, dof, t: np.ndarray, a: np.ndarray, f_hz: np.ndarray | None
     t, a = np.asarray(t, dtype=float), np.asarray(a, dtype=float)
     check_record(t, a)
     check_damping(damping)
+    scale = _record_scale(a)
+    if scale != 1.0:  # linear in the record, as the plain spectrum
+        return _rescaled(floor_srs(system, dof, t, a / scale, f_hz, damping), scale, a)
     f = _frequencies(t, f_hz)
     drive = floor_drive(system, dof)
     _check_work(t, f, drive)

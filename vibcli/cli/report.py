@@ -45,19 +45,32 @@ def _figures(model, omitted: list[str]) -> list[tuple[str, str]]:
         omitted.append("The response and FRF figures: matplotlib is not installed "
                        '(pip install "vibcli[plot]").')
         return []
+    import numpy as np
+
     import vibcli
     from vibcli.output.plot import plot_frf, plot_response
 
     solution = vibcli.solve(model)
-    grid = solution.grid(None, None, None)
+    try:
+        grid = solution.grid(None, None, None)
+    except vibcli.ParameterError:  # a default grid too fine to count: its duration at 20,000 samples
+        grid = solution.grid(None, None, 20_000)
     t = grid.times() if grid.samples <= 20_000 else solution.grid(grid.t_end, None, 20_000).times()
     response = solution.evaluate(t, derivatives=0)
     unit = model.units.coordinate
-    out = [(f"The response x(t), {TITLE[solution.kind]}.",
-            _figure(lambda name, stream: plot_response(response, model.dofs, unit, name, title=model.name,
-                                                       stream=stream), "response.svg"))]
-    forces = [load for load in model.loads if load.section == "forces" and getattr(load, "dof", None)]
+    out = []
+    if np.isfinite(response.displacement).all():
+        def draw(name, stream):
+            plot_response(response, model.dofs, unit, name, title=model.name, stream=stream)
+
+        out.append((f"The response x(t), {TITLE[solution.kind]}.", _figure(draw, "response.svg")))
+    else:  # the page still holds everything else
+        omitted.append(f"The response figure: {solution.overflow_message(t)}.")
+    given = [load for load in model.loads if load.section == "forces" and getattr(load, "dof", None)]
+    forces = [load for load in given if load.dof in model.dofs]  # a force at a point of a body is no DOF's
     base = any(load.section == "base" for load in model.loads)
+    if given and not forces and not base:
+        omitted.append("The FRF of a force at a point of a body (not on one DOF): see vib frf --input DOF.")
     if forces or (base and model.geometry is None):
         i_in = model.dofs.index(forces[0].dof) if forces else None
         f = vibcli.frequency_grid(model)

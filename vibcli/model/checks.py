@@ -15,9 +15,20 @@ import numpy as np
 from ..errors import ModelError
 
 __all__ = ["symmetric", "positive_definite", "semidefinite", "vector", "nonnegative", "frequencies",
-           "times", "scale"]
+           "times", "dense_size", "MAX_DENSE_DOF", "scale", "ratio"]
 
 _TINY = np.finfo(float).tiny
+#: Largest system a dense solve per frequency takes (M, K, C and a factorization: 0.3 GB at 3000 DOFs).
+MAX_DENSE_DOF = 3000
+
+
+def dense_size(system: object, what: str) -> None:
+    """Refuse, before any matrix is formed, a system of more than :data:`MAX_DENSE_DOF` DOFs for
+    ``what`` (a computation on dense n×n matrices, such as "the frequency response")."""
+    n = int(system.n)
+    if n > MAX_DENSE_DOF:
+        raise ModelError(f"{what} solves dense {n:,}×{n:,} matrices; at most {MAX_DENSE_DOF:,} DOFs "
+                         "(vib modes --count K gives the lowest modes of a large system)")
 
 
 def _subject(name: str) -> str:
@@ -56,7 +67,7 @@ def symmetric(a: object, name: str = "", n: int | None = None, key: str | None =
         r, c = np.unravel_index(int(np.argmax(asym)), arr.shape)
         raise ModelError(f"{what}must be symmetric: entry [{r}][{c}] = {arr[r, c]:g} "
                          f"but [{c}][{r}] = {arr[c, r]:g}", key)
-    return (arr + arr.T) / 2
+    return arr / 2 + arr.T / 2  # halves first: (1e308 + 1e308)/2 is inf
 
 
 def positive_definite(a: np.ndarray, name: str = "", key: str | None = None) -> np.ndarray:
@@ -128,14 +139,45 @@ def times(t: object) -> np.ndarray:
     return t
 
 
-def scale(k: float, m: float, key: str | None, what: str, units: tuple[str, str] = ("", "")) -> None:
+def ratio(k: float, m: float, key: str | None, what: str, units: tuple[str, str] = ("", "")) -> None:
     """Refuse a stiffness-to-mass ratio (an ω²) outside the range of double precision.
 
     Such a ratio makes ω₀ or a natural frequency ∞ or 0: m = 1e-310 kg (a subnormal) on k = 1 N/m,
-    or k = 1e300 N/m on m = 1e-300 kg.  ``units``: the unit texts of k and m (" N/m", " kg").
+    or k = 1e300 N/m on m = 1e-300 kg; springs whose sum is beyond range (1e308 each) say so.
+    ``units``: the unit texts of k and m (" N/m", " kg").
     """
-    ratio = k / m if m > 0 else math.inf
-    if not np.finfo(float).tiny <= ratio < math.inf:
-        way = "overflows" if ratio > 1 else "underflows"
+    quotient = k / m if m > 0 else math.inf
+    if not np.finfo(float).tiny <= quotient < math.inf:
+        if not math.isfinite(k):
+            raise ModelError(f"{what}: the stiffnesses add up beyond double precision; rescale the units",
+                             key)
+        way = "overflows" if quotient > 1 else "underflows"
         raise ModelError(f"{what} = ({k:g}{units[0]})/({m:g}{units[1]}) {way} double precision; "
                          "rescale the units", key)
+
+
+def scale(M: np.ndarray, K: np.ndarray, dofs: Sequence[str], key: str) -> None:
+    """Refuse, before any eigensolver sees them, a DOF whose Σⱼ|Kᵢⱼ| / Mᵢᵢ (a bound of its ω²) is
+    outside the range of double precision.
+
+    Such a ratio makes the mass-scaled K overflow or a natural frequency ∞ or 0: a mass of 5e-324
+    kg (a subnormal) on a bearing, or k = 1e300 N/m on m = 1e-300 kg; stiffnesses whose sum is
+    beyond range say so.  ``key``: ``"bodies"`` (the body of the DOF is named) or
+    ``"stiffness_matrix"`` (its row).
+    """
+    rows = np.abs(K).sum(axis=1)
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        ratio = rows / np.diag(M)
+    bad = (rows > 0) & ~((ratio >= _TINY) & (ratio < np.inf))
+    if not bad.any():
+        return
+    i = int(np.argmax(bad))
+    name = f"K[{dofs[i]}]" if key == "bodies" else f"K[{i}][j]"
+    where = f"bodies.{dofs[i].rpartition('.')[0]}" if key == "bodies" else f"stiffness_matrix.{i}"
+    mass = f"M[{dofs[i]}]" if key == "bodies" else f"M[{i}][{i}]"
+    how = "overflows" if ratio[i] > 1 else "underflows"
+    if not np.isfinite(rows[i]):
+        raise ModelError(f"Σ|{name}|: the stiffnesses add up beyond double precision; rescale the units",
+                         where)
+    raise ModelError(f"Σ|{name}| / {mass} = ({rows[i]:g})/({M[i, i]:g}) {how} double precision; rescale the "
+                     "units", where)

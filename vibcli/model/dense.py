@@ -19,7 +19,7 @@ from ..errors import ModelError
 from . import checks
 from .assembly import Assembler, initial_state, resolve_reference
 from .damping import DamperSet
-from .elements import Number
+from .elements import Number, length_scale, unit_vector
 from .exact import EXACT_RANK_MAX, exact_nullity, rayleigh_ritz_exact
 from .matrices import Dense
 from .system import EXACT_MAX_DOF, MATRIX, PLANAR, SPATIAL, Contribution, Geometry, Initial, Reference, System
@@ -82,7 +82,7 @@ def dense_rigid_shapes(given_m: Sequence[Sequence[Number]], given_k: Sequence[Se
         null = _exact_null_space(given_m, given_k, M, K, null)
     if null.shape[1]:  # M-orthogonal
         gram = null.T @ M @ null
-        _, u = np.linalg.eigh((gram + gram.T) / 2)
+        _, u = np.linalg.eigh(gram / 2 + gram.T / 2)
         null = null @ u
     return null
 
@@ -124,17 +124,14 @@ def matrix_system(name: str, dofs: Sequence[str], mass_matrix: Sequence[Sequence
     M = checks.symmetric(mass_matrix, n=n, key="mass_matrix")
     K = checks.symmetric(stiffness_matrix, n=n, key="stiffness_matrix")
     checks.positive_definite(M, key="mass_matrix")
-    for i in range(n):  # before any eigen-solve: an ω² beyond double range is the input's
-        k = float(np.abs(K[i]).sum())
-        if k > 0:  # a row of zeros is a rigid-body DOF
-            checks.scale(k, float(M[i, i]), f"stiffness_matrix.{i}", f"Σ|K[{i}][j]| / M[{i}][{i}]")
+    checks.scale(M, K, dofs, "stiffness_matrix")
     null = dense_rigid_shapes(mass_matrix, stiffness_matrix, M, K)
     positive = [stiffness_matrix[i][i] for i in range(n) if float(stiffness_matrix[i][i]) > 0]
     m_ref, k_ref, resolved = resolve_reference(reference, mass_matrix[0][0], positive[0] if positive else
                                                Fraction(1),
                                                "first diagonal entries of mass_matrix and stiffness_matrix")
     key = "reference" if reference is not None and reference.mass is not None else "mass_matrix"
-    checks.scale(resolved.stiffness, resolved.mass, key, "ω₀² = k/m")
+    checks.ratio(resolved.stiffness, resolved.mass, key, "ω₀² = k/m")
     exact_m = exact_k = None
     flat = [v for rows in (mass_matrix, stiffness_matrix) for row in rows for v in row]
     if n <= EXACT_MAX_DOF and all(isinstance(v, Fraction) for v in (*flat, m_ref, k_ref)):
@@ -224,13 +221,13 @@ def contributions(assembly: Assembler, n: int) -> tuple[Contribution, ...]:
     out = []
     for term in assembly.terms:
         matrix, element, indices, g, line = term.matrix, term.element, term.indices, term.g, term.line
-        length = float(line.length_squared) ** 0.5
+        scale, length = length_scale(line.direction)  # |d| = scale·length, in range for any d
         full = np.zeros(n)
         for i, v in zip(indices, g):
-            full[i] += float(v) / length
+            full[i] += float(_exact(v) / scale) / length
         points = (None, None) if line.rotation else \
             tuple(tuple(float(c) for c in p) for p in (line.start, line.end))
-        unit = tuple(float(c) / length for c in line.direction)
+        unit = unit_vector(line.direction)
         out.append(Contribution(element.name, element.section, line.label, matrix, float(line.value), full,
                                 tuple(element.bodies), points, unit, element.drawing))
     return tuple(out)
@@ -279,10 +276,7 @@ def body_system(name: str, assembly: Assembler, elements: Sequence, *, reference
     square, ground, exact = _matrices(assembly, n)
     M, K, C = (_floats(assembly, square[m], m) for m in ("mass", "stiffness", "damping"))
     checks.positive_definite(M, key="bodies")
-    for i, dof in enumerate(dofs):  # before any eigen-solve: an ω² beyond double range is the input's
-        k = float(np.abs(K[i]).sum())
-        if k > 0:
-            checks.scale(k, float(M[i, i]), f"bodies.{dof.rpartition('.')[0]}", f"Σ|K[{dof}]| / M[{dof}]")
+    checks.scale(M, K, dofs, "bodies")  # before any eigen-solve: an ω² beyond double range is the input's
     null = dense_rigid_shapes(square["mass"], square["stiffness"], M, K, key="springs")
     body = next(iter(assembly.bodies.values()))[0]
     spring = next(t.element for t in assembly.terms if t.matrix == "stiffness")
@@ -291,7 +285,7 @@ def body_system(name: str, assembly: Assembler, elements: Sequence, *, reference
     m_ref, k_ref, resolved = resolve_reference(reference, body.mass, rate,
                                                f"first body {body.name} and first spring {spring.name}")
     key = "reference" if reference is not None and reference.mass is not None else "bodies"
-    checks.scale(resolved.stiffness, resolved.mass, key, "ω₀² = k/m")
+    checks.ratio(resolved.stiffness, resolved.mass, key, "ω₀² = k/m")
     exact_m = exact_k = None
     if n <= EXACT_MAX_DOF and exact and _is_exact(m_ref) and _is_exact(k_ref):
         m_ref, k_ref = Fraction(m_ref), Fraction(k_ref)

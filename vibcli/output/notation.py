@@ -15,14 +15,10 @@ import numpy as np
 from ..model.system import System, Units
 
 __all__ = ["format_number", "format_coefficient", "format_polynomial", "omega0_text", "coordinate_symbols",
-           "ROUNDING", "NO_INTERVALS"]
+           "ROUNDING"]
 
 #: Relative size below which an amplitude of a closed form is printed as 0 (rounding, not a term).
 ROUNDING = 1e3 * float(np.finfo(float).eps)
-#: Why ``vib response --solution`` prints no closed form of a response to time-domain loads.
-NO_INTERVALS = ("no closed form printed: the loads have too many breakpoints (a long table), are "
-                "periodic waves, or drive a resonance; the samples of vib response are exact all the same")
-
 _SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
 
 

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from .notation import NO_INTERVALS, ROUNDING, format_number
+from .notation import ROUNDING, format_number
 from .reports import Report
 from .table import render_load_solution, render_solution
 
@@ -193,12 +193,13 @@ def interval_formulas(intervals: list, digits: int = 4) -> list[tuple[str, list[
 
 
 def _load_report(solution: Any) -> tuple[dict, list[str], list[list]]:
-    from ..analysis.intervals import intervals
+    from ..analysis.intervals import NoClosedForm, intervals
 
-    found = intervals(solution)
     header = ["start_s", "end_s", "dof", "formula"]
-    if found is None:
-        return {"intervals": None, "note": NO_INTERVALS}, header, []
+    try:
+        found = intervals(solution)
+    except NoClosedForm as e:
+        return {"intervals": None, "note": no_intervals(e.reason)}, header, []
     records, rows = [], []
     for iv, (_, lines) in zip(found, interval_formulas(found, 6)):
         end = iv.end if math.isfinite(iv.end) else None
@@ -208,7 +209,11 @@ def _load_report(solution: Any) -> tuple[dict, list[str], list[list]]:
     return {"intervals": records}, header, rows
 
 
-#: What --solution says when the loads have no printed closed form.
+def no_intervals(reason: str) -> str:
+    """What --solution says when the loads have no printed closed form, and why."""
+    return f"no closed form printed: {reason}; the samples of vib response are exact all the same"
+
+
 def solution_report(solution: Any, *, source: str = "", digits: int = 4) -> Report:
     """The report of ``vib response --solution`` for any :class:`~vibcli.analysis.simulate.Solution`.
 
@@ -233,10 +238,12 @@ def solution_report(solution: Any, *, source: str = "", digits: int = 4) -> Repo
 
     def render(console: Any) -> None:
         if loaded:
-            from ..analysis.intervals import intervals
+            from ..analysis.intervals import NoClosedForm, intervals
 
-            found = intervals(solution)
-            lines = None if found is None else interval_formulas(found, digits)
+            try:
+                lines: list | str = interval_formulas(intervals(solution), digits)
+            except NoClosedForm as e:
+                lines = no_intervals(e.reason)
             render_load_solution(console, solution, lines, digits)
             return
         render_solution(console, solution, free_formulas(solution.free, digits) if solution.kind == "free"

@@ -10,7 +10,6 @@ import numpy as np
 from ..analysis.modal import ModalResult
 from ..text import one_line
 from .notation import (
-    NO_INTERVALS,
     ROUNDING,
     coordinate_symbols,
     format_number,
@@ -76,9 +75,13 @@ def render_modes(console: Any, result: ModalResult, data: dict, *, matrices: boo
         console.print(f"Characteristic equation det(K/k - (ω/ω₀)²·M/{s.units.mass_symbol}) = 0:",
                       highlight=False)
         console.print(f"  {format_polynomial(poly)}", highlight=False)
-    else:
+    elif s.n > 12:
         console.print(f"Characteristic polynomial not shown for {s.n} > 12 DOF "
                       "(its coefficients are ill-conditioned; the frequencies are not).", highlight=False)
+    else:
+        console.print("Characteristic polynomial not shown: its coefficients are beyond double range (the "
+                      "system's values span too many orders of magnitude; the frequencies are not).",
+                      highlight=False)
     inline = s.n <= _SHAPE_COLUMNS
     console.print(_modes_table(result, digits, damped, inline, freq_unit))
     _more(console, len(result.omega_n), "modes")
@@ -235,11 +238,12 @@ def render_solution(console: Any, solution: Any, formulas: list[str] | None, dig
         console.print(line, highlight=False)
 
 
-def render_load_solution(console: Any, solution: Any, intervals: list | None, digits: int) -> None:
-    """``vib response --solution`` with time-domain loads: x(0), ẋ(0), then each interval's xᵢ(t)."""
+def render_load_solution(console: Any, solution: Any, intervals: list | str, digits: int) -> None:
+    """``vib response --solution`` with time-domain loads: x(0), ẋ(0), then each interval's xᵢ(t)
+    (or, a str, the note saying why there is no printed closed form)."""
     _solution_header(console, solution, digits)
-    if intervals is None:
-        console.print(NO_INTERVALS[0].upper() + NO_INTERVALS[1:] + ".", highlight=False)
+    if isinstance(intervals, str):
+        console.print(intervals[0].upper() + intervals[1:] + ".", highlight=False)
         return
     for when, lines in intervals:
         console.print(f"For {when}:", highlight=False)
