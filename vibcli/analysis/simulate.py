@@ -218,6 +218,7 @@ def solve(system: System, x0: InitialValues = None, v0: InitialValues = None,
     modal : ModalResult, optional
         The system's undamped modes, if already computed.
     """
+    system.require_linear("the exact response")
     from .damped import damping_matrix
 
     if modal is None and system.n > DENSE_MAX:  # before the lowest modes of a large system are sought

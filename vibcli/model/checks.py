@@ -15,7 +15,7 @@ import numpy as np
 from ..errors import ModelError
 
 __all__ = ["symmetric", "positive_definite", "semidefinite", "vector", "nonnegative", "frequencies",
-           "times", "dense_size", "MAX_DENSE_DOF", "scale"]
+           "times", "dense_size", "MAX_DENSE_DOF", "scale", "ratio"]
 
 _TINY = np.finfo(float).tiny
 #: Largest system a dense solve per frequency takes (M, K, C and a factorization: 0.3 GB at 3000 DOFs).
@@ -137,6 +137,23 @@ def times(t: object) -> np.ndarray:
     if not np.isfinite(t).all():
         raise ModelError("times must be finite")
     return t
+
+
+def ratio(k: float, m: float, key: str | None, what: str, units: tuple[str, str] = ("", "")) -> None:
+    """Refuse a stiffness-to-mass ratio (an ω²) outside the range of double precision.
+
+    Such a ratio makes ω₀ or a natural frequency ∞ or 0: m = 1e-310 kg (a subnormal) on k = 1 N/m,
+    or k = 1e300 N/m on m = 1e-300 kg; springs whose sum is beyond range (1e308 each) say so.
+    ``units``: the unit texts of k and m (" N/m", " kg").
+    """
+    quotient = k / m if m > 0 else math.inf
+    if not np.finfo(float).tiny <= quotient < math.inf:
+        if not math.isfinite(k):
+            raise ModelError(f"{what}: the stiffnesses add up beyond double precision; rescale the units",
+                             key)
+        way = "overflows" if quotient > 1 else "underflows"
+        raise ModelError(f"{what} = ({k:g}{units[0]})/({m:g}{units[1]}) {way} double precision; "
+                         "rescale the units", key)
 
 
 def scale(M: np.ndarray, K: np.ndarray, dofs: Sequence[str], key: str) -> None:

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import ParameterError
+from ..errors import ModelError, ParameterError
 from .matrices import Diagonal, Links, Operator
 
 __all__ = ["GROUND", "EXACT_MAX_DOF", "Units", "TRANSLATIONAL", "TORSIONAL", "MATRIX", "PLANAR", "SPATIAL",
@@ -95,11 +95,14 @@ class Reference:
 
     ``source`` says how they were chosen (shown in the output); ``assumed`` is True when the
     file used the symbols without a ``reference`` block, so m = 1 kg and k = 1 N/m were taken.
+    A System's reference holds floats; the reference a reader or a caller gives a builder may
+    hold exact Fractions, or None for a value the builder takes from the system (its first
+    mass and spring: ``source`` then says so).
     """
 
-    mass: float
-    stiffness: float
-    source: str
+    mass: Any
+    stiffness: Any
+    source: str = "reference"
     assumed: bool = False
 
 
@@ -138,6 +141,8 @@ class Contribution:
         The attachment points (global, m, 3 components); None for a rotation.
     direction : (float, float, float)
         The unit line of action (the axis of a rotation), global.
+    drawing : str
+        How its element is drawn (the element's ``drawing``: ``"spring"``, ``"damper"``).
     """
 
     element: str
@@ -149,6 +154,7 @@ class Contribution:
     bodies: tuple[str, str]
     points: tuple
     direction: tuple[float, float, float]
+    drawing: str = "spring"
 
 
 @dataclass(frozen=True, eq=False)
@@ -166,6 +172,9 @@ class Geometry:
         K_qg and C_qg: the coupling of the DOFs to a rigid motion w = (x, y, z, rx, ry, rz) of the
         ground about the origin (N/m, N, N·m/rad ...), so that ground motion w(t) loads the system
         with f = −K_qg w − C_qg ẇ.
+    ground_mass : ndarray, shape (n, 6), or None
+        M_qg, the consistent mass of finite elements coupling the DOFs to held coordinates (the
+        load −M_qg ẅ of an accelerating support); None where no element couples them.
     """
 
     bodies: tuple
@@ -173,6 +182,7 @@ class Geometry:
     contributions: tuple[Contribution, ...]
     ground_stiffness: np.ndarray
     ground_damping: np.ndarray
+    ground_mass: np.ndarray | None = None
 
     def base_vectors(self, axis: str) -> tuple[np.ndarray, np.ndarray]:
         """(k_g, c_g), each (n,): the loads −K_qg w and −C_qg w of a unit rigid translation of the
@@ -221,6 +231,12 @@ class System:
         The files the system was read from, as opened: the system file (none from standard input
         or a string) and every table it reads (``table: load.csv``), in reading order; set by the
         reader (:func:`vibcli.load`).  The command line never writes an output onto one of them.
+    gyroscopic : Dense or Sparse or None
+        G per unit spin speed (N·m·s/rad per rad/s, skew-symmetric): spinning at Ω rad/s the
+        equations are M ẍ + (C + Ω G) ẋ + K x = f.  None: nothing spins.
+    nonlinear : tuple
+        The internal forces of nonlinear elements (:class:`~vibcli.model.protocols.NonlinearForce`):
+        M ẍ + C ẋ + K x = f + Σ f_nl(x, ẋ), K the tangent stiffness about x = 0 of the rest.
     """
 
     name: str
@@ -241,11 +257,32 @@ class System:
     warnings: tuple[str, ...] = ()
     output_units: str = "SI"
     sources: tuple[str, ...] = ()
+    gyroscopic: Operator | None = None
+    nonlinear: tuple = ()
 
     @property
     def n(self) -> int:
         """Number of degrees of freedom."""
         return len(self.dofs)
+
+    @property
+    def is_linear(self) -> bool:
+        """Whether every element is linear (no nonlinear internal force)."""
+        return not self.nonlinear
+
+    def require_linear(self, what: str) -> None:
+        """Refuse a nonlinear system in an analysis ``what`` that needs a linear one (one line,
+        naming the first nonlinear element)."""
+        if self.nonlinear:
+            element = self.nonlinear[0].element
+            raise ModelError(f"{what} needs a linear system; the {element.what} '{element.name}' is "
+                             "nonlinear", f"{element.section}.{element.name}")
+
+    def require_not_spinning(self, what: str) -> None:
+        """Refuse a system with gyroscopic terms in an analysis ``what`` that assumes symmetric
+        damping (one line)."""
+        if self.gyroscopic is not None:
+            raise ModelError(f"{what} does not take gyroscopic (spinning) terms")
 
     @property
     def omega0(self) -> float:
@@ -294,6 +331,23 @@ class System:
         """The diagonal of K, shape (n,): the total stiffness at each DOF."""
         return self.stiffness.diagonal()
 
+    def spring_forces(self, u: np.ndarray) -> tuple[tuple[str, ...], np.ndarray]:
+        """Each spring's (shaft's, each term's of a spring at points) name and force for the
+        displacements ``u`` (m, n): k·(u_b − u_a) for a spring between bodies a and b of a network,
+        rate·(g·u) for a term of a spring at points (its elongation g·u); shape (m, s), N (N·m)."""
+        u = np.atleast_2d(u)
+        if self.geometry is not None:
+            terms = [c for c in self.geometry.contributions if c.matrix == "stiffness"]
+            if not terms:
+                return (), np.zeros((u.shape[0], 0))
+            g = np.array([c.g for c in terms], dtype=float)
+            rate = np.array([c.rate for c in terms], dtype=float)
+            return tuple(c.element + (f".{c.label}" if c.label else "") for c in terms), (u @ g.T) * rate
+        links = self.stiffness
+        if not isinstance(links, Links) or not links.names:
+            return (), np.zeros((u.shape[0], 0))
+        return links.names, -(links.differences(u.T) * links.values[:, None]).T
+
     def stiffness_times(self, x: np.ndarray) -> np.ndarray:
         """K @ x for x of shape (n,) or (n, m), without forming K for networks."""
         return self.stiffness.times(x)
@@ -324,13 +378,9 @@ class System:
         if isinstance(dof, (int, np.integer)) and not isinstance(dof, bool):
             if 0 <= dof < self.n:
                 return int(dof)
-            from ..errors import ParameterError
-
             raise ParameterError(parameter, f"DOF index {dof} is out of range (valid: 0..{self.n - 1})")
         try:
             return self.dofs.index(dof)
         except ValueError:
-            from ..errors import ParameterError
-
             raise ParameterError(parameter, f"unknown DOF '{dof}' (valid: {', '.join(self.dofs[:12])}"
                                  f"{', ...' if self.n > 12 else ''})") from None
