@@ -476,6 +476,7 @@ def estimate(system: System, method: str, shape: object = None,
     count : int, optional
         Matrix iteration: how many modes.
     """
+    system.require_linear("the hand methods")
     check_size(system)
     runs = {"dunkerley": lambda: dunkerley(system),
             "rayleigh": lambda: rayleigh(system, None if shape is None else np.asarray(shape, dtype=float)),

@@ -13,12 +13,13 @@ from typing import Any
 
 import numpy as np
 
-from .reports import Report, format_number
+from .notation import ROUNDING, format_number
+from .reports import Report
+from .table import render_load_solution, render_solution
 
 __all__ = ["solution_report", "free_formulas", "damped_formulas", "interval_formulas", "ROUNDING"]
 
 #: Relative to the problem's largest amplitude, what is rounding noise.
-ROUNDING = 1e3 * float(np.finfo(float).eps)
 
 
 def _vector(values: np.ndarray) -> list[float]:
@@ -236,8 +237,6 @@ def solution_report(solution: Any, *, source: str = "", digits: int = 4) -> Repo
             "initial_velocity": _vector(solution.initial_velocity), **body}
 
     def render(console: Any) -> None:
-        from .table import render_load_solution, render_solution
-
         if loaded:
             from ..analysis.intervals import NoClosedForm, intervals
 
