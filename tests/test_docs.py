@@ -15,7 +15,7 @@ import yaml
 from doc_sessions import DOCS, README, ROOT, check, differences, pages, unique
 
 import vibcli
-from vibcli.io import bodies, schema
+from vibcli.io import bodies, schema, sections
 
 PAGES = [path for path in pages() if path != README]
 SESSIONS = [s for s in unique() if s.page != "README.md"]
@@ -117,7 +117,7 @@ def test_the_yaml_reference_names_every_key_the_reader_accepts():
     table = (DOCS / "yaml.md").read_text(encoding="utf-8").partition("## Every key")[2]
     named = set(re.findall(r"`([\w]+)`", table))
     accepted = {*schema.TOP_KEYS, *schema.CHAIN_KEYS, *schema.SPRING_KEYS, *schema.DAMPER_KEYS,
-                *schema.DAMPING_KEYS, *schema.INITIAL_KEYS, *schema.LOAD_KEYS, *schema.SUPPORT_KEYS,
+                *schema.DAMPING_KEYS, *sections.INITIAL_KEYS, *schema.LOAD_KEYS, *schema.SUPPORT_KEYS,
                 *bodies.BODY_KEYS, *bodies.SPRING_KEYS, *bodies.DAMPER_KEYS, *bodies.POINT_FORCE_KEYS}
     assert not accepted - named, f"docs/yaml.md's table of keys lacks {sorted(accepted - named)}"
 
