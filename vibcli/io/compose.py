@@ -20,23 +20,16 @@ merge key), as :class:`~vibcli.errors.InputError` naming the line.
 from __future__ import annotations
 
 import math
-from typing import Any
-
-import yaml
-from yaml.events import (
-    AliasEvent,
-    DocumentEndEvent,
-    MappingEndEvent,
-    MappingStartEvent,
-    ScalarEvent,
-    SequenceEndEvent,
-    SequenceStartEvent,
-    StreamEndEvent,
-    StreamStartEvent,
-)
+from functools import cache
+from types import SimpleNamespace
+from typing import TYPE_CHECKING, Any
 
 from ..errors import InputError
 from ..text import shown
+
+if TYPE_CHECKING:
+    import yaml
+    from yaml.events import AliasEvent, ScalarEvent
 
 __all__ = ["compose", "MAX_DEPTH", "MAX_ALIAS_NODES", "TooDeep"]
 
@@ -48,8 +41,6 @@ MAX_ALIAS_NODES = 100_000
 Path_ = tuple[Any, ...]
 _STR = "tag:yaml.org,2002:str"
 _MERGE = "tag:yaml.org,2002:merge"
-_constructor = yaml.constructor.SafeConstructor()
-_resolver = yaml.resolver.Resolver()
 #: (tag, text) → value of scalars already read (immutable values only: str, int, float, bool, None,
 #: dates, bytes), bounded.
 _VALUES: dict[tuple[str, str], Any] = {}
@@ -66,20 +57,39 @@ class TooDeep(Exception):
         self.mark = mark
 
 
-if hasattr(yaml, "CSafeLoader"):
+@cache
+def pyyaml() -> SimpleNamespace:
+    """PyYAML's parts this composer uses, imported on first use: a plain file (the fast reader's,
+    :mod:`vibcli.io.fast_yaml`) never pays PyYAML's import (some 20 ms of every start-up).
 
-    class _Events(yaml.cyaml.CParser):
-        """libyaml's C parser: the events."""
+    ``Events``: the parser of a text (libyaml's C parser; PyYAML's pure-Python one without it);
+    ``constructor``/``resolver``: PyYAML's safe ones, for scalar values and implicit tags.
+    """
+    import yaml
+    import yaml.events as ev
 
-else:  # pragma: no cover - PyYAML without libyaml
+    if hasattr(yaml, "CSafeLoader"):
 
-    class _Events(yaml.reader.Reader, yaml.scanner.Scanner, yaml.parser.Parser):  # type: ignore[no-redef]
-        """PyYAML's pure-Python parser: the events."""
+        class Events(yaml.cyaml.CParser):
+            """libyaml's C parser: the events."""
 
-        def __init__(self, stream: str) -> None:
-            yaml.reader.Reader.__init__(self, stream)
-            yaml.scanner.Scanner.__init__(self)
-            yaml.parser.Parser.__init__(self)
+    else:  # pragma: no cover - PyYAML without libyaml
+
+        class Events(yaml.reader.Reader, yaml.scanner.Scanner, yaml.parser.Parser):  # type: ignore[no-redef]
+            """PyYAML's pure-Python parser: the events."""
+
+            def __init__(self, stream: str) -> None:
+                yaml.reader.Reader.__init__(self, stream)
+                yaml.scanner.Scanner.__init__(self)
+                yaml.parser.Parser.__init__(self)
+
+    return SimpleNamespace(
+        yaml=yaml, Events=Events, constructor=yaml.constructor.SafeConstructor(),
+        resolver=yaml.resolver.Resolver(), ComposerError=yaml.composer.ComposerError,
+        ScalarNode=yaml.ScalarNode, YAMLError=yaml.YAMLError, Alias=ev.AliasEvent,
+        DocumentEnd=ev.DocumentEndEvent, MappingEnd=ev.MappingEndEvent, MappingStart=ev.MappingStartEvent,
+        Scalar=ev.ScalarEvent, SequenceEnd=ev.SequenceEndEvent, SequenceStart=ev.SequenceStartEvent,
+        StreamEnd=ev.StreamEndEvent, StreamStart=ev.StreamStartEvent)
 
 
 def _dotted(path: Path_) -> str:
@@ -94,7 +104,8 @@ def _tag(event: ScalarEvent) -> str:
     try:
         return _TAGS[key]
     except KeyError:
-        tag = _resolver.resolve(yaml.ScalarNode, event.value, event.implicit)
+        y = pyyaml()
+        tag = y.resolver.resolve(y.ScalarNode, event.value, event.implicit)
         if len(_TAGS) < _CACHE_MAX and len(event.value) <= _CACHED_LENGTH:
             _TAGS[key] = tag
         return tag
@@ -111,10 +122,12 @@ def scalar(event: ScalarEvent, tag: str, path: Path_, source: str) -> Any:
         pass
     where = f"{source}:{event.start_mark.line + 1}:" + (f" {_dotted(path)}:" if path else "")
     kind = tag.rpartition(":")[2] if tag.startswith("tag:yaml.org,2002:") else tag
-    node = yaml.ScalarNode(tag, event.value, event.start_mark, event.end_mark, style=event.style)
+    y = pyyaml()
+    constructor = y.constructor
+    node = y.ScalarNode(tag, event.value, event.start_mark, event.end_mark, style=event.style)
     try:
-        value = _constructor.construct_object(node, deep=True)
-    except yaml.YAMLError as e:
+        value = constructor.construct_object(node, deep=True)
+    except y.YAMLError as e:
         raise InputError(f"{where} {shown(e.problem or e, 200)}") from None
     except Exception:  # noqa: BLE001 - any failure of a constructor is a bad value, not a crash
         # PyYAML's constructors raise ValueError, TypeError, KeyError, AttributeError, OverflowError
@@ -125,9 +138,9 @@ def scalar(event: ScalarEvent, tag: str, path: Path_, source: str) -> Any:
             raise InputError(f"{where} an integer of {len(digits):,} digits is too large") from None
         raise InputError(f"{where} '{shown(event.value)}' is not a valid {kind}") from None
     finally:  # the constructor remembers every node it built: forget them
-        _constructor.constructed_objects.clear()
-        _constructor.recursive_objects.clear()
-        _constructor.deep_construct = False
+        constructor.constructed_objects.clear()
+        constructor.recursive_objects.clear()
+        constructor.deep_construct = False
     if isinstance(value, float) and math.isinf(value) and "inf" not in event.value.lower():
         raise InputError(f"{where} {shown(event.value)} is not a finite number")  # 1.0e+400: inf
     if len(_VALUES) < _CACHE_MAX and len(event.value) <= _CACHED_LENGTH and isinstance(
@@ -277,28 +290,32 @@ class _Composer:
     # -- the events ----------------------------------------------------------------------------------
 
     def run(self, events: Any) -> None:
+        y = pyyaml()
         get = events.get_event
         event = get()
-        if type(event) is StreamStartEvent:
+        if type(event) is y.StreamStart:
             event = get()
-        if type(event) is StreamEndEvent:
+        if type(event) is y.StreamEnd:
             self.root = _EMPTY
             return
         document = event
         self.node(get)
         end = get()
-        if type(end) is not DocumentEndEvent:  # pragma: no cover - the parser guarantees it
-            raise yaml.composer.ComposerError(None, None, "expected the end of the document", end.start_mark)
+        if type(end) is not y.DocumentEnd:  # pragma: no cover - the parser guarantees it
+            raise y.ComposerError(None, None, "expected the end of the document", end.start_mark)
         event = get()
-        if type(event) is not StreamEndEvent:
-            raise yaml.composer.ComposerError("expected a single document in the stream",
-                                              document.start_mark, "but found another document",
-                                              event.start_mark)
+        if type(event) is not y.StreamEnd:
+            raise y.ComposerError("expected a single document in the stream", document.start_mark,
+                                  "but found another document", event.start_mark)
 
     def node(self, get: Any) -> None:
         """Compose the nodes of one document: every event up to its root's end."""
         stack = self.stack
         on_scalar, on_start, on_end, on_alias = self._scalar, self._start, self._end, self._alias
+        y = pyyaml()
+        ScalarEvent, AliasEvent = y.Scalar, y.Alias  # the event classes, local names in the loop
+        SequenceStartEvent, MappingStartEvent = y.SequenceStart, y.MappingStart
+        SequenceEndEvent, MappingEndEvent = y.SequenceEnd, y.MappingEnd
         while True:
             event = get()
             kind = type(event)
@@ -311,7 +328,7 @@ class _Composer:
             elif kind is AliasEvent:
                 on_alias(event)
             else:  # pragma: no cover - the parser sends nothing else inside a document
-                raise yaml.composer.ComposerError(None, None, f"unexpected {kind.__name__}", event.start_mark)
+                raise y.ComposerError(None, None, f"unexpected {kind.__name__}", event.start_mark)
             if not stack:
                 return
 
@@ -413,9 +430,8 @@ class _Composer:
 
     def _anchor(self, anchor: str, event: Any, line: int) -> None:
         if anchor in self.anchors:
-            raise yaml.composer.ComposerError(f"found duplicate anchor {anchor!r}; first occurrence",
-                                              self.anchors[anchor].mark, "second occurrence",
-                                              event.start_mark)
+            raise pyyaml().ComposerError(f"found duplicate anchor {anchor!r}; first occurrence",
+                                         self.anchors[anchor].mark, "second occurrence", event.start_mark)
         self.anchors[anchor] = _Anchor(line, event.start_mark)
 
     def _close_anchor(self, anchor: str, value: Any, count: int, height: int, text: str | None) -> None:
@@ -426,7 +442,7 @@ class _Composer:
         name = event.anchor
         a = self.anchors.get(name)
         if a is None:
-            raise yaml.composer.ComposerError(None, None, f"found undefined alias {name!r}", event.start_mark)
+            raise pyyaml().ComposerError(None, None, f"found undefined alias {name!r}", event.start_mark)
         line = event.start_mark.line + 1
         if a.open:
             self._defer(InputError(f"{self.source}:{a.line}: recursive alias (a node inside itself)"), 0)
@@ -459,7 +475,7 @@ def compose(text: str, source: str) -> tuple[Any, dict[Path_, int]] | None:
         is a list or a mapping, a merge key.
     """
     composer = _Composer(source)
-    events = _Events(text)
+    events = pyyaml().Events(text)
     try:
         composer.run(events)
     finally:

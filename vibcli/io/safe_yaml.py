@@ -13,19 +13,20 @@ with PyYAML's composer; benchmarks/yaml_readers.py).
 
 from __future__ import annotations
 
+import os
 import re
 import sys
 import unicodedata
 from dataclasses import dataclass, field
-from pathlib import Path
-from typing import Any
-
-import yaml
+from typing import TYPE_CHECKING, Any
 
 from ..errors import InputError
 from ..text import one_line, shown
-from .compose import MAX_ALIAS_NODES, MAX_DEPTH, TooDeep, compose
+from .compose import MAX_ALIAS_NODES, MAX_DEPTH, TooDeep, compose, pyyaml
 from .fast_yaml import parse_plain
+
+if TYPE_CHECKING:
+    import yaml
 
 __all__ = ["MAX_BYTES", "MAX_FULL_BYTES", "MAX_ALIAS_NODES", "Document", "read_text", "parse_yaml", "shown",
            "one_line"]
@@ -82,12 +83,12 @@ def read_text(path: str) -> tuple[str, str]:
         except OSError as e:
             raise InputError(f"{name}: cannot read: {e.strerror or e}") from None
     else:
-        p = Path(path)
         name = one_line(path)
-        if p.is_dir():
+        target = path or "."  # as pathlib read it: "" is the current directory
+        if os.path.isdir(target):
             raise InputError(f"{name}: is a directory, not a YAML file")
         try:
-            with p.open("rb") as fh:
+            with open(target, "rb") as fh:
                 raw = fh.read(MAX_BYTES + 1)
         except FileNotFoundError:
             raise InputError(f"{name}: no such file") from None
@@ -201,6 +202,7 @@ def parse_yaml(text: str, source: str, fast: bool = True) -> Document:
         raise InputError(f"{source}: larger than {MAX_FULL_BYTES // 2**20} MiB and outside the plain YAML "
                          "subset (quotes, anchors, tags, lists with '-', multi-line flow, ...) that the fast "
                          f"reader takes up to {MAX_BYTES // 2**20} MiB; not read")
+    yaml = pyyaml().yaml  # only outside the plain subset: a plain file never imports PyYAML
     try:
         composed = compose(text, source)
     except TooDeep as e:

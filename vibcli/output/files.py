@@ -19,7 +19,8 @@ Targets (:func:`resolve_target`):
   or the file the shell redirected stdout to) is written through that descriptor.
 
 Numbers are formatted by orjson (Rust, the Ryu algorithm): the shortest text that reads back as
-the same float64, about 8× faster than ``numpy.savetxt``.
+the same float64, about 8× faster than ``numpy.savetxt``; a small block (``vib modes``'s) to the
+same text in Python (:func:`float_text`), which spares the start-up orjson's import and json's.
 """
 
 from __future__ import annotations
@@ -37,13 +38,16 @@ import numpy as np
 from ..errors import VibError
 from ..text import encode_for, one_line, write_stderr_line
 
-__all__ = ["Target", "resolve_target", "check_output_path", "Outputs", "format_rows", "write_csv",
-           "SPOOL_MEMORY"]
+__all__ = ["Target", "resolve_target", "check_output_path", "Outputs", "format_rows", "float_text",
+           "write_csv", "SPOOL_MEMORY"]
 
 #: Bytes of stdout kept in memory before the spool rolls over to an unlinked temporary file.
 SPOOL_MEMORY = 16 * 2**20
 #: Values formatted at once by the CSV writer (a piece that stays in the processor's cache).
 _FORMAT_VALUES = 2**16
+#: Blocks of at most this many values are formatted in Python (the same text): importing orjson, and
+#: the json module it imports, takes longer than formatting them (``vib modes --format csv``).
+_PYTHON_VALUES = 1024
 _NAME_MAX = 255
 
 
@@ -478,15 +482,32 @@ def format_rows(block: np.ndarray) -> bytes:
     block : ndarray, shape (rows, cols)
         Finite float64 values (a non-finite value is refused: CSV columns are numbers).
     """
-    orjson = orjson_module()
     if block.shape[0] == 0:
         return b""
     block = np.ascontiguousarray(block, dtype=np.float64)
     if not np.isfinite(block).all():
         raise VibError("the result is not finite (NaN or inf): it overflows double precision")
+    if block.size <= _PYTHON_VALUES:
+        return "".join(",".join(map(float_text, row)) + "\n" for row in block.tolist()).encode("ascii")
+    orjson = orjson_module()
     text = orjson.dumps(block, option=orjson.OPT_SERIALIZE_NUMPY)
     # b"[[a,b],[c,d]]" → b"a,b\nc,d\n"
     return text[2:-2].replace(b"],[", b"\n") + b"\n"
+
+
+def float_text(value: float) -> str:
+    """The shortest text that reads back as the finite float ``value``, written as orjson writes it
+    (the CSV writer's format): ``repr``'s digits, with ``1e-7`` for ``1e-07`` and ``0.00001`` for
+    ``1e-05`` (orjson writes exponents from 10⁻⁵ to 10¹⁵ as decimals, ``repr`` from 10⁻⁴)."""
+    text = repr(value)
+    mantissa, e, exponent = text.partition("e")
+    if not e:
+        return text
+    power = int(exponent)
+    if power == -5:
+        sign = "-" if mantissa[0] == "-" else ""
+        return f"{sign}0.0000{mantissa.lstrip('-').replace('.', '')}"
+    return f"{mantissa}e{'+' if power > 0 else '-'}{abs(power)}"
 
 
 def write_csv(stream: IO[bytes], header: Sequence[str], blocks: Iterable[np.ndarray],
