@@ -430,3 +430,20 @@ def _hypothesis_home() -> None:
 
 
 _hypothesis_home()
+
+
+def _cache_home() -> None:
+    """The user's cache directory (``XDG_CACHE_HOME``, where vib keeps pint's parsed definitions) in a
+    temporary directory, removed at exit: no test writes to ``~/.cache``, and every session starts
+    without a cache (the subprocesses of the CLI tests inherit it)."""
+    import atexit
+    import os
+    import shutil
+    import tempfile
+
+    home = tempfile.mkdtemp(prefix="vibcli-cache-")
+    os.environ["XDG_CACHE_HOME"] = home
+    atexit.register(shutil.rmtree, home, ignore_errors=True)
+
+
+_cache_home()

@@ -18,7 +18,9 @@ from __future__ import annotations
 
 import functools
 import math
+import os
 import re
+import sys
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
@@ -183,9 +185,60 @@ def dimension_of(path: Path, kind: str = "translational") -> Dimension | None:
 
 @functools.lru_cache(maxsize=1)
 def _registry() -> Any:
+    """pint's registry, its definitions read as Fractions, from pint's own disk cache when there is
+    one (:func:`cache_folder`: some 0.2 s of a file with units, built afresh, against 0.02 s)."""
     import pint
 
-    return pint.UnitRegistry(non_int_type=Fraction)
+    folder = cache_folder(pint.__version__)
+    if folder is None:
+        return pint.UnitRegistry(non_int_type=Fraction)
+    if os.path.isdir(folder):
+        try:
+            return pint.UnitRegistry(non_int_type=Fraction, cache_folder=folder)
+        except Exception:  # noqa: BLE001 - a damaged cache: the definitions are read afresh
+            return pint.UnitRegistry(non_int_type=Fraction)
+    return _cached_afresh(pint, folder)
+
+
+def cache_folder(pint_version: str) -> str | None:
+    """The folder of pint's cache for this pint and Python in the user's cache directory (with
+    ``XDG_CACHE_HOME`` on Linux), or None without platformdirs (pint's own dependency).
+
+    pint names each file of its cache by its version, Python's, the number type and a hash of the
+    definitions; the folder's name carries the versions too, so that a folder once in place is only
+    read (:func:`_cached_afresh` writes it).
+    """
+    try:
+        import platformdirs
+    except ImportError:  # pragma: no cover - pint >= 0.24 depends on it
+        return None
+    python = "{}-{}.{}.{}".format(sys.implementation.name, *sys.version_info[:3])
+    root = platformdirs.user_cache_dir("vibcli", appauthor=False)
+    return os.path.join(root, f"pint-{pint_version}-{python}")
+
+
+def _cached_afresh(pint: Any, folder: str) -> Any:
+    """The registry built afresh, its cache written to a private folder renamed to ``folder`` once
+    complete: a run never reads a cache that another is writing (pint writes its files in place).
+    Where nothing can be written, the registry is built without a cache."""
+    import shutil
+    import tempfile
+
+    try:
+        os.makedirs(os.path.dirname(folder), exist_ok=True)
+        private = tempfile.mkdtemp(prefix=os.path.basename(folder) + ".", dir=os.path.dirname(folder))
+    except OSError:
+        return pint.UnitRegistry(non_int_type=Fraction)
+    try:
+        registry = pint.UnitRegistry(non_int_type=Fraction, cache_folder=private)
+    except Exception:  # noqa: BLE001 - the cache could not be written (a full disk): none then
+        shutil.rmtree(private, ignore_errors=True)
+        return pint.UnitRegistry(non_int_type=Fraction)
+    try:
+        os.rename(private, folder)  # atomic; refused when another run's folder is in place already
+    except OSError:
+        shutil.rmtree(private, ignore_errors=True)
+    return registry
 
 
 _GRAVITY = re.compile(r"(?<![\w.])g(?![\w])")
