@@ -26,16 +26,34 @@ def _user_environment() -> dict[str, str]:
 
 def median_wall_time(commands: dict[str, list[str]], runs: int = 10) -> dict[str, float]:
     """Median wall time (s) of each command over ``runs`` interleaved runs (one warm-up each)."""
+    return {name: statistics.median(t) for name, t in wall_times(commands, runs).items()}
+
+
+def wall_times(commands: dict[str, list[str]], runs: int = 10,
+               cpu: dict[str, list[float]] | None = None) -> dict[str, list[float]]:
+    """Every wall time (s) of each command over ``runs`` interleaved runs (one warm-up each).
+
+    ``cpu``, if given, receives each run's CPU time (user + system, s), which a machine shared
+    with other jobs disturbs less than the wall time.
+    """
+    import resource
+
+    def used() -> float:
+        r = resource.getrusage(resource.RUSAGE_CHILDREN)
+        return r.ru_utime + r.ru_stime
+
     times: dict[str, list[float]] = {name: [] for name in commands}
     env = _user_environment()
     for cmd in commands.values():
         subprocess.run(cmd, stdout=subprocess.DEVNULL, check=True, env=env)
     for _ in range(runs):
         for name, cmd in commands.items():
-            t0 = time.perf_counter()
+            c0, t0 = used(), time.perf_counter()
             subprocess.run(cmd, stdout=subprocess.DEVNULL, check=True, env=env)
             times[name].append(time.perf_counter() - t0)
-    return {name: statistics.median(t) for name, t in times.items()}
+            if cpu is not None:
+                cpu.setdefault(name, []).append(used() - c0)
+    return times
 
 
 def best_of(fn, runs: int = 3) -> float:
