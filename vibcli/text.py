@@ -5,7 +5,8 @@ from __future__ import annotations
 import sys
 from typing import Any
 
-__all__ = ["one_line", "shown", "dotted", "article", "to_ascii", "encode_for", "write_stderr_line"]
+__all__ = ["one_line", "shown", "dotted", "key_text", "g6", "article", "to_ascii", "encode_for",
+           "write_stderr_line"]
 
 #: Longest user text quoted in a message (the rest is elided).
 _SHOWN = 60
@@ -25,6 +26,11 @@ def one_line(text: str) -> str:
 def article(word: str) -> str:
     """``word`` after its indefinite article: ``a mass``, ``an acceleration``, ``an inertia``."""
     return f"{'an' if word[:1].lower() in 'aeiou' else 'a'} {word}"
+
+
+def g6(x: float) -> str:
+    """A number in a formula's text, to six significant figures (``%.6g``)."""
+    return f"{x:.6g}"
 
 
 def key_text(path) -> str:

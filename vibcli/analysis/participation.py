@@ -16,7 +16,7 @@ import numpy as np
 from ..errors import ModelError, ParameterError
 from ..model.system import System
 
-__all__ = ["DIRECTIONS", "Participation", "participation", "influence_vector"]
+__all__ = ["DIRECTIONS", "Participation", "participation", "influence_vector", "ground_direction"]
 
 #: The rigid ground motions of a model of bodies: translations along and rotations about the axes.
 DIRECTIONS = ("x", "y", "z", "rx", "ry", "rz")
@@ -84,10 +84,10 @@ def influence_vector(system: System, direction: str | None = None) -> np.ndarray
             return influence(system)
         raise ModelError("a matrix model does not say how its coordinates move with the ground "
                          "(write it as masses and springs, or as bodies, for participation)")
-    return _body_influence(system, _direction(system, direction))
+    return _body_influence(system, ground_direction(system, direction))
 
 
-def _direction(system: System, direction: str | None) -> str:
+def ground_direction(system: System, direction: str | None) -> str:
     """The direction asked for, or the first in which some DOF of the bodies moves."""
     if direction is not None:
         if direction not in DIRECTIONS:
@@ -166,7 +166,8 @@ def participation(system: System, direction: str | None = None, *, modes=None) -
     else:
         notes.append(f"the {len(gamma)} computed mode(s) reach {cumulative[-1] if len(gamma) else 0:.1%} "
                      f"of the total mass, short of {CODE_FRACTION:.0%}")
-    return Participation(direction=_direction(system, direction) if system.geometry is not None else None,
+    moved = ground_direction(system, direction) if system.geometry is not None else None
+    return Participation(direction=moved,
                          influence=r,
                          participation_factor=gamma, effective_mass=effective,
                          effective_mass_fraction=fraction, cumulative_mass_fraction=cumulative,

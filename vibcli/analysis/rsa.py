@@ -215,7 +215,7 @@ def rsa(system, periods: np.ndarray, sa: np.ndarray, direction: str | None = Non
     system.require_linear("response-spectrum analysis")
     from .damped import damping_matrix
     from .modal import modes
-    from .participation import _direction, influence_vector
+    from .participation import ground_direction, influence_vector
 
     periods, sa = np.asarray(periods, dtype=float), np.asarray(sa, dtype=float)
     _check_spectrum(periods, sa)
@@ -268,7 +268,8 @@ def rsa(system, periods: np.ndarray, sa: np.ndarray, direction: str | None = Non
                      "with the ground")
     notes.append("displacements relative to the ground; every response combined from the modes' peaks "
                  f"({combination.upper()}), never from combined displacements")
-    return RsaResult(dofs=system.dofs, direction=_direction(system, direction) if system.geometry else None,
+    return RsaResult(dofs=system.dofs,
+                     direction=ground_direction(system, direction) if system.geometry else None,
                      combination=combination, omega_n=omega, period_s=period, sa=sa_modes,
                      participation_factor=gamma, modal_coordinate=q, damping_ratio=zeta, displacement=u,
                      spring_names=names, spring_forces=forces, base_shear=shear, combined_displacement=c_u,

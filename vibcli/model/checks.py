@@ -15,7 +15,8 @@ import numpy as np
 from ..errors import ModelError
 
 __all__ = ["symmetric", "positive_definite", "semidefinite", "vector", "nonnegative", "frequencies",
-           "times", "dense_size", "MAX_DENSE_DOF", "scale", "ratio"]
+           "times", "dense_size", "MAX_DENSE_DOF", "scale", "ratio", "finite_number",
+           "positive_number"]
 
 _TINY = np.finfo(float).tiny
 #: Largest system a dense solve per frequency takes (M, K, C and a factorization: 0.3 GB at 3000 DOFs).
@@ -137,6 +138,19 @@ def times(t: object) -> np.ndarray:
     if not np.isfinite(t).all():
         raise ModelError("times must be finite")
     return t
+
+
+def finite_number(value: float, key: str, what: str) -> None:
+    """Refuse a non-finite parameter ``what`` of the element or load at ``key``."""
+    if not math.isfinite(value):
+        raise ModelError(f"{what} must be finite, got {value}", key)
+
+
+def positive_number(value: float, key: str, what: str) -> None:
+    """Refuse a parameter ``what`` at ``key`` that is not a positive finite number."""
+    finite_number(value, key, what)
+    if not value > 0:
+        raise ModelError(f"{what} must be positive, got {value:g}", key)
 
 
 def ratio(k: float, m: float, key: str | None, what: str, units: tuple[str, str] = ("", "")) -> None:

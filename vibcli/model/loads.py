@@ -40,6 +40,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ModelError
+from ..text import g6
+from . import checks
 from .elements import COORDINATES, body_row
 from .matrices import Links, components
 from .primitives import WindowedSine
@@ -52,9 +54,6 @@ from .signals import (  # noqa: F401 - the signals are part of this module's int
     Ramp,
     Step,
     Table,
-    _finite,
-    _g,
-    _positive,
 )
 
 __all__ = ["HarmonicForce", "PointForce", "PointSignalForce", "BaseMotion", "Force", "BaseDisplacement",
@@ -208,8 +207,8 @@ class HarmonicForce(_Load):
     def validate(self, system) -> None:
         key = f"forces.{self.name}"
         _check_body(system, self.dof, key)
-        _finite(self.amplitude, f"{key}.amplitude", "amplitude")
-        _positive(self.omega, f"{key}.frequency_hz", "forcing frequency")
+        checks.finite_number(self.amplitude, f"{key}.amplitude", "amplitude")
+        checks.positive_number(self.omega, f"{key}.frequency_hz", "forcing frequency")
 
     def harmonic_terms(self, system, C: np.ndarray | None = None) -> list[tuple[np.ndarray, float]]:
         phasor = self.amplitude * np.exp(1j * self.phase)
@@ -224,7 +223,7 @@ class HarmonicForce(_Load):
     def describe(self) -> dict:
         return {"name": self.name, "on": self.dof, "amplitude": self.amplitude, "omega_rad_s": self.omega,
                 "phase_rad": self.phase, "kind": "harmonic",
-                "text": f"{_g(self.amplitude)}·sin({_g(self.omega)}t + {_g(self.phase)})"}
+                "text": f"{g6(self.amplitude)}·sin({g6(self.omega)}t + {g6(self.phase)})"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -308,8 +307,8 @@ class PointForce(_AtPoint, HarmonicForce):
     def validate(self, system) -> None:
         key = f"forces.{self.name}"
         self._check_point(system, key)
-        _finite(self.amplitude, f"{key}.amplitude", "amplitude")
-        _positive(self.omega, f"{key}.frequency_hz", "forcing frequency")
+        checks.finite_number(self.amplitude, f"{key}.amplitude", "amplitude")
+        checks.positive_number(self.omega, f"{key}.frequency_hz", "forcing frequency")
 
     def describe(self) -> dict:
         return {**HarmonicForce.describe(self), **self._where()}
@@ -359,8 +358,8 @@ class BaseMotion(_Load):
         return (self.omega,)
 
     def validate(self, system) -> None:
-        _finite(self.amplitude, "base.amplitude", "amplitude")
-        _positive(self.omega, "base.frequency_hz", "base frequency")
+        checks.finite_number(self.amplitude, "base.amplitude", "amplitude")
+        checks.positive_number(self.omega, "base.frequency_hz", "base frequency")
         _check_base(system)
 
     def harmonic_terms(self, system, C: np.ndarray | None = None) -> list[tuple[np.ndarray, float]]:
@@ -381,7 +380,7 @@ class BaseMotion(_Load):
     def describe(self) -> dict:
         return {"amplitude": self.amplitude, "omega_rad_s": self.omega, "phase_rad": self.phase,
                 "kind": "displacement",
-                "text": f"displacement {_g(self.amplitude)}·sin({_g(self.omega)}t + {_g(self.phase)})"}
+                "text": f"displacement {g6(self.amplitude)}·sin({g6(self.omega)}t + {g6(self.phase)})"}
 
 
 @dataclass(frozen=True, eq=False)

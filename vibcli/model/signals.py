@@ -23,6 +23,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ModelError
+from ..text import g6
+from . import checks
 from .primitives import PeriodicWave, PiecewiseLinear, WindowedSine
 
 __all__ = ["Step", "Impulse", "Ramp", "Pulse", "Table", "Periodic", "PULSE_SHAPES", "WAVE_SHAPES"]
@@ -31,26 +33,11 @@ PULSE_SHAPES = ("rectangular", "half-sine", "triangular")
 WAVE_SHAPES = ("square", "triangle", "sawtooth")
 
 
-def _finite(value: float, key: str, what: str) -> None:
-    if not math.isfinite(value):
-        raise ModelError(f"{what} must be finite, got {value}", key)
-
-
-def _positive(value: float, key: str, what: str) -> None:
-    _finite(value, key, what)
-    if not value > 0:
-        raise ModelError(f"{what} must be positive, got {value:g}", key)
-
-
 def _start(value: float, key: str) -> None:
-    _finite(value, key, "start")
+    checks.finite_number(value, key, "start")
     if value < 0:
         raise ModelError(f"loads act from t = 0 (the initial state is at t = 0); start must be ≥ 0, got "
                          f"{value:g}", key)
-
-
-def _g(x: float) -> str:
-    return f"{x:.6g}"
 
 
 class _Signal:
@@ -110,12 +97,12 @@ class Step(_Signal):
         return (self.start, None)
 
     def check(self, key: str) -> None:
-        _finite(self.amplitude, f"{key}.step", "step")
+        checks.finite_number(self.amplitude, f"{key}.step", "step")
         _start(self.start, f"{key}.start")
 
     def describe(self) -> dict:
         return {"kind": self.kind, "amplitude": self.amplitude, "start_s": self.start,
-                "text": f"{_g(self.amplitude)}·H(t - {_g(self.start)})"}
+                "text": f"{g6(self.amplitude)}·H(t - {g6(self.start)})"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -136,12 +123,12 @@ class Impulse(_Signal):
         return (self.start, None)
 
     def check(self, key: str) -> None:
-        _finite(self.impulse, f"{key}.impulse", "impulse")
+        checks.finite_number(self.impulse, f"{key}.impulse", "impulse")
         _start(self.start, f"{key}.start")
 
     def describe(self) -> dict:
         return {"kind": self.kind, "impulse": self.impulse, "start_s": self.start,
-                "text": f"{_g(self.impulse)}·δ(t - {_g(self.start)})"}
+                "text": f"{g6(self.impulse)}·δ(t - {g6(self.start)})"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -171,10 +158,10 @@ class Ramp(_Signal):
         return (self.start if self.until is None else self.until, None)
 
     def check(self, key: str) -> None:
-        _finite(self.slope, f"{key}.ramp.slope", "slope")
+        checks.finite_number(self.slope, f"{key}.ramp.slope", "slope")
         _start(self.start, f"{key}.start")
         if self.until is not None:
-            _finite(self.until, f"{key}.ramp.until", "until")
+            checks.finite_number(self.until, f"{key}.ramp.until", "until")
             if not self.until > self.start:
                 raise ModelError(f"until ({self.until:g} s) must come after start ({self.start:g} s)",
                                  f"{key}.ramp.until")
@@ -184,9 +171,9 @@ class Ramp(_Signal):
                                  f"{key}.ramp.slope")
 
     def describe(self) -> dict:
-        end = "" if self.until is None else f" until {_g(self.until)} s, then held"
+        end = "" if self.until is None else f" until {g6(self.until)} s, then held"
         return {"kind": self.kind, "slope": self.slope, "start_s": self.start, "until_s": self.until,
-                "text": f"{_g(self.slope)}·(t - {_g(self.start)}) from {_g(self.start)} s{end}"}
+                "text": f"{g6(self.slope)}·(t - {g6(self.start)}) from {g6(self.start)} s{end}"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -218,8 +205,8 @@ class Pulse(_Signal):
         return f"a 20th of the pulse's {self.duration:.3g} s"
 
     def check(self, key: str) -> None:
-        _finite(self.amplitude, f"{key}.pulse.amplitude", "amplitude")
-        _positive(self.duration, f"{key}.pulse.duration", "pulse duration")
+        checks.finite_number(self.amplitude, f"{key}.pulse.amplitude", "amplitude")
+        checks.positive_number(self.duration, f"{key}.pulse.duration", "pulse duration")
         _start(self.start, f"{key}.start")
         if self.shape not in PULSE_SHAPES:
             raise ModelError(f"unknown pulse shape '{self.shape}' (valid: {', '.join(PULSE_SHAPES)})",
@@ -228,8 +215,8 @@ class Pulse(_Signal):
     def describe(self) -> dict:
         return {"kind": self.kind, "shape": self.shape, "amplitude": self.amplitude,
                 "duration_s": self.duration, "start_s": self.start,
-                "text": f"{self.shape} pulse of {_g(self.amplitude)} for {_g(self.duration)} s "
-                        f"from {_g(self.start)} s"}
+                "text": f"{self.shape} pulse of {g6(self.amplitude)} for {g6(self.duration)} s "
+                        f"from {g6(self.start)} s"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -270,8 +257,8 @@ class Table(_Signal):
         """What to tell the user when the table :attr:`drops` (else None); ``unit`` its value's."""
         if not self.drops:
             return None
-        return (f"{self.source} ends at {_g(float(self.values[-1]))} {unit}, not 0, at t = "
-                f"{_g(float(self.times[-1]))} s: after its last row it is taken as 0 (a step down there)")
+        return (f"{self.source} ends at {g6(float(self.values[-1]))} {unit}, not 0, at t = "
+                f"{g6(float(self.times[-1]))} s: after its last row it is taken as 0 (a step down there)")
 
     def check(self, key: str) -> None:
         if self.times[0] < 0:
@@ -291,8 +278,8 @@ class Table(_Signal):
         after = "held" if self.hold else "0"
         return {"kind": self.kind, "file": self.source, "rows": int(len(self.times)),
                 "t_first_s": float(self.times[0]), "t_last_s": float(self.times[-1]), "after": after,
-                "text": f"table {self.source}: {len(self.times):,} rows from {_g(self.times[0])} to "
-                        f"{_g(self.times[-1])} s, then {after}"}
+                "text": f"table {self.source}: {len(self.times):,} rows from {g6(self.times[0])} to "
+                        f"{g6(self.times[-1])} s, then {after}"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -349,9 +336,9 @@ class Periodic(_Signal):
         return f"a 40th of the {self.period:.3g} s period"
 
     def check(self, key: str) -> None:
-        _positive(self.omega, f"{key}.periodic.frequency_hz", "frequency")
+        checks.positive_number(self.omega, f"{key}.periodic.frequency_hz", "frequency")
         if self.series is None:
-            _finite(self.amplitude, f"{key}.periodic.amplitude", "amplitude")
+            checks.finite_number(self.amplitude, f"{key}.periodic.amplitude", "amplitude")
             if self.shape not in WAVE_SHAPES:
                 raise ModelError(f"unknown periodic shape '{self.shape}' (valid: {', '.join(WAVE_SHAPES)}, "
                                  "or series)", f"{key}.periodic.shape")
@@ -361,13 +348,13 @@ class Periodic(_Signal):
                 raise ModelError("series is [[a0], [a1, b1], [a2, b2], ...]: one mean, then (cos, sin) "
                                  f"pairs; entry {i} has {len(ab)} numbers", f"{key}.periodic.series.{i}")
             for c in ab:
-                _finite(c, f"{key}.periodic.series.{i}", "coefficient")
+                checks.finite_number(c, f"{key}.periodic.series.{i}", "coefficient")
 
     def describe(self) -> dict:
         f = self.omega / (2 * math.pi)
-        what = f"{self.shape} wave of {_g(self.amplitude)}" if self.series is None else \
+        what = f"{self.shape} wave of {g6(self.amplitude)}" if self.series is None else \
             f"Fourier series of {len(self.series)} terms"
         return {"kind": self.kind, "shape": self.shape if self.series is None else "series",
                 "amplitude": self.amplitude if self.series is None else None,
                 "series": None if self.series is None else [list(ab) for ab in self.series],
-                "omega_rad_s": self.omega, "text": f"periodic {what} at {_g(f)} Hz"}
+                "omega_rad_s": self.omega, "text": f"periodic {what} at {g6(f)} Hz"}
