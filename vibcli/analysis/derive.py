@@ -224,32 +224,20 @@ def _loads(system: System, table: _Symbols | None, ground: dict | None):
     rhs = [sp.Integer(0)] * n
     definitions = []
     for load in system.loads:
-        if getattr(load, "section", "") == "base":
+        if load.support:
             y = sp.Function("y")(t)
-            definitions.append(("y(t)", _describe(load)))
+            definitions.append(("y(t)", load.formula()))
             if ground is None:
                 definitions.append(("", "support motion acts through the ground connections of K and C"))
                 continue
             for i in range(n):
                 rhs[i] += ground["stiffness"][i] * y + ground["damping"][i] * sp.Derivative(y, t)
             continue
-        dof = getattr(load, "dof", None)
-        if dof in system.dofs:
+        if load.input_dof in system.dofs:
             f = sp.Function(f"F_{load.name}")(t)
-            rhs[system.dofs.index(dof)] += f
-            definitions.append((f"F_{load.name}(t)", _describe(load)))
+            rhs[system.dofs.index(load.input_dof)] += f
+            definitions.append((f"F_{load.name}(t)", load.formula()))
     return tuple(rhs), tuple(definitions)
-
-
-def _describe(load) -> str:
-    amplitude, omega = getattr(load, "amplitude", None), getattr(load, "omega", None)
-    if amplitude is not None and omega is not None:
-        phase = getattr(load, "phase", 0.0)
-        shift = f" + {phase:g}" if phase else ""
-        return f"{amplitude:g}·sin({omega:g}·t{shift})"
-    describe = getattr(load, "describe", None)
-    what = describe() if callable(describe) else type(load).__name__
-    return str(what.get("text", what)) if isinstance(what, dict) else str(what)
 
 
 def _numeric(system: System):

@@ -66,13 +66,13 @@ def _figures(model, omitted: list[str]) -> list[tuple[str, str]]:
         out.append((f"The response x(t), {TITLE[solution.kind]}.", _figure(draw, "response.svg")))
     else:  # the page still holds everything else
         omitted.append(f"The response figure: {solution.overflow_message(t)}.")
-    given = [load for load in model.loads if load.section == "forces" and getattr(load, "dof", None)]
-    forces = [load for load in given if load.dof in model.dofs]  # a force at a point of a body is no DOF's
-    base = any(load.section == "base" for load in model.loads)
+    given = [load for load in model.loads if not load.support]
+    forces = [load for load in given if load.input_dof is not None]  # a force at a point of a body: none
+    base = any(load.support for load in model.loads)
     if given and not forces and not base:
         omitted.append("The FRF of a force at a point of a body (not on one DOF): see vib frf --input DOF.")
     if forces or (base and model.geometry is None):
-        i_in = model.dofs.index(forces[0].dof) if forces else None
+        i_in = model.dofs.index(forces[0].input_dof) if forces else None
         f = vibcli.frequency_grid(model)
         H = vibcli.frf(model, input=i_in, f_hz=f, base=not forces)
         what = f"receptance, force on {model.dofs[i_in]}" if forces else "transmissibility from the support"

@@ -143,6 +143,18 @@ class _Load:
 
     #: What a static deflection under this load means, when it needs saying (else None).
     static_note: str | None = None
+    #: Whether the load moves the support (the ground) rather than forcing the DOFs.
+    support = False
+
+    @property
+    def input_dof(self) -> str | None:
+        """The one DOF this load forces (a unit force there is its FRF's input), else None."""
+        return None
+
+    def formula(self) -> str:
+        """The load's time function as the derivation writes it (``vib derive``)."""
+        what = self.describe()  # type: ignore[attr-defined]  # every load describes itself
+        return str(what.get("text", what)) if isinstance(what, dict) else str(what)
 
     @property
     def unbounded(self) -> bool:
@@ -204,6 +216,14 @@ class HarmonicForce(_Load):
     def frequencies(self) -> tuple[float, ...]:
         return (self.omega,)
 
+    @property
+    def input_dof(self) -> str | None:
+        return self.dof
+
+    def formula(self) -> str:
+        shift = f" + {self.phase:g}" if self.phase else ""
+        return f"{self.amplitude:g}·sin({self.omega:g}·t{shift})"
+
     def validate(self, system) -> None:
         key = f"forces.{self.name}"
         _check_body(system, self.dof, key)
@@ -234,6 +254,10 @@ class Force(_SignalLoad):
     dof: str
     signal: object
     section = "forces"
+
+    @property
+    def input_dof(self) -> str | None:
+        return self.dof
 
     @property
     def key(self) -> str:
@@ -274,6 +298,10 @@ class _AtPoint:
     """A force at a point of a rigid body along a unit ``direction`` (global): its generalized
     force on the body's DOFs is F·(n, (r − p) × n) (a moment for the rotations).  ``dof`` is the
     body's name, ``at`` the point (m, global; None: the body's reference point)."""
+
+    @property
+    def input_dof(self) -> str | None:
+        return None  # it forces several DOFs of the body at once
 
     def vector(self, system) -> np.ndarray:
         body = next(b for b in system.geometry.bodies if b.name == self.dof)
@@ -352,6 +380,11 @@ class BaseMotion(_Load):
     phase: float = 0.0
     name = "base"
     section = "base"
+    support = True
+
+    def formula(self) -> str:
+        shift = f" + {self.phase:g}" if self.phase else ""
+        return f"{self.amplitude:g}·sin({self.omega:g}·t{shift})"
 
     @property
     def frequencies(self) -> tuple[float, ...]:
@@ -391,6 +424,7 @@ class BaseDisplacement(_SignalLoad):
     signal: object
     name = "base"
     section = "base"
+    support = True
     key = "base.displacement"
 
     def __post_init__(self) -> None:
@@ -441,6 +475,7 @@ class BaseAcceleration(_SignalLoad):
     signal: object
     name = "base"
     section = "base"
+    support = True
     key = "base.acceleration"
 
     def unit(self, system) -> str:
