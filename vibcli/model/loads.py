@@ -40,6 +40,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ModelError
+from ..text import g6
+from . import checks
 from .elements import COORDINATES, body_row
 from .matrices import Links, components
 from .primitives import WindowedSine
@@ -52,9 +54,6 @@ from .signals import (  # noqa: F401 - the signals are part of this module's int
     Ramp,
     Step,
     Table,
-    _finite,
-    _g,
-    _positive,
 )
 
 __all__ = ["HarmonicForce", "PointForce", "PointSignalForce", "BaseMotion", "Force", "BaseDisplacement",
@@ -144,6 +143,18 @@ class _Load:
 
     #: What a static deflection under this load means, when it needs saying (else None).
     static_note: str | None = None
+    #: Whether the load moves the support (the ground) rather than forcing the DOFs.
+    support = False
+
+    @property
+    def input_dof(self) -> str | None:
+        """The one DOF this load forces (a unit force there is its FRF's input), else None."""
+        return None
+
+    def formula(self) -> str:
+        """The load's time function as the derivation writes it (``vib derive``)."""
+        what = self.describe()  # type: ignore[attr-defined]  # every load describes itself
+        return str(what.get("text", what)) if isinstance(what, dict) else str(what)
 
     @property
     def unbounded(self) -> bool:
@@ -205,11 +216,19 @@ class HarmonicForce(_Load):
     def frequencies(self) -> tuple[float, ...]:
         return (self.omega,)
 
+    @property
+    def input_dof(self) -> str | None:
+        return self.dof
+
+    def formula(self) -> str:
+        shift = f" + {self.phase:g}" if self.phase else ""
+        return f"{self.amplitude:g}·sin({self.omega:g}·t{shift})"
+
     def validate(self, system) -> None:
         key = f"forces.{self.name}"
         _check_body(system, self.dof, key)
-        _finite(self.amplitude, f"{key}.amplitude", "amplitude")
-        _positive(self.omega, f"{key}.frequency_hz", "forcing frequency")
+        checks.finite_number(self.amplitude, f"{key}.amplitude", "amplitude")
+        checks.positive_number(self.omega, f"{key}.frequency_hz", "forcing frequency")
 
     def harmonic_terms(self, system, C: np.ndarray | None = None) -> list[tuple[np.ndarray, float]]:
         phasor = self.amplitude * np.exp(1j * self.phase)
@@ -224,7 +243,7 @@ class HarmonicForce(_Load):
     def describe(self) -> dict:
         return {"name": self.name, "on": self.dof, "amplitude": self.amplitude, "omega_rad_s": self.omega,
                 "phase_rad": self.phase, "kind": "harmonic",
-                "text": f"{_g(self.amplitude)}·sin({_g(self.omega)}t + {_g(self.phase)})"}
+                "text": f"{g6(self.amplitude)}·sin({g6(self.omega)}t + {g6(self.phase)})"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -235,6 +254,10 @@ class Force(_SignalLoad):
     dof: str
     signal: object
     section = "forces"
+
+    @property
+    def input_dof(self) -> str | None:
+        return self.dof
 
     @property
     def key(self) -> str:
@@ -276,6 +299,10 @@ class _AtPoint:
     force on the body's DOFs is F·(n, (r − p) × n) (a moment for the rotations).  ``dof`` is the
     body's name, ``at`` the point (m, global; None: the body's reference point)."""
 
+    @property
+    def input_dof(self) -> str | None:
+        return None  # it forces several DOFs of the body at once
+
     def vector(self, system) -> np.ndarray:
         body = next(b for b in system.geometry.bodies if b.name == self.dof)
         row = body_row(body.position, body.position if self.at is None else self.at, self.direction)
@@ -308,8 +335,8 @@ class PointForce(_AtPoint, HarmonicForce):
     def validate(self, system) -> None:
         key = f"forces.{self.name}"
         self._check_point(system, key)
-        _finite(self.amplitude, f"{key}.amplitude", "amplitude")
-        _positive(self.omega, f"{key}.frequency_hz", "forcing frequency")
+        checks.finite_number(self.amplitude, f"{key}.amplitude", "amplitude")
+        checks.positive_number(self.omega, f"{key}.frequency_hz", "forcing frequency")
 
     def describe(self) -> dict:
         return {**HarmonicForce.describe(self), **self._where()}
@@ -353,14 +380,19 @@ class BaseMotion(_Load):
     phase: float = 0.0
     name = "base"
     section = "base"
+    support = True
+
+    def formula(self) -> str:
+        shift = f" + {self.phase:g}" if self.phase else ""
+        return f"{self.amplitude:g}·sin({self.omega:g}·t{shift})"
 
     @property
     def frequencies(self) -> tuple[float, ...]:
         return (self.omega,)
 
     def validate(self, system) -> None:
-        _finite(self.amplitude, "base.amplitude", "amplitude")
-        _positive(self.omega, "base.frequency_hz", "base frequency")
+        checks.finite_number(self.amplitude, "base.amplitude", "amplitude")
+        checks.positive_number(self.omega, "base.frequency_hz", "base frequency")
         _check_base(system)
 
     def harmonic_terms(self, system, C: np.ndarray | None = None) -> list[tuple[np.ndarray, float]]:
@@ -381,7 +413,7 @@ class BaseMotion(_Load):
     def describe(self) -> dict:
         return {"amplitude": self.amplitude, "omega_rad_s": self.omega, "phase_rad": self.phase,
                 "kind": "displacement",
-                "text": f"displacement {_g(self.amplitude)}·sin({_g(self.omega)}t + {_g(self.phase)})"}
+                "text": f"displacement {g6(self.amplitude)}·sin({g6(self.omega)}t + {g6(self.phase)})"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -392,6 +424,7 @@ class BaseDisplacement(_SignalLoad):
     signal: object
     name = "base"
     section = "base"
+    support = True
     key = "base.displacement"
 
     def __post_init__(self) -> None:
@@ -442,6 +475,7 @@ class BaseAcceleration(_SignalLoad):
     signal: object
     name = "base"
     section = "base"
+    support = True
     key = "base.acceleration"
 
     def unit(self, system) -> str:
