@@ -13,6 +13,7 @@ import numpy as np
 
 from ..errors import VibError
 from ..model import checks
+from ..model.exact import EXACT_RANK_MAX, exact_nullity, rayleigh_ritz_exact
 
 __all__ = ["PROPORTIONAL_TOL", "CRITICAL_TOL", "COND_LIMIT", "SINGULAR_TOL", "UNDERDAMPED",
            "CRITICALLY_DAMPED",
@@ -134,15 +135,11 @@ def undamped_modes(core: Core) -> tuple[np.ndarray, np.ndarray, int, np.ndarray]
     if r is None:
         r = small
         if small:
-            from ..model.exact import EXACT_RANK_MAX, exact_nullity
-
             if core.n <= EXACT_RANK_MAX:
                 r = min(small, exact_nullity(core.K))
     w2 = w2.copy()
     refined = np.zeros(core.n, dtype=bool)
     if small > r and core.n <= _EXACT_REFINE_MAX:
-        from ..model.exact import rayleigh_ritz_exact
-
         try:
             with np.errstate(all="raise"):
                 lam, phi = rayleigh_ritz_exact(core.K, core.M, core.Linv.T @ U[:, :small])

@@ -51,6 +51,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import VibError
+from ..model.system import System
 from .core import (
     _CLUSTER_TOL,
     _NODE_TOL,
@@ -71,6 +72,8 @@ from .core import (
     sym,
     undamped_modes,
 )
+from .modal import modal_analysis
+from .numerics import solver_errors
 from .state_space import state_space_records
 
 __all__ = [
@@ -315,8 +318,6 @@ def damping_matrix(system) -> np.ndarray | None:
         return None
 
     def modes():
-        from .modal import modal_analysis
-
         modal = modal_analysis(system, "mass")
         return modal.omega_n, modal.mode_shapes
 
@@ -353,11 +354,7 @@ def damped_modes(system: object, C: object = None, K: object = None, rigid: int 
     >>> round(float(d.damping_ratio[0]), 3), round(float(d.omega_d[0]), 4)
     (0.05, 1.9975)
     """
-    from ..model.system import System
-
     if isinstance(system, System):
-        from .numerics import solver_errors
-
         system.require_linear("the damped modes")
         M, K, rigid = system.mass_matrix, system.stiffness_matrix, system.rigid_modes
         with solver_errors():

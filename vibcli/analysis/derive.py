@@ -23,6 +23,7 @@ import sympy as sp
 
 from ..errors import VibError
 from ..model.system import System
+from .modal import modal_analysis
 
 __all__ = ["Derivation", "derive", "SYMBOLIC_DOF_LIMIT", "DOF_LIMIT"]
 
@@ -340,8 +341,6 @@ def derive(system: System) -> Derivation:
         symbols up to ``SYMBOLIC_DOF_LIMIT`` (4) DOFs, numbers beyond.
     """
     system.require_linear("the derivation")
-    from .modal import modal_analysis
-
     n = system.n
     if n > DOF_LIMIT:
         raise VibError(f"vib derive writes out systems of at most {DOF_LIMIT} DOFs; this one has {n} "

@@ -29,6 +29,7 @@ import numpy as np
 
 from ..errors import VibError
 from .core import COND_LIMIT, Core, ProportionalBasis, StateSpaceBasis
+from .damped import _sdof_roots
 
 __all__ = ["FirstOrder", "first_order", "phi_functions", "DOUBLE_ROOT_TOL", "Defective"]
 
@@ -133,8 +134,6 @@ class FirstOrder:
 
 
 def _proportional(core: Core, basis: ProportionalBasis) -> dict:
-    from .damped import _sdof_roots
-
     phi, M = basis.phi, core.M
     lam_a, lam_b = _sdof_roots(basis.omega, basis.sigma)
     pm = phi.T @ M  # q = φᵀM x

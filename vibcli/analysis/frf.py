@@ -15,10 +15,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import VibError
+from ..errors import ParameterError, VibError
 from ..model import checks
-from .damped import damping_matrix
+from ..model.loads import ground_connections
+from ..model.system import System
+from .damped import damped_modes, damping_matrix
 from .forced import load_response, receptance
+from .modal import modal_analysis
+from .numerics import solver_errors
 from .participation import influence_vector
 
 __all__ = ["frf", "frequency_grid", "FrfExtrema", "frf_extrema", "FrfFeature", "frf_features",
@@ -135,9 +139,6 @@ def frequency_grid(system: object, f_min: float | None = None, f_max: float | No
         ``MAX_F_HZ``, f_min ≥ f_max, fewer than 2 points or more than ``MAX_POINTS``, more than
         ``MAX_VALUES`` values.
     """
-    from ..errors import ParameterError
-    from ..model.system import System
-
     if isinstance(system, System) and dofs is None:
         dofs = system.n
     dofs = 1 if dofs is None else dofs
@@ -147,8 +148,6 @@ def frequency_grid(system: object, f_min: float | None = None, f_max: float | No
         raise ParameterError("points", f"{points} frequencies × {dofs} DOFs = {points * dofs:.3g} values; "
                              f"at most {MAX_VALUES:.0e} (ask for fewer points, or one DOF)")
     if isinstance(system, System):
-        from .modal import modal_analysis
-
         omega_n = modal_analysis(system).omega_n
     else:
         omega_n = np.asarray(system, dtype=float)
@@ -189,8 +188,6 @@ def base_axis(system, base: bool | str) -> str | None:
         Naming ``base``: no axis for a model of bodies that translates along several, an axis
         for a network, or a value that is none of these.
     """
-    from ..errors import ParameterError
-
     if system.geometry is None:
         if base is not True:
             raise ParameterError("base", "an axis is for a model of rigid bodies; a network's support moves "
@@ -232,9 +229,6 @@ def base_vectors(system, base: bool | str = True,
     ParameterError
         Naming ``base``: the matrix form, nothing attached to ground, or a bad axis.
     """
-    from ..errors import ParameterError
-    from ..model.loads import ground_connections
-
     axis = base_axis(system, base)
     damping = system.damping
     if damping is not None and damping.on_deformation and C is None:
@@ -292,9 +286,6 @@ def frf(system, input: str | int | None = None, f_hz: object = None, base: bool 
     [[1.0, 1.0]]
     """
     system.require_linear("the frequency response")
-    from ..errors import ParameterError
-    from .numerics import solver_errors
-
     checks.dense_size(system, "the frequency response")
     f = frequency_grid(system) if f_hz is None else checks.frequencies(f_hz, "f_hz")
     omega = 2 * math.pi * f
@@ -379,8 +370,6 @@ def frf_features(system, H: np.ndarray, f_hz: object, input: str | int | None = 
         frequencies in the grid's range (where the mode moves both the input and the DOF) and its
         antiresonances the exact zeros of H; a damped system's come from the grid.
     """
-    from .modal import modal_analysis
-
     f = np.asarray(f_hz, dtype=float)
     omega = 2 * math.pi * f
     lo, hi = float(omega[0]), float(omega[-1])
@@ -431,8 +420,6 @@ def frf_features(system, H: np.ndarray, f_hz: object, input: str | int | None = 
 
 def _half_power(system) -> float:
     """The relative half-power bandwidth 2ζ of the most damped mode (at least 1 %)."""
-    from .damped import damped_modes
-
     zeta = damped_modes(system).damping_ratio
     zeta = zeta[np.isfinite(zeta)]
     return max(2 * float(zeta.max(initial=0.0)), 0.01)

@@ -14,7 +14,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from ..errors import VibError
+from ..errors import ParameterError, VibError
 from .modal import ModalResult
 
 __all__ = ["TimeGrid", "default_time_grid", "time_grid", "MIN_DT", "MAX_SAMPLES", "PHASE_WARN",
@@ -137,8 +137,6 @@ MAX_SAMPLES = 1_000_000_000
 
 
 def _grid_error(parameter: str, template: str, depends_on_input: bool = False) -> VibError:
-    from ..errors import ParameterError
-
     return ParameterError(parameter, template, depends_on_input=depends_on_input)
 
 

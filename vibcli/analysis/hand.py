@@ -27,6 +27,7 @@ import numpy as np
 
 from ..errors import ModelError, ParameterError, VibError
 from ..model.system import System
+from .modal import modal_analysis
 from .participation import influence_vector
 
 __all__ = ["METHODS", "MAX_DOF", "Estimate", "estimate", "check_size", "Breakdown", "dunkerley", "rayleigh",
@@ -85,8 +86,6 @@ class Estimate:
 
 
 def _exact(system: System) -> np.ndarray:
-    from .modal import modal_analysis
-
     return modal_analysis(system).omega_n
 
 

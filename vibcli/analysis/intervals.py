@@ -18,8 +18,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..model.loads import harmonic_terms
 from ..model.primitives import PeriodicWave, PiecewiseLinear, WindowedSine
 from .damped import damping_matrix
+from .loading import LoadResponse
 
 __all__ = ["Interval", "Term", "intervals", "NoClosedForm", "MAX_INTERVALS"]
 
@@ -247,15 +249,11 @@ def intervals(solution) -> list[Interval]:
         breakpoints, a resonance (a sine at a natural frequency of the undamped system), a load
         rising faster than double range, or (A + Bt) terms of two phases at a double root.
     """
-    from .loading import LoadResponse
-
     loading = solution.loading
     if not isinstance(loading, LoadResponse):  # loading_dense: no sum of modal terms to print
         raise NoClosedForm("the damped modes are defective (non-proportional damping at critical): the "
                            "response is not a sum of modal terms")
     terms = list(loading.terms)
-    from ..model.loads import harmonic_terms
-
     system = solution.system
     C = damping_matrix(system) if system.is_damped else None
     names = term_names(system, C)

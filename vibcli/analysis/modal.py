@@ -14,7 +14,8 @@ from functools import cached_property
 
 import numpy as np
 
-from ..errors import VibError
+from ..errors import ParameterError, VibError
+from ..model.exact import exact_residuals, rayleigh_ritz_exact
 from ..model.matrices import Dense
 from ..model.system import EXACT_MAX_DOF, System
 from .charpoly import exact_characteristic_polynomial, numeric_characteristic_polynomial
@@ -299,8 +300,6 @@ def _refine_exactly(system: System, lam: np.ndarray, shapes: np.ndarray, ref: np
     exact input ratios K/k and M/m where the file's values were exact, else on the doubles) gives
     ω² to the accuracy of the shapes; the residual, also formed exactly, bounds the error.
     """
-    from ..model.exact import exact_residuals, rayleigh_ritz_exact
-
     exact = system.exact_stiffness_ratio is not None and system.exact_mass_ratio is not None
     K = system.exact_stiffness_ratio if exact else system.stiffness_matrix
     M = system.exact_mass_ratio if exact else system.mass_matrix
@@ -396,8 +395,6 @@ def _plan(system: System, count: int | None, notes: list[str]) -> tuple[int | No
     n = system.n
     if count is not None and (isinstance(count, bool) or not isinstance(count, (int, np.integer))
                               or not 1 <= count <= n):
-        from ..errors import ParameterError
-
         raise ParameterError("count", f"must be a whole number between 1 and {n} (the number of DOFs), "
                              f"got {count!r}")
     if count is None and n > DENSE_MAX:
@@ -406,8 +403,6 @@ def _plan(system: System, count: int | None, notes: list[str]) -> tuple[int | No
     sparse = count is not None and n > 200 and count < n // 2
     held = 2 * count * n if sparse else n * n  # Lanczos vectors, or the dense matrices
     if held > MAX_MODE_VALUES:  # before the solver allocates them
-        from ..errors import ParameterError
-
         what = (f"{count:,} modes of {n:,} DOFs hold {held:.3g} values (Lanczos vectors)" if sparse else
                 f"{count or n:,} of {n:,} modes are found densely, from {n:,}² = {held:.3g} values")
         raise ParameterError("count", f"{what}; at most {MAX_MODE_VALUES:.0e}: ask for fewer modes",

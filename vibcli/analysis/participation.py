@@ -14,7 +14,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ModelError, ParameterError
+from ..model.loads import influence
 from ..model.system import System
+from .modal import modes as modal
 
 __all__ = ["DIRECTIONS", "Participation", "participation", "influence_vector", "ground_direction"]
 
@@ -79,8 +81,6 @@ def influence_vector(system: System, direction: str | None = None) -> np.ndarray
             raise ParameterError("direction", f"'{direction}' applies to models of rigid bodies only; "
                                  "a network's DOFs all move along their one axis (omit it)")
         if system.is_network:
-            from ..model.loads import influence
-
             return influence(system)
         raise ModelError("a matrix model does not say how its coordinates move with the ground "
                          "(write it as masses and springs, or as bodies, for participation)")
@@ -133,8 +133,6 @@ def participation(system: System, direction: str | None = None, *, modes=None) -
     system.require_linear("the participation factors")
     r = influence_vector(system, direction)
     if modes is None:
-        from .modal import modes as modal
-
         modes = modal(system)
     phi = modes.mode_shapes
     m_r = system.mass_times(r)

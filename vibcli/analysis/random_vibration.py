@@ -30,6 +30,8 @@ import numpy as np
 
 from ..errors import ModelError, ParameterError
 from ..model import checks
+from ..model.loads import influence
+from .damped import damped_modes, damping_matrix
 from .frf import MAX_F_HZ
 
 __all__ = ["RandomResult", "random_response", "interpolate_psd", "davenport_peak_factor", "adaptive_integral",
@@ -153,14 +155,10 @@ def davenport_peak_factor(rate: np.ndarray, duration: float) -> np.ndarray:
 def _transfer(system, input_index: int | None):
     """A function ω (F,) ↦ (U (F, n), A (F, n)): displacement and acceleration per unit input,
     Z(ω)U = load solved for all frequencies at once (in chunks of at most ~2·10⁶ matrix entries)."""
-    from .damped import damping_matrix
-
     M, K = system.mass_matrix, system.stiffness_matrix
     C = damping_matrix(system)
     n = system.n
     if input_index is None:
-        from ..model.loads import influence
-
         r = influence(system)
         load = -(M @ r)
     else:
@@ -268,8 +266,6 @@ def adaptive_integral(func, points: np.ndarray, rtol: float = RTOL, max_rounds: 
 
 def _breakpoints(system, f_rows: np.ndarray) -> np.ndarray:
     """The PSD's rows, each damped resonance and its half-power points, inside the PSD's range."""
-    from .damped import damped_modes
-
     d = damped_modes(system)
     f_n = np.asarray(d.omega_n, dtype=float) / (2 * np.pi)
     zeta = np.nan_to_num(np.asarray(d.damping_ratio, dtype=float))
@@ -402,8 +398,6 @@ def _moments(transfer, points: np.ndarray, f_rows: np.ndarray, g_rows: np.ndarra
 
 
 def _influence(system) -> np.ndarray:
-    from ..model.loads import influence
-
     return influence(system)
 
 

@@ -24,6 +24,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ModelError, ParameterError
+from .damped import damping_matrix
+from .modal import modes
+from .participation import ground_direction, influence_vector
 
 __all__ = ["RsaResult", "rsa", "cqc_correlation", "combine", "COMBINATIONS", "spectral_acceleration"]
 
@@ -213,10 +216,6 @@ def rsa(system, periods: np.ndarray, sa: np.ndarray, direction: str | None = Non
     RsaResult
     """
     system.require_linear("response-spectrum analysis")
-    from .damped import damping_matrix
-    from .modal import modes
-    from .participation import ground_direction, influence_vector
-
     periods, sa = np.asarray(periods, dtype=float), np.asarray(sa, dtype=float)
     _check_spectrum(periods, sa)
     top = float(sa.max(initial=0.0))

@@ -17,12 +17,19 @@ from typing import Any
 import numpy as np
 
 from ..errors import ParameterError, VibError
+from ..model import checks
 from ..model.loads import forcing_frequencies, ground_motion, harmonic_terms, load_events, time_terms
 from ..model.system import System
+from .damped import analyze, damping_matrix, make_core
+from .first_order import Defective, first_order
+from .forced import harmonic_response
 from .free import ModalSolution, TimeResponse, free_vibration
 from .grid import PHASE_LOST, PHASE_WARN, TimeGrid, phase_uncertainty, time_grid
+from .loading import load_response
+from .loading_dense import dense_load_response
 from .modal import DENSE_MAX, ModalResult, modal_analysis
 from .numerics import solver_errors
+from .transient import damped_free_response
 
 __all__ = ["initial_state", "Solution", "solve", "response"]
 
@@ -219,8 +226,6 @@ def solve(system: System, x0: InitialValues = None, v0: InitialValues = None,
         The system's undamped modes, if already computed.
     """
     system.require_linear("the exact response")
-    from .damped import damping_matrix
-
     if modal is None and system.n > DENSE_MAX:  # before the lowest modes of a large system are sought
         raise VibError(f"the response needs every mode: {system.n:,} DOFs are more than the {DENSE_MAX:,} "
                        "whose modes are all computed (vib modes --count K gives the lowest of a large "
@@ -247,12 +252,8 @@ def solve(system: System, x0: InitialValues = None, v0: InitialValues = None,
         M, K = system.mass_matrix, system.stiffness_matrix
         C = np.zeros_like(M) if C is None else C
         if harmonic:
-            from .forced import harmonic_response
-
             dynamic = harmonic_response(M, C, K, harmonic, x0=x, v0=v, rigid=system.rigid_modes)
         else:
-            from .transient import damped_free_response
-
             dynamic = damped_free_response(M, C, K, x, v, rigid=system.rigid_modes)
         loading = _loading(system, terms, C) if terms else None
     return Solution(system, modal, kind, x, v, dynamic=dynamic, loading=loading, **extras)
@@ -261,18 +262,12 @@ def solve(system: System, x0: InitialValues = None, v0: InitialValues = None,
 def _loading(system: System, terms: list, C: np.ndarray | None = None) -> Any:
     """The exact response from rest to the time-domain load terms: in the first-order modal form,
     or by augmented matrix exponentials when the damped modes are defective."""
-    from .damped import analyze, make_core
-    from .first_order import Defective, first_order
-    from .loading import load_response
-
     with solver_errors():
         M = system.mass_matrix
         core = make_core(M, np.zeros_like(M) if C is None else C, system.stiffness_matrix, system.rigid_modes)
         try:
             return load_response(first_order(core, analyze(core)[1]), terms)
         except Defective:
-            from .loading_dense import dense_load_response
-
             return dense_load_response(core.M, core.C, core.K, terms)
 
 
@@ -305,8 +300,6 @@ def response(system: System, t: object, x0: InitialValues = None, v0: InitialVal
     >>> x.displacement[0].tolist()
     [0.0, 1.0]
     """
-    from ..model import checks
-
     times = checks.times(t)
     solution = solve(system, x0, v0)
     result = solution.evaluate(times, derivatives=2, relative=relative)

@@ -15,7 +15,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import VibError
+from ..errors import ParameterError, VibError
+from .simulate import solve
 
 __all__ = ["WINDOWS", "Spectrum", "Peak", "amplitude_spectrum", "find_peaks", "SpectrumResult", "spectrum",
            "MAX_SAMPLES", "MAX_VALUES"]
@@ -267,9 +268,6 @@ def spectrum(system, t_end: float | None = None, dt: float | None = None, sample
         A sinusoid of amplitude A shows a peak of height A; peaks are refined between bins.
     """
     system.require_linear("the spectrum")
-    from ..errors import ParameterError
-    from .simulate import solve
-
     if window not in WINDOWS:
         raise ParameterError("window", f"unknown window '{window}' (valid: {', '.join(WINDOWS)})")
     if isinstance(pad, bool) or not isinstance(pad, int) or not 1 <= pad <= 64:

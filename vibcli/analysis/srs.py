@@ -20,7 +20,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ParameterError, VibError
+from ..model.build import with_loads_and_damping
+from ..model.loads import BaseAcceleration
+from ..model.signals import Table
 from .floor import floor_drive
+from .modal import modes
 from .oscillators import (
     BASE,
     SAMPLES_PER_PERIOD,
@@ -36,6 +40,7 @@ from .oscillators import (
     uniform_step,
 )
 from .peaks import PEAK_TOLERANCE, certify
+from .simulate import solve
 
 __all__ = ["SrsResult", "srs", "srs_frequencies", "SAMPLES_PER_PERIOD", "oscillator_response", "floor_srs",
            "floor_acceleration", "RecordRangeError", "MIN_F_HZ", "PEAK_TOLERANCE"]
@@ -335,12 +340,6 @@ def floor_acceleration(system, dof, t: np.ndarray, a: np.ndarray) -> tuple[np.nd
     tail : float
         How long after the record the response is followed: 10 periods of the lowest mode (s).
     """
-    from ..model.build import with_loads_and_damping
-    from ..model.loads import BaseAcceleration
-    from ..model.signals import Table
-    from .modal import modes
-    from .simulate import solve
-
     t, a = np.asarray(t, dtype=float), np.asarray(a, dtype=float)
     check_record(t, a)
     index = system.dof_index(dof)

@@ -15,6 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ModelError, ParameterError
+from ..model.checks import dense_size
+from ..model.exact import exact_solve
 from ..model.system import System
 
 __all__ = ["StaticResult", "static"]
@@ -107,8 +109,6 @@ def static(system: System, at: float | None = None) -> StaticResult:
 def _solve(system: System, force: np.ndarray) -> np.ndarray:
     """K x = F: in doubles, or exactly on the values as given where K is singular to double
     precision (a spring of 1e-154 N/m beside springs of 1 N/m: 1 + 1e-154 rounds to 1)."""
-    from ..model.checks import dense_size
-
     dense_size(system, "the static deflection")
     K = system.stiffness_matrix
     exact = system.exact_stiffness_ratio  # K/k as given, exactly (small systems of exact values)
@@ -121,8 +121,6 @@ def _solve(system: System, force: np.ndarray) -> np.ndarray:
         return x
     if exact is not None and system.reference.stiffness > 0:
         from fractions import Fraction
-
-        from ..model.exact import exact_solve
 
         try:
             ratio = exact_solve(exact, force)

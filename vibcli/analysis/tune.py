@@ -16,6 +16,7 @@ from ..errors import ParameterError
 from ..text import key_text
 from .batched import mass_scaled
 from .sweep import Evaluator, sweep_values
+from .sweep_response import frf_peaks
 
 __all__ = ["TuneResult", "tune"]
 
@@ -100,8 +101,6 @@ def tune(fam: Any, path: Any, bounds: Any, *, peak: Any = None, input: Any = Non
     if target is not None:
         return _target(name, a, b, target, model, matrices, count)
     from scipy.optimize import minimize_scalar
-
-    from .sweep_response import frf_peaks
 
     i_out = model.dof_index(peak, "minimize")
     i_in = model.dof_index(input, "input") if input is not None else i_out

@@ -236,7 +236,7 @@ def load_system(system: str | None) -> Any:
     import vibcli
 
     source(system)
-    model = vibcli.load(system)
+    model = vibcli.default_system() if system is None else vibcli.load(system)
     protect_system(model)
     if model.reference.assumed:
         u = model.units

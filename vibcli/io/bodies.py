@@ -20,6 +20,7 @@ from typing import Any
 
 from ..model.build import assemble
 from ..model.elements import COORDINATES, Line, PointDamper, PointSpring, RigidBody, unit_vector
+from ..model.loads import PointForce, PointSignalForce
 from ..model.system import EXACT_MAX_DOF, System
 from ..text import shown
 from . import sections
@@ -294,8 +295,6 @@ def point_force(fname: str, spec: Doc, path: Path, signal: Any = None) -> Any:
     """A force at a point of a body along a direction: ``{on: body, at: [x, y], direction: y,
     amplitude: F, frequency_hz: f}`` (``at`` defaults to the body's position), or with a
     time-domain ``signal`` (``step: F`` …) in place of the harmonic keys."""
-    from ..model.loads import PointForce, PointSignalForce
-
     values = Values(True, {"m": Fraction(1), "k": Fraction(1)})
     if not isinstance(spec["on"], str):
         raise SchemaError((*path, "on"), f"must be a body name, got {type_name(spec['on'])}")

@@ -13,8 +13,12 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError, ModelError
+from ..model.build import default_system
 from ..model.system import System
 from ..text import one_line
+from .safe_yaml import parse_yaml, read_text
+from .schema import build
+from .values import SchemaError, dotted
 
 __all__ = ["load", "loads"]
 
@@ -52,10 +56,6 @@ def loads(text: str, source: str = "<string>", directory: str | None = None) -> 
     >>> s.dofs, float(vibcli.modes(s).omega_n[0])
     (('m1',), 2.0)
     """
-    from .safe_yaml import parse_yaml
-    from .schema import build
-    from .values import SchemaError, dotted
-
     document = parse_yaml(text, source)
     try:
         with np.errstate(all="ignore"):  # extreme values are refused by name, not as numpy warnings
@@ -109,11 +109,7 @@ def load(path: str | os.PathLike | None = None) -> System:
     ('m1', 'm2')
     """
     if path is None:
-        from ..model.build import default_system
-
         return default_system()
-    from .safe_yaml import read_text
-
     path = os.fspath(path)
     text, source = read_text(path)
     system = loads(text, source, None if path == "-" else os.path.dirname(path) or None)

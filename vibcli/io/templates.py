@@ -13,7 +13,7 @@ known in closed form:
 
 from __future__ import annotations
 
-from ..errors import VibError
+from ..errors import ParameterError, VibError
 
 __all__ = ["KINDS", "MAX_DOF", "MAX_MATRIX_DOF", "template"]
 
@@ -67,8 +67,6 @@ def _initial(names: list[str], unit: str, rate: str, what: str) -> list[str]:
 def _check(kind: str, dof: int) -> None:
     if kind not in KINDS:
         raise VibError(f"unknown template kind '{kind}' (valid: {', '.join(KINDS)})")
-    from ..errors import ParameterError
-
     if isinstance(dof, bool) or not isinstance(dof, int):
         raise ParameterError("dof", f"the number of DOFs must be a whole number, got {dof!r}")
     if not 1 <= dof <= MAX_DOF:

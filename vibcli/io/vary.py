@@ -22,6 +22,9 @@ import numpy as np
 from ..errors import InputError, ModelError, ParameterError
 from ..model.system import System
 from ..text import key_text, one_line
+from .safe_yaml import parse_yaml, read_text
+from .schema import build
+from .values import SchemaError, quantity
 
 __all__ = ["Family", "family", "key_path"]
 
@@ -41,8 +44,6 @@ def _numeric(value: Any, path: Path = ()) -> bool:
         return False
     if not isinstance(value, str):
         return True
-    from .values import SchemaError, quantity
-
     for symbol in (None, "m", "J", "k"):
         try:
             quantity(value, path, symbol)
@@ -138,8 +139,6 @@ class Family:
             if not math.isfinite(given):
                 raise ParameterError(parameter, f"{key_text(path)}: {given} is not a finite number")
             return float(given)
-        from .values import SchemaError, quantity
-
         symbol = self.symbol(path)
         try:
             coef, used = quantity(given, path, symbol)
@@ -157,9 +156,6 @@ class Family:
 
     def system(self, values: Mapping[Path, float]) -> System:
         """The System with ``values`` substituted at their key paths (InputError naming the value)."""
-        from .schema import build
-        from .values import SchemaError
-
         data = self.data
         for path, v in values.items():
             data = _replaced(data, path, float(v))
@@ -223,8 +219,6 @@ def family(system: str | os.PathLike | Mapping | Family) -> Family:
         return system
     if isinstance(system, Mapping):
         return Family("<document>", dict(system), None)
-    from .safe_yaml import parse_yaml, read_text
-
     path = os.fspath(system)
     text, source = read_text(path)
     document = parse_yaml(text, source)

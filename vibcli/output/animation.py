@@ -21,6 +21,8 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from ..analysis.modal import modes
+from ..analysis.simulate import solve
 from ..errors import ModelError, ParameterError
 from .animation_shapes import (
     BLOCK,
@@ -162,7 +164,7 @@ def mode_frames(system, mode: int | str = 1, *, frames: int = DEFAULT_FRAMES, fp
         The largest motion as a fraction of the spacing (bodies: of the drawing's size; discs:
         of 180°), in (0, 1].
     result : ModalResult, optional
-        The modes, when already computed (else ``vibcli.modes(system)``).
+        The modes, when already computed (else ``modes(system)``).
 
     Returns
     -------
@@ -176,11 +178,9 @@ def mode_frames(system, mode: int | str = 1, *, frames: int = DEFAULT_FRAMES, fp
     ModelError
         A system that cannot be drawn (given as matrices, too many masses).
     """
-    import vibcli
-
     _check(frames, fps, scale)
     layout_of(system)
-    result = result if result is not None else vibcli.modes(system)
+    result = result if result is not None else modes(system)
     count = len(result.omega_n)
     if mode == "all":
         chosen = list(range(min(count, MAX_PANELS)))
@@ -236,19 +236,17 @@ def response_frames(system, *, frames: int | None = None, fps: float = DEFAULT_F
     ModelError
         A system that cannot be drawn, or a response that is zero (at rest, no load).
     """
-    import vibcli
-
     frames = int(round(10 * fps)) if frames is None else frames
     _check(frames, fps, scale)
     layout_of(system)
     if speed is None:
-        omega = vibcli.modes(system).omega_n
+        omega = modes(system).omega_n
         slowest = float(omega[omega > 0].min()) if (omega > 0).any() else 1.0
         speed = 5 * (2 * np.pi / slowest) / ((frames - 1) / fps)
     if not (math.isfinite(speed) and speed > 0):
         raise ParameterError("speed", f"must be a positive number, got {speed}")
     t = np.arange(frames) * speed / fps
-    solution = vibcli.solve(system, x0, v0)
+    solution = solve(system, x0, v0)
     support = solution.ground
     moving = support is not None and not support.solves_relative and system.geometry is None
     x = solution.evaluate(t, derivatives=0, relative=support is not None and not moving).displacement

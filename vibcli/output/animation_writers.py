@@ -17,6 +17,7 @@ from typing import IO
 import numpy as np
 
 from ..errors import VibError
+from ..text import one_line
 from .animation import Frames
 
 __all__ = ["FORMATS", "Layout", "layout", "svg", "html_page", "write_gif", "write_mp4", "animation_format",
@@ -55,8 +56,6 @@ def animation_format(path: str) -> str:
     if ext in ("htm", "html"):
         return "html"
     if ext not in FORMATS:
-        from ..text import one_line
-
         what = f"unknown animation format '.{one_line(ext)}'" if ext else "no file extension"
         raise VibError(f"'{one_line(path)}': {what} (name it .gif, .svg, .html or .mp4)")
     return ext

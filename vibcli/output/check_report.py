@@ -11,6 +11,8 @@ from typing import Any
 
 import numpy as np
 
+from ..analysis.damped import damping_matrix
+from ..model.loads import harmonic_terms
 from ..model.system import System, Units
 from ..text import dotted
 from .notation import coordinate_symbols, format_number
@@ -36,13 +38,9 @@ def _terms(row: np.ndarray, symbols: Sequence[str], first: bool) -> tuple[list[s
 def equations_of_motion(system: System) -> list[str]:
     """One line per DOF, M·q̈ + C·q̇ + K·q = f as the notes write it:
     ``1000·ÿ + 40000·y − 15000·rz = 0`` (forces on the right as F·sin(Ωt + φ), Ω in rad/s)."""
-    from ..model.loads import harmonic_terms
-
     symbols = coordinate_symbols(system)
     C = None
     if system.is_damped:
-        from ..analysis.damped import damping_matrix
-
         C = damping_matrix(system)
     loads = harmonic_terms(system, C) if system.loads else []
     lines = []
@@ -113,8 +111,6 @@ def check_report(system: System, *, source: str = "", units: Units | None = None
     rigid = 0 if system.rigid_body_shapes is None else system.rigid_body_shapes.shape[1]
     damping = None
     if system.is_damped and system.n <= _CHECK_MATRIX_MAX:
-        from ..analysis.damped import damping_matrix
-
         damping = damping_matrix(system)
     warnings = list(system.warnings)
     if rigid:

@@ -19,6 +19,7 @@ from typing import IO, TYPE_CHECKING, Any
 import numpy as np
 
 from ..errors import VibError
+from .files import Outputs
 
 if TYPE_CHECKING:  # pragma: no cover
     from collections.abc import Iterable, Iterator
@@ -138,8 +139,6 @@ def figure(figsize: tuple[float, float]) -> Iterator[Figure]:
 
 def save(fig: Figure, path: str | os.PathLike[str], fmt: str, stream: IO[bytes] | None = None) -> None:
     """Write ``fig`` to ``stream`` (a command's output transaction), or to ``path`` atomically."""
-    from .files import Outputs
-
     metadata = {"png": {"Software": None}, "svg": {"Date": None}, "pdf": {"CreationDate": None}}[fmt]
     try:
         if stream is not None:

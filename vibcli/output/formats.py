@@ -16,7 +16,7 @@ import numpy as np
 
 from ..errors import VibError
 from ..text import encode_for
-from .files import Outputs
+from .files import Outputs, format_rows, orjson_module
 from .reports import NumericRows, Report
 
 __all__ = ["FORMATS", "REGISTRY", "JsonFormat", "CsvFormat", "TableFormat", "emit", "render",
@@ -55,8 +55,6 @@ class JsonFormat:
     name = "json"
 
     def render(self, report: Report, is_tty: bool) -> str:
-        from .files import orjson_module
-
         if not _all_finite(report.data):  # orjson writes NaN as null: refuse it first
             raise VibError("the result is not finite (NaN or inf): the system is too "
                            "ill-conditioned for double precision")
@@ -156,8 +154,6 @@ def _all_finite(data: object) -> bool:
 def _numeric_csv(rows: NumericRows) -> str:
     """The rows as CSV text: label cells as written, the float block by the fast writer (orjson,
     the shortest round-trip text; NaN as an empty cell)."""
-    from .files import format_rows
-
     values = np.asarray(rows.values, dtype=float)
     empty = np.isnan(values)
     lines = format_rows(np.where(empty, 0.0, values)).decode("ascii").split("\n")[:-1]

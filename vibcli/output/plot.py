@@ -37,6 +37,8 @@ from .figures import (
     suptitle,
     tick_step,
 )
+from .plot_bodies import plot_body_modes
+from .plot_frequency import plot_frf, plot_spectrum  # noqa: F401 - drawn from here too
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
@@ -141,8 +143,6 @@ def plot_modes(result: ModalResult, path: str | os.PathLike[str], stream: IO[byt
     fmt = output_format(path)
     require_matplotlib()
     if result.system.geometry is not None:  # rigid bodies: the drawing itself, undeformed and in each mode
-        from .plot_bodies import plot_body_modes
-
         return plot_body_modes(result, path, stream)
     n_modes = len(result.omega_n)
     shown = min(n_modes, MAX_MODE_PANELS)
@@ -227,19 +227,3 @@ def plot_response(response: TimeResponse, dofs: Sequence[str], coordinate_unit: 
         k = min(len(dofs), MAX_LEGEND_ENTRIES)
         legend(ax, lines[:k], [escape_text(d) for d in dofs[:k]], hidden=len(dofs) - k)
         save(fig, path, fmt, stream)
-
-
-#: Offsets (points) and alignments tried in turn for a peak's label until it overlaps nothing.
-
-def plot_spectrum(*args, **kwargs):
-    """See :func:`vibcli.output.plot_frequency.plot_spectrum`."""
-    from .plot_frequency import plot_spectrum as draw
-
-    return draw(*args, **kwargs)
-
-
-def plot_frf(*args, **kwargs):
-    """See :func:`vibcli.output.plot_frequency.plot_frf`."""
-    from .plot_frequency import plot_frf as draw
-
-    return draw(*args, **kwargs)

@@ -13,6 +13,8 @@ from typing import Any
 
 import numpy as np
 
+from ..analysis.free import fold_phase
+from ..analysis.intervals import NoClosedForm, intervals
 from .notation import ROUNDING, format_number
 from .reports import Report
 from .table import render_load_solution, render_solution
@@ -87,8 +89,6 @@ def _parts(solution: Any) -> tuple[Any, Any]:
 
 def damped_formulas(solution: Any, digits: int = 4) -> list[str] | None:
     """xᵢ(t) of a damped (and/or forced) solution, or None when there is no closed form."""
-    from ..analysis.free import fold_phase
-
     cf, forced = _parts(solution)
     if cf is None:
         return None
@@ -193,8 +193,6 @@ def interval_formulas(intervals: list, digits: int = 4) -> list[tuple[str, list[
 
 
 def _load_report(solution: Any) -> tuple[dict, list[str], list[list]]:
-    from ..analysis.intervals import NoClosedForm, intervals
-
     header = ["start_s", "end_s", "dof", "formula"]
     try:
         found = intervals(solution)
@@ -238,8 +236,6 @@ def solution_report(solution: Any, *, source: str = "", digits: int = 4) -> Repo
 
     def render(console: Any) -> None:
         if loaded:
-            from ..analysis.intervals import NoClosedForm, intervals
-
             try:
                 lines: list | str = interval_formulas(intervals(solution), digits)
             except NoClosedForm as e:

@@ -1,0 +1,141 @@
+"""The package's structure, read from its source: no import cycles, no private name imported across
+modules, and the package's own imports at module top (the layers themselves are import-linter's
+contract in pyproject.toml, run by CI)."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+PACKAGE = Path(__file__).resolve().parents[1] / "vibcli"
+
+
+def _module_name(path: Path) -> str:
+    parts = path.relative_to(PACKAGE.parent).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _resolve(module: str, is_package: bool, node: ast.ImportFrom) -> str:
+    if node.level == 0:
+        return node.module or ""
+    base = module.split(".")
+    if not is_package:
+        base = base[:-1]
+    base = base[: len(base) - (node.level - 1)]
+    return ".".join([*base, node.module] if node.module else base)
+
+
+def _type_checking(node: ast.If) -> bool:
+    test = node.test
+    return (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING") or \
+        (isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING")
+
+
+def _imports(tree: ast.Module):
+    """(node, at module top) for every import outside ``if TYPE_CHECKING:`` blocks."""
+    def walk(nodes, top):
+        for node in nodes:
+            if isinstance(node, ast.If) and _type_checking(node):
+                continue
+            if isinstance(node, (ast.Import, ast.ImportFrom)):
+                yield node, top
+            inner = not isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)) and top
+            for field in ("body", "orelse", "finalbody", "handlers"):
+                children = getattr(node, field, None)
+                if isinstance(children, list):
+                    yield from walk(children, inner)
+    yield from walk(tree.body, True)
+
+
+def _modules() -> dict[str, tuple[Path, ast.Module]]:
+    return {_module_name(p): (p, ast.parse(p.read_text(encoding="utf-8"))) for p in PACKAGE.rglob("*.py")}
+
+
+def _own_imports():
+    """(importing module, imported module, names, at module top, line) of the package's own imports."""
+    modules = _modules()
+    for name, (path, tree) in modules.items():
+        is_package = path.name == "__init__.py"
+        for node, top in _imports(tree):
+            if isinstance(node, ast.ImportFrom):
+                target = _resolve(name, is_package, node)
+                if not target.startswith("vibcli"):
+                    continue
+                for alias in node.names:
+                    sub = f"{target}.{alias.name}"
+                    if sub in modules:  # ``from . import checks``: a module
+                        yield name, sub, (), top, node.lineno
+                    elif target in modules:
+                        yield name, target, (alias.name,), top, node.lineno
+            else:
+                for alias in node.names:
+                    if alias.name.startswith("vibcli"):
+                        yield name, alias.name, (), top, node.lineno
+
+
+def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected components of more than one module (Tarjan)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on: set[str] = set()
+    cycles: list[list[str]] = []
+
+    def visit(v: str) -> None:
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in graph.get(v, ()):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            component = []
+            while not component or component[-1] != v:
+                component.append(stack.pop())
+                on.discard(component[-1])
+            if len(component) > 1:
+                cycles.append(sorted(component))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return cycles
+
+
+def test_the_cycle_finder_finds_a_cycle():
+    assert _cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
+
+
+def test_the_modules_import_each_other_without_a_cycle():
+    graph: dict[str, set[str]] = {}
+    for a, b, _, _, _ in _own_imports():
+        if a != b and not a.startswith(b + ".") and b != "vibcli":
+            graph.setdefault(a, set()).add(b)
+    cycles = _cycles(graph)
+    assert not cycles, "import cycles: " + "; ".join(" <-> ".join(c) for c in cycles)
+
+
+#: Imports of the package's own modules left inside functions, each with its reason.  The command
+#: line's modules (vibcli.cli.*) still load the output and analysis parts of a subcommand's optional
+#: features (--plot, --participation, a table format) when they are used: `vib modes --format csv`
+#: on the default system would otherwise load the plotting and participation modules and the loads
+#: (some 40 M instructions more, 1.39 → 1.5 × import numpy); a registry of those features is the
+#: way to move them (issue: one way out for every artifact).
+LAZY = {
+    "vibcli.io.signal_schema": "the table reader (io.tables), loaded for a load given as a table only",
+}
+
+
+def test_the_package_imports_its_own_modules_at_module_top():
+    """Lazy imports are for heavy third-party modules (scipy, sympy, pint, matplotlib, rich); the
+    package's own modules are imported at the top, where the structure shows.  The command line's
+    loader of one subcommand's module (importlib in vibcli/cli/app.py) and the package's PEP 562
+    ``__getattr__`` use importlib, not an import statement; LAZY lists the other exceptions."""
+    found = [f"{a}:{line} imports {b}" for a, b, _, top, line in _own_imports()
+             if not top and a not in LAZY and not a.startswith("vibcli.cli.") and a != "vibcli.cli"
+             and a != "vibcli.io"]
+    assert not found, f"{len(found)} imports of the package's own modules inside functions:\n" + \
+        "\n".join(found)
