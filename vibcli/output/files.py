@@ -42,6 +42,8 @@ SPOOL_MEMORY = 16 * 2**20
 #: Values formatted at once by the CSV writer (a piece that stays in the processor's cache).
 _FORMAT_VALUES = 2**16
 _NAME_MAX = 255
+#: Columns from which format_rows joins the rows' text slice by slice (fewer: commas to newlines).
+_LONG_ROW = 32
 
 
 @dataclass(frozen=True)
@@ -417,9 +419,21 @@ def format_rows(block: np.ndarray) -> bytes:
     block = np.ascontiguousarray(block, dtype=np.float64)
     if not np.isfinite(block).all():
         raise VibError("the result is not finite (NaN or inf): it overflows double precision")
-    text = orjson.dumps(block, option=orjson.OPT_SERIALIZE_NUMPY)
-    # b"[[a,b],[c,d]]" → b"a,b\nc,d\n"
-    return text[2:-2].replace(b"],[", b"\n") + b"\n"
+    cols = block.shape[1]
+    if cols >= _LONG_ROW:  # b"[[a,b],[c,d]]": each row's text up to its "]" (no other "]" but the last)
+        text = orjson.dumps(block, option=orjson.OPT_SERIALIZE_NUMPY)
+        ends = np.flatnonzero(np.frombuffer(text, dtype=np.uint8) == 0x5D)[:-1].tolist()
+        starts = [2, *(e + 3 for e in ends[:-1])]
+        view = memoryview(text)
+        return b"\n".join([view[a:b] for a, b in zip(starts, ends)]) + b"\n"
+    # b"[a,b,c,d]": every cols-th "," a newline, the "]" the last one.  (Cutting "],[" with bytes.replace
+    # scans a 3-byte pattern at ~0.6 GB/s, slower than orjson formats the numbers: 2.5 ms per 1.5 MB,
+    # against 0.4 ms (long rows) and 1.2 ms (short ones) here.)
+    text = orjson.dumps(block.reshape(-1), option=orjson.OPT_SERIALIZE_NUMPY)
+    out = np.frombuffer(text, dtype=np.uint8)[1:].copy()
+    out[-1] = 0x0A
+    out[np.flatnonzero(out == 0x2C)[cols - 1::cols]] = 0x0A
+    return out.tobytes()
 
 
 def write_csv(stream: IO[bytes], header: Sequence[str], blocks: Iterable[np.ndarray],
