@@ -381,3 +381,82 @@ def test_the_dense_path_equals_the_modal_one():
     b = dense_load_response(M, Cm, K, terms).evaluate(t)
     for u, w in zip(a, b):
         np.testing.assert_allclose(u, w, rtol=0, atol=1e-11 * np.abs(w).max())
+
+
+# -- long tables: the blocked march, every kind of damping, against the first-order hold -------------
+
+def _long_chain(damping: str, grounded: bool = True, n: int = 12) -> str:
+    """n unit masses on springs of 50 N/m (the first to ground when ``grounded``), and ``damping``."""
+    masses = "".join(f"  m{i + 1}: 1.0\n" for i in range(n))
+    springs = "".join(f"  k{i + 1}: {{between: [{'ground' if i == 0 else f'm{i}'}, m{i + 1}], k: 50}}\n"
+                      for i in range(0 if grounded else 1, n))
+    return f"masses:\n{masses}springs:\n{springs}{damping}"
+
+
+LONG_DAMPING = {
+    "modal": "damping: {ratio: 0.02}\n",
+    "Rayleigh": "damping: {alpha: 0.05, beta: 0.002}\n",
+    "dampers": "dampers:\n" + "".join(f"  c{i}: {{between: [ground, m{i}], c: 0.5}}\n" for i in (1, 5, 9)),
+    "free, dampers": "dampers:\n" + "".join(f"  c{i}: {{between: [m{i}, m{i + 1}], c: 0.5}}\n"
+                                             for i in (2, 6)),
+}
+
+
+def _first_order_hold(system, t: np.ndarray, f: np.ndarray, offset: float = 0.0) -> np.ndarray:
+    """x at t + offset (0 ≤ offset < h) under the force f on the last DOF, linear between the equally
+    spaced rows t (step h): the recurrence of scipy.signal.lsim's first-order hold, s ← Φs + Γ₀fₖ + Γ₁fₖ₊₁,
+    its matrices from one scipy.linalg.expm of the augmented matrix, the state in extended precision."""
+    from scipy.linalg import expm
+
+    n = system.n
+    Mi = np.linalg.inv(system.mass_matrix)
+    A = np.block([[np.zeros((n, n)), np.eye(n)],
+                  [-Mi @ system.stiffness_matrix, -Mi @ vibcli.damping_matrix(system)]])
+    B = np.concatenate([np.zeros(n), Mi[:, -1]])
+
+    def hold(tau: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Φ(τ) and Γ₀, Γ₁ for a force f₀ + (f₁ − f₀)·s/h over 0 ≤ s ≤ τ."""
+        aug = np.zeros((2 * n + 2, 2 * n + 2))
+        aug[:2 * n, :2 * n], aug[:2 * n, 2 * n], aug[2 * n, 2 * n + 1] = A * tau, B * tau, tau / h
+        E = expm(aug)
+        return E[:2 * n, :2 * n], E[:2 * n, 2 * n] - E[:2 * n, 2 * n + 1], E[:2 * n, 2 * n + 1]
+
+    h = t[1] - t[0]
+    Phi, G0, G1 = (m.astype(np.longdouble) for m in hold(h))
+    s = np.zeros(2 * n, dtype=np.longdouble)
+    out = np.empty((len(t), n))
+    part = hold(offset) if offset else None
+    for k in range(len(t)):
+        if part is None:
+            out[k] = s[:n]
+        else:
+            f1 = f[k + 1] if k + 1 < len(f) else f[k]
+            out[k] = (part[0] @ s + part[1] * f[k] + part[2] * f1)[:n]
+        if k + 1 < len(t):
+            s = Phi @ s + G0 * f[k] + G1 * f[k + 1]
+    return out
+
+
+@pytest.mark.parametrize("kind", list(LONG_DAMPING))
+def test_a_long_table_on_and_between_its_rows_matches_the_first_order_hold(kind):
+    # 5000 equally spaced rows: the march in blocks of rows with checkpoints, the conjugate roots of
+    # non-proportional damping counted once, the free rigid-body mode's Jordan chain; sampled at the
+    # rows (the march's states themselves), a third of a step after them, out of order, in two calls.
+    rng = np.random.default_rng(11)
+    t = np.arange(5000) * 0.01
+    f = np.sin(0.3 * t) * np.exp(-t / 30) + 0.2 * rng.standard_normal(t.size)
+    system = loaded(_long_chain(LONG_DAMPING[kind], grounded=not kind.startswith("free")),
+                    Force("f", "m12", Table(t, f)))
+    solution = vibcli.solve(system)
+    on = solution.evaluate(t, derivatives=0).displacement
+    truth = _first_order_hold(system, t, f)
+    np.testing.assert_allclose(on, truth, rtol=0, atol=2e-12 * np.abs(truth).max())
+    between = t[:-1] + 0.01 / 3
+    truth = _first_order_hold(system, t[:-1], f, 0.01 / 3)
+    x = solution.evaluate(between, derivatives=0).displacement
+    np.testing.assert_allclose(x, truth, rtol=0, atol=2e-12 * np.abs(truth).max())
+    order = rng.permutation(t.size)
+    np.testing.assert_array_equal(solution.evaluate(t[order], derivatives=0).displacement, on[order])
+    later = vibcli.solve(system)  # a march resumed from its checkpoints, as the grid's blocks do
+    parts = [later.evaluate(t[a:b], derivatives=0).displacement for a, b in ((0, 2500), (2500, 5000))]
+    np.testing.assert_allclose(np.vstack(parts), on, rtol=0, atol=1e-13 * np.abs(on).max())

@@ -13,7 +13,9 @@ exactly, a set of scalar first-order equations (``p`` coordinates η) and of 2×
   A double root (|λa − λb| ≤ 1e-5|λ|: critical damping, or a free rigid-body mode with μ = 0) is
   a Jordan chain, q = ξ.
 * Non-proportional damping: the eigenvectors V of the (reduced, scaled) state matrix
-  (:mod:`vibcli.analysis.state_space`); free rigid-body directions are Jordan chains with μ = 0.
+  (:mod:`vibcli.analysis.state_space`), one coordinate per conjugate pair of roots (the one with
+  Im λ > 0, X and Y doubled: for real loads and states the other is its conjugate); free rigid-body
+  directions are Jordan chains with μ = 0.
 
 The response to each load primitive is then a few φ-functions per coordinate
 (:func:`phi_functions`, φₖ(z) = Σⱼ zʲ/(j+k)!: e^{λτ} = φ₀, ∫ of a step τφ₁(λτ), of a ramp τ²φ₂(λτ)),
@@ -164,8 +166,19 @@ def _state_space(core: Core, basis: StateSpaceBasis) -> dict:
                         "critical): there is no first-order modal form")
     Vinv = np.linalg.inv(V) if V.size else V
     TM, TfM = T.T @ core.M, Tf.T @ core.M
-    simple = [(basis.lam[k], Vinv[k, m:] @ T.T, T @ (V[:m, k] / S), T @ V[m:, k],
-               (Vinv[k, :m] * S) @ TM, Vinv[k, m:] @ TM) for k in range(2 * m)]
+    # The state matrix is real: a complex root's conjugate is a root, with the conjugate eigenvector
+    # (LAPACK returns both exactly so, and the refined roots stay conjugates), so for a real load and
+    # a real state the conjugate's coordinate is the conjugate of the root's and Re(Xη) counts both
+    # once X is doubled: one coordinate per pair, half the work of every response.
+    lam = basis.lam
+    roots = set(lam.tolist())
+    paired = [lam[k].imag != 0 and complex(lam[k]).conjugate() in roots for k in range(2 * m)]
+    keep = [k for k in range(2 * m) if lam[k].imag >= 0 or not paired[k]]
+    simple = []
+    for k in keep:
+        twice = 2.0 if paired[k] else 1.0
+        simple.append((lam[k], Vinv[k, m:] @ T.T, twice * (T @ (V[:m, k] / S)), twice * (T @ V[m:, k]),
+                       (Vinv[k, :m] * S) @ TM, Vinv[k, m:] @ TM))
     jordan = [(0j, Tf[:, c], Tf[:, c], TfM[c], np.zeros(core.n), TfM[c]) for c in range(Tf.shape[1])]
     return _pack(core, simple, jordan)
 

@@ -51,44 +51,63 @@ def _powers(z: np.ndarray, first: int, count: int) -> np.ndarray:
 
 #: Largest decay per block of the scaled sums of :func:`_geometric` (e^600 stays in double range).
 _SPAN = 600.0
+#: Rows per block of those sums: the powers e^{±jz} are computed once for all blocks, and a block
+#: (512 rows × 200 complex coordinates, 1.6 MB) stays in the processor's cache through its three passes.
+_ROWS = 512
 #: Coordinates that decay by more than this per step (|e^z| < 2e-4) are summed directly.
 _FAST = 8.5
 
 
-def _geometric(z: np.ndarray, u: np.ndarray, y0: np.ndarray) -> np.ndarray:
+def _geometric(z: np.ndarray, u, y0: np.ndarray, rows: int | None = None,
+               out: np.ndarray | None = None) -> np.ndarray:
     """y_{k+1} = e^{z} y_k + u_k for k = 0 … R − 1 from y_0 = ``y0``: y_1 … y_R, shape (R, q).
+
+    ``u`` is the drive, shape (R, q), or a function ``u(a, b, cols)`` returning a new array of its rows
+    a … b − 1 and columns ``cols`` (a slice or an index array), so that it is formed block by block, in
+    cache; then ``rows`` is R.  ``out``, if given, is the (R, q) complex array written and returned.
 
     Each coordinate (z (q,), Re z ≤ 0) by scaled partial sums, y_{a+j} = e^{jz}(y_a + Σ_{i<j}
     e^{−(i+1)z}u_{a+i}), in blocks short enough that e^{−jz} stays in range — a reordering of the
     exact recurrence with the same rounding (relative error ~eps); coordinates decaying faster than
     e^{−8.5} per step by the few terms that matter (the rest is below 1e-18).
     """
-    R, q = u.shape
-    out = np.empty((R, q), dtype=complex)
+    formed = callable(u)
+    R, q = (rows, len(z)) if formed else u.shape
+    out = np.empty((R, q), dtype=complex) if out is None else out
     decay = np.maximum(-z.real, 0.0)
     fast = decay > _FAST
     slow = np.flatnonzero(~fast)
     if slow.size:
-        cols = slice(None) if slow.size == q else slow
+        every = slow.size == q
+        cols = slice(None) if every else slow
         zs = z[cols]
-        length = int(min(R, max(1, _SPAN // max(float(decay[cols].max()), 1e-300))))
+        length = int(min(R, _ROWS, max(1, _SPAN // max(float(decay[cols].max()), 1e-300))))
+        down = _powers(-zs, 1, length)  # e^{−(i+1)z}, i = 0 … length − 1
+        up = _powers(zs, 1, length)  # e^{(j+1)z}
         y = y0[cols]
         for a in range(0, R, length):
             b = min(a + length, R)
-            block = u[a:b, cols] * _powers(-zs, 1, b - a)  # u_{a+i} e^{−(i+1)z}
-            np.cumsum(block, axis=0, out=block)
-            block += y
-            block *= _powers(zs, 1, b - a)  # e^{jz}
-            out[a:b, cols] = block
-            y = block[-1]
+            if formed:
+                block = u(a, b, cols)
+                block *= down[:b - a]  # u_{a+i} e^{−(i+1)z}
+            else:
+                block = u[a:b, cols] * down[:b - a]
+            block[0] += y
+            target = out[a:b] if every else block
+            np.cumsum(block, axis=0, out=target)
+            target *= up[:b - a]
+            if not every:
+                out[a:b, cols] = target
+            y = target[-1]
     for j in np.flatnonzero(fast):  # y_{k+1} = Σ_m e^{mz} u_{k−m} (+ e^{(k+1)z} y_0 early on)
         e = np.exp(z[j])
         terms = int(math.ceil(41.5 / decay[j]))
-        col = u[:, j].copy()
+        src = u(0, R, [j])[:, 0] if formed else u[:, j]
+        col = src.copy()
         power = 1.0 + 0j
         for m in range(1, terms + 1):
             power *= e
-            col[m:] += power * u[:-m, j] if m < R else 0
+            col[m:] += power * src[:-m] if m < R else 0
         col[:terms] += np.exp(z[j] * np.arange(1, min(terms, R) + 1)) * y0[j]
         out[:, j] = col
     return out
@@ -155,32 +174,41 @@ class _Table:
             w[:, p:] = f * (hh * p1[:, p:] - p2[:, p:]) + s * (hh * p2[:, p:] - 2 * p3[:, p:])
         return e, u, w, h
 
-    def _uniform(self, psi: np.ndarray, xi: np.ndarray, rows: slice) -> tuple[np.ndarray, np.ndarray]:
+    def _uniform(self, psi: np.ndarray, xi: np.ndarray, rows: slice,
+                 out: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The march over equally spaced rows: one geometric recurrence per coordinate, solved for
-        all coordinates at once (:func:`_geometric`)."""
+        all coordinates at once (:func:`_geometric`), ψ into ``out``."""
         e, p1, p2, p3 = (None if v is None else v[0] for v in self._pieces(rows))
         p = self.chain.p
         f, s = self.g.values[rows][:, None], self.g.slopes[rows][:, None]
         imp = self.g.impulses[rows.start + 1: rows.stop + 1][:, None]
         h = self.h[0]
         z = self.chain.lam * h
-        pieces = np.column_stack([f, s, imp]).astype(complex)  # (R, 3) @ (3, q): one product
-        out = _geometric(z, pieces @ np.vstack([p1, p2, np.ones_like(p1)]), psi)
+        # the drive f·hφ₁ + s·h²φ₂ (+ the impulse) as (R, 3) @ (3, q), one product per block of rows
+        # (a third of the time of the products and sums); no impulse column when there is none
+        with_impulses = bool(imp.any())
+        pieces = np.column_stack([f, s, imp] if with_impulses else [f, s]).astype(complex)
+        coef = np.vstack([p1, p2, np.ones_like(p1)] if with_impulses else [p1, p2])
+        out = _geometric(z, lambda a, b, cols: pieces[a:b] @ coef[:, cols], psi, len(f), out)
         if len(z) == p:
             return out, np.zeros((len(f), 0), dtype=complex)
         prev = np.concatenate([psi[None, p:], out[:-1, p:]])  # ζ just after the previous breakpoint
         drive = e[p:] * h * prev + f * (h * p1[p:] - p2[p:]) + s * (h * p2[p:] - 2 * p3[p:])
         return out, _geometric(z[p:], drive, xi)
 
-    def _step(self, psi: np.ndarray, xi: np.ndarray, rows: slice) -> tuple[np.ndarray, np.ndarray]:
-        """States just after each breakpoint rows.start+1 … rows.stop (impulses included)."""
+    def _step(self, psi: np.ndarray, xi: np.ndarray, rows: slice,
+              out: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """States just after each breakpoint rows.start+1 … rows.stop (impulses included); ψ's are
+        written into ``out`` (shape (rows, q), complex) when it is given."""
+        if out is None:
+            out = np.empty((rows.stop - rows.start, len(psi)), dtype=complex)
         if self.uniform and rows.stop > rows.start:
-            return self._uniform(psi, xi, rows)
+            return self._uniform(psi, xi, rows, out)
         e, u, w, h = self._pieces(rows)
         p = self.chain.p
         imp = self.g.impulses[rows.start + 1: rows.stop + 1][:, None]
         n_rows, q = u.shape
-        out_psi = np.empty((n_rows, q), dtype=complex)
+        out_psi = out
         out_xi = np.zeros((n_rows, q - p), dtype=complex)
         for k in range(n_rows):
             new = e[k] * psi + u[k]
@@ -209,45 +237,59 @@ class _Table:
             self._record(base, *self._step(*self.checkpoints[-1], slice(base, stop)))
         psi, xi = self.checkpoints[c]
         base = c * _CHECKPOINT
+        ps = np.empty((k1 - base + 1, len(psi)), dtype=complex)  # the checkpoint's state, then the march's
+        ps[0] = psi
+        xs = np.zeros((0, len(xi)), dtype=complex)
         if k1 > base:
-            ps, xs = self._step(psi, xi, slice(base, k1))
-            self._record(base, ps, xs)
-        else:
-            ps, xs = np.zeros((0, len(psi))), np.zeros((0, len(xi)))
-        ps = np.concatenate([psi[None, :], ps])
+            _, xs = self._step(psi, xi, slice(base, k1), ps[1:])
+            self._record(base, ps[1:], xs)
         xs = np.concatenate([xi[None, :], xs])
         return ps[k0 - base:], xs[k0 - base:]
 
     def evaluate(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """ψ(t) (S, q) and ξ(t) (S, r) for sorted times t."""
+        """ψ(t) (S, q) and ξ(t) (S, r) for sorted times t: new arrays (the caller may change them)."""
         lam, p = self.chain.lam, self.chain.p
         q = len(lam)
         k = np.searchsorted(self.g.times, t, side="right") - 1
-        psi = np.zeros((len(t), q), dtype=complex)
-        xi = np.zeros((len(t), q - p), dtype=complex)
         step = max(1, _BUDGET // max(q, 1))
         i = int(np.searchsorted(k, 0))
+        if i == 0 and len(t) and k[-1] < k[0] + step:  # one piece of march (the grid's blocks): as it is
+            return self._chunk(t, k)
+        psi = np.zeros((len(t), q), dtype=complex)
+        xi = np.zeros((len(t), q - p), dtype=complex)
         while i < len(t):
-            k0 = int(k[i])
-            j = int(np.searchsorted(k, k0 + step))
-            states, xstates = self.states(k0, int(k[j - 1]))
-            kk = k[i:j] - k0
-            tau = t[i:j] - self.g.times[k[i:j]]
-            psi[i:j] = states[kk]
-            if q > p:
-                xi[i:j] = xstates[kk]
-            inside = np.flatnonzero(tau != 0)  # at a breakpoint the state is the march's
-            if inside.size:
-                tau, kk, rows = tau[inside], kk[inside], k[i:j][inside]
-                e, p1, p2, p3 = self._phis(tau)
-                f, s = self.g.values[rows][:, None], self.g.slopes[rows][:, None]
-                psi0 = states[kk]
-                psi[i + inside] = e * psi0 + f * p1 + s * p2
-                if q > p:
-                    tt = tau[:, None]
-                    ramp = f * (tt * p1[:, p:] - p2[:, p:]) + s * (tt * p2[:, p:] - 2 * p3[:, p:])
-                    xi[i + inside] = e[:, p:] * (xstates[kk] + tt * psi0[:, p:]) + ramp
+            j = int(np.searchsorted(k, k[i] + step))
+            psi[i:j], xi[i:j] = self._chunk(t[i:j], k[i:j])
             i = j
+        return psi, xi
+
+    def _chunk(self, t: np.ndarray, k: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """ψ and ξ at sorted times t after breakpoints k (k[0] ≥ 0, k[-1] − k[0] < the march's block)."""
+        p, q = self.chain.p, len(self.chain.lam)
+        k0 = int(k[0])
+        states, xstates = self.states(k0, int(k[-1]))
+        kk = k - k0
+        tau = t - self.g.times[k]
+        if kk[-1] == len(kk) - 1:  # a sample after every breakpoint: the march's states themselves
+            psi, xi = states, xstates.copy()
+        else:
+            psi, xi = states[kk], xstates[kk]
+        inside = np.flatnonzero(tau != 0)  # at a breakpoint the state is the march's
+        if inside.size:
+            tau, kk, rows = tau[inside], kk[inside], k[inside]
+            e, p1, p2, p3 = self._phis(tau)
+            f, s = self.g.values[rows][:, None], self.g.slopes[rows][:, None]
+            psi0 = states[kk]
+            if q > p:
+                tt = tau[:, None]
+                ramp = f * (tt * p1[:, p:] - p2[:, p:]) + s * (tt * p2[:, p:] - 2 * p3[:, p:])
+                xi[inside] = e[:, p:] * (xstates[kk] + tt * psi0[:, p:]) + ramp
+            e *= psi0  # e·ψ₀ + f·τφ₁ + s·τ²φ₂, in place
+            p1 *= f
+            p2 *= s
+            e += p1
+            e += p2
+            psi[inside] = e
         return psi, xi
 
 
@@ -372,49 +414,72 @@ class LoadResponse:
         b = self.basis
         block = max(1, _BUDGET // max(len(b.lam) + len(b.mu), 1))
         if len(t) > block:  # bounded memory: the coordinates of at most _BUDGET values at once
-            parts = [self.evaluate(t[s:s + block], derivatives) for s in range(0, len(t), block)]
-            return tuple(None if parts[0][i] is None else np.vstack([p[i] for p in parts])  # type: ignore
-                         for i in range(3))
-        order = np.argsort(t, kind="stable")
-        ts = t[order]
-        p = len(b.lam)
-        eta = np.zeros((len(t), p), dtype=complex)
-        xi = np.zeros((len(t), len(b.mu)), dtype=complex)
-        zeta = np.zeros_like(xi)
-        for (vec, g), table in zip(self.terms, self._tables):
-            beta = np.concatenate([b.gain @ vec, b.jgain @ vec])
-            chain = _Chain(np.concatenate([b.lam, b.mu]), p)
-            if table is not None:
-                psi, x = table.evaluate(ts)
-            elif isinstance(g, WindowedSine):
-                psi, x = _response_sine(g, chain, ts)
-            else:
-                psi, x = _response_periodic(g, chain, ts)
-            eta += psi[:, :p] * beta[:p]
-            zeta += psi[:, p:] * beta[p:]
-            xi += x * beta[p:]
-        undo = np.empty_like(order)
-        undo[order] = np.arange(len(order))
-        x = (_real_product(eta, b.out_x) + _real_product(xi, b.jout))[undo]
-        if derivatives < 1:
-            return x, None, None
-        v = (_real_product(eta, b.out_v) + _real_product(xi * b.mu + zeta, b.jout))[undo]
+            out: list = [None, None, None]
+            for s in range(0, len(t), block):
+                for i, values in enumerate(self.evaluate(t[s:s + block], derivatives)):
+                    if values is not None:
+                        out[i] = np.empty((len(t), b.n)) if out[i] is None else out[i]
+                        out[i][s:s + block] = values
+            return out[0], out[1], out[2]
+        ordered = len(t) < 2 or bool(np.all(t[1:] >= t[:-1]))  # the grid's blocks are: no sorting
+        order = None if ordered else np.argsort(t, kind="stable")
+        eta, xi, zeta = self._coordinates(t if order is None else t[order])
+        x = _real_product(eta, b.out_x)
+        v = _real_product(eta, b.out_v) if derivatives >= 1 else None
+        if len(b.mu):
+            x += _real_product(xi, b.jout)
+            if v is not None:
+                v += _real_product(xi * b.mu + zeta, b.jout)
+        if order is not None:
+            undo = np.empty_like(order)
+            undo[order] = np.arange(len(order))
+            x, v = x[undo], None if v is None else v[undo]
         if derivatives < 2:
             return x, v, None
         return x, v, self.force(t) @ b.minv.T - v @ b.minv_c.T - x @ b.minv_k.T
 
+    def _coordinates(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """η (S, p), ξ and ζ (S, r) at sorted times t: the loads' terms summed."""
+        b = self.basis
+        p, r = len(b.lam), len(b.mu)
+        eta = xi = zeta = None
+        chain = _Chain(np.concatenate([b.lam, b.mu]), p)
+        for (vec, g), table in zip(self.terms, self._tables):
+            beta = np.concatenate([b.gain @ vec, b.jgain @ vec])
+            if table is not None:
+                psi, x = table.evaluate(t)
+            elif isinstance(g, WindowedSine):
+                psi, x = _response_sine(g, chain, t)
+            else:
+                psi, x = _response_periodic(g, chain, t)
+            psi *= beta  # new arrays: scaled in place
+            x *= beta[p:]
+            if eta is None:
+                eta, zeta, xi = psi[:, :p], psi[:, p:], x
+            else:
+                eta += psi[:, :p]
+                zeta += psi[:, p:]
+                xi += x
+        if eta is None:
+            return (np.zeros((len(t), p), dtype=complex), np.zeros((len(t), r), dtype=complex),
+                    np.zeros((len(t), r), dtype=complex))
+        return eta, xi, zeta
+
 
 def _real_product(c: np.ndarray, out: np.ndarray) -> np.ndarray:
-    """Re(c @ outᵀ) for c (S, q) complex and out (n, q) complex, from real products only (one when
-    ``out`` is real or imaginary, as for undamped and under-damped modes)."""
-    result = np.zeros((c.shape[0], out.shape[0]))
-    if c.shape[1] == 0:
-        return result
-    if out.real.any():
-        result += c.real @ out.real.T
-    if out.imag.any():
-        result -= c.imag @ out.imag.T
-    return result
+    """Re(c @ outᵀ) for c (S, q) complex and out (n, q) complex, by one real matrix product: of Im c
+    alone when ``out`` is imaginary (under-damped and undamped modes), of Re c when it is real, else
+    of c's (re, im) pairs as they lie in memory, (S, 2q), with the rows (Re out, −Im out) interleaved."""
+    has_re, has_im = bool(out.real.any()), bool(out.imag.any())
+    if c.shape[1] == 0 or not (has_re or has_im):
+        return np.zeros((c.shape[0], out.shape[0]))
+    if not has_re:
+        return np.ascontiguousarray(c.imag) @ -out.imag.T
+    if not has_im:
+        return np.ascontiguousarray(c.real) @ out.real.T
+    pairs = np.empty((2 * out.shape[1], out.shape[0]))
+    pairs[0::2], pairs[1::2] = out.real.T, -out.imag.T
+    return np.ascontiguousarray(c).view(np.float64) @ pairs
 
 
 def load_response(basis: FirstOrder, terms: list) -> LoadResponse:
