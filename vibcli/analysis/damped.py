@@ -14,7 +14,7 @@ Conventions
   C too, each mode is a single-DOF oscillator q̈ + 2ζωq̇ + ω²q = 0 with ζⱼ = cⱼ/(2ωⱼ), cⱼ = φⱼᵀCφⱼ
   (mass-normalized φⱼ), and the free response is the sum of the textbook single-DOF closed forms
   (under-, critically, over-damped, rigid): exact, whatever ζ.  Otherwise the state-space
-  eigenproblem is solved with ``scipy.linalg.eig`` (complex modes).
+  eigenproblem is solved with LAPACK's ``dgeev`` (``numpy.linalg.eig``: complex modes).
 * **A mode is a pair of eigenvalues** (roots λa, λb), so an n-DOF system always has n modes:
   under-damped: λa = −ζωₙ + iω_d (Im > 0) and λb = conj(λa); over-damped: two real roots, λa the
   slow one (nearer 0) and λb the fast one; then ωₙ = √(λaλb) and ζ = −(λa + λb)/(2ωₙ) > 1, which

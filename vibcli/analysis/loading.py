@@ -35,8 +35,9 @@ from .first_order import FirstOrder, phi_functions
 
 __all__ = ["LoadResponse", "load_response"]
 
-#: Complex values held at once by one march (rows × coordinates): bounds the memory (64 MiB).
-_BUDGET = 2**22
+#: Complex values held at once by one march (rows × coordinates): bounds the memory (16 MiB, under
+#: glibc's largest mmap threshold: the arrays of one block are reused from the heap by the next).
+_BUDGET = 2**20
 _CHECKPOINT = 1024  # rows between stored states of a march
 
 

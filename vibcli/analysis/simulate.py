@@ -130,21 +130,31 @@ class Solution:
         """
         if relative and self.ground is None:
             raise ParameterError("relative", "{relative} needs support motion (a 'base' block in the file)")
-        if self.free is not None:
-            r = self.free.evaluate(t, derivatives)
-        elif self.dynamic is None:  # at rest and no harmonic load: the loads' response is all of it
+        if self.free is None and self.dynamic is None:  # at rest, no harmonic load: the loads' response
             t = np.atleast_1d(np.asarray(t, dtype=float))
-            zero = np.zeros((t.shape[0], self.system.n))
-            r = TimeResponse(t, zero, zero if derivatives >= 1 else None, zero if derivatives >= 2 else None)
+            if self.loading is None:
+                zero = np.zeros((t.shape[0], self.system.n))
+                r = TimeResponse(t, zero, zero if derivatives >= 1 else None,
+                                 zero if derivatives >= 2 else None)
+            else:
+                with solver_errors():
+                    r = TimeResponse(t, *self.loading.evaluate(t, derivatives))
+            parts = [r.displacement, r.velocity, r.acceleration]
+            for p in parts:
+                if p is not None:
+                    p += 0.0  # −0.0 (a product of zeros) printed as 0.0, in place
         else:
-            with solver_errors():
-                r = self.dynamic.evaluate(t)
-        parts = [r.displacement, r.velocity if derivatives >= 1 else None,
-                 r.acceleration if derivatives >= 2 else None]
-        if self.loading is not None:
-            with solver_errors():
-                extra = self.loading.evaluate(r.t, derivatives)
-            parts = [p if e is None else p + e for p, e in zip(parts, extra)]
+            if self.free is not None:
+                r = self.free.evaluate(t, derivatives)
+            else:
+                with solver_errors():
+                    r = self.dynamic.evaluate(t)
+            parts = [r.displacement, r.velocity if derivatives >= 1 else None,
+                     r.acceleration if derivatives >= 2 else None]
+            if self.loading is not None:
+                with solver_errors():
+                    extra = self.loading.evaluate(r.t, derivatives)
+                parts = [p if e is None else p + e for p, e in zip(parts, extra)]
         if self.ground is not None and relative != self.ground.solves_relative:
             sign = -1.0 if relative else 1.0
             motion = self.ground.motion(r.t)

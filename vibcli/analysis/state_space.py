@@ -1,8 +1,8 @@
 """Damped modes of a non-proportionally damped system: the state-space eigenproblem.
 
-The undamped modes reduce the state matrix (rigid-body modes split off exactly); ``scipy.linalg.eig``
-gives the roots, refined by one two-sided Rayleigh-quotient step on the original matrices; real
-roots are paired into over-damped modes by the similarity of their shapes.  See
+The undamped modes reduce the state matrix (rigid-body modes split off exactly); LAPACK's ``dgeev``
+(``numpy.linalg.eig``) gives the roots, refined by one two-sided Rayleigh-quotient step on the original
+matrices; real roots are paired into over-damped modes by the similarity of their shapes.  See
 :mod:`vibcli.analysis.damped` for the conventions.
 """
 
@@ -36,8 +36,6 @@ def _cosines(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def state_space_records(core: Core) -> tuple[list[dict], StateSpaceBasis]:
-    import scipy.linalg
-
     n = core.n
     w2, U, r, _ = undamped_modes(core)
     Ch = core.Chat
@@ -59,7 +57,12 @@ def state_space_records(core: Core) -> tuple[list[dict], StateSpaceBasis]:
     A[:m, m:] = np.diag(S)
     A[m:, :m] = np.diag(-kq / S)
     A[m:, m:] = -Cr
-    lam, V = scipy.linalg.eig(A)
+    # numpy's eig is LAPACK's dgeev, as scipy.linalg.eig's is (the same roots and vectors, as fast),
+    # without importing SciPy (0.2 s of start-up); it returns real arrays when every root is real
+    if not np.isfinite(A).all():
+        raise ValueError("the state matrix is not finite")
+    lam, V = np.linalg.eig(A)
+    lam, V = lam.astype(complex), V.astype(complex)
     T = core.Linv.T @ Q
     Tf = core.Linv.T @ Pf
     ud = V[:m] / S[:, None]  # reduced displacement parts of the eigenvectors

@@ -25,6 +25,9 @@ from .options import (
 
 #: A default grid larger than this is refused (ask for one explicitly).
 MAX_DEFAULT_SAMPLES = 100_000_000
+#: Values of one block of samples (16 MiB): arrays below glibc's largest mmap threshold (32 MiB) are
+#: reused from the heap once freed, instead of being mapped and faulted in afresh for every block.
+BLOCK_VALUES = 2**21
 
 
 def prepare(system, displacements, velocities, t_end, dt, samples):
@@ -139,12 +142,19 @@ def _blocks(solution, grid, velocity: bool, acceleration: bool, derivatives: int
     """The samples block by block; lengths divided by ``length`` (the output's unit of length in m)."""
     import numpy as np
 
-    for t in grid.blocks():
+    n = solution.system.n
+    columns = 1 + n * (1 + velocity + acceleration)
+    for t in grid.blocks(max(1024, min(65536, BLOCK_VALUES // columns))):
         r = solution.evaluate(t, derivatives, relative)
         parts = [r.displacement]
         if velocity:
             parts.append(r.velocity)
         if acceleration:
             parts.append(r.acceleration)
-        block = np.hstack(parts)
-        yield np.hstack([r.t[:, None], block if length == 1.0 else block / length])
+        block = np.empty((len(r.t), columns))
+        block[:, 0] = r.t
+        at = 1
+        for part in parts:
+            block[:, at:at + n] = part if length == 1.0 else part / length
+            at += n
+        yield block
