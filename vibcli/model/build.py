@@ -22,7 +22,7 @@ import numpy as np
 from ..errors import ModelError
 from . import checks
 from .elements import Disc, Mass, Number, Spring
-from .matrices import Diagonal, Links
+from .matrices import SPARSE_LINKS, Diagonal, Links
 from .system import (
     EXACT_MAX_DOF,
     GROUND,
@@ -156,8 +156,9 @@ class Assembler:
 
 
 def _components(n: int, nodes: np.ndarray) -> np.ndarray:
-    """Connected-component roots of n nodes plus ground (index n): the smallest node of each."""
-    if len(nodes) < 2000:
+    """Connected-component roots of n nodes plus ground (index n): the smallest node of each
+    (union–find below SPARSE_LINKS links, some 10 ms for 20 000; scipy's csgraph above)."""
+    if len(nodes) < SPARSE_LINKS:
         parent = list(range(n + 1))
 
         def find(i: int) -> int:

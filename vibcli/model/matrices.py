@@ -20,8 +20,9 @@ import numpy as np
 
 __all__ = ["Diagonal", "Links", "Dense", "Operator", "SPARSE_LINKS"]
 
-#: Networks this large apply their links through scipy.sparse incidence matrices.
-SPARSE_LINKS = 256
+#: Networks this large apply their links through scipy.sparse incidence matrices (smaller ones by
+#: numpy's gathers and sums, as fast at these sizes and without importing scipy.sparse: 0.3 s).
+SPARSE_LINKS = 20_000
 
 
 class Diagonal:
