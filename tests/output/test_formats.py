@@ -48,3 +48,20 @@ def test_a_non_finite_result_is_refused_by_json_not_written_as_null(seed_report)
     bad = dataclasses.replace(seed_report, data={"omega_rad_s": [float("nan")]})
     with pytest.raises(vibcli.VibError, match="not finite"):
         formats.render(bad, "json")
+
+
+def test_json_writes_numpy_rows_as_lists_either_way(seed_report):
+    # modes' shapes are rows of numpy arrays in report.data: orjson writes them as lists; so does the
+    # json module (taken for an exact integer beyond 64 bits); a NaN inside an array is refused.
+    import dataclasses
+
+    import numpy as np
+
+    rows = np.array([[1.5, -0.25], [1e-300, 3.0]])
+    for data in ({"shape": rows[1]}, {"shape": rows[1], "big": 2**70}):
+        text = formats.render(dataclasses.replace(seed_report, data=data), "json")
+        assert json.loads(text) == {**data, "shape": [1e-300, 3.0]}
+    data = json.loads(formats.render(seed_report, "json"))
+    assert data["modes"][1]["shape"] == seed_report.data["modes"][1]["shape"].tolist()
+    with pytest.raises(vibcli.VibError, match="not finite"):
+        formats.render(dataclasses.replace(seed_report, data={"shape": np.array([1.0, np.nan])}), "json")

@@ -67,7 +67,7 @@ class JsonFormat:
         except TypeError:  # an integer beyond 64 bits (an exact polynomial coefficient): the json module
             import json
 
-            text = json.dumps(report.data, indent=2, ensure_ascii=False, allow_nan=False, default=float)
+            text = json.dumps(report.data, indent=2, ensure_ascii=False, allow_nan=False, default=_plain)
             return text + "\n"
 
 
@@ -125,8 +125,14 @@ def render(report: Report, fmt: str, *, is_tty: bool = False) -> str:
     return REGISTRY[fmt].render(report, is_tty)
 
 
+def _plain(value: object) -> object:
+    """What the json module writes for a value it does not know: an array as a list, else a float."""
+    return value.tolist() if isinstance(value, np.ndarray) else float(value)  # type: ignore[arg-type]
+
+
 def _all_finite(data: object) -> bool:
-    """Whether every float in a JSON-like structure is finite (lists of floats checked at C speed)."""
+    """Whether every float in a JSON-like structure (arrays included) is finite (lists of floats
+    checked at C speed)."""
     import math
     from itertools import chain
 
@@ -135,6 +141,9 @@ def _all_finite(data: object) -> bool:
         item = stack.pop()
         if isinstance(item, float):
             if not math.isfinite(item):
+                return False
+        elif isinstance(item, np.ndarray):
+            if item.dtype.kind == "f" and not np.isfinite(item).all():
                 return False
         elif isinstance(item, dict):
             stack.extend(item.values())

@@ -180,13 +180,14 @@ def modes_report(result: ModalResult, *, matrices: bool = False, source: str = "
     ``characteristic_polynomial`` (numbers), ``characteristic_polynomial_exact``
     (strings, or null), ``characteristic_variable``, ``modes`` (``mode``,
     ``omega_rad_s``, ``f_hz``, ``period_s`` (null when rigid), ``ratio``,
-    ``shape``, ``reference_dof``, ``modal_mass``, ``residual``; for a model of rigid bodies
-    ``kinetic_energy_fraction``, the share of the mode's kinetic energy in each DOF), ``notes``,
+    ``shape`` (a row of a numpy array, written as a list), ``reference_dof``, ``modal_mass``,
+    ``residual``; for a model of rigid bodies ``kinetic_energy_fraction``, the share of the mode's
+    kinetic energy in each DOF), ``notes``,
     ``warnings`` and, with ``matrices``, ``mass_matrix`` and ``stiffness_matrix``.
     With ``damped`` (a ``DampedModes``) each mode gains ``damping_ratio``,
     ``omega_d_rad_s`` (null unless under-damped), ``eigenvalue`` ([re, im], the
     root with positive imaginary part), ``damping`` (the kind) and, for
-    non-proportional damping, ``shape_complex`` ([[re, im], ...]); the CSV gains
+    non-proportional damping, ``shape_complex`` ([[re, im], ...], also an array); the CSV gains
     ``damping_ratio,omega_d_rad_s``.  ``units`` (default the system's, SI): the units of the
     reference, the modal masses, the matrices and mass-normalized shapes (``units.system`` is
     then in ``units``).  ``freq_unit`` (``rad/s``, ``Hz``, ``rpm``): the table's one frequency
@@ -197,7 +198,9 @@ def modes_report(result: ModalResult, *, matrices: bool = False, source: str = "
     result = _in_units(result, u)
     poly = result.characteristic_polynomial
     exact = poly is not None and all(isinstance(c, Fraction) for c in poly)
-    shapes = result.mode_shapes.T.tolist()  # one conversion for all modes (C speed)
+    # each mode's shape a row of one array, never a list of floats: orjson writes it as a list (the same
+    # text), the CSV and the table do not need it (1e6 floats made Python objects took 0.2 s per 1000 DOF)
+    shapes = np.ascontiguousarray(result.mode_shapes.T)
     omega, f_hz, ratio = result.omega_n.tolist(), result.f_hz.tolist(), result.ratio.tolist()
     period, modal_mass = result.period_s.tolist(), u.value("mass", result.modal_mass).tolist()
     residual = result.residuals.tolist()
@@ -208,7 +211,7 @@ def modes_report(result: ModalResult, *, matrices: bool = False, source: str = "
         for mode, energy in zip(modes, result.energy_fraction.T.tolist()):
             mode["kinetic_energy_fraction"] = energy
     if damped is not None:
-        complex_shapes = np.stack([damped.mode_shapes.real.T, damped.mode_shapes.imag.T], axis=-1).tolist()
+        complex_shapes = np.stack([damped.mode_shapes.real.T, damped.mode_shapes.imag.T], axis=-1)
         for j, mode in enumerate(modes):
             zeta = float(damped.damping_ratio[j])
             root = complex(damped.roots[j, 0])
