@@ -65,3 +65,40 @@ def test_json_writes_numpy_rows_as_lists_either_way(seed_report):
     assert data["modes"][1]["shape"] == seed_report.data["modes"][1]["shape"].tolist()
     with pytest.raises(vibcli.VibError, match="not finite"):
         formats.render(dataclasses.replace(seed_report, data={"shape": np.array([1.0, np.nan])}), "json")
+
+
+def _numeric_csv_by_lines(rows) -> str:
+    """The CSV writer's earlier form: the block's text split into lines, the empty cells put back per
+    line, each line joined to its labels."""
+    import numpy as np
+
+    from vibcli.output.files import format_rows
+
+    values = np.asarray(rows.values, dtype=float)
+    empty = np.isnan(values)
+    lines = format_rows(np.where(empty, 0.0, values)).decode("ascii").split("\n")[:-1]
+    for i in np.flatnonzero(empty.any(axis=1)):
+        cells = lines[i].split(",")
+        for j in np.flatnonzero(empty[i]):
+            cells[j] = ""
+        lines[i] = ",".join(cells)
+    if rows.labels:
+        lines = [",".join([*(str(c) for c in label), line]) for label, line in zip(rows.labels, lines)]
+    return "\n".join(lines) + ("\n" if lines else "")
+
+
+@pytest.mark.parametrize("labelled", [False, True])
+@pytest.mark.parametrize("shape", [(0, 3), (1, 1), (7, 3), (40, 45)])
+def test_numeric_csv_rows_are_the_lines_of_the_block_with_their_labels(labelled, shape):
+    import numpy as np
+
+    from vibcli.output.reports import NumericRows
+
+    rng = np.random.default_rng(shape[0] * 100 + shape[1])
+    values = rng.standard_normal(shape) * 10.0 ** rng.integers(-20, 20, shape)
+    values[rng.random(shape) < 0.1] = np.nan  # empty cells
+    labels = [[i + 1, f"m{i}", "φ"] for i in range(shape[0])] if labelled else []
+    rows = NumericRows(labels, values)
+    assert formats._numeric_csv(rows) == _numeric_csv_by_lines(rows)
+    clean = NumericRows(labels, np.nan_to_num(values))  # no empty cell: the labels and the text alone
+    assert formats._numeric_csv(clean) == _numeric_csv_by_lines(clean)

@@ -84,9 +84,8 @@ class CsvFormat:
         writer = csv.writer(buffer, lineterminator="\n")
         writer.writerow(report.header)
         if isinstance(report.rows, NumericRows):
-            buffer.write(_numeric_csv(report.rows))
-        else:
-            writer.writerows(report.rows)
+            return buffer.getvalue() + _numeric_csv(report.rows)
+        writer.writerows(report.rows)
         return buffer.getvalue()
 
 
@@ -164,21 +163,32 @@ def _all_finite(data: object) -> bool:
 
 def _numeric_csv(rows: NumericRows) -> str:
     """The rows as CSV text: label cells as written, the float block by the fast writer (orjson,
-    the shortest round-trip text; NaN as an empty cell)."""
+    the shortest round-trip text; NaN as an empty cell), assembled in bytes from slices of the
+    writer's text (one copy, then one decoding: not a str per line split and joined again)."""
     from .files import format_rows
 
     values = np.asarray(rows.values, dtype=float)
     empty = np.isnan(values)
-    lines = format_rows(np.where(empty, 0.0, values)).decode("ascii").split("\n")[:-1]
-    if empty.any():  # put the empty cells back (rare: a rigid mode's period, an ω_d that is none)
-        for i in np.flatnonzero(empty.any(axis=1)):
-            cells = lines[i].split(",")
+    gaps = np.flatnonzero(empty.any(axis=1)).tolist()  # rare: a rigid mode's period, an ω_d that is none
+    body = format_rows(np.where(empty, 0.0, values) if gaps else values)
+    if not rows.labels and not gaps:
+        return body.decode("ascii")
+    ends = np.flatnonzero(np.frombuffer(body, dtype=np.uint8) == 0x0A).tolist()
+    starts = [0, *(e + 1 for e in ends[:-1])]
+    view = memoryview(body)
+    pieces: list = []
+    holes = set(gaps)
+    for i, (a, b) in enumerate(zip(starts, ends)):
+        if rows.labels:
+            pieces.append(",".join([*(str(c) for c in rows.labels[i]), ""]).encode("utf-8"))
+        if i in holes:  # put the empty cells back
+            cells = bytes(view[a:b]).split(b",")
             for j in np.flatnonzero(empty[i]):
-                cells[j] = ""
-            lines[i] = ",".join(cells)
-    if rows.labels:
-        lines = [",".join([*(str(c) for c in label), line]) for label, line in zip(rows.labels, lines)]
-    return "\n".join(lines) + ("\n" if lines else "")
+                cells[j] = b""
+            pieces.append(b",".join(cells) + b"\n")
+        else:
+            pieces.append(view[a:b + 1])
+    return b"".join(pieces).decode("utf-8")
 
 
 def emit(report: Report, fmt: str, outputs: Outputs) -> None:
