@@ -50,7 +50,8 @@ def differences(actual: str, expected: str) -> list[str]:
         (a_text, a_values), (e_text, e_values) = _numbers(a), _numbers(e)
         scale = max((abs(v) for v in e_values), default=0.0)
         same = a_text == e_text and len(a_values) == len(e_values) and all(
-            math.isclose(x, y, rel_tol=RELATIVE, abs_tol=RELATIVE * scale) for x, y in zip(a_values, e_values))
+            math.isclose(x, y, rel_tol=RELATIVE, abs_tol=RELATIVE * scale)
+            for x, y in zip(a_values, e_values))
         if not same:
             out.append(f"line {number}:\n  actual   {a}\n  expected {e}")
     return out
