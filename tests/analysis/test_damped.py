@@ -424,3 +424,29 @@ def test_bad_damping_matrices_are_refused():
         damped_free_response(M, np.eye(2), K, [0, 0, 0], [0, 0])
     with pytest.raises(VibError, match="unknown method"):
         damped_free_response(M, np.eye(2), K, [0, 0], [0, 0], method="rk4")
+
+
+@pytest.mark.parametrize("diagonal_mass", [True, False])
+def test_the_mass_scaled_matrices_are_the_matrix_products(diagonal_mass):
+    # A diagonal M is scaled row by row: each entry is the matrix products' one nonzero term, exactly.
+    from vibcli.analysis.core import make_core
+    from vibcli.analysis.damped import _is_proportional
+
+    rng = np.random.default_rng(21)
+    n = 40
+    M = np.diag(rng.uniform(0.1, 10.0, n))
+    if not diagonal_mass:
+        M[0, 1] = M[1, 0] = 0.05
+    K = np.diag(rng.uniform(1.0, 3.0, n)) * 3 - np.diag(np.ones(n - 1), 1) - np.diag(np.ones(n - 1), -1)
+    for C, rayleigh in ((np.diag(rng.uniform(0.0, 0.2, n)), False), (0.01 * K + 0.02 * M, True)):
+        core = make_core(M, C, K)
+        Linv = np.linalg.inv(np.linalg.cholesky(M))
+        assert np.array_equal(core.Linv, Linv)
+        assert np.array_equal(core.Khat, (Linv @ K @ Linv.T + (Linv @ K @ Linv.T).T) / 2)
+        assert np.array_equal(core.Chat, (Linv @ C @ Linv.T + (Linv @ C @ Linv.T).T) / 2)
+        Z = rng.standard_normal((n, 3))
+        assert np.array_equal(core.unscaled(Z), Linv.T @ Z)
+        Kh, Ch = core.Khat, core.Chat  # the commutator test either way: Ĉ diagonal or not
+        proportional = bool(np.linalg.norm(Ch @ Kh - Kh @ Ch)
+                            <= 1e-9 * np.linalg.norm(Ch) * np.linalg.norm(Kh))
+        assert _is_proportional(core) == proportional == rayleigh

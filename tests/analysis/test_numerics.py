@@ -145,3 +145,22 @@ def test_sparse_free_chain_keeps_its_rigid_mode():
     assert r.omega_n[0] == 0.0 and r.rigid_body_modes == 1
     # free–free chain: ω_j = 2 sin(jπ/(2n)), j = 0 … n−1
     np.testing.assert_allclose(r.omega_n[1:], 2 * np.sin(np.arange(1, 4) * np.pi / (2 * n)), rtol=1e-9)
+
+
+def test_a_remembered_eigen_solve_is_the_solve_of_the_same_matrix_and_only_of_it():
+    from vibcli.analysis import numerics
+
+    rng = np.random.default_rng(8)
+    a = rng.standard_normal((numerics.REMEMBER_FROM, numerics.REMEMBER_FROM))
+    a = a + a.T
+    w, v = numerics.symmetric_eigen(a)
+    reference = np.linalg.eigh(a)
+    assert np.array_equal(w, reference[0]) and np.array_equal(v, reference[1])
+    v[:] = 0.0  # the caller's arrays are its own
+    again = numerics.symmetric_eigen(a.copy())
+    assert np.array_equal(again[0], reference[0]) and np.array_equal(again[1], reference[1])
+    b = a.copy()
+    b[3, 5] = b[5, 3] = b[3, 5] + 1e-13  # one entry's last bits: solved anew
+    np.testing.assert_array_equal(numerics.symmetric_eigen(b)[0], np.linalg.eigh(b)[0])
+    small = a[:10, :10]
+    np.testing.assert_array_equal(numerics.symmetric_eigen(small)[1], np.linalg.eigh(small)[1])

@@ -8,11 +8,13 @@ eigenpairs with the rigid-body modes decided exactly (see :mod:`vibcli.analysis.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
 from ..errors import VibError
 from ..model import checks
+from .numerics import symmetric_eigen
 
 __all__ = ["PROPORTIONAL_TOL", "CRITICAL_TOL", "COND_LIMIT", "SINGULAR_TOL", "UNDERDAMPED",
            "CRITICALLY_DAMPED",
@@ -66,7 +68,7 @@ def sym(a: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True, eq=False)
 class Core:
-    """Validated matrices and the mass-scaled K̂ = L⁻¹KL⁻ᵀ, Ĉ = L⁻¹CL⁻ᵀ."""
+    """Validated matrices and the mass-scaled K̂ = L⁻¹KL⁻ᵀ, Ĉ = L⁻¹CL⁻ᵀ (each formed once)."""
 
     M: np.ndarray
     C: np.ndarray
@@ -80,13 +82,30 @@ class Core:
     def n(self) -> int:
         return self.M.shape[0]
 
-    @property
-    def Khat(self) -> np.ndarray:
-        return sym(self.Linv @ self.K @ self.Linv.T)
+    @cached_property
+    def scale(self) -> np.ndarray | None:
+        """L⁻¹'s diagonal (n,) when M is diagonal (L⁻¹ = diag(scale)), else None."""
+        d = np.diag(self.M)
+        return np.diag(self.Linv).copy() if np.count_nonzero(self.M) == np.count_nonzero(d) else None
 
-    @property
+    def scaled(self, A: np.ndarray) -> np.ndarray:
+        """L⁻¹AL⁻ᵀ, symmetrized; for a diagonal M by scaling rows and columns (the products' very
+        numbers: each entry of L⁻¹A L⁻ᵀ is then one product), else by two matrix products."""
+        s = self.scale
+        return sym((A * s[:, None]) * s[None, :] if s is not None else self.Linv @ A @ self.Linv.T)
+
+    def unscaled(self, Z: np.ndarray) -> np.ndarray:
+        """L⁻ᵀZ (the physical coordinates of mass-scaled ones), Z shape (n, m)."""
+        s = self.scale
+        return Z * s[:, None] if s is not None else self.Linv.T @ Z
+
+    @cached_property
+    def Khat(self) -> np.ndarray:
+        return self.scaled(self.K)
+
+    @cached_property
     def Chat(self) -> np.ndarray:
-        return sym(self.Linv @ self.C @ self.Linv.T)
+        return self.scaled(self.C)
 
 
 def make_core(M: object, C: object, K: object, rigid: int | None = None) -> Core:
@@ -94,7 +113,10 @@ def make_core(M: object, C: object, K: object, rigid: int | None = None) -> Core
     n = M.shape[0]
     if rigid is not None and not (isinstance(rigid, int) and 0 <= rigid <= n):
         raise VibError(f"rigid must be a number of modes between 0 and {n}, got {rigid!r}")
-    return Core(M, _damping(C, n), _stiffness(K, n), np.linalg.inv(L), rigid)
+    d = np.diag(L)
+    diagonal = np.count_nonzero(L) == np.count_nonzero(d)  # L⁻¹ of a diagonal L: the reciprocals
+    Linv = np.diag(1.0 / d) if diagonal else np.linalg.inv(L)
+    return Core(M, _damping(C, n), _stiffness(K, n), Linv, rigid)
 
 
 @dataclass(frozen=True, eq=False)
@@ -127,7 +149,7 @@ def undamped_modes(core: Core) -> tuple[np.ndarray, np.ndarray, int, np.ndarray]
     small are refined by a Rayleigh–Ritz step with exactly formed projections (n ≤ 200), so a
     real mode is never reported as rigid and keeps its accuracy.
     """
-    w2, U = np.linalg.eigh(core.Khat)
+    w2, U = symmetric_eigen(core.Khat)
     scale = max(float(np.abs(w2).max()), _TINY)
     small = int(np.count_nonzero(w2 <= 1e3 * core.n * _EPS * scale))
     r = core.rigid

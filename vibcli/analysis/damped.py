@@ -215,7 +215,11 @@ def _sdof_roots(omega: np.ndarray, sigma: np.ndarray) -> tuple[np.ndarray, np.nd
 
 def _is_proportional(core: Core) -> bool:
     Kh, Ch = core.Khat, core.Chat
-    comm = np.linalg.norm(Ch @ Kh - Kh @ Ch)
+    c = np.diag(Ch)
+    if np.count_nonzero(Ch) == np.count_nonzero(c):  # Ĉ diagonal (dampers to ground, diagonal M):
+        comm = np.linalg.norm(c[:, None] * Kh - Kh * c[None, :])  # the products' very entries
+    else:
+        comm = np.linalg.norm(Ch @ Kh - Kh @ Ch)
     return bool(comm <= PROPORTIONAL_TOL * np.linalg.norm(Ch) * np.linalg.norm(Kh))
 
 
@@ -235,7 +239,7 @@ def _proportional_records(core: Core) -> tuple[list[dict], np.ndarray]:
                 U[:, block] = U[:, block] @ W
                 w2[block] = (W**2).T @ w2[block]
             start = i
-    phi = core.Linv.T @ U
+    phi = core.unscaled(U)
     # Rayleigh quotients with the original matrices: eigh leaves an absolute error ~eps·‖K̂‖ in
     # ω², which is large relatively for the slow modes of a stiff (graded) system; φᵀKφ/φᵀMφ
     # is accurate to second order in the shape error.

@@ -18,6 +18,7 @@ from ..errors import VibError
 from ..model.matrices import Dense
 from ..model.system import EXACT_MAX_DOF, System
 from .charpoly import exact_characteristic_polynomial, numeric_characteristic_polynomial
+from .numerics import symmetric_eigen
 
 __all__ = [
     "NORMALIZATIONS", "RESIDUAL_TOL", "ACCURACY_TOL", "DENSE_MAX", "ModalResult", "modes", "modal_analysis",
@@ -129,16 +130,19 @@ def _mass_for_normalizing(system: System) -> np.ndarray:
 
 
 def _eigen_dense(system: System) -> tuple[np.ndarray, np.ndarray]:
-    """All eigenvalues ω² (ascending) and M-orthonormal eigenvectors (columns)."""
+    """All eigenvalues ω² (ascending) and M-orthonormal eigenvectors (columns), from K̂ = L⁻¹KL⁻ᵀ
+    formed as the damped analyses form it (:class:`~vibcli.analysis.core.Core`), so that its
+    eigen-solve is theirs too (:func:`~vibcli.analysis.numerics.symmetric_eigen`)."""
     K = system.stiffness_matrix
     if system.mass_diagonal is not None:
-        d = np.sqrt(system.mass_diagonal)
-        lam, v = np.linalg.eigh(K / np.outer(d, d))
-        return lam, v / d[:, None]
+        s = 1.0 / np.sqrt(system.mass_diagonal)  # L⁻¹ = diag(s)
+        scaled = (K * s[:, None]) * s[None, :]
+        lam, v = symmetric_eigen((scaled + scaled.T) / 2)
+        return lam, v * s[:, None]
     L = np.linalg.cholesky(system.mass_matrix)
     Linv = np.linalg.inv(L)
-    C = Linv @ K @ Linv.T
-    lam, v = np.linalg.eigh((C + C.T) / 2)
+    scaled = Linv @ K @ Linv.T
+    lam, v = symmetric_eigen((scaled + scaled.T) / 2)
     return lam, Linv.T @ v
 
 

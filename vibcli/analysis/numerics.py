@@ -1,4 +1,5 @@
-"""Numerical failures of the solvers (no convergence, a singular system) as one VibError."""
+"""Numerical failures of the solvers (no convergence, a singular system) as one VibError, and the
+symmetric eigen-solve shared by the undamped and the damped analyses."""
 
 from __future__ import annotations
 
@@ -8,7 +9,31 @@ import numpy as np
 
 from ..errors import VibError
 
-__all__ = ["solver_errors"]
+__all__ = ["solver_errors", "symmetric_eigen", "REMEMBER_FROM"]
+
+#: Matrices of this many rows or more have their eigen-solve remembered (the last one only).
+REMEMBER_FROM = 100
+_LAST: list = []  # [(shape, digest of the bytes), eigenvalues, eigenvectors]
+
+
+def symmetric_eigen(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``numpy.linalg.eigh(a)``: eigenvalues ascending (n,), orthonormal eigenvectors (n, n), new arrays.
+
+    The last solve of a matrix of REMEMBER_FROM rows or more is remembered by a digest of its bytes
+    (BLAKE2b, 128 bits: 10 ms for 1000 × 1000) and not done again for the same matrix: ``vib modes``
+    on a damped system solves K̂ for its undamped modes and again for its damped ones, ``vib response``
+    with modal damping three times (the modes, the damping matrix, the loads' modal form).
+    """
+    a = np.ascontiguousarray(a, dtype=float)
+    if a.shape[0] < REMEMBER_FROM:
+        return np.linalg.eigh(a)
+    import hashlib  # (3.6 ms: not at start-up)
+
+    key = (a.shape, hashlib.blake2b(a.data, digest_size=16).digest())
+    if not (_LAST and _LAST[0] == key):
+        w, v = np.linalg.eigh(a)
+        _LAST[:] = [key, w, v]
+    return _LAST[1].copy(), _LAST[2].copy()
 
 
 class solver_errors:  # noqa: N801 - used as a context manager: ``with solver_errors():``

@@ -39,7 +39,8 @@ def state_space_records(core: Core) -> tuple[list[dict], StateSpaceBasis]:
     n = core.n
     w2, U, r, _ = undamped_modes(core)
     Ch = core.Chat
-    c_norm = max(float(np.abs(np.linalg.eigvalsh(Ch)).max()), _TINY)
+    # ‖Ĉ‖₂, the scale of the free rigid-body test and of S for roots at 0: only when there are any
+    c_norm = max(float(np.abs(np.linalg.eigvalsh(Ch)).max()), _TINY) if r or (w2[r:] <= 0).any() else 1.0
     if r:
         g, W = np.linalg.eigh(sym(U[:, :r].T @ Ch @ U[:, :r]))
         free = g <= 1e3 * n * _EPS * c_norm
@@ -63,8 +64,8 @@ def state_space_records(core: Core) -> tuple[list[dict], StateSpaceBasis]:
         raise ValueError("the state matrix is not finite")
     lam, V = np.linalg.eig(A)
     lam, V = lam.astype(complex), V.astype(complex)
-    T = core.Linv.T @ Q
-    Tf = core.Linv.T @ Pf
+    T = core.unscaled(Q)
+    Tf = core.unscaled(Pf)
     ud = V[:m] / S[:, None]  # reduced displacement parts of the eigenvectors
     lam = _refine_roots(core, lam, T, ud, nz, float(np.abs(A).sum(axis=1).max()))
 

@@ -68,7 +68,15 @@ def positive_definite(a: np.ndarray, name: str = "", key: str | None = None) -> 
 
 
 def semidefinite(a: np.ndarray, name: str = "", what: str = "", key: str | None = None) -> None:
-    """Refuse a symmetric matrix with a negative eigenvalue beyond 1e-10 of the largest."""
+    """Refuse a symmetric matrix with a negative eigenvalue beyond 1e-10 of the largest.
+
+    A matrix whose every row has aᵢᵢ ≥ Σⱼ≠ᵢ |aᵢⱼ| (to 1e-12 of the largest aᵢᵢ) passes without an
+    eigen-solve: by Gershgorin's theorem its eigenvalues are ≥ −1e-12·max aᵢᵢ ≥ −1e-12·max|λ| (a
+    spring network's K, dampers' C, any diagonal matrix ≥ 0).
+    """
+    d = np.diag(a)
+    if (d >= 0).all() and (2 * d - np.abs(a).sum(axis=1) >= -1e-12 * float(d.max(initial=0.0))).all():
+        return
     eig = np.linalg.eigvalsh(a)
     if eig[0] < -1e-10 * max(float(np.abs(eig).max()), _TINY):
         tail = f": {what}" if what else ""
