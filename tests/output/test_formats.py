@@ -102,3 +102,31 @@ def test_numeric_csv_rows_are_the_lines_of_the_block_with_their_labels(labelled,
     assert formats._numeric_csv(rows) == _numeric_csv_by_lines(rows)
     clean = NumericRows(labels, np.nan_to_num(values))  # no empty cell: the labels and the text alone
     assert formats._numeric_csv(clean) == _numeric_csv_by_lines(clean)
+
+
+def test_the_modes_json_of_a_damped_chain_is_orjsons_of_the_lists(monkeypatch):
+    # The shapes (real and complex) go out as arrays by orjson itself, not through the json module's
+    # fallback (slow: 25 s for a 1000-mass chain), in exactly the text of the lists they hold.
+    import numpy as np
+    import orjson
+
+    text = ("masses: {a: 1, b: 2, c: 1}\nsprings: {k1: {between: [ground, a], k: 10}, k2: {between: [a, b], "
+            "k: 20}, k3: {between: [b, c], k: 5}}\ndampers: {d: {between: [ground, a], c: 0.7}}\n")
+    system = vibcli.loads(text)
+    report = modes_report(vibcli.modes(system), damped=vibcli.damped_modes(system))
+    assert isinstance(report.data["modes"][0]["shape_complex"], np.ndarray)
+
+    def lists(item):
+        if isinstance(item, dict):
+            return {k: lists(v) for k, v in item.items()}
+        if isinstance(item, list):
+            return [lists(v) for v in item]
+        return item.tolist() if isinstance(item, np.ndarray) else item
+
+    expected = orjson.dumps(lists(report.data), option=orjson.OPT_INDENT_2).decode() + "\n"
+
+    def no_fallback(*args, **kwargs):
+        raise AssertionError("the json module's fallback was taken")
+
+    monkeypatch.setattr(json, "dumps", no_fallback)
+    assert formats.render(report, "json") == expected

@@ -211,7 +211,8 @@ def modes_report(result: ModalResult, *, matrices: bool = False, source: str = "
         for mode, energy in zip(modes, result.energy_fraction.T.tolist()):
             mode["kinetic_energy_fraction"] = energy
     if damped is not None:
-        complex_shapes = np.stack([damped.mode_shapes.real.T, damped.mode_shapes.imag.T], axis=-1)
+        complex_shapes = np.ascontiguousarray(np.stack([damped.mode_shapes.real.T, damped.mode_shapes.imag.T],
+                                                       axis=-1))  # (orjson writes C-contiguous arrays)
         for j, mode in enumerate(modes):
             zeta = float(damped.damping_ratio[j])
             root = complex(damped.roots[j, 0])
