@@ -460,3 +460,27 @@ def test_a_long_table_on_and_between_its_rows_matches_the_first_order_hold(kind)
     later = vibcli.solve(system)  # a march resumed from its checkpoints, as the grid's blocks do
     parts = [later.evaluate(t[a:b], derivatives=0).displacement for a, b in ((0, 2500), (2500, 5000))]
     np.testing.assert_allclose(np.vstack(parts), on, rtol=0, atol=1e-13 * np.abs(on).max())
+
+
+@pytest.mark.parametrize("formed", [False, True], ids=["array", "formed per block"])
+def test_the_blocked_march_is_the_recurrence(formed):
+    # y_{k+1} = e^z y_k + u_k over 1500 rows (three blocks), for coordinates decaying by nothing, a
+    # little, e^{-1} and e^{-20} per row (summed directly), against the recurrence in extended precision.
+    from vibcli.analysis.loading import _Drive, _geometric
+
+    rng = np.random.default_rng(5)
+    z = np.array([0.3j, -1e-4 + 0.05j, -1.0 + 2.0j, -20.0, -1e-3, -9.0 + 1.0j])
+    rows = 1500
+    pieces = rng.standard_normal((rows, 3))
+    coef = rng.standard_normal((3, z.size)) + 1j * rng.standard_normal((3, z.size))
+    u = pieces @ coef
+    y0 = rng.standard_normal(z.size) + 1j * rng.standard_normal(z.size)
+    y = _geometric(z, _Drive(pieces, coef), y0, rows) if formed else _geometric(z, u.copy(), y0)
+    e = np.exp(z.astype(np.clongdouble))
+    truth = np.empty((rows, z.size), dtype=np.clongdouble)
+    state = y0.astype(np.clongdouble)
+    for k in range(rows):
+        state = e * state + u[k]
+        truth[k] = state
+    scale = np.abs(truth).max(axis=0)
+    assert (np.abs(y - truth.astype(complex)).max(axis=0) <= 1e-13 * scale).all()

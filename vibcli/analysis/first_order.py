@@ -172,15 +172,16 @@ def _state_space(core: Core, basis: StateSpaceBasis) -> dict:
     # once X is doubled: one coordinate per pair, half the work of every response.
     lam = basis.lam
     roots = set(lam.tolist())
-    paired = [lam[k].imag != 0 and complex(lam[k]).conjugate() in roots for k in range(2 * m)]
-    keep = [k for k in range(2 * m) if lam[k].imag >= 0 or not paired[k]]
-    simple = []
-    for k in keep:
-        twice = 2.0 if paired[k] else 1.0
-        simple.append((lam[k], Vinv[k, m:] @ T.T, twice * (T @ (V[:m, k] / S)), twice * (T @ V[m:, k]),
-                       (Vinv[k, :m] * S) @ TM, Vinv[k, m:] @ TM))
+    paired = np.array([lam[k].imag != 0 and complex(lam[k]).conjugate() in roots for k in range(2 * m)],
+                      dtype=bool)
+    keep = np.flatnonzero((lam.imag >= 0) | ~paired)
+    twice = np.where(paired[keep], 2.0, 1.0)
+    Vk, Vi = V[:, keep], Vinv[keep]  # the kept coordinates' columns, rows: a few matrix products
     jordan = [(0j, Tf[:, c], Tf[:, c], TfM[c], np.zeros(core.n), TfM[c]) for c in range(Tf.shape[1])]
-    return _pack(core, simple, jordan)
+    out = _pack(core, [], jordan)
+    out.update(lam=lam[keep].astype(complex), gain=Vi[:, m:] @ T.T, out_x=(T @ (Vk[:m] / S[:, None])) * twice,
+               out_v=(T @ Vk[m:]) * twice, inv_x=(Vi[:, :m] * S) @ TM, inv_v=Vi[:, m:] @ TM)
+    return out
 
 
 def _pack(core: Core, simple: list[tuple], jordan: list[tuple]) -> dict:

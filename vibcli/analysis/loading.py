@@ -59,18 +59,44 @@ _ROWS = 512
 _FAST = 8.5
 
 
+class _Drive:
+    """The drive of a table's march, u_k = Σⱼ pieces[k, j]·coef[j] (pieces real (R, k), coef complex
+    (k, q)), formed block by block into a given array by real products and sums: no BLAS call per block
+    (a threaded BLAS spends more waking its threads than on a 512 × 2 × 200 product)."""
+
+    def __init__(self, pieces: np.ndarray, coef: np.ndarray) -> None:
+        self.pieces, self.coef = pieces, coef
+        self._cols: object = None
+
+    def __call__(self, a: int, b: int, cols, out: np.ndarray) -> np.ndarray:
+        if self._cols is not cols:  # coef's columns as (re, im) pairs, once per march
+            self._cols = cols
+            self._pairs = np.ascontiguousarray(self.coef[:, cols]).view(np.float64)
+            self._scratch = np.empty((out.shape[0], self._pairs.shape[1]))
+        pairs, rows = self._pairs, self.pieces[a:b]
+        real = out.view(np.float64)
+        np.multiply(rows[:, :1], pairs[0], out=real)
+        scratch = self._scratch[:b - a]
+        for j in range(1, pairs.shape[0]):
+            np.multiply(rows[:, j:j + 1], pairs[j], out=scratch)
+            real += scratch
+        return out
+
+
 def _geometric(z: np.ndarray, u, y0: np.ndarray, rows: int | None = None,
                out: np.ndarray | None = None) -> np.ndarray:
     """y_{k+1} = e^{z} y_k + u_k for k = 0 … R − 1 from y_0 = ``y0``: y_1 … y_R, shape (R, q).
 
-    ``u`` is the drive, shape (R, q), or a function ``u(a, b, cols)`` returning a new array of its rows
-    a … b − 1 and columns ``cols`` (a slice or an index array), so that it is formed block by block, in
-    cache; then ``rows`` is R.  ``out``, if given, is the (R, q) complex array written and returned.
+    ``u`` is the drive, shape (R, q), or a function ``u(a, b, cols, block)`` writing its rows a … b − 1
+    and columns ``cols`` (a slice or an index array) into ``block`` (complex, (b − a, len(cols)))
+    and returning it, so that it is formed block by block, in cache; then ``rows`` is R.  ``out``, if
+    given, is the (R, q) complex array written and returned.
 
     Each coordinate (z (q,), Re z ≤ 0) by scaled partial sums, y_{a+j} = e^{jz}(y_a + Σ_{i<j}
     e^{−(i+1)z}u_{a+i}), in blocks short enough that e^{−jz} stays in range — a reordering of the
     exact recurrence with the same rounding (relative error ~eps); coordinates decaying faster than
-    e^{−8.5} per step by the few terms that matter (the rest is below 1e-18).
+    e^{−8.5} per step by the few terms that matter (the rest is below 1e-18).  The blocks reuse one
+    array (no memory mapped afresh per block).
     """
     formed = callable(u)
     R, q = (rows, len(z)) if formed else u.shape
@@ -85,25 +111,27 @@ def _geometric(z: np.ndarray, u, y0: np.ndarray, rows: int | None = None,
         length = int(min(R, _ROWS, max(1, _SPAN // max(float(decay[cols].max()), 1e-300))))
         down = _powers(-zs, 1, length)  # e^{−(i+1)z}, i = 0 … length − 1
         up = _powers(zs, 1, length)  # e^{(j+1)z}
+        buffer = np.empty((length, len(zs)), dtype=complex)
         y = y0[cols]
         for a in range(0, R, length):
             b = min(a + length, R)
+            block = buffer[:b - a]
             if formed:
-                block = u(a, b, cols)
+                u(a, b, cols, block)
                 block *= down[:b - a]  # u_{a+i} e^{−(i+1)z}
             else:
-                block = u[a:b, cols] * down[:b - a]
+                np.multiply(u[a:b, cols], down[:b - a], out=block)
             block[0] += y
             target = out[a:b] if every else block
             np.cumsum(block, axis=0, out=target)
             target *= up[:b - a]
             if not every:
                 out[a:b, cols] = target
-            y = target[-1]
+            y = target[-1].copy()  # (the buffer is the next block's)
     for j in np.flatnonzero(fast):  # y_{k+1} = Σ_m e^{mz} u_{k−m} (+ e^{(k+1)z} y_0 early on)
         e = np.exp(z[j])
         terms = int(math.ceil(41.5 / decay[j]))
-        src = u(0, R, [j])[:, 0] if formed else u[:, j]
+        src = u(0, R, [j], np.empty((R, 1), dtype=complex))[:, 0] if formed else u[:, j]
         col = src.copy()
         power = 1.0 + 0j
         for m in range(1, terms + 1):
@@ -185,12 +213,11 @@ class _Table:
         imp = self.g.impulses[rows.start + 1: rows.stop + 1][:, None]
         h = self.h[0]
         z = self.chain.lam * h
-        # the drive f·hφ₁ + s·h²φ₂ (+ the impulse) as (R, 3) @ (3, q), one product per block of rows
-        # (a third of the time of the products and sums); no impulse column when there is none
+        # the drive f·hφ₁ + s·h²φ₂ (+ the impulse), formed per block of rows; no impulse column when none
         with_impulses = bool(imp.any())
-        pieces = np.column_stack([f, s, imp] if with_impulses else [f, s]).astype(complex)
+        pieces = np.column_stack([f, s, imp] if with_impulses else [f, s])
         coef = np.vstack([p1, p2, np.ones_like(p1)] if with_impulses else [p1, p2])
-        out = _geometric(z, lambda a, b, cols: pieces[a:b] @ coef[:, cols], psi, len(f), out)
+        out = _geometric(z, _Drive(pieces, coef), psi, len(f), out)
         if len(z) == p:
             return out, np.zeros((len(f), 0), dtype=complex)
         prev = np.concatenate([psi[None, p:], out[:-1, p:]])  # ζ just after the previous breakpoint
