@@ -24,3 +24,23 @@ def test_the_group_help_lists_every_subcommand(run):
     text = run("--help").stdout
     for name in COMMANDS:
         assert re.search(rf"^\s+{re.escape(name)}\b", text, re.M), f"vib --help does not list {name}"
+
+
+def test_the_vib_process_keeps_the_memory_it_frees_where_glibc_allows(tmp_path):
+    # In a process of its own (the setting is the process's): on glibc mallopt accepts both values,
+    # and a response written afterwards is the same as without the setting.
+    import subprocess
+    import sys
+
+    code = ("import sys; from vibcli.cli import entry; ok = entry.keep_freed_memory(); "
+            "print(ok, entry._MMAP_BYTES, entry._TRIM_BYTES)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    glibc = sys.platform.startswith("linux") and __import__("platform").libc_ver()[0] == "glibc"
+    assert out.split() == [str(glibc), str(32 * 2**20), str(256 * 2**20)]
+    runs = []
+    for run in ("from vibcli.cli.entry import main", "from vibcli.cli.app import main"):  # with, without
+        path = tmp_path / f"{len(runs)}.csv"
+        argv = ["vib", "response", "--t-end", "30", "--dt", "0.01", "-o", str(path)]
+        subprocess.run([sys.executable, "-c", f"import sys; {run}; sys.argv = {argv!r}; main()"], check=True)
+        runs.append(path.read_bytes())
+    assert runs[0] == runs[1] and runs[0].count(b"\n") == 3002

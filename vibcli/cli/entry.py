@@ -22,8 +22,37 @@ def _interrupted_during_start_up(signum, frame):
 _signal.signal(_signal.SIGINT, _interrupted_during_start_up)
 
 
+#: glibc's mallopt parameters, and the values the vib process runs with.
+_M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3
+_TRIM_BYTES, _MMAP_BYTES = 256 * 2**20, 32 * 2**20
+
+
+def keep_freed_memory() -> bool:
+    """Let the ``vib`` process keep the memory it frees for its next allocations (glibc only).
+
+    glibc's malloc gives the arrays of one block of samples back to the system when they are freed
+    (mapped ones at once, the heap's top above 128 KB–2× the last mapped size) and the next block's
+    are faulted in afresh, page by page: some 20 000 faults and 0.3–0.5 s of a ``vib response`` of
+    10⁵ × 200 samples on a virtual machine.  A batch process that exits soon keeps them instead:
+    arrays below 32 MiB come from the heap, which is trimmed beyond 256 MiB free.  Only the command
+    line does this (a library must not change its host's allocator).  Returns whether it was set.
+    """
+    import sys
+
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        import ctypes
+
+        mallopt = ctypes.CDLL(None).mallopt  # absent from musl
+    except (OSError, AttributeError):
+        return False
+    return bool(mallopt(_M_MMAP_THRESHOLD, _MMAP_BYTES)) and bool(mallopt(_M_TRIM_THRESHOLD, _TRIM_BYTES))
+
+
 def main() -> None:
     """Run ``vib`` (the console script)."""
     from .app import main as vib
 
+    keep_freed_memory()
     vib()
