@@ -117,10 +117,23 @@ class _LineNumbers:
         return self.header_line + 1 + i + bisect.bisect_right(self.skips, i)
 
 
+#: Characters that make a line need stripping or skipping (ASCII whitespace but the newline, "#") or
+#: that str.splitlines or str.strip treat beyond ASCII: without any, a table's lines are as they are.
+_NOT_PLAIN = ("#", " ", "\t", "\r", "\v", "\f", "\x1c", "\x1d", "\x1e", "\x1f", "\x85", "\xa0", "\u1680",
+              "\u2000", "\u2001", "\u2002", "\u2003", "\u2004", "\u2005", "\u2006", "\u2007", "\u2008",
+              "\u2009", "\u200a", "\u2028", "\u2029", "\u202f", "\u205f", "\u3000")
+
+
 def split_lines(text: str, shown: str, key: tuple[Any, ...]
                 ) -> tuple[tuple[str, int] | None, list[str], list[int]]:
     """(header (text, line) or None, the data rows, and for each skipped line after the header how
     many rows came before it); ``#`` lines and blank lines are skipped."""
+    if not any(c in text for c in _NOT_PLAIN):  # the common table: nothing to strip or skip
+        rows = text.splitlines()
+        if rows and "" not in rows:
+            if len(rows) - 1 > MAX_TABLE_ROWS:
+                raise SchemaError(key, f"{shown}: more than {MAX_TABLE_ROWS:,} rows")
+            return (rows[0], 1), rows[1:], []
     lines: list[str] = []
     skips: list[int] = []
     header = None
