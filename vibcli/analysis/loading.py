@@ -440,20 +440,24 @@ class LoadResponse:
         and ẍ (from the equation of motion) only if it is 2, else None."""
         t = np.atleast_1d(np.asarray(t, dtype=float))
         b = self.basis
-        block = max(1, _BUDGET // max(len(b.lam) + len(b.mu), 1))
-        if len(t) > block:  # bounded memory: the coordinates of at most _BUDGET values at once
-            out: list = [None, None, None]
-            for s in range(0, len(t), block):
-                for i, values in enumerate(self.evaluate(t[s:s + block], derivatives)):
-                    if values is not None:
-                        out[i] = np.empty((len(t), b.n)) if out[i] is None else out[i]
-                        out[i][s:s + block] = values
-            return out[0], out[1], out[2]
+        x = np.empty((len(t), b.n))
+        v = np.empty((len(t), b.n)) if derivatives >= 1 else None
+        block = max(1, _BUDGET // max(len(b.lam) + len(b.mu), 1))  # bounded memory: the coordinates
+        for s in range(0, len(t), block):  # of at most _BUDGET values at once
+            self._fill(t[s:s + block], x[s:s + block], None if v is None else v[s:s + block])
+        if derivatives < 2:
+            return x, v, None
+        return x, v, self.force(t) @ b.minv.T - v @ b.minv_c.T - x @ b.minv_k.T
+
+    def _fill(self, t: np.ndarray, x: np.ndarray, v: np.ndarray | None) -> None:
+        """x (and v unless None) at times t, written into the given rows (S, n)."""
+        b = self.basis
         ordered = len(t) < 2 or bool(np.all(t[1:] >= t[:-1]))  # the grid's blocks are: no sorting
         order = None if ordered else np.argsort(t, kind="stable")
         eta, xi, zeta = self._coordinates(t if order is None else t[order])
-        x = _real_product(eta, b.out_x)
-        v = _real_product(eta, b.out_v) if derivatives >= 1 else None
+        _real_product(eta, b.out_x, x)
+        if v is not None:
+            _real_product(eta, b.out_v, v)
         if len(b.mu):
             x += _real_product(xi, b.jout)
             if v is not None:
@@ -461,10 +465,9 @@ class LoadResponse:
         if order is not None:
             undo = np.empty_like(order)
             undo[order] = np.arange(len(order))
-            x, v = x[undo], None if v is None else v[undo]
-        if derivatives < 2:
-            return x, v, None
-        return x, v, self.force(t) @ b.minv.T - v @ b.minv_c.T - x @ b.minv_k.T
+            x[:] = x[undo]
+            if v is not None:
+                v[:] = v[undo]
 
     def _coordinates(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """η (S, p), ξ and ζ (S, r) at sorted times t: the loads' terms summed."""
@@ -494,20 +497,23 @@ class LoadResponse:
         return eta, xi, zeta
 
 
-def _real_product(c: np.ndarray, out: np.ndarray) -> np.ndarray:
-    """Re(c @ outᵀ) for c (S, q) complex and out (n, q) complex, by one real matrix product: of Im c
-    alone when ``out`` is imaginary (under-damped and undamped modes), of Re c when it is real, else
-    of c's (re, im) pairs as they lie in memory, (S, 2q), with the rows (Re out, −Im out) interleaved."""
+def _real_product(c: np.ndarray, out: np.ndarray, dest: np.ndarray | None = None) -> np.ndarray:
+    """Re(c @ outᵀ) for c (S, q) complex and out (n, q) complex, by one real matrix product (into
+    ``dest`` (S, n), contiguous rows, when given): of Im c alone when ``out`` is imaginary (under-damped
+    and undamped modes), of Re c when it is real, else of c's (re, im) pairs as they lie in memory,
+    (S, 2q), with the rows (Re out, −Im out) interleaved."""
     has_re, has_im = bool(out.real.any()), bool(out.imag.any())
     if c.shape[1] == 0 or not (has_re or has_im):
-        return np.zeros((c.shape[0], out.shape[0]))
+        result = np.zeros((c.shape[0], out.shape[0])) if dest is None else dest
+        result[...] = 0.0
+        return result
     if not has_re:
-        return np.ascontiguousarray(c.imag) @ -out.imag.T
+        return np.matmul(np.ascontiguousarray(c.imag), -out.imag.T, out=dest)
     if not has_im:
-        return np.ascontiguousarray(c.real) @ out.real.T
+        return np.matmul(np.ascontiguousarray(c.real), out.real.T, out=dest)
     pairs = np.empty((2 * out.shape[1], out.shape[0]))
     pairs[0::2], pairs[1::2] = out.real.T, -out.imag.T
-    return np.ascontiguousarray(c).view(np.float64) @ pairs
+    return np.matmul(np.ascontiguousarray(c).view(np.float64), pairs, out=dest)
 
 
 def load_response(basis: FirstOrder, terms: list) -> LoadResponse:
