@@ -105,6 +105,34 @@ def test_failure_mid_write_leaves_no_partial_file(run, tmp_path, monkeypatch):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["r.csv"]
 
 
+def test_failure_mid_write_by_the_writer_thread_leaves_no_partial_file(run, tmp_path, monkeypatch):
+    import threading
+
+    from vibcli.output import files
+
+    out = tmp_path / "r.csv"
+    out.write_text("previous\n")
+    monkeypatch.setattr(files, "_THREADED_AFTER", 0)  # the writer thread from the first piece on
+    calls = {"n": 0}
+    real = files.format_rows
+
+    def failing(block):
+        calls["n"] += 1
+        if calls["n"] == 5:
+            raise OSError(28, "No space left on device")
+        return real(block)
+
+    monkeypatch.setattr(files, "format_rows", failing)
+    r = run("response", "--samples", "200000", "-o", str(out))
+    assert (r.exit_code, r.stderr) == (1, "Error: No space left on device\n")
+    assert out.read_text() == "previous\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["r.csv"]
+    assert not [t for t in threading.enumerate() if t.name == "vib-csv-writer"]
+    monkeypatch.setattr(files, "format_rows", real)  # and whole when nothing fails
+    r = run("response", "--samples", "200000", "-o", str(out))
+    assert r.exit_code == 0 and out.read_bytes() == run("response", "--samples", "200000").stdout_bytes
+
+
 @pytest.mark.parametrize("args, message", [
     (["--x3", "0"], "Error: Invalid value for '--x3': no DOF 3 (valid: 1..2 or m1, m2)"),
     (["--x", "m9=0"], "Error: Invalid value for '--x m9': unknown DOF 'm9' (valid: 1..2 or m1, m2)"),
