@@ -53,6 +53,8 @@ def keep_freed_memory() -> bool:
 def main() -> None:
     """Run ``vib`` (the console script)."""
     from .app import main as vib
+    from .threads import own_process
 
     keep_freed_memory()
+    own_process()
     vib()

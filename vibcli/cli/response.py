@@ -22,6 +22,7 @@ from .options import (
     time_grid_options,
     units_option,
 )
+from .threads import one_blas_thread
 
 #: A default grid larger than this is refused (ask for one explicitly).
 MAX_DEFAULT_SAMPLES = 100_000_000
@@ -102,6 +103,8 @@ def command(system, displacements, velocities, t_end, dt, samples, velocity, acc
     if not closed_form and fmt not in (None, "csv"):
         raise click.BadParameter("samples are written as csv; table and json go with --solution",
                                  param_hint="'--format'")
+    if not closed_form:
+        one_blas_thread()  # a product per block: a second BLAS thread would spin beside the formatting
     model, solution, grid = prepare(system, displacements, velocities, t_end, dt, samples)
     if relative and solution.ground is None:
         raise click.BadParameter("needs support motion (a 'base' block in the file)",
