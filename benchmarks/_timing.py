@@ -42,13 +42,23 @@ def _user_environment() -> dict[str, str]:
     return env
 
 
+def median_wall_time(commands: dict[str, list[str]], runs: int = 10) -> dict[str, float]:
+    """Median wall time (s) of each command over ``runs`` interleaved runs (one warm-up each)."""
+    return {name: statistics.median(t) for name, t in wall_times(commands, runs).items()}
+
+
 def wall_times(commands: dict[str, list[str]], runs: int = 10,
                cpu: dict[str, list[float]] | None = None) -> dict[str, list[float]]:
-    """Wall times (s) of each command over ``runs`` interleaved runs (after one warm-up each): run i
-    of every command lies between the runs i − 1 and i + 1 of every other, under the same load.
-    ``cpu``, if given, receives each run's processor time (user + system, s, children included): on a
-    loaded machine the wall time of a process with fewer threads suffers more, its CPU time less."""
+    """Every wall time (s) of each command over ``runs`` interleaved runs (one warm-up each).
+
+    ``cpu``, if given, receives each run's CPU time (user + system, s), which a machine shared
+    with other jobs disturbs less than the wall time.
+    """
     import resource
+
+    def used() -> float:
+        r = resource.getrusage(resource.RUSAGE_CHILDREN)
+        return r.ru_utime + r.ru_stime
 
     times: dict[str, list[float]] = {name: [] for name in commands}
     env = _user_environment()
@@ -56,20 +66,12 @@ def wall_times(commands: dict[str, list[str]], runs: int = 10,
         subprocess.run(cmd, stdout=subprocess.DEVNULL, check=True, env=env)
     for _ in range(runs):
         for name, cmd in commands.items():
-            before = resource.getrusage(resource.RUSAGE_CHILDREN)
-            t0 = time.perf_counter()
+            c0, t0 = used(), time.perf_counter()
             subprocess.run(cmd, stdout=subprocess.DEVNULL, check=True, env=env)
             times[name].append(time.perf_counter() - t0)
-            after = resource.getrusage(resource.RUSAGE_CHILDREN)
             if cpu is not None:
-                cpu.setdefault(name, []).append(after.ru_utime - before.ru_utime
-                                                + after.ru_stime - before.ru_stime)
+                cpu.setdefault(name, []).append(used() - c0)
     return times
-
-
-def median_wall_time(commands: dict[str, list[str]], runs: int = 10) -> dict[str, float]:
-    """Median wall time (s) of each command over ``runs`` interleaved runs (one warm-up each)."""
-    return {name: statistics.median(t) for name, t in wall_times(commands, runs).items()}
 
 
 def ratio_spread(times: dict[str, list[float]], figure: str,

@@ -5,7 +5,8 @@ from __future__ import annotations
 import sys
 from typing import Any
 
-__all__ = ["one_line", "shown", "dotted", "to_ascii", "encode_for", "write_stderr_line"]
+__all__ = ["one_line", "shown", "dotted", "key_text", "g6", "article", "to_ascii", "encode_for",
+           "write_stderr_line"]
 
 #: Longest user text quoted in a message (the rest is elided).
 _SHOWN = 60
@@ -20,6 +21,22 @@ def one_line(text: str) -> str:
     if text.isprintable():
         return text
     return "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii") for c in text)
+
+
+def article(word: str) -> str:
+    """``word`` after its indefinite article: ``a mass``, ``an acceleration``, ``an inertia``."""
+    return f"{'an' if word[:1].lower() in 'aeiou' else 'a'} {word}"
+
+
+def g6(x: float) -> str:
+    """A number in a formula's text, to six significant figures (``%.6g``)."""
+    return f"{x:.6g}"
+
+
+def key_text(path) -> str:
+    """A key path as the files and the messages write it: ``("springs", "k2", "k")`` →
+    ``springs.k2.k`` (list indices as numbers: ``mass_matrix.0.0``)."""
+    return ".".join(str(p) for p in path)
 
 
 def dotted(name: str, count: int) -> str:

@@ -25,6 +25,7 @@ from vibcli.analysis.free import free_vibration
 from vibcli.analysis.grid import default_time_grid, time_grid
 from vibcli.analysis.modal import modal_analysis
 from vibcli.model.build import with_loads_and_damping
+from vibcli.model.system import Initial
 
 W1, W2 = (math.sqrt(5) - 1) / 2, (math.sqrt(5) + 1) / 2
 
@@ -154,8 +155,7 @@ ABC_SPRINGS = [Spring("s1", ("ground", "a"), 1.0), Spring("s2", ("a", "b"), 1.0)
 def test_initial_state_precedence():
     # a file's initial block sets the DOFs it names, the others start at 0; x0/v0 {name: value}
     # override entries of that default
-    given = network_system("abc", ABC_MASSES, ABC_SPRINGS, initial_displacement={"b": 0.5},
-                           initial_velocity={"c": 2.0})
+    given = network_system("abc", ABC_MASSES, ABC_SPRINGS, initial=Initial({"b": 0.5}, {"c": 2.0}, True))
     x0, v0 = initial_state(given, {"a": 0.0}, {"c": -1.0})
     np.testing.assert_array_equal(x0, [0.0, 0.5, 0.0])
     np.testing.assert_array_equal(v0, [0.0, 0.0, -1.0])
@@ -225,6 +225,25 @@ def test_time_grid_options():
         time_grid(modal, dt=-1.0)
     with pytest.raises(VibError, match="longer than"):
         time_grid(modal, t_end=1.0, dt=2.0)
+
+
+def test_grid_times_are_the_doubles_nearest_the_decimal_grid():
+    from decimal import Decimal
+    from fractions import Fraction
+
+    from vibcli.analysis.grid import TimeGrid
+
+    modal = modal_analysis(default_system())
+    for grid, step in ((time_grid(modal, t_end=30.0, dt=0.1), "0.1"),
+                       (time_grid(modal, t_end=0.3, samples=4), "0.1"),
+                       (time_grid(modal, t_end=2.0, dt=0.013), "0.013")):
+        t = grid.times()
+        assert [Decimal(repr(float(x))) for x in t] == [k * Decimal(step) for k in range(grid.samples)]
+        assert [float(Fraction(k) * Fraction(step)) for k in range(grid.samples)] == t.tolist()
+        assert np.concatenate(list(grid.blocks(size=7))).tolist() == t.tolist()
+        assert grid.t_end == t[-1]
+    irrational = TimeGrid(math.pi / 10, 50)  # no short decimal: k·dt as before
+    assert irrational.times().tolist() == (np.arange(50) * (math.pi / 10)).tolist()
 
 
 @pytest.mark.parametrize("kwargs, parameter", [

@@ -41,7 +41,7 @@ def test_links_apply_their_dense_matrix(sparse, monkeypatch):
 
 @pytest.mark.parametrize("scipy_graph", [False, True], ids=["union-find", "csgraph"])
 def test_free_spring_networks_are_found_either_way(scipy_graph, monkeypatch):
-    monkeypatch.setattr(build, "SPARSE_LINKS", 10 if scipy_graph else 10**9)
+    monkeypatch.setattr(matrices, "SPARSE_LINKS", 10 if scipy_graph else 10**9)
     links = _network(300, 5)
     shapes = build._rigid_shapes(300, links.nodes)
     assert shapes.shape == (300, 1)  # the island of three, and only it

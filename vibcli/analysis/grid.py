@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterator
 from dataclasses import dataclass
+from fractions import Fraction
 
 import numpy as np
 
@@ -22,23 +23,51 @@ __all__ = ["TimeGrid", "default_time_grid", "time_grid", "MIN_DT", "MAX_SAMPLES"
 
 @dataclass(frozen=True)
 class TimeGrid:
-    """Uniform sample times t_k = k·dt, k = 0 … samples − 1 (s)."""
+    """Uniform sample times t_k = k·dt, k = 0 … samples − 1 (s).
+
+    ``step`` is dt exactly, a fraction: by default the decimal dt is written as (0.02 is 1/50), or
+    t_end/(samples − 1) for a grid of so many samples over a decimal t_end.  Each t_k is the double
+    nearest the exact k·step, which prints as the grid's own short decimal (0.3, not
+    0.30000000000000004 = 3 × 0.1 in floating point); the responses are computed at exactly those
+    doubles.  A step whose numerator times the last k does not fit in 53 bits (an irrational dt,
+    say) gives t_k = k·dt.
+    """
 
     dt: float
     samples: int
+    step: Fraction | None = None
+
+    def _exact(self) -> tuple[int, int] | None:
+        step = self.step if self.step is not None else Fraction(repr(float(self.dt)))
+        p, q = step.numerator, step.denominator
+        return (p, q) if q < _EXACT and p * max(self.samples - 1, 1) < _EXACT else None
+
+    def _at(self, k: np.ndarray) -> np.ndarray:
+        exact = self._exact()
+        if exact is None:
+            return k * self.dt
+        p, q = exact
+        return (k * p).astype(float) / float(q)  # both exact in double: one correct rounding
 
     @property
     def t_end(self) -> float:
-        return self.dt * (self.samples - 1)
+        exact = self._exact()
+        if exact is None:  # (also a grid too long to sample, whose size is only reported)
+            return self.dt * (self.samples - 1)
+        return float((self.samples - 1) * exact[0]) / float(exact[1])
 
     def times(self) -> np.ndarray:
         """Sample times, shape (samples,), in s."""
-        return np.arange(self.samples) * self.dt
+        return self._at(np.arange(self.samples, dtype=np.int64))
 
     def blocks(self, size: int = 65536) -> Iterator[np.ndarray]:
         """The sample times in consecutive blocks of ``size``: constant memory for long runs."""
         for start in range(0, self.samples, size):
-            yield np.arange(start, min(start + size, self.samples)) * self.dt
+            yield self._at(np.arange(start, min(start + size, self.samples), dtype=np.int64))
+
+
+#: Integers below this are exact in double precision (2⁵³).
+_EXACT = 2**53
 
 
 #: Default coverage: periods of the slowest elastic mode, samples per period of the fastest.
@@ -46,17 +75,59 @@ DEFAULT_PERIODS = 20
 DEFAULT_SAMPLES_PER_PERIOD = 20
 
 
+def short_step(dt: float) -> TimeGrid:
+    """The largest decimal of 3 significant digits not above ``dt`` (s), as a grid step: a default
+    step is a short decimal, so that every default time stamp prints short (0.194, 0.388, …)."""
+    if not (math.isfinite(dt) and dt >= MIN_DT):  # below MIN_DT a grid is refused; 10.0**exponent
+        return TimeGrid(dt, 2)  # would underflow to 0 (a table's rows 5e-324 s apart: exit 70)
+    exponent = math.floor(math.log10(dt)) - 2
+    digits = math.floor(dt / 10.0 ** exponent * (1 + 1e-12))
+    step = Fraction(digits) * Fraction(10) ** exponent
+    while float(step) > dt * (1 + 1e-12) and digits > 100:  # log10's rounding at a power of ten
+        digits -= 1
+        step = Fraction(digits) * Fraction(10) ** exponent
+    return TimeGrid(float(step), 2, step)
+
+
 def default_time_grid(modal: ModalResult) -> TimeGrid:
-    """At least 20 periods of the slowest elastic mode, ≥ 20 samples per period of the fastest.
+    """At least 20 periods of the slowest elastic mode, ≥ 20 samples per period of the fastest,
+    stepping by a short decimal (3 significant digits, rounded down).
 
     A system with only rigid-body modes gets 10 s at 100 samples per second.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``t_end``: the modes span so many orders of magnitude that the number of samples
+        is beyond double range.
     """
+    span, dt = _modal_default(modal)
+    step = short_step(dt).dt
+    return TimeGrid(step, _steps(span, step, MODAL_DEFAULT) + 1)
+
+
+def _modal_default(modal: ModalResult) -> tuple[float, float]:
+    """(t_end, dt) of the default grid before dt is made a short decimal and t_end is rounded up
+    to whole steps."""
     elastic = modal.omega_n[modal.omega_n > 0]
     if elastic.size == 0:
-        return TimeGrid(0.01, 1001)
-    t_end = DEFAULT_PERIODS * 2 * math.pi / float(elastic.min())
-    dt = 2 * math.pi / float(elastic.max()) / DEFAULT_SAMPLES_PER_PERIOD
-    return TimeGrid(dt, math.ceil(t_end / dt - 1e-9) + 1)
+        return 10.0, 0.01
+    return (DEFAULT_PERIODS * 2 * math.pi / float(elastic.min()),
+            2 * math.pi / float(elastic.max()) / DEFAULT_SAMPLES_PER_PERIOD)
+
+
+#: What sets the default grid, for messages.
+MODAL_DEFAULT = "20 periods of the slowest mode, 20 samples per period of the fastest"
+
+
+def _steps(span: float, dt: float, why: str) -> int:
+    """The whole steps of ``dt`` covering ``span`` (s), for a default grid set by ``why``."""
+    count = span / dt if dt > 0 else math.inf
+    if not math.isfinite(count):
+        raise _grid_error("t_end", f"the default time grid ({why}) needs more samples than a double "
+                          f"counts ({span:.3g} s at dt = {dt:.3g} s): give {{t_end}} with {{dt}}, or "
+                          "{samples}", depends_on_input=True)
+    return math.ceil(count - 1e-9)
 
 
 #: Finest sampling interval accepted (s): below it 1/dt or π/dt (the spectrum's ω) overflow.
@@ -79,41 +150,54 @@ def _checked(grid: TimeGrid, how: str) -> TimeGrid:
 
 def time_grid(modal: ModalResult, t_end: float | None = None, dt: float | None = None,
               samples: int | None = None, forcing: tuple[float, ...] = (),
-              events: tuple[float, float | None] | None = None) -> TimeGrid:
+              events: tuple | None = None) -> TimeGrid:
     """The sample grid from ``t_end`` and ``dt`` or ``samples`` (defaults as above).
 
     With ``samples``, the grid runs from 0 to ``t_end`` inclusive; with ``dt``,
     it steps by ``dt`` up to the last sample not beyond ``t_end``.  With only
     ``t_end``, the default sampling interval is kept.  ``forcing``: frequencies
-    (rad/s) of harmonic loads, also sampled 20 times per period by default.
+    (rad/s) of harmonic loads, also sampled 20 times per period by default.  ``events``: the
+    loads' (last event s, finest time scale s or None[, what sets that scale]) — the default
+    grid runs past the last event and samples the finest scale.  The default is computed only
+    where an option does not give the grid.
 
     Raises
     ------
     ParameterError
         Naming ``t_end``, ``dt`` or ``samples``: not positive or not finite, both ``dt`` and
-        ``samples``, ``dt`` longer than ``t_end`` or below ``MIN_DT``, more than ``MAX_SAMPLES``.
+        ``samples``, ``dt`` longer than ``t_end`` or below ``MIN_DT``, more than ``MAX_SAMPLES``
+        (the default grid's, naming what sets it).
     """
     _check_options(t_end, dt, samples)
+    if t_end is not None and samples is not None:
+        return _checked(_over(t_end, samples), "{t_end} over {samples}")
+    if t_end is not None and dt is not None:
+        return _stepped(t_end, dt, None)
     default = _default_with_forcing(modal, forcing, events)
-    if t_end is None:
-        if samples is not None:
-            return _checked(TimeGrid(default.t_end / (samples - 1), samples),
-                            "the default {t_end} over {samples}")
-        t_end = default.t_end
     if samples is not None:
-        return _checked(TimeGrid(t_end / (samples - 1), samples), "{t_end} over {samples}")
-    step = default.dt if dt is None else dt
+        return _checked(_over(default.t_end, samples), "the default {t_end} over {samples}")
+    return _stepped(default.t_end if t_end is None else t_end, default.dt if dt is None else dt,
+                    default.why if dt is None else None)
+
+
+def _stepped(t_end: float, step: float, why: str | None) -> TimeGrid:
+    """Steps of ``step`` up to ``t_end``; ``why``: what set a default step (None: ``dt`` given)."""
     if step > t_end:
         raise _grid_error("dt", f"{{dt}} = {step:g} s is longer than {{t_end}} = {t_end:g} s")
-    count = t_end / step * (1 + 1e-12)
-    if not count < MAX_SAMPLES and dt is None:
-        raise _grid_error("t_end", f"the default time grid (20 periods of the slowest mode, 20 samples per "
-                          f"period of the fastest) needs {count:.3g} samples: give {{t_end}} with {{dt}}, "
-                          "or {samples}", depends_on_input=True)
+    count = t_end / step * (1 + 1e-12) if step > 0 else math.inf
+    many = f"{count:.3g}" if math.isfinite(count) else "more than 1e308"
+    if not count < MAX_SAMPLES and why is not None:
+        raise _grid_error("t_end", f"the default time grid ({why}) needs {many} samples: give {{t_end}} "
+                          "with {dt}, or {samples}", depends_on_input=True)
     if not count < MAX_SAMPLES:
-        raise _grid_error("dt", f"{{t_end}} = {t_end:g} s at {{dt}} = {step:g} s makes {count:.3g} samples; "
+        raise _grid_error("dt", f"{{t_end}} = {t_end:g} s at {{dt}} = {step:g} s makes {many} samples; "
                           f"at most {MAX_SAMPLES:.0e}")
     return _checked(TimeGrid(step, math.floor(count) + 1), "dt")
+
+
+def _over(t_end: float, samples: int) -> TimeGrid:
+    """``samples`` from 0 to ``t_end`` inclusive: the step t_end/(samples − 1) of the decimal t_end."""
+    return TimeGrid(t_end / (samples - 1), samples, Fraction(repr(float(t_end))) / (samples - 1))
 
 
 def _check_options(t_end: float | None, dt: float | None, samples: int | None) -> None:
@@ -126,19 +210,43 @@ def _check_options(t_end: float | None, dt: float | None, samples: int | None) -
         raise _grid_error("samples", f"must be between 2 and {MAX_SAMPLES:.0e}, got {samples}")
 
 
+@dataclass(frozen=True)
+class _Default:
+    """The default grid's t_end and dt (s), and what sets them (for messages); t_end is rounded
+    up to whole steps of each finer dt in turn, where that many steps can be counted."""
+
+    t_end: float
+    dt: float
+    why: str
+
+    def refined(self, dt: float, span: float, why: str) -> _Default:
+        """A finer dt over ``span`` (s), t_end rounded up to whole steps of it where it can be (the
+        decimal t_end of so many steps of the decimal dt, as :class:`TimeGrid` makes it)."""
+        count = span / dt if dt > 0 else math.inf
+        t_end = TimeGrid(dt, math.ceil(count - 1e-9) + 1).t_end if math.isfinite(count) else span
+        return _Default(t_end, dt, why)
+
+
 def _default_with_forcing(modal: ModalResult, forcing: tuple[float, ...],
-                          events: tuple[float, float | None] | None = None) -> TimeGrid:
+                          events: tuple | None = None) -> _Default:
     """The default grid, refined to 20 samples per period of the fastest forcing too, and past the
-    loads' last event (sampling their finest time scale)."""
-    default = default_time_grid(modal)
+    loads' last event (sampling their finest time scale); each finer dt a short decimal."""
+    span, dt = _modal_default(modal)
+    dt = short_step(dt).dt
+    default = _Default(span, dt, MODAL_DEFAULT).refined(dt, span, MODAL_DEFAULT)
     if events is not None:
-        last, scale = events
-        dt = default.dt if scale is None else min(default.dt, scale)
-        default = TimeGrid(dt, math.ceil((max(last, 0.0) + default.t_end) / dt - 1e-9) + 1)
+        last, scale = events[0], events[1]
+        why = default.why
+        if scale is not None and scale < default.dt:
+            where = f": {events[2]}" if len(events) > 2 and events[2] else ""
+            why = f"{MODAL_DEFAULT}, and the loads' finest time scale, {scale:.3g} s{where}"
+        dt = default.dt if scale is None or scale >= default.dt else short_step(scale).dt
+        default = default.refined(dt, max(last, 0.0) + default.t_end, why)
     if forcing:
         finest = 2 * math.pi / max(forcing) / DEFAULT_SAMPLES_PER_PERIOD
         if finest < default.dt:
-            default = TimeGrid(finest, math.ceil(default.t_end / finest - 1e-9) + 1)
+            why = f"{default.why}, and 20 samples per period of the fastest forcing, {max(forcing):.4g} rad/s"
+            default = default.refined(short_step(finest).dt, default.t_end, why)
     return default
 
 

@@ -2,8 +2,10 @@
 
 * :func:`dunkerley` — 1/ω₁² ≈ Σᵢ aᵢᵢmᵢ from the flexibility influence coefficients a = K⁻¹ (in
   general trace(K⁻¹M)): a lower bound of ω₁, since trace(K⁻¹M) = Σ 1/ωⱼ² ≥ 1/ω₁².
-* :func:`rayleigh` — ω² ≈ xᵀKx / xᵀMx for the static deflection under the weights (x = K⁻¹Mg·1) or a
-  given shape: an upper bound of ω₁ (the Rayleigh quotient is at least the smallest eigenvalue).
+* :func:`rayleigh` — ω² ≈ xᵀKx / xᵀMx for the static deflection under the weights or a given shape:
+  an upper bound of ω₁ (the Rayleigh quotient is at least the smallest eigenvalue).  The weights act
+  along one direction on the translations only (:func:`weights`): along −y on rigid bodies, along
+  the DOFs of a network of masses.
 * :func:`holzer` — for chains and torsional shafts: a trial ω sets the first mass moving with unit
   amplitude, each spring's force follows from the inertia forces, and the residual (the force at a
   free end, the displacement at a fixed one) vanishes at a natural frequency; the roots are refined
@@ -23,12 +25,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import ParameterError, VibError
+from ..errors import ModelError, ParameterError, VibError
 from ..model.system import System
+from .participation import influence_vector
 
-__all__ = ["METHODS", "Estimate", "estimate", "dunkerley", "rayleigh", "holzer", "matrix_iteration", "jacobi"]
+__all__ = ["METHODS", "MAX_DOF", "Estimate", "estimate", "check_size", "Breakdown", "dunkerley", "rayleigh",
+           "weights", "holzer", "matrix_iteration", "jacobi"]
 
 METHODS = ("dunkerley", "rayleigh", "holzer", "iteration", "jacobi")
+#: Largest system the hand methods take (dense matrices, and every exact mode beside them).
+MAX_DOF = 3000
 #: Iterations stop when successive estimates of ω² agree to this (relative).
 TOLERANCE = 1e-10
 _MAX_STEPS = 10_000
@@ -55,6 +61,9 @@ class Estimate:
     steps : list of tuple
         The working, one row per step (trial ω and residual; iteration and estimate; ...).
     notes : tuple of str
+    assumption : str
+        What the estimate rests on, said beside its result (Rayleigh's static deflection: where
+        the weights act), or "".
     """
 
     method: str
@@ -65,6 +74,7 @@ class Estimate:
     columns: tuple[str, ...] = ()
     steps: list = field(default_factory=list)
     notes: tuple[str, ...] = ()
+    assumption: str = ""
 
     @property
     def error_percent(self) -> np.ndarray:
@@ -107,6 +117,39 @@ def dunkerley(system: System) -> Estimate:
                     ("1/ω₁² ≈ Σ a_ii·m_i = trace(K⁻¹M) = Σ_j 1/ω_j² ≥ 1/ω₁²: a lower bound of ω₁",))
 
 
+def weights(system: System) -> tuple[np.ndarray, str]:
+    """The load of Rayleigh's static deflection, shape (n,), and what the deflection is (a phrase).
+
+    Gravity g acts along one direction, on the translations only (a model holds no gravity of its
+    own, so the direction is the convention):
+
+    * rigid bodies: along −y, −g·M·r with r the rigid translation along y (1 on each body's y, 0
+      on its rotations; M·r also gives the moment of a weight off a body's reference point);
+      VibError when no coordinate translates along y;
+    * a network of masses: along its DOFs, g·M·1 (the chain hangs along its one axis);
+    * a torsional network carries no weight: torques J·1, the inertias' own loading (any scale);
+    * the matrix form does not say which coordinates translate: every one is loaded by its row
+      of M·g·1, and the line says so.
+    """
+    n = system.n
+    M = system.mass_matrix
+    if system.geometry is not None:
+        r = influence_vector(system, "y")
+        if not r.any():
+            raise VibError("the static deflection takes the weights along −y, and no coordinate of these "
+                           "bodies translates along y: give a trial shape (--shape)")
+        return -G * (M @ r), ("the static deflection under the weights along −y (g on the translations "
+                              "along y, none on the rotations), x = K⁻¹·(−g·M·r_y)")
+    if system.units.kind == "torsional":
+        return M @ np.ones(n), ("the deflection under torques J·1 on the discs (a torsional system "
+                                "carries no weight), x = K⁻¹·J·1")
+    if system.units.kind == "matrix":
+        return G * (M @ np.ones(n)), ("K⁻¹·M·g·1, every coordinate loaded by its row of M·g (the matrix "
+                                      "form does not say which coordinates translate or which way is down)")
+    return G * (M @ np.ones(n)), ("the static deflection under the weights along the DOFs, "
+                                  "x = K⁻¹·M·g·1")
+
+
 def rayleigh(system: System, shape: np.ndarray | None = None) -> Estimate:
     """Rayleigh's quotient ω² = xᵀKx / xᵀMx: an upper bound of ω₁.
 
@@ -114,25 +157,37 @@ def rayleigh(system: System, shape: np.ndarray | None = None) -> Estimate:
     ----------
     system : System
     shape : array_like of shape (n,), optional
-        The trial shape x (any scale).  Default: the static deflection under the weights,
-        x = K⁻¹·M·g·1 (each DOF loaded by its own weight; needs a restrained system).
+        The trial shape x (any scale).  Default: the static deflection x = K⁻¹·f under the
+        weights f of :func:`weights` (along −y on the translations of rigid bodies, along the
+        DOFs of a network; needs a restrained system).
     """
     n = system.n
     K, M = system.stiffness_matrix, system.mass_matrix
     if shape is None:
         _restrained(system, "Rayleigh (static deflection)")
-        x = np.linalg.solve(K, M @ np.full(n, G))
-        note = "x: the static deflection under the weights, x = K⁻¹·M·g·1"
+        load, assumption = weights(system)
+        x = np.linalg.solve(K, load)
+        note = f"x: {assumption}"
     else:
         x = np.asarray(shape, dtype=float)
         if x.shape != (n,) or not np.isfinite(x).all() or not x.any():
             raise ParameterError("shape", f"must be {n} finite numbers, not all 0, got {shape!r}")
-        note = "x: the shape given"
+        note, assumption = "x: the shape given", ""
     kx, mx = float(x @ K @ x), float(x @ M @ x)
-    omega = math.sqrt(max(kx / mx, 0.0))
+    quotient = f"ω² = xᵀKx / xᵀMx = {kx:.6g} / {mx:.6g}"
+    if not (math.isfinite(kx) and math.isfinite(mx) and mx > 0):  # the quotient is free of the scales
+        xs = np.ldexp(x, -math.frexp(float(np.abs(x).max()))[1])  # of x and of K and M: each brought to
+        sk = math.frexp(float(np.abs(K).max()))[1]  # about 1 by a power of two, exactly
+        sm = math.frexp(float(np.abs(M).max()))[1]
+        ratio = float(xs @ np.ldexp(K, -sk) @ xs) / float(xs @ np.ldexp(M, -sm) @ xs)
+        omega = math.sqrt(max(ratio, 0.0)) * math.sqrt(math.ldexp(1.0, sk - sm))
+        quotient = f"ω² = xᵀKx / xᵀMx = {omega * omega:.6g} (formed on x, K and M scaled: their products " \
+                   "are beyond double range)"
+    else:
+        omega = math.sqrt(max(kx / mx, 0.0))
     steps = [(d, float(x[i])) for i, d in enumerate(system.dofs)]
     return Estimate("rayleigh", np.array([omega]), _exact(system)[:1], (1,), "upper", ("DOF", "x"), steps,
-                    (note, f"ω² = xᵀKx / xᵀMx = {kx:.6g} / {mx:.6g}"))
+                    (note, quotient), assumption)
 
 
 def _chain(system: System) -> tuple[list[int], np.ndarray, np.ndarray, np.ndarray]:
@@ -368,7 +423,7 @@ def jacobi(system: System) -> Estimate:
         raise VibError(f"the Jacobi method is for small systems (at most 200 DOFs, this one has {n})")
     L = np.linalg.cholesky(system.mass_matrix)
     A = np.linalg.solve(L, np.linalg.solve(L, system.stiffness_matrix).T)
-    A = (A + A.T) / 2
+    A = A / 2 + A.T / 2
     scale = float(np.linalg.norm(A)) or 1.0
     steps = []
     for sweep in range(101):
@@ -398,6 +453,13 @@ def _rotate(A: np.ndarray, p: int, q: int) -> None:
     A[p, q] = A[q, p] = 0.0
 
 
+def check_size(system: System) -> None:
+    """Refuse a system of more than :data:`MAX_DOF` DOFs (every method works on dense matrices)."""
+    if system.n > MAX_DOF:
+        raise ModelError(f"the hand methods work on dense matrices, up to {MAX_DOF:,} DOFs; this system has "
+                         f"{system.n:,} (vib modes --count K gives the lowest modes of a large one)")
+
+
 def estimate(system: System, method: str, shape: object = None,
              omega_range: tuple[float, float] | None = None, points: int = 40,
              count: int | None = None) -> Estimate:
@@ -414,14 +476,44 @@ def estimate(system: System, method: str, shape: object = None,
     count : int, optional
         Matrix iteration: how many modes.
     """
-    if method == "dunkerley":
-        return dunkerley(system)
-    if method == "rayleigh":
-        return rayleigh(system, None if shape is None else np.asarray(shape, dtype=float))
-    if method == "holzer":
-        return holzer(system, omega_range, points)
-    if method == "iteration":
-        return matrix_iteration(system, count)
-    if method == "jacobi":
-        return jacobi(system)
-    raise ParameterError("method", f"unknown method '{method}' (valid: {', '.join(METHODS)})")
+    system.require_linear("the hand methods")
+    check_size(system)
+    runs = {"dunkerley": lambda: dunkerley(system),
+            "rayleigh": lambda: rayleigh(system, None if shape is None else np.asarray(shape, dtype=float)),
+            "holzer": lambda: holzer(system, omega_range, points),
+            "iteration": lambda: matrix_iteration(system, count), "jacobi": lambda: jacobi(system)}
+    if method not in runs:
+        raise ParameterError("method", f"unknown method '{method}' (valid: {', '.join(METHODS)})")
+    try:
+        with np.errstate(all="ignore"):
+            result = runs[method]()
+    except VibError:  # a ValueError too: the method's own refusals (a rigid-body mode, not a chain)
+        raise
+    except np.linalg.LinAlgError:
+        raise _breakdown(system, method, "a matrix singular to double precision") from None
+    except ZeroDivisionError:
+        raise _breakdown(system, method, "a division by a value rounded to 0") from None
+    except (OverflowError, FloatingPointError, ValueError):  # math's domain, a root finder's NaN
+        raise _breakdown(system, method, "a value beyond double range") from None
+    numbers = [v for row in result.steps for v in row if isinstance(v, float)]
+    frequencies = (result.estimate_rad_s, result.exact_rad_s)
+    if not (all(np.isfinite(f).all() for f in frequencies) and all(math.isfinite(v) for v in numbers)):
+        raise _breakdown(system, method, "a value beyond double range")
+    return result
+
+
+class Breakdown(ModelError):
+    """A hand method overflowed or divided by a rounded zero on values spanning many orders of
+    magnitude (``what``: how; ``span``: the range of the diagonals of M and K)."""
+
+    def __init__(self, method: str, what: str, span: str) -> None:
+        super().__init__(f"{method} breaks down in double precision ({what}; {span}): rescale the units")
+        self.method, self.what, self.span = method, what, span
+
+
+def _breakdown(system: System, method: str, what: str) -> Breakdown:
+    values = np.abs(np.concatenate([np.diag(system.mass_matrix), np.diag(system.stiffness_matrix)]))
+    values = values[values > 0]
+    span = f"the diagonals of M and K run from {values.min():.3g} to {values.max():.3g}" if values.size \
+        else ""
+    return Breakdown(method, what, span)

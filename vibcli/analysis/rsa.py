@@ -18,6 +18,7 @@ Each response quantity is combined over the modes by
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -77,6 +78,21 @@ class RsaResult:
     notes: tuple[str, ...] = ()
 
 
+def _rescaled(result: RsaResult, scale: float) -> RsaResult:
+    """The responses of a spectrum divided by ``scale``, in its own units; refused beyond range."""
+    from dataclasses import replace
+
+    names = ("sa", "modal_coordinate", "displacement", "spring_forces", "base_shear", "combined_displacement",
+             "combined_spring_forces", "combined_base_shear")
+    with np.errstate(over="ignore"):
+        values = {name: getattr(result, name) * scale for name in names}
+    values["combined_base_shear"] = float(values["combined_base_shear"])
+    if not all(np.isfinite(v).all() for v in values.values()):
+        raise ParameterError("spectrum", "the responses are beyond double range (about 1.8e308): the "
+                             "spectrum's accelerations are too large; rescale them")
+    return replace(result, **values)
+
+
 def cqc_correlation(omega: np.ndarray, zeta: np.ndarray) -> np.ndarray:
     """Der Kiureghian's modal correlation coefficients ρᵢⱼ, shape (m, m) (ρᵢᵢ = 1).
 
@@ -97,7 +113,9 @@ def cqc_correlation(omega: np.ndarray, zeta: np.ndarray) -> np.ndarray:
 
 
 def combine(values: np.ndarray, method: str, rho: np.ndarray | None = None) -> np.ndarray:
-    """Combine per-mode peaks (rows) into one peak per column.
+    """Combine per-mode peaks (rows) into one peak per column, each column scaled by a power of
+    two near its largest magnitude before squaring (no overflow or underflow however large or small
+    the peaks are).
 
     Parameters
     ----------
@@ -106,18 +124,37 @@ def combine(values: np.ndarray, method: str, rho: np.ndarray | None = None) -> n
     method : {"srss", "cqc", "abs"}
     rho : ndarray, shape (m, m), optional
         The correlation matrix CQC needs.
+
+    Raises
+    ------
+    ParameterError
+        (``spectrum``) when a combined peak is beyond double range (ABS of peaks near 1e308).
     """
+    if method not in COMBINATIONS:
+        raise ParameterError("combine", f"unknown combination '{method}' (valid: {', '.join(COMBINATIONS)})")
+    values = np.asarray(values, dtype=float)
+    big = np.abs(values).max(axis=0, initial=0.0)
+    # the squares of 1e200 overflow though their root does not: each column divided by a power of
+    # two near its largest value (exactly: the combination of peaks of ordinary size is unchanged)
+    scale = np.ldexp(1.0, np.frexp(np.where(big > 0, big, 1.0))[1] - 1)  # x in [1, 2): 1e308 too
+    x = values / scale
     if method == "srss":
-        return np.sqrt(np.sum(values**2, axis=0))
-    if method == "abs":
-        return np.sum(np.abs(values), axis=0)
-    if method == "cqc":
-        return np.sqrt(np.maximum(np.einsum("ik,ij,jk->k", values, rho, values), 0.0))
-    raise ParameterError("combine", f"unknown combination '{method}' (valid: {', '.join(COMBINATIONS)})")
+        out = np.sqrt(np.sum(x**2, axis=0))
+    elif method == "abs":
+        out = np.sum(np.abs(x), axis=0)
+    else:
+        out = np.sqrt(np.maximum(np.einsum("ik,ij,jk->k", x, rho, x), 0.0))
+    with np.errstate(over="ignore"):
+        out = out * scale
+    if not np.isfinite(out).all():
+        raise ParameterError("spectrum", "the combined peaks are beyond double range (about 1.8e308): "
+                             "the spectrum's accelerations are too large")
+    return out
 
 
 def spectral_acceleration(period_rows: np.ndarray, sa_rows: np.ndarray, periods: np.ndarray) -> np.ndarray:
-    """Sa at ``periods``, linear in period between the rows; a period outside them is an error.
+    """Sa at ``periods``, linear in period between the rows; a period outside them (by more than
+    1e-12 of the longest row's: rounding) is an error.
 
     Parameters
     ----------
@@ -126,6 +163,9 @@ def spectral_acceleration(period_rows: np.ndarray, sa_rows: np.ndarray, periods:
     periods : ndarray, shape (m,)
         The modes' periods (s).
     """
+    ends = 1e-12 * period_rows[-1]  # a period at an end to rounding (1/f of an f_hz row) is at it
+    periods = np.clip(periods, np.where(periods >= period_rows[0] - ends, period_rows[0], -np.inf),
+                      np.where(periods <= period_rows[-1] + ends, period_rows[-1], np.inf))
     outside = (periods < period_rows[0]) | (periods > period_rows[-1])
     if outside.any():
         j = int(np.argmax(outside))
@@ -151,31 +191,6 @@ def _check_spectrum(periods: np.ndarray, sa: np.ndarray) -> None:
                              f"{periods[i]:g} s")
 
 
-def _springs(system, u: np.ndarray) -> tuple[tuple[str, ...], np.ndarray]:
-    """Spring names and their forces for the displacements u (m, n): k·(u_a − u_b) per spring
-    (network), or rate·(g·u) per spring term (bodies)."""
-    if system.geometry is not None:
-        terms = [c for c in system.geometry.contributions if c.matrix == "stiffness"]
-        names = tuple(c.element + (f".{c.label}" if c.label else "") for c in terms)
-        if not terms:
-            return (), np.zeros((u.shape[0], 0))
-        g = np.array([c.g for c in terms], dtype=float)
-        rate = np.array([c.rate for c in terms], dtype=float)
-        return names, (u @ g.T) * rate[None, :]
-    springs = [e for e in system.elements if getattr(e, "section", "") in ("springs", "shafts")]
-    index = {d: i for i, d in enumerate(system.dofs)}
-    names, forces = [], []
-    for s in springs:
-        a, b = s.bodies
-
-        def at(body: str) -> np.ndarray:
-            return u[:, index[body]] if body in index else np.zeros(u.shape[0])
-
-        names.append(s.name)
-        forces.append(float(s.k) * (at(b) - at(a)))
-    return tuple(names), (np.column_stack(forces) if forces else np.zeros((u.shape[0], 0)))
-
-
 def rsa(system, periods: np.ndarray, sa: np.ndarray, direction: str | None = None,
         combination: str = "srss") -> RsaResult:
     """Peak responses of every mode to a pseudo-acceleration spectrum, and their combination.
@@ -197,12 +212,17 @@ def rsa(system, periods: np.ndarray, sa: np.ndarray, direction: str | None = Non
     -------
     RsaResult
     """
+    system.require_linear("response-spectrum analysis")
     from .damped import damping_matrix
     from .modal import modes
-    from .participation import _direction, influence_vector
+    from .participation import ground_direction, influence_vector
 
     periods, sa = np.asarray(periods, dtype=float), np.asarray(sa, dtype=float)
     _check_spectrum(periods, sa)
+    top = float(sa.max(initial=0.0))
+    if top > 1e150:  # every response is linear in Sa: computed on it scaled by a power of two, and back
+        scale = math.ldexp(1.0, math.frexp(top)[1] - 1)
+        return _rescaled(rsa(system, periods, sa / scale, direction, combination), scale)
     if combination not in COMBINATIONS:
         raise ParameterError("combination",
                              f"unknown combination '{combination}' (valid: {', '.join(COMBINATIONS)})")
@@ -220,7 +240,7 @@ def rsa(system, periods: np.ndarray, sa: np.ndarray, direction: str | None = Non
     omega, phi, gamma = omega[keep], phi[:, keep], gamma[keep]
     period = 2 * np.pi / omega
     sa_modes = spectral_acceleration(periods, sa, period)
-    q = gamma * sa_modes / omega**2
+    q = gamma * (sa_modes / omega**2)  # divided first: Sa up to the largest double stays finite
     u = (phi * q[None, :]).T  # (m, n)
     notes = []
     if system.is_damped:
@@ -232,8 +252,12 @@ def rsa(system, periods: np.ndarray, sa: np.ndarray, direction: str | None = Non
         zeta = np.full(len(omega), DEFAULT_ZETA)
         if combination == "cqc":
             notes.append(f"undamped model: CQC takes ζ = {DEFAULT_ZETA:g} for every mode")
-    names, forces = _springs(system, u)
-    shear = system.stiffness_times(u.T).T @ r
+    with np.errstate(over="ignore", invalid="ignore"):
+        names, forces = system.spring_forces(u)
+        shear = system.stiffness_times(u.T).T @ r
+    if not (np.isfinite(u).all() and np.isfinite(forces).all() and np.isfinite(shear).all()):
+        raise ParameterError("spectrum", "the modes' peak responses are beyond double range (about "
+                             "1.8e308): the spectrum's accelerations are too large")
     rho = cqc_correlation(omega, zeta) if combination == "cqc" else None
     c_u = combine(u, combination, rho)
     c_f = combine(forces, combination, rho)
@@ -244,7 +268,8 @@ def rsa(system, periods: np.ndarray, sa: np.ndarray, direction: str | None = Non
                      "with the ground")
     notes.append("displacements relative to the ground; every response combined from the modes' peaks "
                  f"({combination.upper()}), never from combined displacements")
-    return RsaResult(dofs=system.dofs, direction=_direction(system, direction) if system.geometry else None,
+    return RsaResult(dofs=system.dofs,
+                     direction=ground_direction(system, direction) if system.geometry else None,
                      combination=combination, omega_n=omega, period_s=period, sa=sa_modes,
                      participation_factor=gamma, modal_coordinate=q, damping_ratio=zeta, displacement=u,
                      spring_names=names, spring_forces=forces, base_shear=shear, combined_displacement=c_u,

@@ -21,7 +21,7 @@ from ..model.loads import forcing_frequencies, ground_motion, harmonic_terms, lo
 from ..model.system import System
 from .free import ModalSolution, TimeResponse, free_vibration
 from .grid import PHASE_LOST, PHASE_WARN, TimeGrid, phase_uncertainty, time_grid
-from .modal import ModalResult, modal_analysis
+from .modal import DENSE_MAX, ModalResult, modal_analysis
 from .numerics import solver_errors
 
 __all__ = ["initial_state", "Solution", "solve", "response"]
@@ -162,6 +162,29 @@ class Solution:
                      for p, m in zip(parts, motion)]
         return TimeResponse(r.t, *parts)
 
+    def overflow_message(self, t: np.ndarray) -> str:
+        """Why the response at times ``t`` (s) is not finite: which part overflows first (the
+        initial state's free or damped motion, the time-domain loads', the support's), and when."""
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        with np.errstate(all="ignore"):
+            parts = []
+            if self.free is not None:
+                parts.append(("the initial conditions", self.free.evaluate(t, 1)))
+            elif self.dynamic is not None:
+                parts.append(("the initial conditions and the harmonic loads", self.dynamic.evaluate(t)))
+            if self.loading is not None:
+                x, v, _ = self.loading.evaluate(t, 1)
+                parts.append(("the time-domain loads", TimeResponse(t, x, v, None)))
+            if self.ground is not None:
+                y, dy, _ = self.ground.motion(t)
+                parts.append(("the support's motion (base)", TimeResponse(t, y[:, None], dy[:, None], None)))
+        for what, r in parts:
+            bad = ~(np.isfinite(r.displacement).all(axis=1) & np.isfinite(r.velocity).all(axis=1))
+            if bad.any():
+                return (f"the response to {what} overflows double precision from t = "
+                        f"{t[np.argmax(bad)]:.4g} s; rescale the units or reduce them")
+        return "the response overflows double precision (its parts, each finite, add up beyond it)"
+
     def grid(self, t_end: float | None = None, dt: float | None = None,
              samples: int | None = None) -> TimeGrid:
         """The sample grid (defaults: 20 periods of the slowest mode, 20 samples per period of
@@ -205,19 +228,26 @@ def solve(system: System, x0: InitialValues = None, v0: InitialValues = None,
     modal : ModalResult, optional
         The system's undamped modes, if already computed.
     """
+    system.require_linear("the exact response")
     from .damped import damping_matrix
 
+    if modal is None and system.n > DENSE_MAX:  # before the lowest modes of a large system are sought
+        raise VibError(f"the response needs every mode: {system.n:,} DOFs are more than the {DENSE_MAX:,} "
+                       "whose modes are all computed (vib modes --count K gives the lowest of a large "
+                       "system)")
     modal = modal_analysis(system) if modal is None else modal
     if modal.mode_shapes.shape[1] < system.n:
         raise VibError("the response needs every mode; this modal result holds only "
                        f"{modal.mode_shapes.shape[1]} of {system.n}")
     x, v = initial_state(system, x0, v0)
-    harmonic, terms = harmonic_terms(system), time_terms(system)
+    with solver_errors():
+        C = damping_matrix(system) if system.is_damped else None
+    # support displacement couples through C·r when C acts on the deformation (modal, Rayleigh)
+    harmonic, terms = harmonic_terms(system, C), time_terms(system, C)
     extras = dict(forcing=forcing_frequencies(system), ground=ground_motion(system),
                   events=load_events(system))
     kind = "forced" if system.is_forced else ("damped" if system.is_damped else "free")
     if terms and not harmonic and not (x.any() or v.any()):
-        C = damping_matrix(system) if system.is_damped else None
         return Solution(system, modal, kind, x, v, loading=_loading(system, terms, C), **extras)
     if not (system.is_damped or harmonic):
         loading = _loading(system, terms) if terms else None
@@ -225,7 +255,6 @@ def solve(system: System, x0: InitialValues = None, v0: InitialValues = None,
                         **extras)
     with solver_errors():
         M, K = system.mass_matrix, system.stiffness_matrix
-        C = damping_matrix(system)
         C = np.zeros_like(M) if C is None else C
         if harmonic:
             from .forced import harmonic_response
@@ -293,6 +322,5 @@ def response(system: System, t: object, x0: InitialValues = None, v0: InitialVal
     result = solution.evaluate(times, derivatives=2, relative=relative)
     if not (np.isfinite(result.displacement).all() and np.isfinite(result.velocity).all()
             and np.isfinite(result.acceleration).all()):
-        raise VibError("the response overflows double precision: reduce the initial conditions "
-                       "(or the loads)")
+        raise VibError(solution.overflow_message(times))
     return result

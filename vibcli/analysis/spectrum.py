@@ -18,7 +18,7 @@ import numpy as np
 from ..errors import VibError
 
 __all__ = ["WINDOWS", "Spectrum", "Peak", "amplitude_spectrum", "find_peaks", "SpectrumResult", "spectrum",
-           "MAX_SAMPLES"]
+           "MAX_SAMPLES", "MAX_VALUES"]
 
 #: ``hann`` is the default: its side lobes fall off fast (-31 dB, then 18 dB/octave),
 #: so close modes stay apart and weak modes are not buried in leakage.
@@ -112,11 +112,17 @@ def amplitude_spectrum(x: np.ndarray, dt: float, window: str = "hann", pad: int 
         raise VibError(f"pad must be at least 1, got {pad}")
     w = _window(window, n)
     length = n * pad
-    X = np.fft.rfft(x * w[:, None], n=length, axis=0)
+    big = float(np.abs(x).max(initial=0.0))  # beyond 1e150 the sums of the FFT could overflow:
+    scale = math.ldexp(1.0, math.frexp(big)[1] - 1) if 1e150 < big < math.inf else 1.0  # exact
+    X = np.fft.rfft(x * (w / scale)[:, None], n=length, axis=0)
     amp = np.abs(X) / w.sum()
     amp[1:] *= 2
     if length % 2 == 0:
         amp[-1] /= 2  # the Nyquist bin has no mirror image
+    amp *= scale
+    if not np.isfinite(amp).all():
+        raise VibError("the amplitude spectrum overflows double precision (the response's amplitudes add "
+                       "up beyond it); rescale the units")
     f = np.fft.rfftfreq(length, dt)
     return Spectrum(f, amp, window, n, length, dt)
 
@@ -202,8 +208,10 @@ def find_peaks(spectrum: Spectrum, dofs: tuple[str, ...], omega_n: np.ndarray,
     return peaks
 
 
-#: The spectrum holds every sample in memory: at most this many.
+#: The spectrum holds every sample in memory: at most this many, ...
 MAX_SAMPLES = 50_000_000
+#: ... and at most this many values of the padded FFT (samples × pad × DOFs: some 2.4 GB at the most).
+MAX_VALUES = 100_000_000
 
 
 @dataclass(frozen=True, eq=False)
@@ -258,6 +266,7 @@ def spectrum(system, t_end: float | None = None, dt: float | None = None, sample
     SpectrumResult
         A sinusoid of amplitude A shows a peak of height A; peaks are refined between bins.
     """
+    system.require_linear("the spectrum")
     from ..errors import ParameterError
     from .simulate import solve
 
@@ -271,9 +280,15 @@ def spectrum(system, t_end: float | None = None, dt: float | None = None, sample
     grid = solution.grid(t_end, dt, samples)
     if grid.samples < 4:
         raise ParameterError("samples", "a spectrum needs at least 4 samples")
+    given = "samples" if samples is not None else "dt" if dt is not None else "t_end"
     if grid.samples > MAX_SAMPLES:
-        raise ParameterError("t_end", f"{grid.samples:.3g} samples: a spectrum holds them all in memory; "
+        raise ParameterError(given, f"{grid.samples:.3g} samples: a spectrum holds them all in memory; "
                              f"at most {MAX_SAMPLES:.0e}")
+    values = grid.samples * pad * system.n
+    if values > MAX_VALUES:  # before any sample is computed
+        raise ParameterError("pad" if pad > 1 and grid.samples * system.n <= MAX_VALUES else given,
+                             f"{grid.samples:,} samples × {{pad}} {pad} × {system.n:,} DOFs = {values:.3g} "
+                             f"values of the padded FFT, held in memory; at most {MAX_VALUES:.0e}")
     warnings = []
     phase = solution.phase_check(grid.t_end)
     if phase:
@@ -293,8 +308,8 @@ def spectrum(system, t_end: float | None = None, dt: float | None = None, sample
                 progress(len(t))
     displacement = np.vstack(parts)
     if not np.isfinite(displacement).all():
-        raise VibError("the response overflows double precision: reduce the initial conditions "
-                       "(or the loads)")
+        first = int(np.argmax(~np.isfinite(displacement).all(axis=1)))
+        raise VibError(solution.overflow_message(np.array([first * grid.dt])))
     spec = amplitude_spectrum(displacement, grid.dt, window, pad)
     peaks = find_peaks(spec, system.dofs, solution.modal.omega_n, min_height, solution.forcing)
     return SpectrumResult(spec, peaks, solution, grid, tuple(warnings))

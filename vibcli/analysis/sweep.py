@@ -18,6 +18,7 @@ arbitrary, and the last shapes from outside the cluster are kept for the compari
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -25,12 +26,11 @@ from typing import Any
 import numpy as np
 
 from ..errors import ModelError, ParameterError
+from ..text import key_text
+from .batched import beyond_range, mass_scaled
+from .sweep_response import damping_ratios, frf_peaks
 
 __all__ = ["SweepResult", "sweep", "sweep_values", "Evaluator"]
-
-def _dotted(path: tuple) -> str:
-    return ".".join(str(p) for p in path)
-
 
 #: Largest P·n² of the batched matrices (doubles), some 160 MB.
 MAX_BATCH = 20_000_000
@@ -110,13 +110,12 @@ def sweep_values(fam: Any, path: Any, given: Any, points: int = 50, log: bool = 
     if isinstance(given, str):
         start, sep, stop = given.partition("..")
         if given.count("..") != 1 or "..." in given or not start.strip() or not stop.strip():
-            raise ParameterError("vary", f"'{_dotted(key)}={given}' is not PATH=START..STOP")
+            raise ParameterError("vary", f"'{key_text(key)}={given}' is not PATH=START..STOP")
         a, b = fam.value(key, start.strip()), fam.value(key, stop.strip())
-        if type(points) is not int or points < 2:
-            raise ParameterError("points", f"a range needs at least 2 points, got {points}")
+        _check_points(points)
         if log:
             if not (a > 0 and b > 0):
-                raise ParameterError("log", f"spaces values logarithmically: the range of {_dotted(key)} "
+                raise ParameterError("log", f"spaces values logarithmically: the range of {key_text(key)} "
                                      f"must be positive, got {a:g}..{b:g}")
             out = np.geomspace(a, b, points)
         else:
@@ -127,6 +126,14 @@ def sweep_values(fam: Any, path: Any, given: Any, points: int = 50, log: bool = 
     if values.size == 0:
         raise ParameterError("values", "no values given")
     return values
+
+
+def _check_points(points: Any) -> None:
+    if type(points) is not int or points < 2:
+        raise ParameterError("points", f"a range needs at least 2 points, got {points}")
+    if points > MAX_BATCH:  # before any value is formed: even one DOF holds P·n² ≥ P entries
+        raise ParameterError("points", f"{points:,} points are more than a sweep holds ({MAX_BATCH:,} matrix "
+                             "entries at one DOF); ask for fewer points")
 
 
 class Evaluator:
@@ -224,17 +231,6 @@ class Evaluator:
         damped = built[0][2] is not None
         return [np.stack([b[0] for b in built]), np.stack([b[1] for b in built]),
                 np.stack([b[2] for b in built]) if damped else None]
-
-
-def mass_scaled(M: np.ndarray, K: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(A, Linv): A = L⁻¹KL⁻ᵀ with M = LLᵀ, each (P, n, n)."""
-    try:
-        L = np.linalg.cholesky(M)
-    except np.linalg.LinAlgError:
-        raise ModelError("the mass matrix is not positive definite at some point of the sweep") from None
-    Linv = np.linalg.inv(L)
-    A = Linv @ K @ np.swapaxes(Linv, 1, 2)
-    return 0.5 * (A + np.swapaxes(A, 1, 2)), Linv
 
 
 def _clusters(lam: np.ndarray, scale: float) -> np.ndarray:
@@ -338,34 +334,44 @@ def _veering(name: str, v: np.ndarray, omega: np.ndarray, i: int, j: int, k: int
             f"(ω ≈ {lo:.6g} and {hi:.6g} rad/s at the nearest point)")
 
 
-def _accuracy_note(lam: np.ndarray) -> list[str]:
-    """A warning when rounding bounds the accuracy of the lowest (non-rigid) frequencies."""
+def _accuracy_note(lam: np.ndarray, rigid: int = 0) -> list[str]:
+    """A warning when rounding bounds the accuracy of the lowest (non-rigid) frequencies, and when
+    more modes than the system's ``rigid`` rigid-body modes fall below the rounding level."""
     eps = np.finfo(float).eps
     top = np.max(np.abs(lam), axis=1, keepdims=True)
     positive = lam > 1e3 * lam.shape[1] * eps * top
+    notes = []
+    lost = (~positive).sum(axis=1) > rigid
+    if lost.any():  # a stiffness of 1e307 beside one of 1: ω² = 0.5 is below the rounding of 2e307
+        notes.append(f"at {int(lost.sum())} point(s) a mode's ω² is below the rounding level of the largest "
+                     "(stiffness scales differing by more than 1e16): its frequency is printed as 0, not "
+                     "computed")
     with np.errstate(divide="ignore", invalid="ignore"):
         error = np.where(positive, 0.5 * lam.shape[1] * eps * top / lam, 0.0)
     worst = float(np.max(error)) if error.size else 0.0
     if worst > 1e-6:
-        return [f"the lowest frequencies are accurate to about {worst:.1e} (relative) only: the stiffness "
-                "scales differ widely"]
-    return []
+        notes.append(f"the lowest frequencies are accurate to about {worst:.1e} (relative) only: the "
+                     "stiffness scales differ widely")
+    return notes
 
 
 def _undamped(M: np.ndarray, K: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     A, Linv = mass_scaled(M, K)
     lam, psi = np.linalg.eigh(A)
+    if not np.isfinite(lam).all():
+        raise beyond_range()
     return lam, psi, Linv
 
 
-def sweep(system: Any, vary: Sequence[tuple[Any, Any]], *, points: int = 50, log: bool = False,
+def sweep(fam: Any, vary: Sequence[tuple[Any, Any]], *, points: int = 50, log: bool = False,
           what: str = "modes", order: str = "shape", input: Any = None, response: Any = None) -> SweepResult:
     """The natural frequencies (damping ratios, FRF peak) over a grid of values of input keys.
 
     Parameters
     ----------
-    system : str, path-like, mapping or Family
-        The system file (or a parsed document): parsed once; each point substitutes its values.
+    fam : Family
+        The system file's family (:func:`vibcli.family` of a file or a parsed document: parsed
+        once; each point substitutes its values).  :func:`vibcli.sweep` takes the file itself.
     vary : sequence of (path, values)
         One or two varied keys: a dotted key path of the file (``"springs.k2.k"``, the paths of
         the error messages) and its values: ``"A..B"`` (a range, ends written as the file writes
@@ -392,51 +398,49 @@ def sweep(system: Any, vary: Sequence[tuple[Any, Any]], *, points: int = 50, log
     Examples
     --------
     >>> import vibcli
-    >>> r = vibcli.sweep({"masses": {"m1": 1}, "springs": {"k1": {"between": ["ground", "m1"], "k": 4}}},
-    ...                  [("springs.k1.k", [1, 4, 9])])
-    >>> r.omega_n[:, 0].tolist()
+    >>> fam = vibcli.family({"masses": {"m1": 1}, "springs": {"k1": {"between": ["ground", "m1"], "k": 4}}})
+    >>> sweep(fam, [("springs.k1.k", [1, 4, 9])]).omega_n[:, 0].tolist()
     [1.0, 2.0, 3.0]
     """
     if what not in WHATS:
         raise ParameterError("what", f"must be one of {', '.join(WHATS)}, got '{what}'")
     if order not in ("shape", "rank"):
         raise ParameterError("order", f"must be shape or rank, got '{order}'")
-    from ..io.vary import family  # only to open a file or a document: the rest works on the Family
-
-    fam = family(system)
     if not 1 <= len(vary) <= 2:
         raise ParameterError("vary", f"give one or two varied keys, got {len(vary)}")
     paths = [fam.path(p) for p, _ in vary]
     if len(set(paths)) < len(paths):
-        raise ParameterError("vary", f"'{_dotted(paths[0])}' is varied twice")
-    axes = [sweep_values(fam, p, g, points, log) for p, (_, g) in zip(paths, vary)]
-    shape = tuple(len(a) for a in axes)
-    grid = _grid(axes)
-    evaluator = Evaluator(fam, paths, [a.min() for a in axes], [a.max() for a in axes],
+        raise ParameterError("vary", f"'{key_text(paths[0])}' is varied twice")
+    ends = [sweep_values(fam, p, g, 2, log) if isinstance(g, str) else sweep_values(fam, p, g)
+            for p, (_, g) in zip(paths, vary)]  # a range's two ends: no value of the grid yet
+    evaluator = Evaluator(fam, paths, [a.min() for a in ends], [a.max() for a in ends],
                           damping=what != "modes")
     model = evaluator.system
     n = model.n
-    if grid.shape[0] * n * n > MAX_BATCH:
-        raise ParameterError("points", f"{grid.shape[0]:,} points of {n} DOFs are more than a sweep holds "
+    if any(isinstance(g, str) for _, g in vary):
+        _check_points(points)
+    shape = tuple(points if isinstance(g, str) else len(a) for (_, g), a in zip(vary, ends))
+    total = math.prod(shape)
+    if total * n * n > MAX_BATCH:
+        raise ParameterError("points", f"{total:,} points of {n} DOFs are more than a sweep holds "
                              f"({MAX_BATCH:,} matrix entries); ask for fewer points", depends_on_input=True)
+    axes = [sweep_values(fam, p, g, points, log) if isinstance(g, str) else a
+            for p, (_, g), a in zip(paths, vary, ends)]
+    grid = _grid(axes)
     M, K, C = evaluator.matrices(grid)
     lam, psi, Linv = _undamped(M, K)
     perm = track(lam, psi, _parents(shape)) if order == "shape" else np.tile(np.arange(n), (len(grid), 1))
     rows = np.arange(len(grid))[:, None]
     lam_t = lam[rows, perm]
     omega = np.sqrt(np.clip(lam_t, 0.0, None))
-    notes = _accuracy_note(lam)
-    names = tuple(_dotted(p) for p in paths)
+    notes = _accuracy_note(lam, model.rigid_modes)
+    names = tuple(key_text(p) for p in paths)
     if order == "shape" and len(shape) == 1:
         notes += _veering_notes(names[0], grid[:, 0], omega)
     zeta = peak = peak_f = None
     if what == "damping":
-        from .sweep_response import damping_ratios
-
         zeta = damping_ratios(np.take_along_axis(psi, perm[:, None, :], axis=2), lam_t, Linv, C)
     elif what == "frf-peak":
-        from .sweep_response import frf_peaks
-
         i_in = model.dof_index(input if input is not None else 0, "input")
         i_out = model.dof_index(response, "response") if response is not None else i_in
         peak, peak_w = frf_peaks(M, K, C, i_in, i_out)

@@ -15,17 +15,17 @@ import click
 
 from ..errors import VibError
 from ..output.formats import FORMATS
-from .app import VibCommand
+from .app import INPUT_FILE, VibCommand, protect_inputs
 
 __all__ = ["system_argument", "format_option", "digits_option", "plot_option", "output_option",
            "initial_condition_options", "time_grid_options", "InitialConditionCommand", "dof_name",
-           "initial_values", "outputs", "source", "load_system", "progress_bar", "finite", "units_option",
-           "output_units"]
+           "initial_values", "outputs", "source", "load_system", "protect_system", "progress_bar", "finite",
+           "units_option", "output_units", "library_logs_off"]
 
 
 def system_argument(f: Callable) -> Callable:
     """The optional SYSTEM file argument ("-" reads stdin; none: the built-in default)."""
-    return click.argument("system", required=False, metavar="[SYSTEM.yaml]")(f)
+    return click.argument("system", required=False, metavar="[SYSTEM.yaml]", type=INPUT_FILE)(f)
 
 
 def format_option(f: Callable) -> Callable:
@@ -42,7 +42,8 @@ def digits_option(f: Callable) -> Callable:
 
 def units_option(f: Callable) -> Callable:
     """``--units SI|US``: the unit system of the output (default: the file's ``units``, else SI)."""
-    return click.option("--units", "units", type=click.Choice(["SI", "US"]), default=None,
+    return click.option("--units", "units", type=click.Choice(["SI", "US"], case_sensitive=False),
+                        default=None,
                         help="Output units: SI, or US (lbf, in, lbf/in, lbf·s/in; mass in lbf·s²/in). "
                              "Default: the file's units: {system: ...}, else SI.")(f)
 
@@ -74,10 +75,23 @@ def _check_plot(ctx: click.Context, param: click.Parameter, value: str | None) -
     except VibError as e:
         raise click.BadParameter(str(e), ctx=ctx, param=param) from None
     try:
+        library_logs_off()
         require_matplotlib()  # before anything is computed: a missing matplotlib is one line
     except VibError as e:
         raise click.ClickException(str(e)) from None
     return value  # the path itself is checked once every option is parsed (VibCommand.invoke)
+
+
+def library_logs_off() -> None:
+    """Keep third-party libraries' log records off stderr, as their warnings are (app.py): matplotlib
+    logs there, on import, when its cache directory is unusable, which would print lines before
+    the command's one error line.  Called before matplotlib is imported (logging is not imported
+    on start-up)."""
+    import logging
+
+    root = logging.getLogger()
+    if not any(isinstance(handler, logging.NullHandler) for handler in root.handlers):
+        root.addHandler(logging.NullHandler())  # a handler: Python's last-resort one stays unused
 
 
 def plot_option(f: Callable) -> Callable:
@@ -223,7 +237,7 @@ def load_system(system: str | None) -> Any:
 
     source(system)
     model = vibcli.load(system)
-    _check_tables(model)
+    protect_system(model)
     if model.reference.assumed:
         u = model.units
 
@@ -237,23 +251,15 @@ def load_system(system: str | None) -> Any:
     ctx = click.get_current_context(silent=True)
     if model.output_units != "SI" and ctx is not None and "units" not in ctx.params:
         outputs().warn(f"the file asks for {model.output_units} output units; vib {ctx.info_name} writes SI "
-                       "(--units is on vib modes, static, frf, check and response)")
+                       "(--units is on vib modes, static, frf, check, response, srs, rsa and random)")
     return model
 
 
-def _check_tables(model: Any) -> None:
-    """Refuse an output path that is one of the system's load tables (inputs are never written)."""
-    tables = [path for load in model.loads if (path := getattr(getattr(load, "signal", None), "path", ""))]
-    if not tables:
-        return
-    from ..output.files import check_output_path
-
-    ctx = click.get_current_context()
-    for name, flag in (("output", "-o"), ("plot", "--plot")):
-        problem = check_output_path(ctx.params.get(name), tables)
-        if problem:
-            raise click.BadParameter(problem.replace("the input file", "a load table of the system"),
-                                     param_hint=f"'{flag}'")
+def protect_system(model: Any) -> None:
+    """Refuse an output path that is one of the files the system was read from (its ``sources``:
+    the system file, checked with the command's other inputs before it ran, and its load tables)."""
+    if model.sources:
+        protect_inputs(click.get_current_context(), model.sources, "a load table of the system")
 
 
 def stderr_is_terminal() -> bool:

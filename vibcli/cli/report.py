@@ -6,7 +6,7 @@ from __future__ import annotations
 import click
 
 from .app import CONTEXT, VibCommand
-from .options import load_system, outputs, source, system_argument
+from .options import library_logs_off, load_system, outputs, source, system_argument
 
 
 def _derivation(model, omitted: list[str]):
@@ -39,26 +39,40 @@ def _figures(model, omitted: list[str]) -> list[tuple[str, str]]:
     try:
         from vibcli.output.figures import require_matplotlib
 
+        library_logs_off()
         require_matplotlib()
     except Exception:  # noqa: BLE001 - any reason matplotlib cannot draw: say so
         omitted.append("The response and FRF figures: matplotlib is not installed "
                        '(pip install "vibcli[plot]").')
         return []
+    import numpy as np
+
     import vibcli
     from vibcli.output.plot import plot_frf, plot_response
 
     solution = vibcli.solve(model)
-    grid = solution.grid(None, None, None)
+    try:
+        grid = solution.grid(None, None, None)
+    except vibcli.ParameterError:  # a default grid too fine to count: its duration at 20,000 samples
+        grid = solution.grid(None, None, 20_000)
     t = grid.times() if grid.samples <= 20_000 else solution.grid(grid.t_end, None, 20_000).times()
     response = solution.evaluate(t, derivatives=0)
     unit = model.units.coordinate
-    out = [(f"The response x(t), {TITLE[solution.kind]}.",
-            _figure(lambda name, stream: plot_response(response, model.dofs, unit, name, title=model.name,
-                                                       stream=stream), "response.svg"))]
-    forces = [load for load in model.loads if load.section == "forces" and getattr(load, "dof", None)]
-    base = any(load.section == "base" for load in model.loads)
+    out = []
+    if np.isfinite(response.displacement).all():
+        def draw(name, stream):
+            plot_response(response, model.dofs, unit, name, title=model.name, stream=stream)
+
+        out.append((f"The response x(t), {TITLE[solution.kind]}.", _figure(draw, "response.svg")))
+    else:  # the page still holds everything else
+        omitted.append(f"The response figure: {solution.overflow_message(t)}.")
+    given = [load for load in model.loads if not load.support]
+    forces = [load for load in given if load.input_dof is not None]  # a force at a point of a body: none
+    base = any(load.support for load in model.loads)
+    if given and not forces and not base:
+        omitted.append("The FRF of a force at a point of a body (not on one DOF): see vib frf --input DOF.")
     if forces or (base and model.geometry is None):
-        i_in = model.dofs.index(forces[0].dof) if forces else None
+        i_in = model.dofs.index(forces[0].input_dof) if forces else None
         f = vibcli.frequency_grid(model)
         H = vibcli.frf(model, input=i_in, f_hz=f, base=not forces)
         what = f"receptance, force on {model.dofs[i_in]}" if forces else "transmissibility from the support"
@@ -131,6 +145,6 @@ def command(system: str | None, output: str) -> None:
         outputs().file(output).write(page.encode())
     from ..text import one_line
 
-    click.echo(f"wrote {one_line(output)}: report on {one_line(model.name or name)} ({model.n} DOF, "
-               f"{len(result.omega_n)} modes, {len(inputs.figures)} figures"
-               + (f"; left out: {len(omitted)}, see the page" if omitted else "") + ")")
+    outputs().note(f"wrote {one_line(output)}: report on {one_line(model.name or name)} ({model.n} DOF, "
+                   f"{len(result.omega_n)} modes, {len(inputs.figures)} figures"
+                   + (f"; left out: {len(omitted)}, see the page" if omitted else "") + ")")

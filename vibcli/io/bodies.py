@@ -19,11 +19,11 @@ from fractions import Fraction
 from typing import Any
 
 from ..model.build import assemble
-from ..model.elements import COORDINATES, Line, PointDamper, PointSpring, RigidBody
-from ..model.system import EXACT_MAX_DOF, MATRIX, System
+from ..model.elements import COORDINATES, Line, PointDamper, PointSpring, RigidBody, unit_vector
+from ..model.system import EXACT_MAX_DOF, System
 from ..text import shown
-from .schema import _between, _check_scale, _entries, _harmonic, _initial, _reference, _references
-from .values import SchemaError, Values, check_keys, name, type_name
+from . import sections
+from .values import SchemaError, Values, check_keys, name, not_a_mapping, type_name
 
 __all__ = ["BODY_KEYS", "SPRING_KEYS", "DAMPER_KEYS", "POINT_FORCE_KEYS", "bodies_form", "point_force"]
 
@@ -173,7 +173,7 @@ def _bodies(doc: Doc, values: Values, planar: bool) -> list[RigidBody]:
         raise SchemaError(("bodies",), "the system has no bodies")
     if not isinstance(raw, dict):
         raise SchemaError(("bodies",), f"must map names to {{mass: m, position: [x, y], dofs: [...]}}, got "
-                          f"{type_name(raw)}")
+                          f"{not_a_mapping(raw)}")
     return [_body(key, spec, values, planar) for key, spec in raw.items()]
 
 
@@ -198,10 +198,14 @@ def _points(spec: Doc, path: Path, values: Values) -> tuple[tuple | None, tuple 
 
 
 def _translation_lines(spec: Doc, path: Path, values: Values, field: str, label: str) -> list[Line]:
+    """The terms of ``k`` (``c``) along a line or per axis.  Without a point (no ``at``, ``from``,
+    ``to``) a line with a direction is left unplaced: on point masses the point does not matter, and
+    the model places it at the masses (or refuses it on a body that rotates)."""
     start, end = _points(spec, path, values)
-    if start is None:
+    if start is None and not isinstance(spec[field], list) and _direction(spec, path, values) is None:
         raise SchemaError(path, f"{label} needs 'at' (the attachment point, both ends there: a mount) or "
-                          f"'from' and 'to' (its line of action between them)")
+                          f"'from' and 'to' (its line of action between them); between point masses, "
+                          f"a 'direction' alone")
     raw = spec[field]
     if isinstance(raw, list):
         if "direction" in spec or "angle_deg" in spec:
@@ -247,10 +251,10 @@ def _point_elements(doc: Doc, section: str, values: Values, planar: bool) -> lis
     kind, keys, field = (PointSpring, SPRING_KEYS, "k") if section == "springs" else \
         (PointDamper, DAMPER_KEYS, "c")
     out = []
-    for ename, spec, path in _entries(doc, section, keys, ("between",),
+    for ename, spec, path in sections.entries(doc, section, keys, ("between",),
                                       f"{{between: [body, body], {field}: value, at: [x, y], direction: y}}"):
         label = f"{kind.what} '{ename}'"
-        bodies = _between(spec, path)
+        bodies = sections.between(spec, path)
         if field not in spec and f"{field}r" not in spec:
             raise SchemaError(path, f"{label} needs '{field}' (or '{field}r' on a rotation)")
         lines = _translation_lines(spec, path, values, field, label) if field in spec else []
@@ -278,20 +282,12 @@ def bodies_form(doc: Doc, title: str) -> System:
                           "springs); a model of bodies takes it in the frequency response (frf with base "
                           "along an axis)")
     planar = _planar(doc)
-    ref, has_ref = _reference(doc, "m")
+    ref, has_ref = sections.reference(doc, "m")
     values = Values(isinstance(doc["bodies"], dict) and len(doc["bodies"]) <= EXACT_MAX_DOF, ref)
     elements = [*_bodies(doc, values, planar), *_point_elements(doc, "springs", values, planar),
                 *_point_elements(doc, "dampers", values, planar)]
-    system = assemble(title, elements, **_references(ref, has_ref, values, "m"), **_initial(doc))
-    K, M = system.stiffness_matrix, system.mass_matrix
-    for i, dof in enumerate(system.dofs):
-        k = float(abs(K[i]).sum())
-        if k > 0:
-            body, _, coordinate = dof.rpartition(".")
-            _check_scale(k, float(M[i, i]), ("bodies", body), MATRIX, f"Σ|K[{dof}]| / M[{dof}]")
-    _check_scale(system.reference.stiffness, system.reference.mass,
-                 ("reference",) if has_ref else ("bodies",), MATRIX, "ω₀² = k/m")
-    return system
+    return assemble(title, elements, reference=sections.references(ref, has_ref, values, "m"),
+                    initial=sections.initial(doc))
 
 
 def point_force(fname: str, spec: Doc, path: Path, signal: Any = None) -> Any:
@@ -307,9 +303,8 @@ def point_force(fname: str, spec: Doc, path: Path, signal: Any = None) -> Any:
     if direction is None:
         raise SchemaError(path, "a force at a point needs 'direction' (x, y, z or a vector) or 'angle_deg'")
     at = _vector(spec["at"], (*path, "at"), values, "at") if "at" in spec else None
-    norm = math.sqrt(sum(float(c) ** 2 for c in direction))
-    unit = tuple(float(c) / norm for c in direction) + ((0.0,) if len(direction) == 2 else ())
+    unit = unit_vector(direction) + ((0.0,) if len(direction) == 2 else ())  # [0, 1e200] is y
     point = None if at is None else tuple(float(c) for c in at) + ((0.0,) if len(at) == 2 else ())
     if signal is not None:
         return PointSignalForce(fname, spec["on"], signal, at=point, direction=unit)
-    return PointForce(fname, spec["on"], *_harmonic(spec, path), at=point, direction=unit)
+    return PointForce(fname, spec["on"], *sections.harmonic(spec, path), at=point, direction=unit)

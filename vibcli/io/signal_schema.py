@@ -10,12 +10,13 @@ read by :mod:`vibcli.io.tables`, relative to the system file's folder.
 from __future__ import annotations
 
 import math
+import sys
 from collections.abc import Callable
 from typing import Any
 
 from ..model import signals as load_kinds
 from ..text import shown
-from .values import SchemaError, angular_frequency, check_keys, number, type_name
+from .values import SchemaError, angular_frequency, check_keys, number, read_from, type_name
 
 __all__ = ["SIGNALS", "signal", "HARMONIC_KEYS", "omega"]
 
@@ -37,6 +38,9 @@ def omega(spec: Doc, path: tuple[Any, ...]) -> float:
         value = 2 * math.pi * freq if key == "frequency_hz" else freq
     if not value > 0:
         raise SchemaError((*path, key), f"must be positive, got {shown(spec[key])}")
+    if not math.isfinite(value):  # 1e308 Hz: 2π·1e308 rad/s is beyond double range
+        raise SchemaError((*path, key), f"{shown(spec[key])} Hz is 2π·{shown(spec[key])} rad/s, beyond "
+                          f"double range (at most {sys.float_info.max / (2 * math.pi):.3g} Hz)")
     return value
 
 
@@ -96,6 +100,7 @@ def _table(spec: Doc, path: tuple[Any, ...], directory: str | None) -> Any:
         raise SchemaError((*path, "column"), f"must be a column name, got {type_name(column)}")
     name_ = spec["table"]
     t, v = read_table(resolve(name_, directory), shown(name_), where, column)
+    read_from(resolve(name_, directory))
     if "scale" in spec:
         v = v * number(spec["scale"], (*path, "scale"))
     return load_kinds.Table(t, v, shown(name_), resolve(name_, directory))

@@ -14,11 +14,13 @@ at the entry's key, naming the table file and its line: ``load.csv:7: t must inc
 from __future__ import annotations
 
 import os
+import re
 from typing import Any
 
 import numpy as np
 
 from ..text import shown as one_line
+from .bounded import read_at_most
 from .values import SchemaError
 
 __all__ = ["read_table", "resolve", "MAX_TABLE_BYTES", "MAX_TABLE_ROWS", "TIME_NAMES"]
@@ -41,12 +43,12 @@ def _read(path: str, shown: str, key: tuple[Any, ...]) -> str:
         raise SchemaError(key, f"{shown}: is a directory, not a table")
     try:
         with open(path, "rb") as fh:
-            raw = fh.read(MAX_TABLE_BYTES + 1)
+            raw = read_at_most(fh, MAX_TABLE_BYTES)
     except FileNotFoundError:
         raise SchemaError(key, f"{shown}: no such file") from None
     except OSError as e:
         raise SchemaError(key, f"{shown}: cannot read: {e.strerror or e}") from None
-    if len(raw) > MAX_TABLE_BYTES:
+    if raw is None:
         raise SchemaError(key, f"{shown}: larger than {MAX_TABLE_BYTES // 2**20} MiB; not read")
     if b"\x00" in raw:
         raise SchemaError(key, f"{shown}: binary file (contains NUL bytes), not a CSV table")
@@ -87,20 +89,33 @@ def _columns(header: str, line: int, shown: str, key: tuple[Any, ...], column: s
     return ti, others[0]
 
 
-def _scan(lines: list[str], numbers: Any, width: int, shown: str, key: tuple[Any, ...]) -> None:
-    """Find the first row that is not ``width`` numbers (the slow path, for the message)."""
+#: A number as numpy's reader takes it: ASCII digits, a point, an exponent, inf or nan (Python's
+#: float() also takes '1_0' and other scripts' digits, which the reader refuses).
+_NUMBER = re.compile(r"\s*[+-]?(?:(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:e[+-]?[0-9]+)?|inf(?:inity)?|nan)\s*",
+                     re.IGNORECASE)
+
+
+def _scan(lines: list[str], numbers: Any, width: int, shown: str, key: tuple[Any, ...],
+          header: str | None = None) -> None:
+    """Find the first row that is not ``width`` numbers (the slow path, for the message naming
+    its line and column)."""
+    names = [c.strip() for c in header.split(",")] if header is not None else []
     for i, text in enumerate(lines):
         line = numbers[i]
         cells = text.split(",")
         if len(cells) != width:
             raise SchemaError(key, f"{shown}:{line}: {len(cells)} values, expected {width} "
                               "(as in the header)")
-        for cell in cells:
-            try:
-                float(cell)
-            except ValueError:
-                raise SchemaError(key, f"{shown}:{line}: '{one_line(cell.strip(), 30)}' is not a "
-                                  "number") from None
+        for j, cell in enumerate(cells):
+            if not _NUMBER.fullmatch(cell):
+                column = f"column {j + 1}" + (f" ({one_line(names[j], 30)})" if j < len(names) else "")
+                why = ""
+                if "_" in cell:
+                    why = " (no '_' between digits)"
+                elif any(c.isdigit() and not c.isascii() for c in cell):
+                    why = " (digits 0-9 only)"
+                raise SchemaError(key, f"{shown}:{line}: {column}: '{one_line(cell.strip(), 30)}' is not a "
+                                  f"number{why}")
     raise SchemaError(key, f"{shown}: cannot read the rows as numbers")  # pragma: no cover
 
 
@@ -180,9 +195,9 @@ def read_table(path: str, shown: str, key: tuple[Any, ...], column: str | None =
     try:
         data = np.loadtxt(lines, delimiter=",", ndmin=2, dtype=float)
     except ValueError:
-        _scan(lines, numbers, width, shown, key)
+        _scan(lines, numbers, width, shown, key, header[0])
     if data.shape[1] != width:
-        _scan(lines, numbers, width, shown, key)
+        _scan(lines, numbers, width, shown, key, header[0])
     t, v = data[:, ti], data[:, vi]
     bad = ~(np.isfinite(t) & np.isfinite(v))
     if bad.any():

@@ -9,7 +9,7 @@ dimension as its rotational counterpart (:data:`TORSIONAL`).  Keys whose name ca
 (``frequency_hz``, ``phase_deg``) and dimensionless keys are absent: they take plain numbers.
 
 This module imports pint only in :func:`convert`, which :mod:`vibcli.io.values` calls for a value
-that is not a plain number or symbol multiple; a file without units never imports either.
+that is not a plain number or symbol multiple; a file without units never imports pint.
 Conversion is exact: the registry reads its definitions as Fractions (``1 lbf/in`` is exactly
 ``0.45359237·9.80665/0.0254`` N/m), so ``18 kN/m`` is 18000 exactly.
 """
@@ -18,12 +18,15 @@ from __future__ import annotations
 
 import functools
 import math
+import os
 import re
+import sys
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
-from ..text import shown
+from ..text import article, one_line, shown
+from .literals import SYMBOLS, SchemaError, decimal, finite, note, scan_number
 
 __all__ = ["DIMENSIONS", "KEY_DIMENSIONS", "SIGNAL_DIMENSIONS", "TORSIONAL", "Dimension", "dimension_of",
            "convert"]
@@ -183,21 +186,142 @@ def dimension_of(path: Path, kind: str = "translational") -> Dimension | None:
 
 @functools.lru_cache(maxsize=1)
 def _registry() -> Any:
+    """pint's registry, its definitions read as Fractions, from pint's own disk cache when there is
+    one (:func:`cache_folder`: some 0.2 s of a file with units, built afresh, against 0.02 s)."""
     import pint
 
-    return pint.UnitRegistry(non_int_type=Fraction)
+    folder = cache_folder(pint.__version__)
+    if folder is None:
+        return pint.UnitRegistry(non_int_type=Fraction)
+    if os.path.isdir(folder):
+        try:
+            return pint.UnitRegistry(non_int_type=Fraction, cache_folder=folder)
+        except Exception:  # noqa: BLE001 - a damaged cache: the definitions are read afresh
+            return pint.UnitRegistry(non_int_type=Fraction)
+    return _cached_afresh(pint, folder)
+
+
+def cache_folder(pint_version: str) -> str | None:
+    """The folder of pint's cache for this pint and Python in the user's cache directory (with
+    ``XDG_CACHE_HOME`` on Linux), or None without platformdirs (pint's own dependency).
+
+    pint names each file of its cache by its version, Python's, the number type and a hash of the
+    definitions; the folder's name carries the versions too, so that a folder once in place is only
+    read (:func:`_cached_afresh` writes it).
+    """
+    try:
+        import platformdirs
+    except ImportError:  # pragma: no cover - pint >= 0.24 depends on it
+        return None
+    python = "{}-{}.{}.{}".format(sys.implementation.name, *sys.version_info[:3])
+    root = platformdirs.user_cache_dir("vibcli", appauthor=False)
+    return os.path.join(root, f"pint-{pint_version}-{python}")
+
+
+def _cached_afresh(pint: Any, folder: str) -> Any:
+    """The registry built afresh, its cache written to a private folder renamed to ``folder`` once
+    complete: a run never reads a cache that another is writing (pint writes its files in place).
+    Where nothing can be written, the registry is built without a cache."""
+    import shutil
+    import tempfile
+
+    try:
+        os.makedirs(os.path.dirname(folder), exist_ok=True)
+        private = tempfile.mkdtemp(prefix=os.path.basename(folder) + ".", dir=os.path.dirname(folder))
+    except OSError:
+        return pint.UnitRegistry(non_int_type=Fraction)
+    try:
+        registry = pint.UnitRegistry(non_int_type=Fraction, cache_folder=private)
+    except Exception:  # noqa: BLE001 - the cache could not be written (a full disk): none then
+        shutil.rmtree(private, ignore_errors=True)
+        return pint.UnitRegistry(non_int_type=Fraction)
+    try:
+        os.rename(private, folder)  # atomic; refused when another run's folder is in place already
+    except OSError:
+        shutil.rmtree(private, ignore_errors=True)
+    return registry
 
 
 _GRAVITY = re.compile(r"(?<![\w.])g(?![\w])")
+#: ``g`` after ``/`` (``100 kip/g``, ``2 kN / g``): in a mass, a weight over standard gravity.
+_OVER_G = re.compile(r"(/\s*)g(?![\w])")
+
+#: Largest exponent of a unit, alone or through parentheses (``(m/s)**2`` is 2, ``((m**2)**3)`` 6):
+#: pint evaluates exponents as exact integers, and ``m**9**9**9`` is 9^(9^9), a number of some 370
+#: million digits that it would compute for minutes.
+MAX_EXPONENT = 12
+_UNIT_TOKEN = re.compile(r"\*\*|\^|[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?|[^\W\d]\w*|\s+|.", re.S)
+_EXPONENT = re.compile(r"[-+]?(?:[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)")
+
+
+def _exponent_problem(unit: str) -> str | None:
+    """Why pint must not evaluate ``unit`` (as pint's preprocessor leaves it: ``m²`` is ``m**(2)``):
+    a power of a power, an exponent that is not a number, or one over :data:`MAX_EXPONENT`; None
+    when it is fine.  One left-to-right pass over the tokens (linear in the length)."""
+    tokens = [t for t in _UNIT_TOKEN.findall(unit) if not t.isspace()]
+    groups = [1.0]  # the largest exponent of an atom, per open parenthesis (the whole unit first)
+    atom = 1.0       # that of the factor just read (an atom, or a closed group)
+    i = 0
+    while i < len(tokens):
+        token = tokens[i]
+        if token == "(":
+            groups.append(1.0)
+            atom = 1.0
+        elif token == ")":
+            if len(groups) == 1:
+                return None  # unbalanced: pint says so
+            atom = groups.pop()
+        elif token in ("**", "^"):
+            if i + 1 == len(tokens):
+                return None  # no exponent at all: pint says so
+            text, i = _exponent_text(tokens, i + 1)
+            if text is None:
+                return "the exponent of a unit must be a number (such as m**2 or s**-1)"
+            value = abs(float(Fraction(text))) if "/" in text else abs(float(text))
+            if i + 1 < len(tokens) and tokens[i + 1] in ("**", "^"):
+                return "a power of a power; write one exponent (such as m**-2)"
+            atom *= value
+            if atom > MAX_EXPONENT:
+                return (f"the exponent {text} is too large (at most {MAX_EXPONENT}, through parentheses "
+                        "too)" if value > MAX_EXPONENT else
+                        f"exponents multiply through parentheses to {atom:g} (at most {MAX_EXPONENT})")
+        else:
+            atom = 1.0
+        groups[-1] = max(groups[-1], atom)
+        i += 1
+    return None
+
+
+def _exponent_text(tokens: list[str], i: int) -> tuple[str | None, int]:
+    """The exponent starting at ``tokens[i]`` (``2``, ``-2``, ``(1/2)``, ``(-3)``) as text, and the
+    index of its last token; None when it is anything else."""
+    text = ""
+    parenthesis = i < len(tokens) and tokens[i] == "("
+    j = i + 1 if parenthesis else i
+    while j < len(tokens) and tokens[j] in "+-":
+        text += tokens[j]
+        j += 1
+    if j >= len(tokens) or not _EXPONENT.fullmatch(tokens[j]) or len(tokens[j]) > 20:
+        return None, j
+    text += tokens[j]
+    if parenthesis:
+        denominator = tokens[j + 2] if j + 2 < len(tokens) and tokens[j + 1] == "/" else ""
+        if denominator.isdigit() and len(denominator) < 20:
+            if "." in text or "e" in text.lower() or int(tokens[j + 2]) == 0:
+                return None, j
+            text += "/" + tokens[j + 2]
+            j += 2
+        if j + 1 >= len(tokens) or tokens[j + 1] != ")":
+            return None, j
+        j += 1
+    return (text if text.count("-") + text.count("+") <= 1 else None), j
 
 
 def _split(text: str) -> tuple[str, str] | None:
     """(the number, the unit) of ``"18 kN/m"``, ``"-1/3 m"``, ``"2*kg"``; None without a number."""
-    from .values import _scan_number
-
     s = text.strip()
     i = 1 if s[:1] in "+-" else 0
-    j = _scan_number(s, i)
+    j = scan_number(s, i)
     if j == i:
         return None
     while True:  # "1/3 m": further factors of the number
@@ -208,7 +332,7 @@ def _split(text: str) -> tuple[str, str] | None:
             e = k + 1
             while e < len(s) and s[e] == " ":
                 e += 1
-            end = _scan_number(s, e)
+            end = scan_number(s, e)
             if end > e:
                 j = end
                 continue
@@ -220,13 +344,11 @@ def _split(text: str) -> tuple[str, str] | None:
 
 
 def _magnitude(number: str, path: Path, text: str) -> Fraction:
-    from .values import SchemaError, _decimal
-
     sign = -1 if number.startswith("-") else 1
     parts = re.split(r"\s*([*/])\s*", number.lstrip("+-").strip())
-    value = Fraction(sign) * _decimal(parts[0], path, text)
+    value = Fraction(sign) * decimal(parts[0], path, text)
     for op, part in zip(parts[1::2], parts[2::2]):
-        factor = _decimal(part, path, text)
+        factor = decimal(part, path, text)
         if op == "/" and factor == 0:
             raise SchemaError(path, f"'{shown(text)}' divides by zero")
         value = value * factor if op == "*" else value / factor
@@ -239,7 +361,7 @@ def _dimension_name(quantity: Any) -> str:
     given = quantity.dimensionality
     for name, (si, _) in DIMENSIONS.items():
         if name not in _UNNAMED and reg.Quantity(1, si).dimensionality == given:
-            return f"a {name}"
+            return article(name)
     if not given:
         return "a pure number"
     text = " ".join(f"{k}^{v}" if v != 1 else k for k, v in given.items())
@@ -253,8 +375,6 @@ def _factor(unit: str, si: str) -> tuple[Fraction | None, str, bool]:
     try:
         q = reg.Quantity(Fraction(1), unit)
     except Exception as e:  # pint raises many kinds for a bad expression
-        from ..text import one_line
-
         message = one_line(str(e) if str(e) else type(e).__name__)
         return None, f"'{shown(unit)}' is not a unit pint knows ({shown(message, 80)})", False
     try:
@@ -271,30 +391,47 @@ def convert(text: str, path: Path, dimension: Dimension) -> Fraction:
 
     A frequency comes out in rad/s: ``1500 rpm`` and ``157.08 rad/s`` are angular, ``25 Hz`` and
     ``25 1/s`` are cycles per second (× 2π).  Where an acceleration is expected ``g`` is standard
-    gravity (9.80665 m/s², exact), elsewhere it is the gram.  Raises
+    gravity (9.80665 m/s², exact), elsewhere it is the gram, except after ``/`` in a mass that the
+    gram would not make a mass (``100 kip/g``: a weight over g), which is noted
+    (:func:`~vibcli.io.values.note`).  Raises
     :class:`~vibcli.io.values.SchemaError` at ``path`` for a missing number, an unknown unit or a
     unit of another dimension.
     """
-    from .values import SYMBOLS, SchemaError, _finite
-
     parts = _split(text)
     if parts is None or not parts[1]:
-        raise SchemaError(path, f"expected a {dimension.name}: a number, optionally with a unit (such as "
-                          f"2 {dimension.text}), got '{shown(text)}'")
+        raise SchemaError(path, f"expected {article(dimension.name)}: a number, optionally with a unit "
+                          f"(such as 2 {dimension.text}), got '{shown(text)}'")
     number, unit = parts
     if len(unit) > 200:
         raise SchemaError(path, f"the unit of '{shown(text)}' is {len(unit):,} characters long")
     if "acceleration" in dimension.name:
         unit = _GRAVITY.sub("g_0", unit)
+    from pint.util import string_preprocessor
+
+    problem = _exponent_problem(string_preprocessor(unit))
+    if problem:
+        raise SchemaError(path, f"'{shown(text)}': {problem}")
     factor, problem, angular = _factor(unit, dimension.si)
+    if factor is None and dimension.name == "mass" and _OVER_G.search(unit):
+        weight = _factor(_OVER_G.sub(r"\1g_0", unit), dimension.si)  # a weight over g: W/g is a mass
+        if weight[0] is not None:
+            factor, problem, angular = weight
+            note(path, f"g in '{shown(text)}' is standard gravity (9.80665 m/s²): a weight over g is a "
+                 "mass (elsewhere in a mass, g is the gram)")
     if factor is None:
         hint = f" ('{unit}' is the {SYMBOLS[unit]} symbol)" if unit in SYMBOLS else ""
         if problem.startswith("'"):
             raise SchemaError(path, f"{problem}{hint}")
-        raise SchemaError(path, f"expected a {dimension.name} ({dimension.text}), got '{shown(text)}' "
+        raise SchemaError(path, f"expected {article(dimension.name)} ({dimension.text}), got '{shown(text)}' "
                           f"({problem}){hint}")
     value = _magnitude(number, path, text) * factor
+    if abs(value) > Fraction(sys.float_info.max):  # 1e306 kHz: a finite number, beyond double range in SI
+        raise SchemaError(path, f"{shown(text)} is beyond double range in SI units ({dimension.si})")
+    finite(value, path, text)
     if dimension.name == "frequency" and not angular:
-        value = Fraction(2 * math.pi * float(value))  # cycles per second → rad/s
-    _finite(value, path, text)
+        rad = 2 * math.pi * float(value)  # cycles per second → rad/s
+        if not math.isfinite(rad):
+            raise SchemaError(path, f"{shown(text)} is beyond double range in rad/s (2π × {float(value):.3g} "
+                              "Hz)")
+        value = Fraction(rad)
     return value

@@ -5,6 +5,13 @@ Each kind is a small frozen dataclass with ``kind`` and ``matrix(system, modes)`
 mass-normalized), called only by modal damping (the analysis layer supplies it, so the model does
 not depend on the analysis).  :func:`rayleigh_damping` and :func:`modal_damping` are the one
 implementation of each.
+
+Under support motion y(t) (rigid influence vector r, :func:`vibcli.model.loads.influence`) the kinds
+differ in what C acts on.  Dampers are dashpots: each acts on the velocity across its two ends, so
+those to ground already couple the DOFs to the support (``on_deformation`` False: their ground
+links are the coupling).  A damping matrix, modal and Rayleigh damping describe the structure's own
+damping: C acts on the deformation x − r·y (``on_deformation`` True), so the support's velocity
+loads the DOFs with C·r·ẏ, in every form of support motion alike.
 """
 
 from __future__ import annotations
@@ -16,6 +23,7 @@ import numpy as np
 
 from ..errors import ModelError
 from . import checks
+from .assembly import non_negative
 from .matrices import Links
 
 __all__ = ["DamperSet", "DampingMatrix", "ModalDamping", "RayleighDamping", "rayleigh_damping",
@@ -33,9 +41,15 @@ class DamperSet:
     links: Links
     kind = "dampers"
     section = "dampers"
+    #: Dashpots act through their own links (those to ground couple the DOFs to the support).
+    on_deformation = False
 
     def matrix(self, system, modes: Modes | None = None) -> np.ndarray:
         return self.links.dense()
+
+    def checked(self, n: int) -> DamperSet:
+        """Itself: the dampers were checked when they were assembled."""
+        return self
 
     def to_ground(self) -> np.ndarray:
         """Total damping constant from each DOF to ground, shape (n,)."""
@@ -48,10 +62,18 @@ class DampingMatrix:
 
     array: np.ndarray
     kind = "matrix"
+    #: C acts on the deformation x − r·y under support motion (see the module docstring).
+    on_deformation = True
     section = "damping_matrix"
 
     def matrix(self, system, modes: Modes | None = None) -> np.ndarray:
         return self.array
+
+    def checked(self, n: int) -> DampingMatrix:
+        """C symmetric n×n and positive semi-definite (ModelError at ``damping_matrix``)."""
+        C = checks.symmetric(self.array, n=n, key="damping_matrix")
+        checks.semidefinite(C, what="negative damping", key="damping_matrix")
+        return DampingMatrix(C)
 
 
 @dataclass(frozen=True, eq=False)
@@ -61,6 +83,8 @@ class ModalDamping:
     ratio: float | None = None
     ratios: tuple[float, ...] | None = None
     kind = "modal"
+    #: C acts on the deformation x − r·y under support motion (see the module docstring).
+    on_deformation = True
     section = "damping"
 
     def matrix(self, system, modes: Modes | None = None) -> np.ndarray:
@@ -71,6 +95,17 @@ class ModalDamping:
         return modal_damping(system.mass_matrix, shapes, omega, np.broadcast_to(zeta, omega.shape),
                              orthogonality_tol=None)
 
+    def checked(self, n: int) -> ModalDamping:
+        """Ratios non-negative and finite, one per mode (ModelError at ``damping.ratio(s)``)."""
+        if self.ratio is not None:
+            non_negative(self.ratio, "damping.ratio", "damping ratio")
+        if self.ratios is not None:
+            if len(self.ratios) != n:
+                raise ModelError(f"needs one ratio per mode ({n}), got {len(self.ratios)}", "damping.ratios")
+            for i, z in enumerate(self.ratios):
+                non_negative(z, f"damping.ratios.{i}", "damping ratio")
+        return self
+
 
 @dataclass(frozen=True, eq=False)
 class RayleighDamping:
@@ -79,10 +114,18 @@ class RayleighDamping:
     alpha: float = 0.0
     beta: float = 0.0
     kind = "rayleigh"
+    #: C acts on the deformation x − r·y under support motion (see the module docstring).
+    on_deformation = True
     section = "damping"
 
     def matrix(self, system, modes: Modes | None = None) -> np.ndarray:
         return rayleigh_damping(system.mass_matrix, system.stiffness_matrix, self.alpha, self.beta)
+
+    def checked(self, n: int) -> RayleighDamping:
+        """α and β non-negative and finite (ModelError at ``damping.alpha``, ``damping.beta``)."""
+        non_negative(self.alpha, "damping.alpha", "alpha")
+        non_negative(self.beta, "damping.beta", "beta")
+        return self
 
 
 def rayleigh_damping(M: object, K: object, alpha: float, beta: float) -> np.ndarray:
@@ -169,4 +212,4 @@ def modal_damping(M: object, mode_shapes: object, omega_n: object, ratios: objec
                          f"(φᵀMφ = {gram[i, j]:.3g} after normalization)")
     mp = M @ phi
     C = (mp * (2 * zeta * omega)) @ mp.T
-    return (C + C.T) / 2
+    return C / 2 + C.T / 2  # halves first: no overflow where C is near the top of double range

@@ -15,6 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ModelError
+from . import drawing as drawn
+from .drawing import LINKS, BodyDrawing, link
 
 __all__ = ["Shape", "Panel", "layout_of", "line_panel", "body_maps", "bodies_panel", "zigzag", "dashpot",
            "hatch", "BLOCK", "DISC_RADIUS", "MAX_LINE_DOF"]
@@ -165,7 +167,7 @@ def _line_links(system):
     index = {d: i for i, d in enumerate(system.dofs)}
     out = []
     for e in system.elements:
-        if e.section not in ("springs", "shafts", "dampers"):
+        if e.drawing not in LINKS:
             continue
         ends = [index.get(b) for b in e.bodies]
         if ends[0] is None and ends[1] is None:
@@ -176,8 +178,7 @@ def _line_links(system):
             a, b = (wall, i) if wall == -1 else (i, wall)
         else:
             a, b = sorted(ends)
-        kind = {"springs": "spring", "shafts": "shaft", "dampers": "damper"}[e.section]
-        out.append((e.name, kind, a, b))
+        out.append((e.name, e.drawing, a, b))
     return out
 
 
@@ -272,12 +273,13 @@ def _legs(points: np.ndarray, x: np.ndarray, a: int, b: int, half: float) -> np.
 
 def _link_shapes(kind: str, name: str, a: np.ndarray, b: np.ndarray, width: float,
                  rest: float) -> list[Shape]:
-    if kind == "damper":
+    shape = link(kind).shape
+    if shape == "dashpot":
         cylinder, piston = dashpot(a, b, width, rest)
-        return [Shape("damper", cylinder, False, name), Shape("damper", piston, False, name)]
-    if kind == "shaft":
-        return [Shape("shaft", np.stack([a, b], axis=1), False, name)]
-    return [Shape("spring", zigzag(a, b, width), False, name)]
+        return [Shape(kind, cylinder, False, name), Shape(kind, piston, False, name)]
+    if shape == "line":
+        return [Shape(kind, np.stack([a, b], axis=1), False, name)]
+    return [Shape(kind, zigzag(a, b, width), False, name)]
 
 
 # -- rigid bodies ------------------------------------------------------------------------------
@@ -285,9 +287,7 @@ def _link_shapes(kind: str, name: str, a: np.ndarray, b: np.ndarray, width: floa
 def body_maps(system):
     """For each body: its reference point, its outline points (P, 3) and the linear maps (P, 3, n)
     from q to their displacements; for each spring/damper: its ends' (body, point, map)."""
-    from .plot_bodies import _Drawing, _outline
-
-    drawing = _Drawing(system)
+    drawing = BodyDrawing(system)
     planar = system.geometry.planar
     eye = np.eye(system.n)
 
@@ -297,27 +297,41 @@ def body_maps(system):
     bodies = []
     for body in drawing.bodies:
         position = np.array(body.position, float)
-        outline = _outline(np.array([position, *drawing.points[body.name]]), planar)
-        bodies.append((body.name, position, linear(body.name, position), outline,
-                       np.stack([linear(body.name, p) for p in outline])))
+        shape = drawn.outline(np.array([position, *drawing.points[body.name]]), planar)
+        bodies.append((body.name, position, linear(body.name, position), shape,
+                       np.stack([linear(body.name, p) for p in shape])))
     links = []
     directions = {}
     for c in system.geometry.contributions:
         if c.points[0] is not None:
-            directions.setdefault((c.element, c.section), np.array(c.direction, float))
-    for (body_a, point_a), (body_b, point_b), section in drawing.links:
-        name = next((c.element for c in system.geometry.contributions if c.section == section
+            directions.setdefault((c.element, c.drawing), np.array(c.direction, float))
+    for (body_a, point_a), (body_b, point_b), kind in drawing.links:
+        name = next((c.element for c in system.geometry.contributions if c.drawing == kind
                      and c.points[0] is not None and np.allclose(c.points[0], point_a)
-                     and np.allclose(c.points[1], point_b)), section)
-        links.append((name, "damper" if section == "dampers" else "spring",
+                     and np.allclose(c.points[1], point_b)), kind)
+        direction = directions.get((name, kind), np.array([0.0, 1.0, 0.0]))
+        if (body_a is None) != (body_b is None):
+            # a mount at one point is drawn from an anchor at −d (ground first) or +d (ground second):
+            # d is turned so that the anchor is on the side away from the body's centre
+            body, point = (body_b, point_b) if body_a is None else (body_a, point_a)
+            out = point - next(np.array(b.position, float) for b in drawing.bodies if b.name == body)
+            if (-1.0 if body_a is None else 1.0) * float(direction @ out) < 0:
+                direction = -direction
+        links.append((name, kind,
                       (point_a, linear(body_a, point_a)), (point_b, linear(body_b, point_b)),
-                      directions.get((name, section), np.array([0.0, 1.0, 0.0])),
-                      body_a is None, body_b is None))
+                      direction, body_a is None, body_b is None))
     return drawing.size, bodies, links
 
 
 def bodies_panel(system, q: np.ndarray, title: str, view: tuple[int, int], size: float,
-                  bodies, links) -> Panel:
+                  bodies, links, reach: float) -> Panel:
+    """The drawing of a model of rigid bodies in ``view`` (two of the axes x, y, z), for q (F, n).
+
+    ``reach``: the largest drawn displacement of any body's point in any animation at this scale
+    (scale × size; no component of a drawn point's motion exceeds it).  A mount at one point is
+    drawn along its line from a ground anchor far enough for that motion, so the anchor depends on
+    the model and the scale only: the same in every frame, mode and response (and at rest).
+    """
     frames = q.shape[0]
     axes = list(view)
     shapes: list[Shape] = []
@@ -342,28 +356,31 @@ def bodies_panel(system, q: np.ndarray, title: str, view: tuple[int, int], size:
     for j, (name, kind, (pa, ma), (pb, mb), direction, ground_a, ground_b) in enumerate(links):
         a = pa[axes][None] + (q @ ma.T)[:, axes]
         b = pb[axes][None] + (q @ mb.T)[:, axes]
+        at_rest = [pa[axes].astype(float), pb[axes].astype(float)]  # where the ends are drawn at rest
         if np.linalg.norm(pa - pb) <= 1e-9 * size:  # a mount at one point: drawn along its line
             d = direction[axes]
             if np.linalg.norm(d) < 1e-9 or not (ground_a or ground_b):  # seen end-on, or between bodies
                 ends[:, j, 0], ends[:, j, 1] = a, b
                 continue
             d = d / np.linalg.norm(d)
-            travel = float(np.abs((b - a) @ d).max(initial=0.0))  # never so short that it turns over
-            length = max(rest, 1.5 * travel + 0.04 * size)
+            # the body end moves along d by at most reach·(|d_x| + |d_y|): never so short that it turns over
+            length = max(rest, 1.5 * reach * float(np.abs(d).sum()) + 0.04 * size)
             if ground_a:
                 a = a - length * d
+                at_rest[0] = at_rest[0] - length * d
             else:
                 b = b + length * d
+                at_rest[1] = at_rest[1] + length * d
         ends[:, j, 0], ends[:, j, 1] = a, b
-        length = float(np.linalg.norm(a[0] - b[0])) or rest
+        length = float(np.linalg.norm(at_rest[0] - at_rest[1])) or rest
         shapes[:0] = _link_shapes(kind, name, a, b, 0.025 * size, length)
-        for point, grounded, other in ((a, ground_a, b), (b, ground_b, a)):
-            if grounded:
-                out = point[0] - other[0]
+        for point, other, grounded in ((*at_rest, ground_a), (*at_rest[::-1], ground_b)):
+            if grounded:  # drawn from the rest geometry alone: fixed whatever the motion
+                out = point - other
                 out = out / (np.linalg.norm(out) or 1.0)
-                shapes.append(Shape("ground", _static(hatch(point[0], out, 0.04 * size), frames)))
-                lo.append(point[0] - 0.06 * size)
-                hi.append(point[0] + 0.06 * size)
+                shapes.append(Shape("ground", _static(hatch(point, out, 0.04 * size), frames)))
+                lo.append(point - 0.06 * size)
+                hi.append(point + 0.06 * size)
     pad = 0.08 * size
     return Panel(title, tuple(shapes), positions, ends, tuple(link[0] for link in links), np.zeros_like(q),
                  np.min(lo, axis=0) - pad, np.max(hi, axis=0) + pad)

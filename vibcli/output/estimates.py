@@ -9,7 +9,9 @@ from typing import Any
 
 from ..analysis.hand import Estimate
 from ..model.system import System
-from .reports import Report, format_number, omega0_text
+from .notation import format_number, omega0_text
+from .reports import Report
+from .table import MAX_ROWS, render_title
 
 __all__ = ["estimate_report"]
 
@@ -71,8 +73,6 @@ def _render(console: Any, system: System, estimates: Sequence[Estimate], rows: l
     from rich import box
     from rich.table import Table
 
-    from .table import MAX_ROWS, render_title
-
     fmt = lambda v: "—" if v is None else format_number(float(v), digits)  # noqa: E731
     render_title(console, system.name, " — approximate methods")
     console.print(omega0_text(system), highlight=False)
@@ -85,6 +85,9 @@ def _render(console: Any, system: System, estimates: Sequence[Estimate], rows: l
         table.add_row(r["method"], str(r["mode"]), fmt(r["estimate_rad_s"]), fmt(r["ratio"]),
                       fmt(r["exact_rad_s"]), error, _BOUND[r["bound"]])
     console.print(table)
+    for e in () if steps else estimates:  # with --steps the working says it
+        if e.assumption:
+            console.print(f"{e.method} trial shape: {e.assumption}", highlight=False)
     for what in skipped:
         console.print(f"Not applicable: {what}", highlight=False)
     for e in estimates if steps else ():
