@@ -16,11 +16,29 @@ def vib_command() -> list[str]:
     return [exe] if exe else [sys.executable, "-m", "vibcli"]
 
 
+#: BLAS threads of every timed process when set (``--one-thread``: "1"), else the library's default.
+#: On a machine that other processes load, OpenBLAS's threads wait for each other spinning: a process
+#: of many matrix products then spends several times its CPU time, and the figure is the load's.
+BLAS_THREADS: str | None = None
+
+
+def one_thread_option(argv: list[str]) -> list[str]:
+    """``argv`` without ``--one-thread``, which (when present) sets BLAS_THREADS to 1."""
+    global BLAS_THREADS
+    if "--one-thread" in argv:
+        BLAS_THREADS = "1"
+    return [a for a in argv if a != "--one-thread"]
+
+
 def _user_environment() -> dict[str, str]:
     """The environment a user's shell has: bytecode caching on (a developer setting such as
-    PYTHONDONTWRITEBYTECODE would make every run recompile vibcli and skew start-up)."""
+    PYTHONDONTWRITEBYTECODE would make every run recompile vibcli and skew start-up); with
+    BLAS_THREADS, that many BLAS threads on both sides."""
     env = dict(os.environ)
     env.pop("PYTHONDONTWRITEBYTECODE", None)
+    if BLAS_THREADS is not None:
+        for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+            env[name] = BLAS_THREADS
     return env
 
 
@@ -56,6 +74,14 @@ def wall_times(commands: dict[str, list[str]], runs: int = 10,
     return times
 
 
+def ratio_spread(times: dict[str, list[float]], figure: str,
+                 baseline: str) -> tuple[float, float, float, int]:
+    """The ratios figure/baseline of one interleaved run's pairs (run i against run i): their median,
+    lowest and highest, and how many pairs."""
+    ratios = [a / b for a, b in zip(times[figure], times[baseline])]
+    return statistics.median(ratios), min(ratios), max(ratios), len(ratios)
+
+
 def best_of(fn, runs: int = 3) -> float:
     """The shortest wall time (s) of ``runs`` calls of ``fn`` in this process."""
     times = []
@@ -66,9 +92,21 @@ def best_of(fn, runs: int = 3) -> float:
     return min(times)
 
 
-def print_table(rows: list[tuple[str, float, str, float, str]]) -> None:
-    """Rows of (what, figure, baseline name, baseline figure, unit); prints figure/baseline."""
+def print_table(rows: list[tuple]) -> None:
+    """Rows of (what, figure, baseline name, baseline figure, unit[, goal[, spread]]); prints
+    figure/baseline (no ratio when the baseline figure is None) or, when ``spread`` (from
+    :func:`ratio_spread`) is given, the median ratio of the runs' pairs with their lowest–highest and
+    count; then the goal (the largest ratio wanted) and whether that ratio meets it."""
     print(f"{'benchmark':<52} {'figure':>10} {'baseline':<36} {'baseline':>10} {'ratio':>7}")
-    for what, fig, base_name, base, unit in rows:
-        print(f"{what:<52} {fig:>9.4g}{unit:<1} {base_name:<36} {base:>9.4g}{unit:<1} "
-              f"{fig / base:>7.2f}")
+    for what, fig, base_name, base, unit, *extra in rows:
+        goal, spread = (list(extra) + [None, None])[:2]
+        if base is None:
+            print(f"{what:<52} {fig:>9.4g}{unit:<1} {base_name:<36}")
+            continue
+        ratio = fig / base if spread is None else spread[0]
+        line = f"{what:<52} {fig:>9.4g}{unit:<1} {base_name:<36} {base:>9.4g}{unit:<1} {ratio:>7.2f}"
+        if spread is not None:
+            line += f" ({spread[1]:.2f}–{spread[2]:.2f}, {spread[3]} runs)"
+        if goal is not None:
+            line += f"  goal ≤ {goal:g}: {'met' if ratio <= goal else 'MISSED'}"
+        print(line)

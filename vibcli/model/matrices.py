@@ -22,8 +22,9 @@ import numpy as np
 
 __all__ = ["Diagonal", "Links", "Dense", "Operator", "SPARSE_LINKS", "components"]
 
-#: Networks this large apply their links through scipy.sparse incidence matrices.
-SPARSE_LINKS = 256
+#: Networks this large apply their links through scipy.sparse incidence matrices (smaller ones by
+#: numpy's gathers and sums, as fast at these sizes and without importing scipy.sparse: 0.3 s).
+SPARSE_LINKS = 20_000
 
 
 class Diagonal:
@@ -248,8 +249,9 @@ class Links:
 
 def components(n: int, nodes: np.ndarray) -> np.ndarray:
     """Connected-component roots of n nodes plus ground (index n), shape (n + 1,): the smallest node
-    of each component, for the links ``nodes`` (s, 2)."""
-    if len(nodes) < 2000:
+    of each component, for the links ``nodes`` (s, 2) (union–find below SPARSE_LINKS links, some
+    10 ms for 20 000, without importing scipy.sparse and csgraph: 0.5 s; scipy's csgraph above)."""
+    if len(nodes) < SPARSE_LINKS:
         parent = list(range(n + 1))
 
         def find(i: int) -> int:
