@@ -14,6 +14,7 @@ import click
 
 from .. import __version__
 from ..errors import VibError
+from .status import ExitStatus
 
 __all__ = ["main", "COMMANDS", "VibCommand", "CONTEXT", "InputFile", "INPUT_FILE", "protect_inputs"]
 
@@ -162,7 +163,7 @@ class _VibGroup(_PlainHelp, click.Group):
                 rv = super().main(args, prog_name or "vib", complete_var, standalone_mode=False, **extra)
         except click.exceptions.NoArgsIsHelpError as e:
             click.echo(e.ctx.get_help() if e.ctx else "", err=False)
-            sys.exit(0)
+            sys.exit(ExitStatus.SUCCESS)
         except click.UsageError as e:
             where = e.ctx.command_path if e.ctx else "vib"
             _error_line(f"Error: {e.format_message()} (see '{where} --help')")
@@ -174,7 +175,7 @@ class _VibGroup(_PlainHelp, click.Group):
             sys.exit(e.exit_code)
         except (click.Abort, KeyboardInterrupt):
             _error_line("Interrupted.")
-            sys.exit(130)
+            sys.exit(ExitStatus.INTERRUPTED)
         except Terminated as e:  # a signal while click parsed the command line
             _error_line(e.message)
             sys.exit(e.exit_code)
@@ -183,7 +184,7 @@ class _VibGroup(_PlainHelp, click.Group):
         except OSError as e:  # e.g. a full disk while writing -o FILE (no partial file is left)
             where = f" {_one_line(e.filename)}:" if e.filename else ""
             _error_line(f"Error:{where} {e.strerror or e}")
-            sys.exit(1)
+            sys.exit(ExitStatus.ERROR)
         except Exception as e:  # a bug: one line (the traceback with VIB_DEBUG=1), exit 70
             import os
 
@@ -191,10 +192,10 @@ class _VibGroup(_PlainHelp, click.Group):
                 raise
             _error_line(f"Error: internal error ({type(e).__name__}: {e}); please report it "
                         "(VIB_DEBUG=1 shows the traceback)")
-            sys.exit(70)
+            sys.exit(ExitStatus.INTERNAL)
         if not standalone_mode:
             return rv
-        sys.exit(rv if isinstance(rv, int) else 0)
+        sys.exit(rv if isinstance(rv, int) else ExitStatus.SUCCESS)
 
 
 def _one_line(text: Any) -> str:
@@ -218,7 +219,7 @@ def _mapped(error: BaseException, ctx: click.Context) -> BaseException:
         return error
     if isinstance(error, KeyboardInterrupt):
         _error_line("Interrupted.")
-        return click.exceptions.Exit(130)
+        return click.exceptions.Exit(ExitStatus.INTERRUPTED)
     if isinstance(error, Terminated):
         _error_line(error.message)
         return click.exceptions.Exit(error.exit_code)
@@ -256,7 +257,7 @@ def quiet_broken_pipe() -> None:
         os.dup2(devnull, 1)
     except OSError:
         pass
-    sys.exit(141)
+    sys.exit(ExitStatus.BROKEN_PIPE)
 
 
 def _print_version(ctx: click.Context, param: click.Parameter, value: bool) -> None:

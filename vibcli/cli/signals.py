@@ -16,6 +16,8 @@ import signal
 from collections.abc import Iterator
 from contextlib import contextmanager
 
+from .status import signalled
+
 __all__ = ["Terminated", "handle_signals", "SIGNALS"]
 
 SIGNALS = tuple(getattr(signal, name) for name in ("SIGTERM", "SIGHUP", "SIGQUIT") if hasattr(signal, name))
@@ -29,7 +31,7 @@ class Terminated(BaseException):
         super().__init__(signum)
         self.signum = signum
         self.name = signal.Signals(signum).name
-        self.exit_code = 128 + signum
+        self.exit_code = signalled(signum)
         self.message = ("Interrupted." if signum == signal.SIGINT
                         else f"{self.name}: stopped; no output was written.")
 
