@@ -14,7 +14,7 @@ Conventions
   C too, each mode is a single-DOF oscillator q̈ + 2ζωq̇ + ω²q = 0 with ζⱼ = cⱼ/(2ωⱼ), cⱼ = φⱼᵀCφⱼ
   (mass-normalized φⱼ), and the free response is the sum of the textbook single-DOF closed forms
   (under-, critically, over-damped, rigid): exact, whatever ζ.  Otherwise the state-space
-  eigenproblem is solved with ``scipy.linalg.eig`` (complex modes).
+  eigenproblem is solved with LAPACK's ``dgeev`` (``numpy.linalg.eig``: complex modes).
 * **A mode is a pair of eigenvalues** (roots λa, λb), so an n-DOF system always has n modes:
   under-damped: λa = −ζωₙ + iω_d (Im > 0) and λb = conj(λa); over-damped: two real roots, λa the
   slow one (nearer 0) and λb the fast one; then ωₙ = √(λaλb) and ζ = −(λa + λb)/(2ωₙ) > 1, which
@@ -218,7 +218,11 @@ def _sdof_roots(omega: np.ndarray, sigma: np.ndarray) -> tuple[np.ndarray, np.nd
 
 def _is_proportional(core: Core) -> bool:
     Kh, Ch = core.Khat, core.Chat
-    comm = np.linalg.norm(Ch @ Kh - Kh @ Ch)
+    c = np.diag(Ch)
+    if np.count_nonzero(Ch) == np.count_nonzero(c):  # Ĉ diagonal (dampers to ground, diagonal M):
+        comm = np.linalg.norm(c[:, None] * Kh - Kh * c[None, :])  # the products' very entries
+    else:
+        comm = np.linalg.norm(Ch @ Kh - Kh @ Ch)
     return bool(comm <= PROPORTIONAL_TOL * np.linalg.norm(Ch) * np.linalg.norm(Kh))
 
 
@@ -238,7 +242,7 @@ def _proportional_records(core: Core) -> tuple[list[dict], np.ndarray]:
                 U[:, block] = U[:, block] @ W
                 w2[block] = (W**2).T @ w2[block]
             start = i
-    phi = core.Linv.T @ U
+    phi = core.unscaled(U)
     # Rayleigh quotients with the original matrices: eigh leaves an absolute error ~eps·‖K̂‖ in
     # ω², which is large relatively for the slow modes of a stiff (graded) system; φᵀKφ/φᵀMφ
     # is accurate to second order in the shape error.

@@ -1,8 +1,8 @@
 """Damped modes of a non-proportionally damped system: the state-space eigenproblem.
 
-The undamped modes reduce the state matrix (rigid-body modes split off exactly); ``scipy.linalg.eig``
-gives the roots, refined by one two-sided Rayleigh-quotient step on the original matrices; real
-roots are paired into over-damped modes by the similarity of their shapes.  See
+The undamped modes reduce the state matrix (rigid-body modes split off exactly); LAPACK's ``dgeev``
+(``numpy.linalg.eig``) gives the roots, refined by one two-sided Rayleigh-quotient step on the original
+matrices; real roots are paired into over-damped modes by the similarity of their shapes.  See
 :mod:`vibcli.analysis.damped` for the conventions.
 """
 
@@ -36,12 +36,11 @@ def _cosines(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def state_space_records(core: Core) -> tuple[list[dict], StateSpaceBasis]:
-    import scipy.linalg
-
     n = core.n
     w2, U, r, _ = undamped_modes(core)
     Ch = core.Chat
-    c_norm = max(float(np.abs(np.linalg.eigvalsh(Ch)).max()), _TINY)
+    # ‖Ĉ‖₂, the scale of the free rigid-body test and of S for roots at 0: only when there are any
+    c_norm = max(float(np.abs(np.linalg.eigvalsh(Ch)).max()), _TINY) if r or (w2[r:] <= 0).any() else 1.0
     if r:
         g, W = np.linalg.eigh(sym(U[:, :r].T @ Ch @ U[:, :r]))
         free = g <= 1e3 * n * _EPS * c_norm
@@ -59,9 +58,14 @@ def state_space_records(core: Core) -> tuple[list[dict], StateSpaceBasis]:
     A[:m, m:] = np.diag(S)
     A[m:, :m] = np.diag(-kq / S)
     A[m:, m:] = -Cr
-    lam, V = scipy.linalg.eig(A)
-    T = core.Linv.T @ Q
-    Tf = core.Linv.T @ Pf
+    # numpy's eig is LAPACK's dgeev, as scipy.linalg.eig's is (the same roots and vectors, as fast),
+    # without importing SciPy (0.2 s of start-up); it returns real arrays when every root is real
+    if not np.isfinite(A).all():
+        raise ValueError("the state matrix is not finite")
+    lam, V = np.linalg.eig(A)
+    lam, V = lam.astype(complex), V.astype(complex)
+    T = core.unscaled(Q)
+    Tf = core.unscaled(Pf)
     ud = V[:m] / S[:, None]  # reduced displacement parts of the eigenvectors
     lam = _refine_roots(core, lam, T, ud, nz, float(np.abs(A).sum(axis=1).max()))
 
