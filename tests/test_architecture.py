@@ -73,6 +73,13 @@ def _own_imports():
                         yield name, alias.name, (), top, node.lineno
 
 
+def test_no_private_name_is_imported_across_modules():
+    found = [f"{a}:{line} imports {b}.{n}" for a, b, names, _, line in _own_imports() for n in names
+             if n.startswith("_") and not n.startswith("__") and a != b]
+    assert not found, "private names imported across modules (make them public where they belong):\n" + \
+        "\n".join(found)
+
+
 def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
     """The strongly connected components of more than one module (Tarjan)."""
     index: dict[str, int] = {}

@@ -17,7 +17,8 @@ from ..model import checks
 from ..model.exact import EXACT_RANK_MAX, exact_nullity, rayleigh_ritz_exact
 from .numerics import symmetric_eigen
 
-__all__ = ["PROPORTIONAL_TOL", "CRITICAL_TOL", "COND_LIMIT", "SINGULAR_TOL", "UNDERDAMPED",
+__all__ = ["EPS", "TINY", "NODE_TOL", "ROUNDING", "CLUSTER_TOL",
+           "PROPORTIONAL_TOL", "CRITICAL_TOL", "COND_LIMIT", "SINGULAR_TOL", "UNDERDAMPED",
            "CRITICALLY_DAMPED",
            "OVERDAMPED", "RIGID", "Core", "make_core", "ProportionalBasis", "StateSpaceBasis",
            "undamped_modes", "sym"]
@@ -35,11 +36,12 @@ CRITICALLY_DAMPED = "critically damped"
 OVERDAMPED = "overdamped"
 RIGID = "rigid"
 
-_EPS = np.finfo(float).eps
-_TINY = np.finfo(float).tiny
-_NODE_TOL = 1e-9  # a component below this fraction of the largest is a node
-_ROUNDING = 1e-12  # parts below this fraction of the largest are rounding noise
-_CLUSTER_TOL = 1e-8  # ω² closer than this (relative) form one repeated-frequency cluster
+#: The tolerances of the damped core, shared by the damped, state-space and first-order solvers.
+EPS = np.finfo(float).eps
+TINY = np.finfo(float).tiny
+NODE_TOL = 1e-9  # a component below this fraction of the largest is a node
+ROUNDING = 1e-12  # parts below this fraction of the largest are rounding noise
+CLUSTER_TOL = 1e-8  # ω² closer than this (relative) form one repeated-frequency cluster
 
 
 # ---------------------------------------------------------------------------------------------
@@ -151,8 +153,8 @@ def undamped_modes(core: Core) -> tuple[np.ndarray, np.ndarray, int, np.ndarray]
     real mode is never reported as rigid and keeps its accuracy.
     """
     w2, U = symmetric_eigen(core.Khat)
-    scale = max(float(np.abs(w2).max()), _TINY)
-    small = int(np.count_nonzero(w2 <= 1e3 * core.n * _EPS * scale))
+    scale = max(float(np.abs(w2).max()), TINY)
+    small = int(np.count_nonzero(w2 <= 1e3 * core.n * EPS * scale))
     r = core.rigid
     if r is None:
         r = small

@@ -53,17 +53,17 @@ import numpy as np
 from ..errors import VibError
 from ..model.system import System
 from .core import (
-    _CLUSTER_TOL,
-    _NODE_TOL,
-    _ROUNDING,
-    _TINY,
+    CLUSTER_TOL,
     COND_LIMIT,
     CRITICAL_TOL,
     CRITICALLY_DAMPED,
+    NODE_TOL,
     OVERDAMPED,
     PROPORTIONAL_TOL,
     RIGID,
+    ROUNDING,
     SINGULAR_TOL,
+    TINY,
     UNDERDAMPED,
     Core,
     ProportionalBasis,
@@ -194,17 +194,17 @@ def _normalize(phi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     mags = np.abs(phi)
     peak = mags.max(axis=0)
     largest = np.argmax(mags >= peak * (1 - 1e-9), axis=0)
-    ref = np.where(mags[-1] <= _NODE_TOL * peak, largest, n - 1)
+    ref = np.where(mags[-1] <= NODE_TOL * peak, largest, n - 1)
     out = phi / phi[ref, np.arange(m)]
     scale = np.abs(out).max(axis=0)
-    re = np.where(np.abs(out.real) <= _ROUNDING * scale, 0.0, out.real)
-    im = np.where(np.abs(out.imag) <= _ROUNDING * scale, 0.0, out.imag)
+    re = np.where(np.abs(out.real) <= ROUNDING * scale, 0.0, out.real)
+    im = np.where(np.abs(out.imag) <= ROUNDING * scale, 0.0, out.imag)
     out = (re + 0.0) + 1j * (im + 0.0)
     out[ref, np.arange(m)] = 1.0
     return out, ref
 
 
-def _sdof_roots(omega: np.ndarray, sigma: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def sdof_roots(omega: np.ndarray, sigma: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Roots of λ² + 2σλ + ω² = 0 without cancellation: (λ, conj λ) or (slow, fast)."""
     mu = (sigma - omega) * (sigma + omega)  # σ² − ω²
     root = np.sqrt(np.abs(mu))
@@ -229,13 +229,13 @@ def _is_proportional(core: Core) -> bool:
 def _proportional_records(core: Core) -> tuple[list[dict], np.ndarray]:
     w2, U, _, refined = undamped_modes(core)
     Ch = core.Chat
-    scale = max(float(w2.max()), _TINY)
+    scale = max(float(w2.max()), TINY)
     # Repeated frequencies: rotate each cluster so that it diagonalizes Ĉ as well.
     start = 0
     U = U.copy()
     w2 = w2.copy()
     for i in range(1, len(w2) + 1):
-        if i == len(w2) or w2[i] - w2[i - 1] > _CLUSTER_TOL * scale:
+        if i == len(w2) or w2[i] - w2[i - 1] > CLUSTER_TOL * scale:
             if i - start > 1:
                 block = slice(start, i)
                 _, W = np.linalg.eigh(sym(U[:, block].T @ Ch @ U[:, block]))
@@ -252,7 +252,7 @@ def _proportional_records(core: Core) -> tuple[list[dict], np.ndarray]:
     c = np.maximum(np.einsum("ij,ij->j", phi, core.C @ phi) / modal_mass, 0.0)
     omega = np.sqrt(w2)
     sigma = c / 2
-    lam_a, lam_b = _sdof_roots(omega, sigma)
+    lam_a, lam_b = sdof_roots(omega, sigma)
     records = []
     for j in range(core.n):
         records.append(dict(omega_n=float(omega[j]), roots=(lam_a[j], lam_b[j]), shape_a=phi[:, j],

@@ -31,7 +31,7 @@ import numpy as np
 
 from ..errors import VibError
 from .core import COND_LIMIT, Core, ProportionalBasis, StateSpaceBasis
-from .damped import _sdof_roots
+from .damped import sdof_roots
 
 __all__ = ["FirstOrder", "first_order", "phi_functions", "DOUBLE_ROOT_TOL", "Defective"]
 
@@ -137,7 +137,7 @@ class FirstOrder:
 
 def _proportional(core: Core, basis: ProportionalBasis) -> dict:
     phi, M = basis.phi, core.M
-    lam_a, lam_b = _sdof_roots(basis.omega, basis.sigma)
+    lam_a, lam_b = sdof_roots(basis.omega, basis.sigma)
     pm = phi.T @ M  # q = φᵀM x
     simple: list[tuple] = []  # (λ, gain row, out_x col, out_v col, inv_x row, inv_v row)
     jordan: list[tuple] = []  # (μ, gain row, out col, ξ row, ζ-from-x row, ζ-from-v row)

@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from .core import _EPS, _TINY, Core, StateSpaceBasis, sym, undamped_modes
+from .core import EPS, TINY, Core, StateSpaceBasis, sym, undamped_modes
 
 __all__ = ["state_space_records"]
 
@@ -40,10 +40,10 @@ def state_space_records(core: Core) -> tuple[list[dict], StateSpaceBasis]:
     w2, U, r, _ = undamped_modes(core)
     Ch = core.Chat
     # ‖Ĉ‖₂, the scale of the free rigid-body test and of S for roots at 0: only when there are any
-    c_norm = max(float(np.abs(np.linalg.eigvalsh(Ch)).max()), _TINY) if r or (w2[r:] <= 0).any() else 1.0
+    c_norm = max(float(np.abs(np.linalg.eigvalsh(Ch)).max()), TINY) if r or (w2[r:] <= 0).any() else 1.0
     if r:
         g, W = np.linalg.eigh(sym(U[:, :r].T @ Ch @ U[:, :r]))
-        free = g <= 1e3 * n * _EPS * c_norm
+        free = g <= 1e3 * n * EPS * c_norm
         Ur = U[:, :r] @ W
         Pf, D = Ur[:, free], Ur[:, ~free]
     else:
@@ -167,7 +167,7 @@ def _refine_roots(core: Core, lam: np.ndarray, T: np.ndarray, ud: np.ndarray, nz
     lam = lam.copy()
     skip = set(int(k) for k in np.argsort(np.abs(lam), kind="stable")[:nz])
     which = [k for k in range(lam.shape[0]) if k not in skip and lam[k].imag >= 0
-             and _EPS * norm_a > _REFINE_BELOW * abs(lam[k])]
+             and EPS * norm_a > _REFINE_BELOW * abs(lam[k])]
     shapes = _shapes(T, ud, which)
     for k in which:
         phi = shapes[k]
