@@ -57,7 +57,7 @@ from vibcli.cli.entry import main
 try:
     main()
 except SystemExit as e:
-    code = e.code
+    code = None if e.code is None else int(e.code)  # an IntEnum (ExitStatus) has no literal repr
 with open(RECORD, "w") as f:
     f.write(repr({"code": code, "seen": seen}))
 """
