@@ -16,7 +16,7 @@ import scipy.linalg
 import vibcli
 from vibcli import VibError
 from vibcli.analysis.damped import OVERDAMPED, RIGID, UNDERDAMPED, damped_modes
-from vibcli.model.damping import modal_damping, rayleigh_damping
+from vibcli.model.damping import ModalDamping, modal_damping, rayleigh_damping
 
 
 def test_rayleigh_damping_gives_the_textbook_ratios_and_real_modes(chain_matrices):
@@ -126,3 +126,13 @@ def test_bad_modal_damping_input_is_refused():
         modal_damping(M, [[1.0, 1.0], [0.0, 1.0]], [1.0, 2.0], 0.1)
     with pytest.raises(VibError, match=r"mode_shapes must have shape \(2, m\)"):
         modal_damping(M, np.ones((3, 2)), [1.0, 2.0], 0.1)
+
+
+def test_modal_damping_without_a_ratio_is_refused_by_key():
+    # `ratios: null` read as no ratios at all: the matrix was built from None ("ratios has
+    # non-finite entries", with no key); the reader names the key, the model refuses the empty kind
+    with pytest.raises(VibError, match=r"damping\.ratios.*must be a list of ratios, got nothing \(null\)"):
+        vibcli.loads(CHAIN + "damping: {ratios: null}\n")
+    with pytest.raises(VibError, match="modal damping needs 'ratio' or 'ratios'") as caught:
+        ModalDamping().checked(2)
+    assert caught.value.key == "damping"

@@ -193,7 +193,7 @@ def _damping(doc: Doc) -> Any:
             alpha=number(block["alpha"], ("damping", "alpha")) if "alpha" in block else 0.0,
             beta=number(block["beta"], ("damping", "beta")) if "beta" in block else 0.0)
     ratios = block.get("ratios")
-    if ratios is not None and not isinstance(ratios, list):
+    if "ratios" in block and not isinstance(ratios, list):
         raise SchemaError(("damping", "ratios"), f"must be a list of ratios, got {type_name(ratios)}")
     return damping_kinds.ModalDamping(
         ratio=number(block["ratio"], ("damping", "ratio")) if "ratio" in block else None,

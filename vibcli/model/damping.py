@@ -24,7 +24,7 @@ import numpy as np
 from ..errors import ModelError
 from . import checks
 from .assembly import non_negative
-from .matrices import Links
+from .matrices import Links, Operator
 
 __all__ = ["DamperSet", "DampingMatrix", "ModalDamping", "RayleighDamping", "rayleigh_damping",
            "modal_damping"]
@@ -36,9 +36,10 @@ Modes = Callable[[], tuple[np.ndarray, np.ndarray]]
 
 @dataclass(frozen=True, eq=False)
 class DamperSet:
-    """Viscous dashpots, as links like the springs (``links``: :class:`Links`)."""
+    """Viscous dashpots, as links like the springs (``links``: :class:`Links`; a model of bodies or a
+    structure assembles them into a :class:`Dense` or :class:`Sparse` C)."""
 
-    links: Links
+    links: Operator
     kind = "dampers"
     section = "dampers"
     #: Dashpots act through their own links (those to ground couple the DOFs to the support).
@@ -52,7 +53,9 @@ class DamperSet:
         return self
 
     def to_ground(self) -> np.ndarray:
-        """Total damping constant from each DOF to ground, shape (n,)."""
+        """Total damping constant from each DOF to ground, shape (n,) (support motion of a network:
+        only a network's dampers are links)."""
+        assert isinstance(self.links, Links), "dampers to ground are links of a network"
         return self.links.to_ground()
 
 
@@ -92,11 +95,15 @@ class ModalDamping:
             raise ModelError("modal damping needs the undamped modes")
         omega, shapes = modes()
         zeta = self.ratios if self.ratios is not None else self.ratio
+        if zeta is None:
+            raise ModelError("modal damping needs 'ratio' or 'ratios'", "damping")
         return modal_damping(system.mass_matrix, shapes, omega, np.broadcast_to(zeta, omega.shape),
                              orthogonality_tol=None)
 
     def checked(self, n: int) -> ModalDamping:
         """Ratios non-negative and finite, one per mode (ModelError at ``damping.ratio(s)``)."""
+        if self.ratio is None and self.ratios is None:
+            raise ModelError("modal damping needs 'ratio' or 'ratios'", "damping")
         if self.ratio is not None:
             non_negative(self.ratio, "damping.ratio", "damping ratio")
         if self.ratios is not None:
