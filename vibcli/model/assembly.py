@@ -24,7 +24,7 @@ from ..errors import ModelError
 from .system import GROUND, Initial, Reference
 
 if TYPE_CHECKING:
-    from .protocols import Element, NonlinearForce
+    from .protocols import Element, Link, NonlinearForce
 
 __all__ = ["Assembler", "Block", "RankOne", "check_value", "non_negative", "valid_names", "resolve_reference",
            "initial_state", "MATRICES"]
@@ -121,7 +121,7 @@ class Assembler:
     def add_link(self, matrix: str, element: Element, bodies: tuple[str, str], value: Number) -> None:
         self.links[matrix].append((element, bodies, value))
 
-    def add_body(self, element: Element, coordinates: tuple[str, ...], block: Sequence[Sequence[Number]],
+    def add_body(self, element: Element, coordinates: Sequence[str], block: Sequence[Sequence[Number]],
                  held: Sequence[str] = ()) -> None:
         key = f"{element.section}.{element.name}"
         if element.name == GROUND:
@@ -144,7 +144,7 @@ class Assembler:
             raise ModelError(f"unknown body '{body}' (valid: {valid_names([GROUND, *self.bodies])})", key)
         return self.bodies[body]
 
-    def add_rank_one(self, matrix: str, element: Element, indices: Sequence[int], g: Sequence[Number],
+    def add_rank_one(self, matrix: str, element: Link, indices: Sequence[int], g: Sequence[Number],
                      value: Number, ground: Sequence[Number] | None = None, line: Any = None) -> None:
         if not any(g):
             what = "K" if matrix == "stiffness" else "C"

@@ -16,6 +16,7 @@ import dataclasses
 import math
 from collections.abc import Mapping, Sequence
 from fractions import Fraction
+from typing import cast
 
 import numpy as np
 
@@ -66,7 +67,7 @@ def _exact_links(masses: Sequence[Number], values: Sequence[Number], nodes: np.n
         kk[b][b] += ks
         kk[a][b] -= ks
         kk[b][a] -= ks
-    return exact_m, tuple(tuple(row[:n]) for row in kk[:n])
+    return cast("ExactMatrix", exact_m), tuple(tuple(row[:n]) for row in kk[:n])  # masses: all Fractions
 
 
 def assemble(name: str, elements: Sequence, *, units: Units = TRANSLATIONAL,

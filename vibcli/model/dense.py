@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from fractions import Fraction
+from typing import TYPE_CHECKING, cast
 
 import numpy as np
 
@@ -23,6 +24,9 @@ from .elements import Number
 from .exact import EXACT_RANK_MAX, exact_nullity, rayleigh_ritz_exact
 from .matrices import Dense
 from .system import EXACT_MAX_DOF, MATRIX, PLANAR, SPATIAL, Contribution, Geometry, Initial, Reference, System
+
+if TYPE_CHECKING:
+    from .system import ExactMatrix
 
 __all__ = ["matrix_system", "body_system", "dense_rigid_shapes", "contributions"]
 
@@ -146,7 +150,8 @@ def matrix_system(name: str, dofs: Sequence[str], mass_matrix: Sequence[Sequence
             exact_m = exact_k = None  # symmetric only to rounding: no exact form
     return System(name=name, units=MATRIX, dofs=dofs, mass=Dense(M), stiffness=Dense(K), reference=resolved,
                   rigid_body_shapes=null, initial=initial_state(initial, dofs),
-                  exact_mass_ratio=exact_m, exact_stiffness_ratio=exact_k, description=description)
+                  exact_mass_ratio=cast("ExactMatrix | None", exact_m),  # Fractions: every entry is one
+                  exact_stiffness_ratio=cast("ExactMatrix | None", exact_k), description=description)
 
 
 def _exact(v: Number) -> Fraction:

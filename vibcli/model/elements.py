@@ -27,13 +27,15 @@ import numbers
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar, cast
 
 import numpy as np
 
 from ..errors import ModelError
 
 if TYPE_CHECKING:
+    from _typeshed import DataclassInstance
+
     from .protocols import Assembly
 
 __all__ = ["Number", "Vector", "vector", "ORIGIN", "Parameter", "BaseElement", "Mass", "Disc", "Spring",
@@ -76,6 +78,10 @@ class BaseElement:
     declares_dof: ClassVar[bool] = False
     parameters: ClassVar[tuple[Parameter, ...]] = ()
 
+    if TYPE_CHECKING:  # every element's dataclass field
+        @property
+        def name(self) -> str: ...
+
     def contribute(self, assembly: Assembly) -> None:  # pragma: no cover - every element has its own
         raise NotImplementedError
 
@@ -93,7 +99,8 @@ class BaseElement:
         when it has none: its numbers enter the derivation as they are)."""
         if not self.parameters:
             return self
-        return dataclasses.replace(self, **{p.field: symbol(self, p) for p in self.parameters})
+        element = cast("DataclassInstance", self)  # every element is a dataclass
+        return dataclasses.replace(element, **{p.field: symbol(self, p) for p in self.parameters})
 
 
 @dataclass(frozen=True, eq=False)
@@ -189,22 +196,23 @@ def exact(v: Number) -> Fraction:
     return v if isinstance(v, Fraction) else Fraction(v)
 
 
-def _sub(a: Vector, b: Vector) -> Vector:
+def _sub(a: Sequence[Number], b: Sequence[Number]) -> Vector:
     return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
 
 
-def _cross(a: Vector, b: Vector) -> Vector:
+def _cross(a: Sequence[Number], b: Sequence[Number]) -> Vector:
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
-def _dot(a: Vector, b: Vector) -> Number:
+def _dot(a: Sequence[Number], b: Sequence[Number]) -> Number:
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
 ORIGIN: Vector = (Fraction(0), Fraction(0), Fraction(0))
 
 
-def body_row(position: Vector, point: Vector, direction: Vector) -> tuple[Number, ...]:
+def body_row(position: Sequence[Number], point: Sequence[Number], direction: Sequence[Number]
+             ) -> tuple[Number, ...]:
     """∂(n·u(r))/∂(x, y, z, rx, ry, rz) of a rigid body with reference point ``position`` (m): the
     displacement of its point r is u + θ × (r − p), so the row is (n, (r − p) × n), shape (6,),
     in exact arithmetic (Fractions)."""
@@ -212,12 +220,12 @@ def body_row(position: Vector, point: Vector, direction: Vector) -> tuple[Number
     return (*n, *_cross(_sub(tuple(exact(c) for c in point), tuple(exact(c) for c in position)), n))
 
 
-def rotation_row(axis: Vector) -> tuple[Number, ...]:
+def rotation_row(axis: Sequence[Number]) -> tuple[Number, ...]:
     """∂(a·θ)/∂(x, y, z, rx, ry, rz): a rotation about ``axis``, shape (6,)."""
     return (0, 0, 0, *(exact(c) for c in axis))
 
 
-def support_row(point: Vector, coordinate: str) -> tuple[Number, ...]:
+def support_row(point: Sequence[Number], coordinate: str) -> tuple[Number, ...]:
     """∂(coordinate of a point held by the support)/∂(x, y, z, rx, ry, rz) of a rigid motion of the
     ground about the origin, shape (6,): a translation along e moves by e·t + θ·(p × e), a
     rotation about e by e·θ (exact)."""
@@ -257,7 +265,7 @@ class RigidBody(BaseElement):
 
     name: str
     mass: Number
-    inertia: object = None
+    inertia: Any = None  # a number, 3 numbers or 3×3 as given; the 3×3 tensor (or None) after __post_init__
     position: Sequence[Number] = ORIGIN
     dofs: Sequence[str] = ("x", "y", "z")
     section = "bodies"
@@ -329,7 +337,7 @@ def _number(v: object) -> bool:
     return isinstance(v, numbers.Real) and not isinstance(v, bool)
 
 
-def _inertia(value: object, key: str) -> tuple[tuple[Number, ...], ...] | None:
+def _inertia(value: Any, key: str) -> tuple[tuple[Number, ...], ...] | None:
     """The inertia tensor (3×3, kg·m²) from a number (Izz), 3 principal moments or a 3×3 list
     (symmetric to rounding: 1e-12 of its largest entry; made exactly symmetric)."""
     if value is None:
@@ -433,7 +441,8 @@ class PointSpring(BaseElement):
         """One record per :class:`Line` term (``label``: which term, ``"x"`` of a three-axis mount)."""
         out = []
         for line in self.lines:
-            points = None if line.start is None else [[float(c) for c in p] for p in (line.start, line.end)]
+            points = None if line.start is None or line.end is None else \
+                [[float(c) for c in p] for p in (line.start, line.end)]
             out.append({"name": self.name, "label": line.label, "kind": self.what,
                         "section": self.section, "bodies": list(self.bodies), "points": points,
                         "direction": [float(c) for c in line.direction], "rotation": line.rotation,

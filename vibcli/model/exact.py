@@ -83,13 +83,13 @@ def exact_nullity(matrix: np.ndarray | Sequence[Sequence[Fraction]]) -> int:
     matrix : ndarray of float, shape (n, n), or (n, n) nested sequence of Fraction
         n ≤ ``EXACT_RANK_MAX``.
     """
-    exact = not isinstance(matrix, np.ndarray)
     n = len(matrix)
     if n > EXACT_RANK_MAX:
         raise ValueError(f"exact_nullity is limited to {EXACT_RANK_MAX} rows, got {n}")
     rank = 0
     for p in _PRIMES:
-        residues = _residues_of_fractions(matrix, p) if exact else _residues_of_floats(np.asarray(matrix), p)
+        residues = _residues_of_floats(matrix, p) if isinstance(matrix, np.ndarray) else \
+            _residues_of_fractions(matrix, p)
         rank = max(rank, _rank_mod(residues, p))  # rank mod p ≤ rank over ℚ: the larger is right
     return n - rank
 

@@ -36,6 +36,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
@@ -56,6 +57,13 @@ from .signals import (  # noqa: F401 - the signals are part of this module's int
     _g,
     _positive,
 )
+
+if TYPE_CHECKING:
+    from .protocols import Signal
+
+    class _OnBody(Protocol):
+        @property
+        def dof(self) -> str: ...
 
 __all__ = ["HarmonicForce", "PointForce", "PointSignalForce", "BaseMotion", "Force", "BaseDisplacement",
            "BaseAcceleration", "Step", "Impulse", "Ramp", "Pulse", "Table", "Periodic", "GroundMotion",
@@ -78,7 +86,7 @@ class GroundMotion:
 
     kind: str
     influence: np.ndarray
-    signal: object
+    signal: Signal
 
     @property
     def solves_relative(self) -> bool:
@@ -129,7 +137,7 @@ def influence(system) -> np.ndarray:
 class _Load:
     """Defaults of the load protocol (see the module docstring)."""
 
-    def vector(self, system) -> np.ndarray:
+    def vector(self: _OnBody, system) -> np.ndarray:
         """Where the load acts, (n,): 1 on its DOF (a point force: its generalized force row)."""
         return _unit(system, self.dof)
 
@@ -162,6 +170,14 @@ class _Load:
 
 class _SignalLoad(_Load):
     """A load of a time-domain ``signal``: its frequencies and events are the signal's."""
+
+    if TYPE_CHECKING:  # what each kind has (a dataclass field, a class attribute or a property)
+        signal: Signal
+
+        @property
+        def key(self) -> str: ...
+
+        def unit(self, system) -> str: ...
 
     @property
     def frequencies(self) -> tuple[float, ...]:
@@ -233,7 +249,7 @@ class Force(_SignalLoad):
 
     name: str
     dof: str
-    signal: object
+    signal: Signal
     section = "forces"
 
     @property
@@ -275,6 +291,11 @@ class _AtPoint:
     """A force at a point of a rigid body along a unit ``direction`` (global): its generalized
     force on the body's DOFs is F·(n, (r − p) × n) (a moment for the rotations).  ``dof`` is the
     body's name, ``at`` the point (m, global; None: the body's reference point)."""
+
+    if TYPE_CHECKING:  # the fields of each kind
+        dof: str
+        at: tuple[float, float, float] | None
+        direction: tuple[float, float, float]
 
     def vector(self, system) -> np.ndarray:
         body = next(b for b in system.geometry.bodies if b.name == self.dof)
@@ -389,7 +410,7 @@ class BaseDisplacement(_SignalLoad):
     """Support displacement ``signal`` (m, rad): f = k_g·y(t) + c_g·ẏ(t) (:func:`ground_connections`);
     the solution is absolute."""
 
-    signal: object
+    signal: Signal
     name = "base"
     section = "base"
     key = "base.displacement"
@@ -439,7 +460,7 @@ class BaseAcceleration(_SignalLoad):
     """Support acceleration ``signal`` (m/s², rad/s²), from rest: the relative motion
     u = x − r·y obeys M ü + C u̇ + K u = −M r a(t) (C acting on the motion relative to ground)."""
 
-    signal: object
+    signal: Signal
     name = "base"
     section = "base"
     key = "base.acceleration"

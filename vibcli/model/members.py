@@ -21,7 +21,7 @@ import numpy as np
 
 from ..errors import ModelError
 from . import finite_elements as fe
-from .elements import COORDINATES, ORIGIN, BaseElement, support_row, vector
+from .elements import COORDINATES, ORIGIN, BaseElement, Number, support_row, vector
 
 if TYPE_CHECKING:
     from .protocols import Assembly
@@ -48,7 +48,7 @@ class Node(BaseElement):
     """
 
     name: str
-    position: Sequence[float] = ORIGIN
+    position: Sequence[Number] = ORIGIN
     dofs: Sequence[str] = PLANAR_COORDINATES
     held: Sequence[str] = ()
     section = "nodes"

@@ -26,9 +26,17 @@ Number = Any  # float | Fraction | a sympy expression in a symbolic assembly
 class Parameter(Protocol):
     """A parameter of an element that ``vib derive`` writes as a symbol."""
 
-    field: str       # the dataclass field holding the value
-    prefix: str      # the symbol's prefix when the element's name clashes (k_k1)
-    reference: str   # "mass", "stiffness" or "" (the reference value it is a multiple of)
+    @property
+    def field(self) -> str:
+        """The dataclass field holding the value."""
+
+    @property
+    def prefix(self) -> str:
+        """The symbol's prefix when the element's name clashes (k_k1)."""
+
+    @property
+    def reference(self) -> str:
+        """``"mass"``, ``"stiffness"`` or "" (the reference value it is a multiple of)."""
 
 
 class NonlinearForce(Protocol):
@@ -61,7 +69,7 @@ class Assembly(Protocol):
     def add_link(self, matrix: str, element: Element, bodies: tuple[str, str], value: Number) -> None:
         """``value``·ggᵀ with g = e_a − e_b on ``matrix`` (a network element)."""
 
-    def add_body(self, element: Element, coordinates: tuple[str, ...],
+    def add_body(self, element: Element, coordinates: Sequence[str],
                  block: Sequence[Sequence[Number]], held: Sequence[str] = ()) -> None:
         """DOFs ``name.coordinate`` for each of ``coordinates`` with the mass block on M (its rows
         and columns in that order); ``held``: coordinates the support holds (no DOF)."""
@@ -71,7 +79,7 @@ class Assembly(Protocol):
         coordinate it has (-1 for a held one); ModelError at ``key`` when there is none."""
         ...
 
-    def add_rank_one(self, matrix: str, element: Element, indices: Sequence[int], g: Sequence[Number],
+    def add_rank_one(self, matrix: str, element: Link, indices: Sequence[int], g: Sequence[Number],
                      value: Number, ground: Sequence[Number] | None = None, line: Any = None) -> None:
         """``value``·g gᵀ on ``matrix`` at the DOFs ``indices``; ``ground``: the row (6,) of the
         ground end over its rigid motion, for support motion; ``line``: the term it comes from."""
@@ -93,16 +101,76 @@ class Assembly(Protocol):
 class Element(Protocol):
     """What every element has (see the module docstring)."""
 
-    name: str
+    @property
+    def name(self) -> str:
+        """The element's name (elements are frozen: read-only)."""
+
     section: ClassVar[str]
     what: ClassVar[str]
     drawing: ClassVar[str]
     linear: ClassVar[bool]
     declares_dof: ClassVar[bool]
-    parameters: ClassVar[tuple[Parameter, ...]]
+
+    @property
+    def parameters(self) -> tuple[Parameter, ...]:
+        """What ``vib derive`` writes as symbols (a class attribute of each kind)."""
 
     def contribute(self, assembly: Assembly) -> None: ...
 
     def describe(self) -> list[dict[str, Any]]: ...
 
     def symbolic(self, symbol: Callable[[Element, Parameter], Any]) -> Element: ...
+
+
+class Link(Element, Protocol):
+    """An element that joins two bodies (``"ground"`` for the support)."""
+
+    @property
+    def bodies(self) -> tuple[str, str]:
+        """The names of the two ends."""
+
+
+class Signal(Protocol):
+    """A time function a load puts on a body or the support (:mod:`vibcli.model.signals`)."""
+
+    @property
+    def kind(self) -> str:
+        """``"step"``, ``"table"``, … (what it is, in records)."""
+
+    @property
+    def unbounded(self) -> bool:
+        """Whether it grows without bound (no static value as t → ∞)."""
+
+    @property
+    def integrable(self) -> bool:
+        """Whether support acceleration may take it (its double integral is implemented)."""
+
+    @property
+    def frequencies(self) -> tuple[float, ...]:
+        """The frequencies (rad/s) it brings, for the default time grid."""
+
+    def pieces(self) -> tuple[Any, ...]:
+        """Its time function as primitives of :mod:`vibcli.model.primitives`."""
+        ...
+
+    def harmonics(self) -> tuple[tuple[complex, float], ...]:
+        """(phasor, Ω rad/s) pairs of the parts that are sines for all t ≥ 0."""
+        ...
+
+    def value(self, t: Any) -> np.ndarray:
+        """Its value at the times ``t`` (N,)."""
+        ...
+
+    def held(self) -> float | None:
+        """Its value as t → ∞ (None when it does not settle)."""
+
+    def events(self) -> tuple[float, float | None]:
+        """(the last event s, the finest time scale s or None)."""
+        ...
+
+    def check(self, key: str) -> None:
+        """ModelError at ``key`` when its values are not valid."""
+
+    def describe(self) -> dict[str, Any]:
+        """A JSON-ready record with a one-line ``text``."""
+        ...

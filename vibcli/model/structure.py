@@ -112,9 +112,9 @@ def structure_system(name: str, assembly: Assembler, elements: Sequence, *,
     sparse = n > DENSE_MAX
     matrices = {m: _Triplets() for m in ("mass", "stiffness", "damping")}
     ground = {m: np.zeros((n, 6)) for m in ("mass", "stiffness", "damping")}
-    for start, block in assembly.mass_blocks:
-        if len(block):
-            values = np.array([[float(v) for v in row] for row in block], dtype=float)
+    for start, mass_block in assembly.mass_blocks:
+        if len(mass_block):
+            values = np.array([[float(v) for v in row] for row in mass_block], dtype=float)
             matrices["mass"].add(range(start, start + len(values)), values)
     for term in assembly.terms:
         g = np.array([float(v) for v in term.g])
@@ -171,7 +171,7 @@ def _check_masses(M: Operator, K: Operator, dofs: Sequence[str]) -> None:
         raise ModelError(f"the coordinate {dofs[i]} has no mass (a node that only massless elements "
                          "reach, or a lumped mass with no rotary inertia)", _key(dofs[i]))
     k = K.abs_times(np.ones(len(dofs)))
-    for i in np.flatnonzero(k > 0):
+    for i in np.flatnonzero(k > 0).tolist():
         if not np.finfo(float).tiny <= k[i] / m[i] < np.inf:
             checks.scale(float(k[i]), float(m[i]), _key(dofs[i]), f"Σ|K[{dofs[i]}]| / M[{dofs[i]}]")
 
