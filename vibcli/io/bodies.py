@@ -15,6 +15,7 @@ with an inertia); in space x, y, z (and rx, ry, rz).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from fractions import Fraction
 from typing import Any
 
@@ -134,7 +135,7 @@ def _body(key: Any, spec: Any, values: Values, planar: bool) -> RigidBody:
     if "mass" not in spec:
         raise SchemaError(path, f"body '{body}' needs 'mass'")
     mass = _positive(spec["mass"], (*path, "mass"), values, "m", "mass")
-    inertia = None
+    inertia: Any = None  # a number, 3 numbers or 3 rows, as given
     if "inertia" in spec:
         raw = spec["inertia"]
         if isinstance(raw, list):
@@ -220,6 +221,7 @@ def _translation_lines(spec: Doc, path: Path, values: Values, field: str, label:
         if "at" in spec:
             raise SchemaError(path, f"{label} at one point needs 'direction' (x, y, z or a vector) or "
                               f"'angle_deg', or {field} per axis [{field}x, {field}y(, {field}z)]")
+        assert start is not None and end is not None  # refused above with neither points nor direction
         direction = tuple(b - a for a, b in zip(start, end))
         if not any(direction):
             raise SchemaError((*path, "to"), "'from' and 'to' are the same point: give 'direction' (or 'at')")
@@ -290,6 +292,11 @@ def bodies_form(doc: Doc, title: str) -> System:
                     initial=sections.initial(doc))
 
 
+def _xyz(v: Sequence[Any]) -> tuple[float, float, float]:
+    """A point or direction of 2 (z = 0) or 3 numbers, as 3 floats."""
+    return (float(v[0]), float(v[1]), float(v[2]) if len(v) == 3 else 0.0)
+
+
 def point_force(fname: str, spec: Doc, path: Path, signal: Any = None) -> Any:
     """A force at a point of a body along a direction: ``{on: body, at: [x, y], direction: y,
     amplitude: F, frequency_hz: f}`` (``at`` defaults to the body's position), or with a
@@ -304,8 +311,8 @@ def point_force(fname: str, spec: Doc, path: Path, signal: Any = None) -> Any:
         raise SchemaError(path, "a force at a point needs 'direction' (x, y, z or a vector) or 'angle_deg'")
     at = _vector(spec["at"], (*path, "at"), values, "at") if "at" in spec else None
     norm = math.sqrt(sum(float(c) ** 2 for c in direction))
-    unit = tuple(float(c) / norm for c in direction) + ((0.0,) if len(direction) == 2 else ())
-    point = None if at is None else tuple(float(c) for c in at) + ((0.0,) if len(at) == 2 else ())
+    unit = _xyz([float(c) / norm for c in direction])
+    point = None if at is None else _xyz(at)
     if signal is not None:
         return PointSignalForce(fname, spec["on"], signal, at=point, direction=unit)
     return PointForce(fname, spec["on"], *sections.harmonic(spec, path), at=point, direction=unit)

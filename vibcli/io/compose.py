@@ -20,7 +20,7 @@ merge key), as :class:`~vibcli.errors.InputError` naming the line.
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 import yaml
 from yaml.events import (
@@ -37,6 +37,23 @@ from yaml.events import (
 
 from ..errors import InputError
 from ..text import shown
+
+if TYPE_CHECKING:
+    class _Event(Protocol):
+        """An event as the parser gives it: always marked (PyYAML's stubs allow no mark)."""
+
+        anchor: str | None
+        start_mark: yaml.Mark
+        end_mark: yaml.Mark
+
+    class _Scalar(_Event, Protocol):
+        tag: str | None
+        implicit: tuple[bool, bool]
+        value: str
+        style: str | None
+
+    class _Alias(_Event, Protocol):
+        anchor: str
 
 __all__ = ["compose", "MAX_DEPTH", "MAX_ALIAS_NODES", "TooDeep"]
 
@@ -68,7 +85,7 @@ class TooDeep(Exception):
 
 if hasattr(yaml, "CSafeLoader"):
 
-    class _Events(yaml.cyaml.CParser):
+    class _Events(yaml.cyaml.CParser):  # type: ignore[name-defined]  # the stubs do not re-export it
         """libyaml's C parser: the events."""
 
 else:  # pragma: no cover - PyYAML without libyaml
@@ -86,7 +103,7 @@ def _dotted(path: Path_) -> str:
     return ".".join(shown(p) for p in path)
 
 
-def _tag(event: ScalarEvent) -> str:
+def _tag(event: _Scalar) -> str:
     tag = event.tag
     if tag is not None and tag != "!":
         return tag
@@ -100,7 +117,7 @@ def _tag(event: ScalarEvent) -> str:
         return tag
 
 
-def scalar(event: ScalarEvent, tag: str, path: Path_, source: str) -> Any:
+def scalar(event: _Scalar, tag: str, path: Path_, source: str) -> Any:
     """The Python value of a scalar; a value its tag cannot read is an InputError at its line."""
     if tag == _STR:
         return event.value
@@ -114,7 +131,7 @@ def scalar(event: ScalarEvent, tag: str, path: Path_, source: str) -> Any:
     node = yaml.ScalarNode(tag, event.value, event.start_mark, event.end_mark, style=event.style)
     try:
         value = _constructor.construct_object(node, deep=True)
-    except yaml.YAMLError as e:
+    except yaml.MarkedYAMLError as e:  # what the constructors raise (a ConstructorError)
         raise InputError(f"{where} {shown(e.problem or e, 200)}") from None
     except Exception:  # noqa: BLE001 - any failure of a constructor is a bad value, not a crash
         # PyYAML's constructors raise ValueError, TypeError, KeyError, AttributeError, OverflowError
@@ -270,7 +287,8 @@ class _Composer:
             else:
                 top.first[key] = line
                 if line != top.line:
-                    self.lines[(*top.path, key)] = line
+                    where = (*top.path, key)  # a local: mypy reads lines[(*a, b)] as 3.11's lines[*a, b]
+                    self.lines[where] = line
         top.key = key if key is not _NO_KEY else _SKIPPED
         top.key_line = line
 
@@ -315,7 +333,7 @@ class _Composer:
             if not stack:
                 return
 
-    def _scalar(self, event: ScalarEvent) -> None:
+    def _scalar(self, event: _Scalar) -> None:
         self.distinct += 1
         text = event.value
         tag = event.tag
@@ -343,7 +361,7 @@ class _Composer:
         if anchor is not None:
             self._close_anchor(anchor, value, 1, 0, text)
 
-    def _item(self, top: _Open, event: ScalarEvent, text: str, tag: str) -> None:
+    def _item(self, top: _Open, event: _Scalar, text: str, tag: str) -> None:
         """A scalar without an anchor in an open sequence, or as a mapping's value (``_enter`` and
         ``_attach`` inline: the loop of long files)."""
         if len(self.stack) > MAX_DEPTH:
@@ -368,7 +386,8 @@ class _Composer:
             if value is _MISSING:
                 value = self._value(event, tag, (*top.path, top.index))
             if line != top.line:
-                lines[(*top.path, top.index)] = line
+                where = (*top.path, top.index)
+                lines[where] = line
             top.value.append(value)
             top.index += 1
         top.count += 1
@@ -385,6 +404,7 @@ class _Composer:
         top = stack[-1] if stack else None
         is_key = top is not None and top.mapping and top.key is _NO_KEY
         if is_key:
+            assert top is not None  # is_key says so
             if len(stack) > MAX_DEPTH:
                 raise TooDeep(event.start_mark)
             path, eff = (*top.path, _SKIPPED), top.line  # refused once it ends: counted only
@@ -404,7 +424,7 @@ class _Composer:
         else:
             self._attach(done.value, done.count, done.height)
 
-    def _value(self, event: ScalarEvent, tag: str, path: Path_) -> Any:
+    def _value(self, event: _Scalar, tag: str, path: Path_) -> Any:
         try:
             return scalar(event, tag, path, self.source)
         except InputError as e:
@@ -422,7 +442,7 @@ class _Composer:
         a = self.anchors[anchor]
         a.value, a.count, a.height, a.scalar, a.open = value, count, height, text, False
 
-    def _alias(self, event: AliasEvent) -> None:
+    def _alias(self, event: _Alias) -> None:
         name = event.anchor
         a = self.anchors.get(name)
         if a is None:

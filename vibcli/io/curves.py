@@ -79,7 +79,7 @@ def read_curve(path: str, x_names: Sequence[str], y_names: str | Sequence[str]
     return names[xi], x, y, found[0]
 
 
-def _lines(text: str, shown: str, example: str) -> tuple[tuple[str, int], list[str], object]:
+def _lines(text: str, shown: str, example: str) -> tuple[tuple[str, int], list[str], tables._LineNumbers]:
     """The header (text, line), the data rows and their line numbers; comments and blanks skipped."""
     try:
         header, rows, skips = tables.split_lines(text, shown, ())

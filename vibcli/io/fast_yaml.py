@@ -231,6 +231,7 @@ class _Block:
 
     def _open(self, indent: int) -> None:
         """A pending "key:" gets the block that starts at ``indent``, or null."""
+        assert self.pending is not None  # called when a "key:" is pending
         p_indent, p_map, p_key, p_path, p_line = self.pending
         self.pending = None
         if indent > p_indent:
@@ -275,7 +276,8 @@ class _Block:
             key = m.group(1)
             if key in mapping:
                 raise _NotPlain  # the full parser reports duplicate keys with both lines
-            lines[(*path, key)] = number
+            where = (*path, key)  # a local: mypy reads lines[(*a, b)] as 3.11's lines[*a, b]
+            lines[where] = number
             mapping[key] = _scalar(m.group(2))
             return
         m = _PAIR_LINE.fullmatch(body)
@@ -283,7 +285,8 @@ class _Block:
             key, list_key, a, b, value_key, value = m.groups()
             if key in mapping or list_key == value_key:
                 raise _NotPlain
-            lines[(*path, key)] = number  # the flow contents share the key's line
+            where = (*path, key)
+            lines[where] = number  # the flow contents share the key's line
             mapping[key] = {list_key: [_scalar(a), _scalar(b)], value_key: _scalar(value)}
             return
         key, sep, value = body.partition(":")

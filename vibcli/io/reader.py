@@ -65,8 +65,8 @@ def loads(text: str, source: str = "<string>", directory: str | None = None) -> 
         key = f" {dotted(e.path)}:" if e.path else ""
         raise InputError(f"{_where(document, e.path)}:{key} {e.message}") from None
     except ModelError as e:
-        path = tuple(e.key.split(".")) if e.key else ()
-        path = tuple(int(p) if p.isdigit() else p for p in path)
+        keys = tuple(e.key.split(".")) if e.key else ()
+        path = tuple(int(p) if p.isdigit() else p for p in keys)
         message = one_line(str(e))  # the model quotes names as given, line breaks and all
         if len(message) > _MAX_MESSAGE:
             message = f"{message[:_MAX_MESSAGE]}… ({len(message):,} characters)"

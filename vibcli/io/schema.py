@@ -236,6 +236,7 @@ def _forces(doc: Doc, directory: str | None) -> list:
             if token is not None:
                 SYSTEM_KIND.reset(token)
         if signal is None:
+            assert harmonic is not None  # read when there is no signal
             out.append(load_kinds.HarmonicForce(fname, spec["on"], *harmonic))
         else:
             out.append(load_kinds.Force(fname, spec["on"], signal))

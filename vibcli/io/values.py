@@ -319,6 +319,7 @@ class Values:
                         return f
         coef, sym = quantity(value, path, symbol)
         if sym:
+            assert symbol is not None  # a symbol is used only when one is given
             self.symbolic = True
             coef = coef * self.ref[symbol]
             finite(coef, path, f"{shown(value)} with {symbol} = {float(self.ref[symbol]):g}")

@@ -15,6 +15,7 @@ import math
 import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from fractions import Fraction
 from typing import Any
 
 import numpy as np
@@ -152,7 +153,7 @@ class Family:
         try:
             scale = quantity(ref, ("reference", symbol), None)[0]
         except SchemaError:
-            scale = 1  # the build names the bad reference
+            scale = Fraction(1)  # the build names the bad reference
         return float(coef * scale)
 
     def system(self, values: Mapping[Path, float]) -> System:

@@ -25,7 +25,7 @@ from . import checks
 from .assembly import Assembler, check_value, initial_state, resolve_reference
 from .damping import DamperSet
 from .dense import body_system
-from .elements import Disc, Mass, Number, Spring
+from .elements import Damper, Disc, Mass, Number, Spring
 from .matrices import Diagonal, Links, components
 from .structure import structure_system
 from .system import (
@@ -174,7 +174,7 @@ def _check_reference(resolved: Reference, given: Reference | None, default_key: 
     checks.scale(resolved.stiffness, resolved.mass, key, "ω₀² = k/m", shown)
 
 
-def network_system(name: str, masses: Mapping[str, Number], springs: Sequence[Spring], *,
+def network_system(name: str, masses: Mapping[str, Number], springs: Sequence[Spring | Damper], *,
                    units: Units = TRANSLATIONAL, reference: Reference | None = None,
                    initial: Initial | None = None, description: str = "") -> System:
     """A network of point masses (or discs) and springs (shafts).

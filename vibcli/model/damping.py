@@ -16,7 +16,7 @@ loads the DOFs with C·r·ẏ, in every form of support motion alike.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -63,14 +63,14 @@ class DamperSet:
 class DampingMatrix:
     """A damping matrix C given whole (matrix form), shape (n, n)."""
 
-    array: np.ndarray
+    array: np.ndarray | Sequence[Sequence[float]]  # the rows as read; checked() gives the (n, n) array
     kind = "matrix"
     #: C acts on the deformation x − r·y under support motion (see the module docstring).
     on_deformation = True
     section = "damping_matrix"
 
     def matrix(self, system, modes: Modes | None = None) -> np.ndarray:
-        return self.array
+        return np.asarray(self.array)  # the array itself once checked
 
     def checked(self, n: int) -> DampingMatrix:
         """C symmetric n×n and positive semi-definite (ModelError at ``damping_matrix``)."""
