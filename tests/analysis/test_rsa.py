@@ -146,3 +146,10 @@ def test_responses_beyond_double_precision_are_refused():
         rsa(_sdof(10.0, 1e9), PERIODS, np.full(PERIODS.size, 1e308))  # m·Sa = 1e309
     with pytest.raises(ParameterError, match="beyond double precision"):
         combine(np.array([[1e308], [1e308]]), "abs")
+
+
+def test_cqc_without_its_correlation_matrix_is_refused_by_name():
+    # combine(values, "cqc") without rho failed inside np.einsum ("too many subscripts")
+    with pytest.raises(ParameterError, match="rho") as caught:
+        combine(np.ones((2, 1)), "cqc")
+    assert "cqc_correlation" in str(caught.value)

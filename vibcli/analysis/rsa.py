@@ -115,6 +115,8 @@ def combine(values: np.ndarray, method: str, rho: np.ndarray | None = None) -> n
     """
     if method not in COMBINATIONS:
         raise ParameterError("combine", f"unknown combination '{method}' (valid: {', '.join(COMBINATIONS)})")
+    if method == "cqc" and rho is None:
+        raise ParameterError("rho", "CQC combines with the modal correlation matrix rho (cqc_correlation)")
     values = np.asarray(values, dtype=float)
     scale = np.abs(values).max(axis=0, initial=0.0)
     unit = np.where(scale > 0, scale, 1.0)
@@ -124,6 +126,7 @@ def combine(values: np.ndarray, method: str, rho: np.ndarray | None = None) -> n
     elif method == "abs":
         out = np.sum(np.abs(x), axis=0)
     else:
+        assert rho is not None  # refused above
         out = np.sqrt(np.maximum(np.einsum("ik,ij,jk->k", x, rho, x), 0.0))
     with np.errstate(over="ignore"):
         out = out * scale
@@ -222,6 +225,7 @@ def rsa(system, periods: np.ndarray, sa: np.ndarray, direction: str | None = Non
     notes = []
     if system.is_damped:
         C = damping_matrix(system)
+        assert C is not None  # a damped system has one
         zeta = np.einsum("ij,ik,kj->j", phi, C, phi) / (2 * omega)
         if combination == "cqc" and np.any(zeta <= 0):
             raise ModelError("CQC needs every mode damped (a mode has ζ = 0)")
