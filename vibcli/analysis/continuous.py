@@ -71,6 +71,10 @@ _MEMBERS = (TautString, AxialBar, TorsionShaft, EulerBernoulliBeam, TimoshenkoBe
 def _ratios(member: Member, end: End, side: str) -> EndModel:
     """An end in the member's units: held coordinates, K̂ and μ̂ per coordinate."""
     length, s, m = member.L, member.stiffness, member.mass_per_length
+    held: tuple[bool, ...]
+    stiff: tuple[float, ...]
+    inert: tuple[float, ...]
+    names: tuple[tuple[str, str], ...]
     if member.is_beam:
         held = {"free": (False, False), "pinned": (True, False), "clamped": (True, True),
                 "sliding": (False, True)}[end.kind]
@@ -317,11 +321,11 @@ def continuous_modes(member: Member, left: End | str, right: End | str, count: i
     rigid = rigid_data(problem)[:count]
     roots = find_roots(problem, count - len(rigid)) if count > len(rigid) else []
     clusters: list[list[float]] = []       # roots within CLUSTER_RTOL: one joint mode space
-    for lam, mult in roots:
-        if clusters and lam - clusters[-1][-1] <= CLUSTER_RTOL * lam:
-            clusters[-1] += [lam] * mult
+    for root, mult in roots:
+        if clusters and root - clusters[-1][-1] <= CLUSTER_RTOL * root:
+            clusters[-1] += [root] * mult
         else:
-            clusters.append([lam] * mult)
+            clusters.append([root] * mult)
     groups = [orthonormal(member, left, right, rigid)] if rigid else []
     for lams in clusters:
         data = orthonormal(member, left, right, mode_data(problem, float(np.mean(lams)), len(lams)))

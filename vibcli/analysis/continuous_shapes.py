@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import cast
 
 import numpy as np
 
@@ -56,7 +57,7 @@ class ModeData:
 
     def combined(self, others: list[ModeData], weights: np.ndarray) -> ModeData:
         """Σ weights[k]·mode_k over [self, *others] (all on the same elements, at the same λ)."""
-        starts = sum(w * m.starts for w, m in zip(weights, [self, *others]))
+        starts = cast(np.ndarray, sum(w * m.starts for w, m in zip(weights, [self, *others])))
         return ModeData(self.lam, starts, self.a, self.scale)
 
 

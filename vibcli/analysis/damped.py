@@ -365,9 +365,8 @@ def damped_modes(system: object, C: object = None, K: object = None, rigid: int 
             C = np.zeros_like(M) if C is None else C
             return analyze(make_core(M, C, K, rigid))[0]
     else:
-        M = system
         if C is None or K is None:
             raise VibError("damped_modes needs a System, or the matrices M, C and K")
-    return analyze(make_core(M, C, K, rigid))[0]
+    return analyze(make_core(system, C, K, rigid))[0]
 
 

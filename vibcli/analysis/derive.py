@@ -380,7 +380,7 @@ def derive(system: System) -> Derivation:
                      f"{SYMBOLIC_DOF_LIMIT} DOFs; here in numbers")
     A = K - OMEGA ** 2 * M
     determinant = A.det(method="berkowitz") if symbolic else None
-    polynomial = _coefficients(determinant.subs(OMEGA, sp.sqrt(W2)), W2, n) if symbolic else None
+    polynomial = None if determinant is None else _coefficients(determinant.subs(OMEGA, sp.sqrt(W2)), W2, n)
     damped = None
     if symbolic and C is not None:
         damped = _coefficients((S ** 2 * M + S * C + K).det(method="berkowitz"), S, 2 * n)

@@ -10,8 +10,9 @@ motion, and the peaks and anti-resonances of |H|.  Same conventions as
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
+from typing import Any, cast
 
 import numpy as np
 
@@ -309,7 +310,7 @@ def harmonic_response(M: object, C: object, K: object, force: object, Omega: flo
     n = core.n
     if Omega is None:
         try:
-            pairs = [(f, w) for f, w in force]  # type: ignore[union-attr, misc]
+            pairs = [(f, w) for f, w in cast("Iterable[Any]", force)]  # a non-iterable: TypeError
         except (TypeError, ValueError):
             raise VibError("without Omega, force must be a sequence of (force phasor, Omega) pairs") from None
         if not pairs:
@@ -323,7 +324,10 @@ def harmonic_response(M: object, C: object, K: object, force: object, Omega: flo
     modes, basis = analyze(core)
     X = np.empty_like(F)
     for i, (f, w) in enumerate(zip(F, W)):
-        X[i] = _solve_grid(core, modes.roots, np.array([w]), lambda _ws, f=f: f[None, :])[0]
+        def constant(_ws: np.ndarray, f: np.ndarray = f) -> np.ndarray:
+            return f[None, :]
+
+        X[i] = _solve_grid(core, modes.roots, np.array([w]), constant)[0]
     xp0 = X.imag.sum(axis=0)
     vp0 = (W[:, None] * X.real).sum(axis=0)
     transient = free_solution(core, modes, basis, x0 - xp0, v0 - vp0, "auto")

@@ -11,6 +11,7 @@ its half-power band.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
@@ -322,7 +323,7 @@ def undamped_zeros(K: np.ndarray, M: np.ndarray, load: np.ndarray, dof: int) -> 
     if K.shape[0] == 1:  # X = load/(K − ω²M): no zero
         return np.zeros(0)
     with np.errstate(all="ignore"):
-        lam = scipy.linalg.eigvals(Kd, Md)
+        lam: np.ndarray = scipy.linalg.eigvals(Kd, Md)
     scale = max(float(np.abs(lam[np.isfinite(lam)]).max(initial=0.0)), 1e-300)
     keep = np.isfinite(lam) & (np.abs(lam.imag) <= 1e-9 * scale) & (lam.real > 1e-12 * scale)
     return np.sqrt(np.sort(lam.real[keep]))
@@ -355,7 +356,7 @@ def _load_vector(system, input_index: int | None, base: bool | str) -> np.ndarra
 
 
 def frf_features(system, H: np.ndarray, f_hz: object, input: str | int | None = None,
-                 base: bool | str = False, dofs: object = None) -> list[FrfFeature]:
+                 base: bool | str = False, dofs: Iterable[int] | None = None) -> list[FrfFeature]:
     """The resonances, antiresonances and other minima of |H| for each DOF asked for.
 
     Parameters
@@ -386,7 +387,8 @@ def frf_features(system, H: np.ndarray, f_hz: object, input: str | int | None = 
     i_in = None if base else (0 if input is None else system.dof_index(input, parameter="input"))
     load = _load_vector(system, i_in, base)
     K, M = system.stiffness_matrix, system.mass_matrix
-    damped = damping_matrix(system) is not None and np.abs(damping_matrix(system)).max() > 0
+    damping = damping_matrix(system)
+    damped = damping is not None and np.abs(damping).max() > 0
     modal = modal_analysis(system, "mass")
     participation = modal.mode_shapes.T @ load  # φⱼᵀ load: 0 where the load cannot excite mode j
     # Cramer's numerator also vanishes at the frequency of a mode the load does not excite (det A

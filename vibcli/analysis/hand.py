@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import ParameterError, VibError
+from ..model.matrices import Diagonal, Links
 from ..model.system import System
 from .participation import influence_vector
 
@@ -185,10 +186,12 @@ def _chain(system: System) -> tuple[list[int], np.ndarray, np.ndarray, np.ndarra
     if not system.is_network or not system.mass.is_diagonal:
         raise VibError("Holzer's method needs a chain of masses (or discs) on springs (shafts); "
                        "this system is given by matrices")
+    stiffness, mass = system.stiffness, system.mass
+    assert isinstance(stiffness, Links) and isinstance(mass, Diagonal)  # a network's M is its diagonal
     n = system.n
     links: dict[int, dict[int, float]] = {i: {} for i in range(n)}
     ground = np.zeros(n)
-    for (a, b), k in zip(system.stiffness.nodes.tolist(), system.stiffness.values.tolist()):
+    for (a, b), k in zip(stiffness.nodes.tolist(), stiffness.values.tolist()):
         if a == n or b == n:
             ground[b if a == n else a] += k
         elif a != b:
@@ -207,7 +210,7 @@ def _chain(system: System) -> tuple[list[int], np.ndarray, np.ndarray, np.ndarra
         order.append(ahead[0])
     if len(ends) > 1 and ground[ends[-1]] and not ground[ends[0]]:
         order.reverse()  # start from a grounded end, as the textbook tables do
-    masses = system.mass.values[order]
+    masses = mass.values[order]
     springs = np.array([links[a][b] for a, b in zip(order, order[1:])])
     return order, masses, springs, ground[order]
 
@@ -317,6 +320,7 @@ def matrix_iteration(system: System, count: int | None = None) -> Estimate:
     K, M = system.stiffness_matrix, system.mass_matrix
     D = np.linalg.solve(K, M)
     shapes: list[np.ndarray] = []
+    steps: list[tuple[float, ...]]
     found, steps, notes = [], [], [f"converged when successive shapes agree to {TOLERANCE:g} "
                                    "(largest component 1); ω from the Rayleigh quotient of the shape"]
     for j in range(count):
@@ -367,6 +371,7 @@ def _power(D: np.ndarray, K: np.ndarray, M: np.ndarray, swept: list[np.ndarray],
         return v
 
     best = None
+    x: np.ndarray | None
     for start in _starts(n):
         x, converged, big = sweep(start), False, -1
         for step in range(1, _MAX_STEPS + 1):

@@ -96,6 +96,7 @@ def _geometric(z: np.ndarray, u: np.ndarray, y0: np.ndarray) -> np.ndarray:
 
 def _unique_phis(tau: np.ndarray, lam: np.ndarray, kmax: int) -> list[np.ndarray]:
     """φ₀…φ_kmax(λτ)·τᵏ for τ (S,) and λ (q,): shape (S, q) each, computed once per distinct τ."""
+    inverse: np.ndarray | None
     values, inverse = np.unique(tau, return_inverse=True)
     if 2 * len(values) > len(tau):
         values, inverse = tau, None

@@ -16,7 +16,7 @@ import numpy as np
 
 from ..errors import VibError
 from ..model.matrices import Dense
-from ..model.system import EXACT_MAX_DOF, System
+from ..model.system import EXACT_MAX_DOF, ExactMatrix, System
 from .charpoly import exact_characteristic_polynomial, numeric_characteristic_polynomial
 
 __all__ = [
@@ -291,9 +291,13 @@ def _refine_exactly(system: System, lam: np.ndarray, shapes: np.ndarray, ref: np
     """
     from ..model.exact import exact_residuals, rayleigh_ritz_exact
 
+    K: ExactMatrix | np.ndarray
+    M: ExactMatrix | np.ndarray
     exact = system.exact_stiffness_ratio is not None and system.exact_mass_ratio is not None
-    K = system.exact_stiffness_ratio if exact else system.stiffness_matrix
-    M = system.exact_mass_ratio if exact else system.mass_matrix
+    if system.exact_stiffness_ratio is not None and system.exact_mass_ratio is not None:
+        K, M = system.exact_stiffness_ratio, system.exact_mass_ratio
+    else:
+        K, M = system.stiffness_matrix, system.mass_matrix
     unit = system.reference.stiffness / system.reference.mass if exact else 1.0
     cols = np.flatnonzero(which)
     try:
@@ -346,7 +350,7 @@ def modal_analysis(system: System, normalization: str = "last", count: int | Non
         raise VibError(f"unknown normalization '{normalization}' (valid: {', '.join(NORMALIZATIONS)})")
     notes: list[str] = []
     count, sparse = _plan(system, count, notes)
-    lam, phi = _eigen_sparse(system, count) if sparse else _eigen_dense(system)
+    lam, phi = _eigen_sparse(system, count) if sparse and count is not None else _eigen_dense(system)
     if count is not None:
         lam, phi = lam[:count], phi[:, :count]
     r = min(system.rigid_modes, len(lam))

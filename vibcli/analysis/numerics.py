@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
@@ -18,7 +18,7 @@ class solver_errors:  # noqa: N801 - used as a context manager: ``with solver_er
     def __enter__(self) -> None:
         self._state = np.seterr(all="ignore")
 
-    def __exit__(self, kind: Any, error: Any, tb: Any) -> bool:
+    def __exit__(self, kind: Any, error: Any, tb: Any) -> Literal[False]:
         np.seterr(**self._state)
         if kind is not None and not issubclass(kind, VibError) and \
                 issubclass(kind, (ValueError, ArithmeticError, np.linalg.LinAlgError)):

@@ -299,14 +299,14 @@ def subdivide(t: np.ndarray, a: np.ndarray, step: float, parts: int | None = Non
     input is linear on each interval), or into ``parts`` parts each."""
     h = np.diff(t)
     if parts is not None:
-        parts = np.full(len(h), max(1, int(parts)), dtype=np.int64)
+        counts = np.full(len(h), max(1, int(parts)), dtype=np.int64)
     else:
-        parts = np.maximum(1, np.ceil(h / step * (1 - 1e-12))).astype(np.int64)
-    if (parts == 1).all():
+        counts = np.maximum(1, np.ceil(h / step * (1 - 1e-12))).astype(np.int64)
+    if (counts == 1).all():
         return t, a
-    start = np.repeat(np.arange(len(h)), parts)
-    offset = np.arange(int(parts.sum())) - np.repeat(np.cumsum(parts) - parts, parts)
-    frac = offset / np.repeat(parts, parts)
+    start = np.repeat(np.arange(len(h)), counts)
+    offset = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
+    frac = offset / np.repeat(counts, counts)
     tt = np.append(t[start] + frac * h[start], t[-1])
     aa = np.append(a[start] + frac * (a[start + 1] - a[start]), a[-1])
     return tt, aa
@@ -343,7 +343,7 @@ def smallwood(a: np.ndarray, h: float, sigma: float, omega_d: float
     return acc, z, eta
 
 
-def residual_peaks(eta: np.ndarray, sigma: np.ndarray, omega_d: np.ndarray, weight: np.ndarray
+def residual_peaks(eta: np.ndarray, sigma: np.ndarray | float, omega_d: np.ndarray | float, weight: np.ndarray
               ) -> tuple[np.ndarray, np.ndarray]:
     """(max, −min) of Re(weight·η·e^{λt}) over t ≥ 0, in closed form."""
     c = weight * eta

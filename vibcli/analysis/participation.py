@@ -104,6 +104,7 @@ def _body_influence(system: System, direction: str) -> np.ndarray:
     translation, rotation = w[:3], w[3:]
     r = np.zeros(system.n)
     index = {name: i for i, name in enumerate(system.dofs)}
+    assert system.geometry is not None  # a model of bodies (influence_vector sends only those here)
     for body in system.geometry.bodies:
         p = np.array([float(c) for c in body.position], dtype=float)
         u = translation + np.cross(rotation, p)

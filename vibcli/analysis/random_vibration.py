@@ -151,6 +151,7 @@ def _transfer(system, input_index: int | None):
 
     M, K = system.mass_matrix, system.stiffness_matrix
     C = damping_matrix(system)
+    assert C is not None  # an undamped system is refused first (its response is infinite)
     n = system.n
     if input_index is None:
         from ..model.loads import influence
@@ -203,7 +204,8 @@ def _gk15(func, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return kronrod, np.abs(kronrod - gauss)
 
 
-def adaptive_integral(func, points: np.ndarray, rtol: float = RTOL, max_rounds: int = 60) -> np.ndarray:
+def adaptive_integral(func, points: np.ndarray, rtol: float = RTOL, max_rounds: int = 60
+                      ) -> tuple[np.ndarray, float]:
     """∫ func over [points[0], points[-1]] for every component, to ``rtol`` relative (globally
     adaptive Gauss–Kronrod 15/7, vectorised: every interval's nodes in one call per round).
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -23,6 +23,10 @@ from .free import ModalSolution, TimeResponse, free_vibration
 from .grid import PHASE_LOST, PHASE_WARN, TimeGrid, phase_uncertainty, time_grid
 from .modal import ModalResult, modal_analysis
 from .numerics import solver_errors
+
+if TYPE_CHECKING:
+    from .forced import ForcedSolution
+    from .transient import DampedSolution
 
 __all__ = ["initial_state", "Solution", "solve", "response"]
 
@@ -150,7 +154,9 @@ class Solution:
             motion = self.ground.motion(r.t)
             parts = [p if p is None else p + sign * np.multiply.outer(m, self.ground.influence)
                      for p, m in zip(parts, motion)]
-        return TimeResponse(r.t, *parts)
+        displacement, velocity, acceleration = parts
+        assert displacement is not None  # every evaluation has it
+        return TimeResponse(r.t, displacement, velocity, acceleration)
 
     def grid(self, t_end: float | None = None, dt: float | None = None,
              samples: int | None = None) -> TimeGrid:
@@ -207,8 +213,8 @@ def solve(system: System, x0: InitialValues = None, v0: InitialValues = None,
         C = damping_matrix(system) if system.is_damped else None
     # support displacement couples through C·r when C acts on the deformation (modal, Rayleigh)
     harmonic, terms = harmonic_terms(system, C), time_terms(system, C)
-    extras = dict(forcing=forcing_frequencies(system), ground=ground_motion(system),
-                  events=load_events(system))
+    extras: dict[str, Any] = dict(forcing=forcing_frequencies(system), ground=ground_motion(system),
+                                  events=load_events(system))
     kind = "forced" if system.is_forced else ("damped" if system.is_damped else "free")
     if terms and not harmonic and not (x.any() or v.any()):
         return Solution(system, modal, kind, x, v, loading=_loading(system, terms, C), **extras)
@@ -216,6 +222,7 @@ def solve(system: System, x0: InitialValues = None, v0: InitialValues = None,
         loading = _loading(system, terms) if terms else None
         return Solution(system, modal, kind, x, v, free=free_vibration(modal, x, v), loading=loading,
                         **extras)
+    dynamic: ForcedSolution | DampedSolution
     with solver_errors():
         M, K = system.mass_matrix, system.stiffness_matrix
         C = np.zeros_like(M) if C is None else C
@@ -283,6 +290,7 @@ def response(system: System, t: object, x0: InitialValues = None, v0: InitialVal
     times = checks.times(t)
     solution = solve(system, x0, v0)
     result = solution.evaluate(times, derivatives=2, relative=relative)
+    assert result.velocity is not None and result.acceleration is not None  # derivatives=2
     if not (np.isfinite(result.displacement).all() and np.isfinite(result.velocity).all()
             and np.isfinite(result.acceleration).all()):
         raise VibError("the response overflows double precision: reduce the initial conditions "

@@ -304,7 +304,9 @@ def floor_acceleration(system, dof, t: np.ndarray, a: np.ndarray) -> tuple[np.nd
     end = float(times[-1]) + tail
     grid = np.union1d(times, np.linspace(0.0, end, int(math.ceil(end / step)) + 1))
     solution = solve(model, x0=np.zeros(model.n), v0=np.zeros(model.n), modal=modal)
-    acc = solution.evaluate(grid, derivatives=2).acceleration[:, index]
+    acc = solution.evaluate(grid, derivatives=2).acceleration
+    assert acc is not None  # derivatives=2
+    acc = acc[:, index]
     return grid + t[0], acc, tail
 
 

@@ -98,7 +98,7 @@ def state_space_records(core: Core) -> tuple[list[dict], StateSpaceBasis]:
     sim = _cosines(ud[:, real], ud[:, real])
     np.fill_diagonal(sim, -np.inf)
     while len(real) >= 2:
-        i, j = np.unravel_index(int(np.argmax(sim)), sim.shape)
+        i, j = map(int, np.unravel_index(int(np.argmax(sim)), sim.shape))
         a, b = real[i], real[j]
         if abs(lam[a]) > abs(lam[b]):
             a, b = b, a

@@ -191,7 +191,7 @@ class Evaluator:
         return True
 
     def _scales(self) -> list:
-        out = []
+        out: list[np.ndarray | None] = []
         for i, b in enumerate(self.base):
             if b is None:
                 out.append(None)
@@ -203,7 +203,7 @@ class Evaluator:
         """(M, K, C) stacks, each (P, n, n) (C None when undamped), at the rows of ``values``."""
         span = np.where(self.highs != self.lows, self.highs - self.lows, 1.0)
         t = (values - self.lows) / span
-        out = []
+        out: list[np.ndarray | None] = []
         for i, b in enumerate(self.base):
             if b is None:
                 out.append(None)

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -40,6 +41,10 @@ _ROUNDING = 1e-12  # parts below this fraction of the largest are rounding noise
 @dataclass(frozen=True, eq=False)
 class DampedResponse(TimeResponse):
     """A :class:`~vibcli._response.TimeResponse` that also unpacks as (x, ẋ, ẍ), each (N, n)."""
+
+    if TYPE_CHECKING:  # always computed
+        velocity: np.ndarray
+        acceleration: np.ndarray
 
     def __iter__(self) -> Iterator[np.ndarray]:
         return iter((self.displacement, self.velocity, self.acceleration))

@@ -107,7 +107,8 @@ def tune(fam: Any, path: Any, bounds: Any, *, peak: Any = None, input: Any = Non
     i_in = model.dof_index(input, "input") if input is not None else i_out
 
     def objective(v: float) -> float:
-        return float(frf_peaks(*matrices(v), i_in, i_out)[0][0])
+        M, K, C = matrices(v)
+        return float(frf_peaks(M, K, C, i_in, i_out)[0][0])
 
     found = minimize_scalar(objective, bounds=(a, b), method="bounded",
                             options={"xatol": 1e-10 * max(abs(a), abs(b)), "maxiter": 500})

@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields
+from typing import TYPE_CHECKING
 
 from ..errors import ModelError
 
@@ -67,6 +68,11 @@ class Member:
     what = "member"
     #: Whether the member bends (a beam: two coordinates w, ψ per section) or not.
     is_beam = False
+
+    if TYPE_CHECKING:  # every member's dataclass field
+        @property
+        def L(self) -> float:  # noqa: N802 - the length's name in the field
+            """The length (m)."""
 
     @property
     def stiffness(self) -> float:
