@@ -304,7 +304,8 @@ def write_gif(frames: Frames, stream: IO[bytes], columns: int = 1) -> tuple[int,
                      loop=0, optimize=False, disposal=1)
     data = [im.tobytes() for im in paletted]
     stored = 1 + sum(a != b for a, b in zip(data, data[1:]))
-    return (*images[0].size, stored)
+    width, height = images[0].size
+    return (width, height, stored)
 
 
 def mp4_available() -> bool:

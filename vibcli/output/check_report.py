@@ -11,6 +11,7 @@ from typing import Any
 
 import numpy as np
 
+from ..model.matrices import Links
 from ..model.system import System, Units
 from ..text import dotted
 from .reports import Report, column_unit, format_number, matrix_data, system_fields
@@ -68,6 +69,7 @@ def equations_of_motion(system: System) -> list[str]:
 
 
 def _contribution_data(system: System) -> list[dict[str, Any]]:
+    assert system.geometry is not None  # asked for a model of bodies only
     return [{"element": c.element, "section": c.section, "term": c.label, "matrix": c.matrix,
              "rate": c.rate, "g": c.g.tolist(), "bodies": list(c.bodies),
              "points": [None if p is None else list(p) for p in c.points], "direction": list(c.direction)}
@@ -84,7 +86,7 @@ def _scaled_load(load: Any, factor: float) -> Any:
     """A load (or a signal) with its magnitudes divided by ``factor``: how it reads in other units."""
     import dataclasses
 
-    if factor == 1.0 or not dataclasses.is_dataclass(load):
+    if factor == 1.0 or not dataclasses.is_dataclass(load) or isinstance(load, type):
         return load
     changes: dict[str, Any] = {}
     for f in dataclasses.fields(load):
@@ -131,7 +133,7 @@ def check_report(system: System, *, source: str = "", units: Units | None = None
     force, length = u.scale.get("force", 1.0), u.scale.get("coordinate", 1.0)
     data: dict[str, Any] = {
         **system_fields(system, source, u),
-        "springs": int(len(system.stiffness.values)) if system.is_network else None,
+        "springs": int(len(system.stiffness.values)) if isinstance(system.stiffness, Links) else None,
         "rigid_body_modes": rigid,
         "initial_displacement": {d: v / length for d, v in system.initial.displacement.items()},
         "initial_velocity": {d: v / length for d, v in system.initial.velocity.items()},

@@ -8,6 +8,7 @@ Expressions are printed here from the sympy objects of :mod:`vibcli.analysis.der
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -115,7 +116,7 @@ def _linear_row(terms: list[tuple[sp.Expr, str]]) -> str:
     return _row(terms, _TEXT)
 
 
-def polynomial_text(coefficients: tuple, variable: str, step: int = 1, style: _Style = _TEXT) -> str:
+def polynomial_text(coefficients: Sequence[Any], variable: str, step: int = 1, style: _Style = _TEXT) -> str:
     """Σ cᵢ·variable^(step·(n−i)) in descending powers: ``m1·m2·ω⁴ − (k1·m2 + …)·ω² + k1·k2``."""
     degree = len(coefficients) - 1
     return _row([(c, style.power(variable, step * (degree - i))) for i, c in enumerate(coefficients)], style)
@@ -151,6 +152,7 @@ def determinant_text(d: Derivation) -> str:
         square = f"({square})" if isinstance(off, sp.Add) else square
         cross = f"{square}²" if A[0, 1] == A[1, 0] else f"({text(A[0, 1])})·({text(A[1, 0])})"
         return f"({text(A[0, 0])})·({text(A[1, 1])}) − {cross}"
+    assert d.polynomial is not None  # written with the determinant
     return polynomial_text(d.polynomial, "ω", 2)
 
 
@@ -210,7 +212,7 @@ def lines(d: Derivation, digits: int = 4) -> list[str]:
     out.append(f"Characteristic equation ({d.coordinates[0][0]}ᵢ = Aᵢ·sin ωt): det(K − ω²M) = 0")
     if d.determinant is not None:
         out.append(f"  {determinant_text(d)} = 0")
-        if s.n > 1:
+        if s.n > 1 and d.polynomial is not None:  # written with the determinant
             out.append(f"  {polynomial_text(d.polynomial, 'ω', 2)} = 0")
     if d.damped_polynomial is not None:
         damped = polynomial_text(d.damped_polynomial, "s")

@@ -71,7 +71,7 @@ class BodyDrawing:
                     self.points[body].append(point)
             if key not in seen:
                 seen.add(key)
-                self.links.append((*ends, c.drawing))
+                self.links.append((ends[0], ends[1], c.drawing))
         every = [np.array(b.position, float) for b in self.bodies] + [p for _, p in
                                                                      ((e[0], e[1]) for link in self.links
                                                                       for e in link[:2])]
@@ -136,10 +136,10 @@ def hull(points: np.ndarray) -> np.ndarray:
 def outline(points: np.ndarray, planar: bool) -> np.ndarray:
     """The outline through a body's points: its hull in the plane; in space the hull of the points
     projected on their best-fit plane, in 3-D (the points in that order)."""
-    if planar or len(points) < 3:
-        hull2 = hull(points[:, :2]) if planar else None
-        if planar:
-            return np.column_stack([hull2, np.zeros(len(hull2))])
+    if planar:
+        hull2 = hull(points[:, :2])
+        return np.column_stack([hull2, np.zeros(len(hull2))])
+    if len(points) < 3:
         return points
     centre = points.mean(axis=0)
     _, _, vt = np.linalg.svd(points - centre)

@@ -193,7 +193,11 @@ def legend(ax: Axes, handles: list, labels: list[str], hidden: int = 0) -> None:
 
         handles = [*handles, Line2D([], [], linestyle="none")]
         labels = [*labels, f"… and {hidden} more"]
-    ncols = legend_columns(labels, ax.get_figure().get_figwidth() * 72 - 40)
+    import matplotlib.figure
+
+    figure = ax.get_figure()
+    assert isinstance(figure, matplotlib.figure.Figure)  # our axes are a figure's (no subfigures)
+    ncols = legend_columns(labels, figure.get_figwidth() * 72 - 40)
     ax.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncols=ncols,
               frameon=False, borderaxespad=0.2, columnspacing=1.5)
 
@@ -250,7 +254,7 @@ def avoid_overlaps(fig: Figure, ax: Axes, notes: list, obstacles: list) -> None:
     if not notes:
         return
     fig.draw_without_rendering()
-    renderer = fig.canvas.get_renderer()
+    renderer = fig.canvas.get_renderer()  # type: ignore[attr-defined]  # the Agg canvas's (not the base's)
     frame = ax.get_window_extent(renderer)
     placed = [o.get_window_extent(renderer) for o in obstacles]
     for note in notes:

@@ -30,7 +30,7 @@ import stat
 import sys
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
-from typing import IO
+from typing import IO, Literal, cast
 
 import numpy as np
 
@@ -166,7 +166,7 @@ class _NamedFileIO(io.FileIO):
         super().__init__(fd, "r+", closefd=True)
         self.shown = name
 
-    def write(self, data) -> int:  # type: ignore[override]
+    def write(self, data) -> int:
         try:
             return super().write(data)
         except OSError as error:
@@ -194,13 +194,14 @@ class _Pending:
             fd, self.tmp = tempfile.mkstemp(dir=folder, prefix=f".{base}.", suffix=".tmp")
             self.stream: IO[bytes] = io.BufferedRandom(_NamedFileIO(fd, name))
         else:
-            self.stream = _Spool()
+            self.stream = cast("IO[bytes]", _Spool())  # a binary stream by its methods
 
     def close(self) -> None:
         """Flush a temporary file to its disk (where a full disk shows): the first step of a commit."""
         if self.target.kind == "file" and not self.stream.closed:
             try:
                 self.stream.close()
+                assert self.tmp is not None  # a file's output is in its temporary file until committed
                 os.chmod(self.tmp, _mode_for(self.target.path))
             except OSError as error:
                 raise _named(error, self.name) from None
@@ -210,11 +211,13 @@ class _Pending:
         try:
             if self.target.kind == "file":
                 self.close()
+                assert self.tmp is not None
                 os.replace(self.tmp, self.target.path)
                 self.tmp = None
                 return
             self.stream.seek(0)
             if self.target.kind == "fd":
+                assert self.target.fd is not None  # an "fd" target names its descriptor
                 _copy_to_std(self.stream, self.target.fd)
             else:
                 with open(self.target.path, "wb", buffering=0) as out:
@@ -249,6 +252,7 @@ class _Spool:
         if not self._on_disk and self._file.tell() > SPOOL_MEMORY:
             import tempfile
 
+            assert isinstance(self._file, io.BytesIO)  # in memory until now
             disk = tempfile.TemporaryFile()
             disk.write(self._file.getvalue())
             self._file, self._on_disk = disk, True
@@ -330,7 +334,7 @@ class deferred_signals:  # noqa: N801 - a context manager: ``with deferred_signa
         except ValueError:  # not the main thread: nothing to hold
             self._previous = {}
 
-    def __exit__(self, *exc: object) -> bool:
+    def __exit__(self, *exc: object) -> Literal[False]:
         import signal
 
         for signum, handler in self._previous.items():
@@ -383,7 +387,7 @@ class Outputs:
     def __enter__(self) -> Outputs:
         return self
 
-    def __exit__(self, kind, error, tb) -> bool:
+    def __exit__(self, kind, error, tb) -> Literal[False]:
         if kind is None:
             self.commit()
         else:

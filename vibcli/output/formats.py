@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import os
 import sys
+from collections.abc import Iterable
+from typing import Any
 
 import numpy as np
 
@@ -139,7 +141,7 @@ def _all_finite(data: object) -> bool:
         elif isinstance(item, dict):
             stack.extend(item.values())
         elif isinstance(item, (list, tuple)):
-            flat = item
+            flat: Iterable[Any] = item
             if item and type(item[0]) is list and item[0] and type(item[0][0]) is float:
                 flat = chain.from_iterable(item)  # a list of [re, im] pairs or of rows
             elif not (item and type(item[0]) is float):

@@ -13,10 +13,11 @@ from __future__ import annotations
 
 import math
 import os
-from typing import IO, TYPE_CHECKING
+from typing import IO, TYPE_CHECKING, cast
 
 import numpy as np
 
+from ..errors import VibError
 from .drawing import SCALE, BodyDrawing, link, outline
 from .figures import (
     FONT_PT,
@@ -32,6 +33,8 @@ from .figures import (
 )
 
 if TYPE_CHECKING:  # pragma: no cover
+    from mpl_toolkits.mplot3d import Axes3D
+
     from ..analysis.modal import ModalResult
 
 __all__ = ["SCALE", "plot_body_modes"]
@@ -142,6 +145,8 @@ def plot_body_modes(result: ModalResult, path: str | os.PathLike[str],
     """
     fmt = output_format(path)
     system = result.system
+    if system.geometry is None:
+        raise VibError("plot_body_modes draws a model of bodies; this system has none")
     planar = system.geometry.planar
     drawing = BodyDrawing(system)
     n_modes = len(result.omega_n)
@@ -157,7 +162,7 @@ def plot_body_modes(result: ModalResult, path: str | os.PathLike[str],
             ax = fig.add_subplot(rows, cols, j + 1, **({} if planar else {"projection": "3d",
                                                                          "proj_type": "ortho"}))
             if not planar:
-                ax.view_init(elev=22, azim=-58)
+                cast("Axes3D", ax).view_init(elev=22, azim=-58)
             _panel(ax, drawing, result, j, planar, two_line=planar and cols >= 2)
         if system.name:
             suptitle(fig, system.name)

@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import os
-from typing import IO, Any
+from typing import IO, TYPE_CHECKING, Any
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from matplotlib.typing import LineStyleType
 
 from .figures import (
     FIGSIZE,
@@ -54,7 +57,7 @@ def plot_sweep(result: Any, path: str | os.PathLike[str], *, title: str = "", lo
             axes = [fig.subplots()]
         ax = axes[0]
         handles = []
-        styles = ["-", "--", ":", "-."]
+        styles: list[LineStyleType] = ["-", "--", ":", "-."]
         for s, line in enumerate(chosen):
             rows = slice(line * first, (line + 1) * first)
             x = result.values[rows, 0]

@@ -144,7 +144,7 @@ def matrix_data(a: np.ndarray) -> list[list[float]]:
 def system_fields(system: System, source: str, units: Units | None = None) -> dict[str, Any]:
     """The JSON fields that describe the system itself (shared by modes and check)."""
     u = units or system.units
-    fields = {
+    fields: dict[str, Any] = {
         "name": system.name,
         "source": source,
         "kind": u.kind,
@@ -224,7 +224,8 @@ def modes_report(result: ModalResult, *, matrices: bool = False, source: str = "
         "normalization": result.normalization,
         "characteristic_variable": "(omega/omega0)^2",
         "characteristic_polynomial": None if poly is None else [_json_coefficient(c) for c in poly],
-        "characteristic_polynomial_exact": [format_coefficient(c) for c in poly] if exact else None,
+        "characteristic_polynomial_exact": [format_coefficient(c) for c in poly]
+        if exact and poly is not None else None,
         "modes": modes,
         "notes": list(result.notes),
         "warnings": list(result.warnings),

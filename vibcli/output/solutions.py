@@ -116,10 +116,11 @@ def damped_formulas(solution: Any, digits: int = 4) -> list[str] | None:
 
 def _free_report(solution: Any) -> tuple[dict, list[str], list[list]]:
     free = solution.free
-    modes = [{"mode": j + 1, "omega_rad_s": float(free.omega_n[j]), "rigid": bool(free.rigid[j]),
-              "phase_rad": float(free.phases[j]), "amplitudes": _vector(free.amplitudes[:, j]),
-              "offset": _vector(free.offset[:, j]), "drift": _vector(free.drift[:, j])}
-             for j in range(len(free.omega_n))]
+    modes: list[dict[str, Any]] = [
+        {"mode": j + 1, "omega_rad_s": float(free.omega_n[j]), "rigid": bool(free.rigid[j]),
+         "phase_rad": float(free.phases[j]), "amplitudes": _vector(free.amplitudes[:, j]),
+         "offset": _vector(free.offset[:, j]), "drift": _vector(free.drift[:, j])}
+        for j in range(len(free.omega_n))]
     header = ["dof", "mode", "omega_rad_s", "amplitude", "phase_rad", "offset", "drift"]
     rows = [[d, m["mode"], m["omega_rad_s"], m["amplitudes"][i], m["phase_rad"], m["offset"][i],
              m["drift"][i]]
@@ -129,12 +130,12 @@ def _free_report(solution: Any) -> tuple[dict, list[str], list[list]]:
 
 def _damped_report(solution: Any) -> tuple[dict, list[str], list[list]]:
     cf, forced = _parts(solution)
-    terms = [] if cf is None else [{
+    terms: list[dict[str, Any]] = [] if cf is None else [{
         "mode": int(cf.mode[j]) + 1, "decay_rate_per_s": float(cf.decay_rate[j]),
         "omega_d_rad_s": float(cf.omega_d[j]), "amplitudes": _vector(cf.amplitude[:, j]),
         "rate_amplitudes": _vector(cf.rate_amplitude[:, j]), "phases_rad": _vector(cf.phase[:, j]),
     } for j in range(len(cf.decay_rate))]
-    steady = [] if forced is None else [{
+    steady: list[dict[str, Any]] = [] if forced is None else [{
         "omega_rad_s": float(omega), "amplitudes": _vector(np.abs(forced.steady_state[k])),
         "phases_rad": _vector(np.angle(forced.steady_state[k])),
     } for k, omega in enumerate(forced.Omega)]

@@ -44,6 +44,7 @@ def with_participation(report: Report, part: Any, digits: int = 4, units: Any = 
                              "modes_for_90_percent": part.modes_for_90_percent,
                              "notes": list(part.notes)}
     rows = report.rows
+    assert isinstance(rows, NumericRows)  # the modes report's
     rows = NumericRows(rows.labels, np.hstack([np.asarray(rows.values, dtype=float), values]))
     render_modes = report.render
 

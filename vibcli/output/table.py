@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -99,6 +100,8 @@ def _modes_table(result: ModalResult, digits: int, damped: Any, inline: bool,
     """One row per mode: ω, f (or one frequency in ``freq_unit``), T, ω/ω₀ (ζ, ω_d when damped) and
     the shape if it fits."""
     s = result.system
+    heads: tuple[str, ...]
+    columns: tuple[np.ndarray, ...]
     if freq_unit is None:
         heads, columns = ("ω (rad/s)", "f (Hz)"), (result.omega_n, result.f_hz)
     else:
@@ -410,7 +413,7 @@ def render_tune(console: Any, result: Any, name: str, digits: int, unit: str = "
 
 
 def render_rows(console: Any, lines: list[str], columns: list[str], rows: list[list[str]],
-                notes: list[str] = (), what: str = "rows") -> None:
+                notes: Sequence[str] = (), what: str = "rows") -> None:
     """A generic report for people: header lines, one plain table (right-aligned cells, at most
     ``MAX_ROWS`` rows) and ``Note:`` lines (``vib srs``, ``vib random``, the participation table)."""
     for line in lines:
