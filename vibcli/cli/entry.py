@@ -6,12 +6,12 @@ over (``vibcli.cli.signals``, which makes a signal an exception so outputs are c
 interrupt prints ``Interrupted.`` and exits 130 at once — nothing has been written yet.
 """
 
-import _signal  # first, and the C module itself (signal.py imports enum): in place at once
+import _signal  # type: ignore[import-not-found]  # first, the C module itself (signal.py imports enum); no stub
 
 try:  # the builtin C module behind os (os itself may not be imported yet, and must not be
     import posix as _os  # imported inside a signal handler that interrupted an import)
 except ImportError:  # pragma: no cover - Windows
-    import nt as _os
+    import nt as _os  # type: ignore[no-redef]  # the same functions under Windows' name
 
 
 def _interrupted_during_start_up(signum, frame):

@@ -70,7 +70,7 @@ def command(system: str | None, psd: str, input_dof: str | None, base: bool, in_
     _, f, g, _ = read_curve(psd, ("f_hz",), "psd")
     if in_g:
         g = g * G**2
-    name = None if base else dof_name(input_dof, model.dofs, "--input")
+    name = None if input_dof is None else dof_name(input_dof, model.dofs, "--input")  # --base: no input
     try:
         result = random_response(model, f, g, input=name, base=base, loglog=loglog, duration=duration)
     except ParameterError as e:  # a PSD's row problem is about the file: exit 1 naming it

@@ -91,6 +91,7 @@ def command(record: str, damping: float | None, q: float | None, f_min: float | 
         from .options import dof_name
 
         system = load_system(model)
+        assert dof is not None  # --system and --dof go together (refused above)
         name = dof_name(dof, system.dofs, "--dof")
         shown = output_units(system, units)
         length, scale, system_name = shown.coordinate, float(shown.scale.get("coordinate", 1.0)), shown.system
