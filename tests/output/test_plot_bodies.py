@@ -67,3 +67,13 @@ def test_plot_from_the_command_line_writes_nothing_on_stderr(vib, examples, tmp_
         path = tmp_path / f"{example}.png"
         r = vib("modes", str(examples / f"{example}.yaml"), "--plot", str(path), "--format", "csv")
         assert r.exit_code == 0 and r.stderr == "" and path.stat().st_size > 10_000
+
+
+def test_drawing_bodies_of_a_network_is_refused_in_one_line(tmp_path):
+    # plot_body_modes read system.geometry.planar of a network (geometry None): AttributeError
+    from vibcli.output.plot_bodies import plot_body_modes
+
+    r = vibcli.modes(vibcli.loads("masses: {m1: 1}\nsprings: {k1: {between: [m1, ground], k: 1}}\n"))
+    with pytest.raises(vibcli.VibError, match="draws a model of bodies"):
+        plot_body_modes(r, tmp_path / "network.png")
+    assert not (tmp_path / "network.png").exists()
