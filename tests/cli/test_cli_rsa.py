@@ -156,7 +156,7 @@ def test_huge_spectra_are_computed_in_scale(run, examples, tmp_path, sa):
 def test_a_spectrum_beyond_double_precision_is_refused(run, examples, tmp_path, assert_one_line_error):
     (tmp_path / "sp.csv").write_text("period_s,acceleration\n0,1e308\n10,1e308\n")
     r = run("rsa", str(examples / "shear_frame.yaml"), "--spectrum", str(tmp_path / "sp.csv"))
-    assert_one_line_error(r, 1, "sp.csv", "beyond double precision")
+    assert_one_line_error(r, 1, "sp.csv", "beyond double range")
     assert r.stdout == ""
 
 

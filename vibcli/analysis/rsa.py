@@ -18,6 +18,7 @@ Each response quantity is combined over the modes by
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -77,6 +78,21 @@ class RsaResult:
     notes: tuple[str, ...] = ()
 
 
+def _rescaled(result: RsaResult, scale: float) -> RsaResult:
+    """The responses of a spectrum divided by ``scale``, in its own units; refused beyond range."""
+    from dataclasses import replace
+
+    names = ("sa", "modal_coordinate", "displacement", "spring_forces", "base_shear", "combined_displacement",
+             "combined_spring_forces", "combined_base_shear")
+    with np.errstate(over="ignore"):
+        values = {name: getattr(result, name) * scale for name in names}
+    values["combined_base_shear"] = float(values["combined_base_shear"])
+    if not all(np.isfinite(v).all() for v in values.values()):
+        raise ParameterError("spectrum", "the responses are beyond double range (about 1.8e308): the "
+                             "spectrum's accelerations are too large; rescale them")
+    return replace(result, **values)
+
+
 def cqc_correlation(omega: np.ndarray, zeta: np.ndarray) -> np.ndarray:
     """Der Kiureghian's modal correlation coefficients ρᵢⱼ, shape (m, m) (ρᵢᵢ = 1).
 
@@ -97,8 +113,9 @@ def cqc_correlation(omega: np.ndarray, zeta: np.ndarray) -> np.ndarray:
 
 
 def combine(values: np.ndarray, method: str, rho: np.ndarray | None = None) -> np.ndarray:
-    """Combine per-mode peaks (rows) into one peak per column, each column scaled by its largest
-    magnitude before squaring (no overflow or underflow however large or small the peaks are).
+    """Combine per-mode peaks (rows) into one peak per column, each column scaled by a power of
+    two near its largest magnitude before squaring (no overflow or underflow however large or small
+    the peaks are).
 
     Parameters
     ----------
@@ -111,16 +128,18 @@ def combine(values: np.ndarray, method: str, rho: np.ndarray | None = None) -> n
     Raises
     ------
     ParameterError
-        (``spectrum``) when a combined peak is beyond double precision (ABS of peaks near 1e308).
+        (``spectrum``) when a combined peak is beyond double range (ABS of peaks near 1e308).
     """
     if method not in COMBINATIONS:
         raise ParameterError("combine", f"unknown combination '{method}' (valid: {', '.join(COMBINATIONS)})")
     if method == "cqc" and rho is None:
         raise ParameterError("rho", "CQC combines with the modal correlation matrix rho (cqc_correlation)")
     values = np.asarray(values, dtype=float)
-    scale = np.abs(values).max(axis=0, initial=0.0)
-    unit = np.where(scale > 0, scale, 1.0)
-    x = values / unit
+    big = np.abs(values).max(axis=0, initial=0.0)
+    # the squares of 1e200 overflow though their root does not: each column divided by a power of
+    # two near its largest value (exactly: the combination of peaks of ordinary size is unchanged)
+    scale = np.ldexp(1.0, np.frexp(np.where(big > 0, big, 1.0))[1] - 1)  # x in [1, 2): 1e308 too
+    x = values / scale
     if method == "srss":
         out = np.sqrt(np.sum(x**2, axis=0))
     elif method == "abs":
@@ -131,7 +150,7 @@ def combine(values: np.ndarray, method: str, rho: np.ndarray | None = None) -> n
     with np.errstate(over="ignore"):
         out = out * scale
     if not np.isfinite(out).all():
-        raise ParameterError("spectrum", "the combined peaks are beyond double precision (about 1.8e308): "
+        raise ParameterError("spectrum", "the combined peaks are beyond double range (about 1.8e308): "
                              "the spectrum's accelerations are too large")
     return out
 
@@ -203,6 +222,10 @@ def rsa(system, periods: np.ndarray, sa: np.ndarray, direction: str | None = Non
 
     periods, sa = np.asarray(periods, dtype=float), np.asarray(sa, dtype=float)
     _check_spectrum(periods, sa)
+    top = float(sa.max(initial=0.0))
+    if top > 1e150:  # every response is linear in Sa: computed on it scaled by a power of two, and back
+        scale = math.ldexp(1.0, math.frexp(top)[1] - 1)
+        return _rescaled(rsa(system, periods, sa / scale, direction, combination), scale)
     if combination not in COMBINATIONS:
         raise ParameterError("combination",
                              f"unknown combination '{combination}' (valid: {', '.join(COMBINATIONS)})")
@@ -237,7 +260,7 @@ def rsa(system, periods: np.ndarray, sa: np.ndarray, direction: str | None = Non
         names, forces = system.spring_forces(u)
         shear = system.stiffness_times(u.T).T @ r
     if not (np.isfinite(u).all() and np.isfinite(forces).all() and np.isfinite(shear).all()):
-        raise ParameterError("spectrum", "the modes' peak responses are beyond double precision (about "
+        raise ParameterError("spectrum", "the modes' peak responses are beyond double range (about "
                              "1.8e308): the spectrum's accelerations are too large")
     rho = cqc_correlation(omega, zeta) if combination == "cqc" else None
     c_u = combine(u, combination, rho)

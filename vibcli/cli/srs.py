@@ -28,10 +28,11 @@ G = 9.80665  # m/s² per g (standard gravity)
 @click.option("--q", "q", type=float, default=None, callback=finite,
               help="Quality factor Q = 1/(2ζ) instead of --damping (Q > 0.5).")
 @click.option("--f-min", type=float, default=None, callback=finite,
-              help="Lowest oscillator frequency (Hz). Default: 1/record length.")
+              help="Lowest oscillator frequency (Hz), at least 1e-150. Default: 1/record length.")
 @click.option("--f-max", type=float, default=None, callback=finite,
               help="Highest oscillator frequency (Hz). Default: a tenth of the sampling rate.")
-@click.option("--points", type=int, default=None, help="Number of frequencies (default 100 log, 200 linear).")
+@click.option("--points", type=int, default=None,
+              help="Number of frequencies, at most 1e6 (default 100 log, 200 linear).")
 @click.option("--log/--linear", "log", default=True, show_default=True, help="Frequency spacing.")
 @click.option("--all", "every", is_flag=True,
               help="Also the positive and negative primary and residual spectra (CSV columns).")
@@ -87,18 +88,24 @@ def command(record: str, damping: float | None, q: float | None, f_min: float | 
     f = srs_module.srs_frequencies(t, f_min, f_max, points, log)
     where = ""
     length, scale, system_name = ("in", 0.0254, "US") if units == "US" else ("m", 1.0, "SI")
-    if model is not None:
-        from .options import dof_name
+    try:
+        if model is not None:
+            from .options import dof_name
 
-        system = load_system(model)
-        assert dof is not None  # --system and --dof go together (refused above)
-        name = dof_name(dof, system.dofs, "--dof")
-        shown = output_units(system, units)
-        length, scale, system_name = shown.coordinate, float(shown.scale.get("coordinate", 1.0)), shown.system
-        result = srs_module.floor_srs(system, name, t, a, f, damping)
-        where = f"{name} of {one_line(model)}"
-    else:
-        result = srs_module.srs(t, a, f, damping)
+            system = load_system(model)
+            assert dof is not None  # --system and --dof go together (refused above)
+            name = dof_name(dof, system.dofs, "--dof")
+            shown = output_units(system, units)
+            length, scale = shown.coordinate, float(shown.scale.get("coordinate", 1.0))
+            system_name = shown.system
+            result = srs_module.floor_srs(system, name, t, a, f, damping)
+            where = f"{name} of {one_line(model)}"
+        else:
+            result = srs_module.srs(t, a, f, damping)
+    except srs_module.RecordRangeError as e:  # about the record: named as its other errors are
+        from vibcli.errors import InputError
+
+        raise InputError(f"{one_line(record)}: {e}") from None
     report = srs_report(result, source=one_line(record), every=every, digits=digits, where=where,
                         length=length, scale=scale, system=system_name)
     if plot and scale != 1.0:

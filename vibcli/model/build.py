@@ -40,7 +40,7 @@ from .system import (
     Units,
 )
 
-__all__ = ["assemble", "network_system", "chain_system", "CHAIN_ENDS", "default_system",
+__all__ = ["assemble", "network_system", "chain_system", "CHAIN_ENDS", "MAX_CHAIN", "default_system",
            "with_loads_and_damping"]
 
 
@@ -163,7 +163,7 @@ def _check_ratios(k: np.ndarray, m: np.ndarray, dofs: Sequence[str], section: st
         ratio = k / m
     outside = ~((ratio >= np.finfo(float).tiny) & (ratio < math.inf))
     for i in np.flatnonzero(outside)[:1]:
-        checks.scale(float(k[i]), float(m[i]), f"{section}.{dofs[i]}", "k/m (its springs over its mass)",
+        checks.ratio(float(k[i]), float(m[i]), f"{section}.{dofs[i]}", "k/m (its springs over its mass)",
                      (f" {units.stiffness}", f" {units.mass}"))
 
 
@@ -171,7 +171,7 @@ def _check_reference(resolved: Reference, given: Reference | None, default_key: 
     """ω₀² = k/m of the reference within double range (at ``reference`` when the input gave one)."""
     key = "reference" if given is not None and given.mass is not None else default_key
     shown = ("", "") if units.stiffness == "SI" else (f" {units.stiffness}", f" {units.mass}")
-    checks.scale(resolved.stiffness, resolved.mass, key, "ω₀² = k/m", shown)
+    checks.ratio(resolved.stiffness, resolved.mass, key, "ω₀² = k/m", shown)
 
 
 def network_system(name: str, masses: Mapping[str, Number], springs: Sequence[Spring | Damper], *,
@@ -199,6 +199,11 @@ def network_system(name: str, masses: Mapping[str, Number], springs: Sequence[Sp
 
 CHAIN_ENDS = ("fixed-free", "fixed-fixed", "free-free")
 #: Most masses of a ``chain`` (what a 64 MiB file of explicit masses holds; checked before allocating).
+MAX_CHAIN = 1_000_000
+
+
+#: Most masses of a ``chain`` (about what a 64 MiB file of explicit masses holds; 0.8 GB for the lowest
+#: modes of the largest).
 MAX_CHAIN = 1_000_000
 
 
@@ -230,17 +235,23 @@ def chain_system(name: str, n: int, mass: Number, stiffness: Number, *, ends: st
         raise ModelError(f"unknown ends '{ends}' (valid: {', '.join(CHAIN_ENDS)})", "chain.ends")
     if not isinstance(n, int) or isinstance(n, bool) or n < 1:
         raise ModelError(f"must be a whole number ≥ 1, got {n}", "chain.n")
-    if n > MAX_CHAIN:
-        raise ModelError(f"at most {MAX_CHAIN:,} masses, got {n:,}", "chain.n")
+    if n > MAX_CHAIN:  # before any array of the chain is formed
+        raise ModelError(f"at most {MAX_CHAIN:,} masses (as the largest file of explicit masses), got {n:,}",
+                         "chain.n")
     if ends == "free-free" and n < 2:
         raise ModelError("a free–free chain needs at least 2 masses", "chain.n")
     symbol = "J" if units is TORSIONAL else "m"
     check_value(mass, f"chain.{symbol}", "mass" if units is not TORSIONAL else "inertia")
     check_value(stiffness, "chain.k", "stiffness")
-    # every DOF's k/m is k/m or 2k/m: checked before anything of size n is formed
-    for springs in ((1, 2) if n > 1 or ends == "fixed-fixed" else (1,)):
-        checks.scale(springs * float(stiffness), float(mass), f"chain.{symbol}",
-                     "k/m (its springs over its mass)", (f" {units.stiffness}", f" {units.mass}"))
+    # every DOF's k/m is k/m or 2k/m: checked before anything of size n is formed, at the key of the
+    # odder of the two values
+    springs = 2 if n > 2 or (n == 2 and ends != "free-free") or ends == "fixed-fixed" else 1
+    with np.errstate(over="ignore"):
+        top = springs * float(stiffness)
+    farther = abs(math.log(abs(float(mass)))) > abs(math.log(abs(float(stiffness))))
+    for k in dict.fromkeys((top, float(stiffness))):
+        checks.ratio(k, float(mass), f"chain.{symbol if farther else 'k'}",
+                     "k/m (the springs on a mass over it)", (f" {units.stiffness}", f" {units.mass}"))
     dofs = tuple(f"{prefix}{i}" for i in range(1, n + 1))
     i = np.arange(n - 1)
     pairs = [np.column_stack([i, i + 1])]

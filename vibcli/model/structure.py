@@ -147,7 +147,7 @@ def structure_system(name: str, assembly: Assembler, elements: Sequence, *,
                                        float(diagonal_k[positive[0]]) if len(positive) else 1.0,
                                        "the first DOF's mass and stiffness")
     key = "reference" if reference is not None and reference.mass is not None else _key(dofs[0])
-    checks.scale(resolved.stiffness, resolved.mass, key, "ω₀² = k/m")
+    checks.ratio(resolved.stiffness, resolved.mass, key, "ω₀² = k/m")
     bodies = tuple(b for b, _ in assembly.bodies.values())
     planar = all(c in ("x", "y", "rz") for b in bodies for c in b.dofs)
     geometry = Geometry(bodies, planar, contributions(assembly, n), ground["stiffness"], ground["damping"],
@@ -173,7 +173,7 @@ def _check_masses(M: Operator, K: Operator, dofs: Sequence[str]) -> None:
     k = K.abs_times(np.ones(len(dofs)))
     for i in np.flatnonzero(k > 0).tolist():
         if not np.finfo(float).tiny <= k[i] / m[i] < np.inf:
-            checks.scale(float(k[i]), float(m[i]), _key(dofs[i]), f"Σ|K[{dofs[i]}]| / M[{dofs[i]}]")
+            checks.ratio(float(k[i]), float(m[i]), _key(dofs[i]), f"Σ|K[{dofs[i]}]| / M[{dofs[i]}]")
 
 
 def rigid_motions(assembly: Assembler) -> np.ndarray:

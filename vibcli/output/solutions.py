@@ -13,12 +13,13 @@ from typing import Any
 
 import numpy as np
 
-from .reports import Report, format_number
+from .notation import ROUNDING, format_number
+from .reports import Report
+from .table import render_load_solution, render_solution
 
 __all__ = ["solution_report", "free_formulas", "damped_formulas", "interval_formulas", "ROUNDING"]
 
 #: Relative to the problem's largest amplitude, what is rounding noise.
-ROUNDING = 1e3 * float(np.finfo(float).eps)
 
 
 def _vector(values: np.ndarray) -> list[float]:
@@ -193,12 +194,13 @@ def interval_formulas(intervals: list, digits: int = 4) -> list[tuple[str, list[
 
 
 def _load_report(solution: Any) -> tuple[dict, list[str], list[list]]:
-    from ..analysis.intervals import intervals
+    from ..analysis.intervals import NoClosedForm, intervals
 
-    found = intervals(solution)
     header = ["start_s", "end_s", "dof", "formula"]
-    if found is None:
-        return {"intervals": None, "note": NO_INTERVALS}, header, []
+    try:
+        found = intervals(solution)
+    except NoClosedForm as e:
+        return {"intervals": None, "note": no_intervals(e.reason)}, header, []
     records, rows = [], []
     for iv, (_, lines) in zip(found, interval_formulas(found, 6)):
         end = iv.end if math.isfinite(iv.end) else None
@@ -208,9 +210,9 @@ def _load_report(solution: Any) -> tuple[dict, list[str], list[list]]:
     return {"intervals": records}, header, rows
 
 
-#: What --solution says when the loads have no printed closed form.
-NO_INTERVALS = ("no closed form printed: the loads have too many breakpoints (a long table), are "
-                "periodic waves, or drive a resonance; the samples of vib response are exact all the same")
+def no_intervals(reason: str) -> str:
+    """What --solution says when the loads have no printed closed form, and why."""
+    return f"no closed form printed: {reason}; the samples of vib response are exact all the same"
 
 
 def solution_report(solution: Any, *, source: str = "", digits: int = 4) -> Report:
@@ -236,13 +238,13 @@ def solution_report(solution: Any, *, source: str = "", digits: int = 4) -> Repo
             "initial_velocity": _vector(solution.initial_velocity), **body}
 
     def render(console: Any) -> None:
-        from .table import render_load_solution, render_solution
-
         if loaded:
-            from ..analysis.intervals import intervals
+            from ..analysis.intervals import NoClosedForm, intervals
 
-            found = intervals(solution)
-            lines = None if found is None else interval_formulas(found, digits)
+            try:
+                lines: list | str = interval_formulas(intervals(solution), digits)
+            except NoClosedForm as e:
+                lines = no_intervals(e.reason)
             render_load_solution(console, solution, lines, digits)
             return
         render_solution(console, solution, free_formulas(solution.free, digits) if solution.kind == "free"
