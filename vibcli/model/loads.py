@@ -41,6 +41,8 @@ from typing import TYPE_CHECKING, Protocol
 import numpy as np
 
 from ..errors import ModelError
+from ..text import g6
+from . import checks
 from .elements import COORDINATES, body_row
 from .matrices import Links, components
 from .primitives import WindowedSine
@@ -53,9 +55,6 @@ from .signals import (  # noqa: F401 - the signals are part of this module's int
     Ramp,
     Step,
     Table,
-    _finite,
-    _g,
-    _positive,
 )
 
 if TYPE_CHECKING:
@@ -152,6 +151,18 @@ class _Load:
 
     #: What a static deflection under this load means, when it needs saying (else None).
     static_note: str | None = None
+    #: Whether the load moves the support (the ground) rather than forcing the DOFs.
+    support = False
+
+    @property
+    def input_dof(self) -> str | None:
+        """The one DOF this load forces (a unit force there is its FRF's input), else None."""
+        return None
+
+    def formula(self) -> str:
+        """The load's time function as the derivation writes it (``vib derive``)."""
+        what = self.describe()  # type: ignore[attr-defined]  # every load describes itself
+        return str(what.get("text", what)) if isinstance(what, dict) else str(what)
 
     @property
     def unbounded(self) -> bool:
@@ -221,11 +232,19 @@ class HarmonicForce(_Load):
     def frequencies(self) -> tuple[float, ...]:
         return (self.omega,)
 
+    @property
+    def input_dof(self) -> str | None:
+        return self.dof
+
+    def formula(self) -> str:
+        shift = f" + {self.phase:g}" if self.phase else ""
+        return f"{self.amplitude:g}·sin({self.omega:g}·t{shift})"
+
     def validate(self, system) -> None:
         key = f"forces.{self.name}"
         _check_body(system, self.dof, key)
-        _finite(self.amplitude, f"{key}.amplitude", "amplitude")
-        _positive(self.omega, f"{key}.frequency_hz", "forcing frequency")
+        checks.finite_number(self.amplitude, f"{key}.amplitude", "amplitude")
+        checks.positive_number(self.omega, f"{key}.frequency_hz", "forcing frequency")
 
     def harmonic_terms(self, system, C: np.ndarray | None = None) -> list[tuple[np.ndarray, float]]:
         phasor = self.amplitude * np.exp(1j * self.phase)
@@ -240,7 +259,7 @@ class HarmonicForce(_Load):
     def describe(self) -> dict:
         return {"name": self.name, "on": self.dof, "amplitude": self.amplitude, "omega_rad_s": self.omega,
                 "phase_rad": self.phase, "kind": "harmonic",
-                "text": f"{_g(self.amplitude)}·sin({_g(self.omega)}t + {_g(self.phase)})"}
+                "text": f"{g6(self.amplitude)}·sin({g6(self.omega)}t + {g6(self.phase)})"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -251,6 +270,10 @@ class Force(_SignalLoad):
     dof: str
     signal: Signal
     section = "forces"
+
+    @property
+    def input_dof(self) -> str | None:
+        return self.dof
 
     @property
     def key(self) -> str:
@@ -297,6 +320,10 @@ class _AtPoint:
         at: tuple[float, float, float] | None
         direction: tuple[float, float, float]
 
+    @property
+    def input_dof(self) -> str | None:
+        return None  # it forces several DOFs of the body at once
+
     def vector(self, system) -> np.ndarray:
         body = next(b for b in system.geometry.bodies if b.name == self.dof)
         row = body_row(body.position, body.position if self.at is None else self.at, self.direction)
@@ -329,8 +356,8 @@ class PointForce(_AtPoint, HarmonicForce):
     def validate(self, system) -> None:
         key = f"forces.{self.name}"
         self._check_point(system, key)
-        _finite(self.amplitude, f"{key}.amplitude", "amplitude")
-        _positive(self.omega, f"{key}.frequency_hz", "forcing frequency")
+        checks.finite_number(self.amplitude, f"{key}.amplitude", "amplitude")
+        checks.positive_number(self.omega, f"{key}.frequency_hz", "forcing frequency")
 
     def describe(self) -> dict:
         return {**HarmonicForce.describe(self), **self._where()}
@@ -374,14 +401,19 @@ class BaseMotion(_Load):
     phase: float = 0.0
     name = "base"
     section = "base"
+    support = True
+
+    def formula(self) -> str:
+        shift = f" + {self.phase:g}" if self.phase else ""
+        return f"{self.amplitude:g}·sin({self.omega:g}·t{shift})"
 
     @property
     def frequencies(self) -> tuple[float, ...]:
         return (self.omega,)
 
     def validate(self, system) -> None:
-        _finite(self.amplitude, "base.amplitude", "amplitude")
-        _positive(self.omega, "base.frequency_hz", "base frequency")
+        checks.finite_number(self.amplitude, "base.amplitude", "amplitude")
+        checks.positive_number(self.omega, "base.frequency_hz", "base frequency")
         _check_base(system)
 
     def harmonic_terms(self, system, C: np.ndarray | None = None) -> list[tuple[np.ndarray, float]]:
@@ -402,7 +434,7 @@ class BaseMotion(_Load):
     def describe(self) -> dict:
         return {"amplitude": self.amplitude, "omega_rad_s": self.omega, "phase_rad": self.phase,
                 "kind": "displacement",
-                "text": f"displacement {_g(self.amplitude)}·sin({_g(self.omega)}t + {_g(self.phase)})"}
+                "text": f"displacement {g6(self.amplitude)}·sin({g6(self.omega)}t + {g6(self.phase)})"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -413,6 +445,7 @@ class BaseDisplacement(_SignalLoad):
     signal: Signal
     name = "base"
     section = "base"
+    support = True
     key = "base.displacement"
 
     def __post_init__(self) -> None:
@@ -463,6 +496,7 @@ class BaseAcceleration(_SignalLoad):
     signal: Signal
     name = "base"
     section = "base"
+    support = True
     key = "base.acceleration"
 
     def unit(self, system) -> str:
