@@ -1,8 +1,8 @@
 """Damped modes of a non-proportionally damped system: the state-space eigenproblem.
 
-The undamped modes reduce the state matrix (rigid-body modes split off exactly); ``scipy.linalg.eig``
-gives the roots, refined by one two-sided Rayleigh-quotient step on the original matrices; real
-roots are paired into over-damped modes by the similarity of their shapes.  See
+The undamped modes reduce the state matrix (rigid-body modes split off exactly); LAPACK's ``dgeev``
+(``numpy.linalg.eig``) gives the roots, refined by one two-sided Rayleigh-quotient step on the original
+matrices; real roots are paired into over-damped modes by the similarity of their shapes.  See
 :mod:`vibcli.analysis.damped` for the conventions.
 """
 
@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from .core import _EPS, _TINY, Core, StateSpaceBasis, sym, undamped_modes
+from .core import EPS, TINY, Core, StateSpaceBasis, sym, undamped_modes
 
 __all__ = ["state_space_records"]
 
@@ -36,15 +36,14 @@ def _cosines(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def state_space_records(core: Core) -> tuple[list[dict], StateSpaceBasis]:
-    import scipy.linalg
-
     n = core.n
     w2, U, r, _ = undamped_modes(core)
     Ch = core.Chat
-    c_norm = max(float(np.abs(np.linalg.eigvalsh(Ch)).max()), _TINY)
+    # ‖Ĉ‖₂, the scale of the free rigid-body test and of S for roots at 0: only when there are any
+    c_norm = max(float(np.abs(np.linalg.eigvalsh(Ch)).max()), TINY) if r or (w2[r:] <= 0).any() else 1.0
     if r:
         g, W = np.linalg.eigh(sym(U[:, :r].T @ Ch @ U[:, :r]))
-        free = g <= 1e3 * n * _EPS * c_norm
+        free = g <= 1e3 * n * EPS * c_norm
         Ur = U[:, :r] @ W
         Pf, D = Ur[:, free], Ur[:, ~free]
     else:
@@ -59,9 +58,14 @@ def state_space_records(core: Core) -> tuple[list[dict], StateSpaceBasis]:
     A[:m, m:] = np.diag(S)
     A[m:, :m] = np.diag(-kq / S)
     A[m:, m:] = -Cr
-    lam, V = scipy.linalg.eig(A)
-    T = core.Linv.T @ Q
-    Tf = core.Linv.T @ Pf
+    # numpy's eig is LAPACK's dgeev, as scipy.linalg.eig's is (the same roots and vectors, as fast),
+    # without importing SciPy (0.2 s of start-up); it returns real arrays when every root is real
+    if not np.isfinite(A).all():
+        raise ValueError("the state matrix is not finite")
+    lam, V = np.linalg.eig(A)
+    lam, V = lam.astype(complex), V.astype(complex)
+    T = core.unscaled(Q)
+    Tf = core.unscaled(Pf)
     ud = V[:m] / S[:, None]  # reduced displacement parts of the eigenvectors
     lam = _refine_roots(core, lam, T, ud, nz, float(np.abs(A).sum(axis=1).max()))
 
@@ -163,7 +167,7 @@ def _refine_roots(core: Core, lam: np.ndarray, T: np.ndarray, ud: np.ndarray, nz
     lam = lam.copy()
     skip = set(int(k) for k in np.argsort(np.abs(lam), kind="stable")[:nz])
     which = [k for k in range(lam.shape[0]) if k not in skip and lam[k].imag >= 0
-             and _EPS * norm_a > _REFINE_BELOW * abs(lam[k])]
+             and EPS * norm_a > _REFINE_BELOW * abs(lam[k])]
     shapes = _shapes(T, ud, which)
     for k in which:
         phi = shapes[k]
