@@ -100,6 +100,7 @@ def _geometric(z: np.ndarray, u, y0: np.ndarray, rows: int | None = None,
     """
     formed = callable(u)
     R, q = (rows, len(z)) if formed else u.shape
+    assert R is not None  # a drive formed block by block comes with its row count
     out = np.empty((R, q), dtype=complex) if out is None else out
     decay = np.maximum(-z.real, 0.0)
     fast = decay > _FAST
@@ -502,6 +503,7 @@ class LoadResponse:
         if eta is None:
             return (np.zeros((len(t), p), dtype=complex), np.zeros((len(t), r), dtype=complex),
                     np.zeros((len(t), r), dtype=complex))
+        assert xi is not None and zeta is not None  # set with eta
         return eta, xi, zeta
 
 

@@ -15,6 +15,10 @@ from __future__ import annotations
 
 import os
 import sys
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from collections.abc import Callable
 
 #: The runtime setters and getters of the OpenBLAS builds numpy ships or links (the scipy-openblas
 #: wheels' prefixed, 64-bit-integer names first).
@@ -32,7 +36,7 @@ def own_process() -> None:
     _STATE["own"] = True
 
 
-def _openblas_functions() -> list[tuple[object, object]]:
+def _openblas_functions() -> list[tuple[Callable[[int], object], Callable[[], int]]]:
     """(set, get) of every OpenBLAS library this process has loaded (Linux: found in /proc/self/maps)."""
     if not sys.platform.startswith("linux"):
         return []
