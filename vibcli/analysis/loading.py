@@ -100,6 +100,7 @@ def _geometric(z: np.ndarray, u, y0: np.ndarray, rows: int | None = None,
     """
     formed = callable(u)
     R, q = (rows, len(z)) if formed else u.shape
+    assert R is not None  # a drive formed block by block comes with its row count
     out = np.empty((R, q), dtype=complex) if out is None else out
     decay = np.maximum(-z.real, 0.0)
     fast = decay > _FAST
@@ -147,6 +148,7 @@ def _unique_phis(tau: np.ndarray, lam: np.ndarray, kmax: int, ramp: bool = False
 
     With ``ramp``, φₖ·τᵏ⁻¹ for k ≥ 2 instead: the terms a ramp multiplies by its rise over τ
     (s·τᵏφₖ = (s·τ)·τᵏ⁻¹φₖ), which neither underflow (τ² of 1e-300 s) nor meet an infinite slope."""
+    inverse: np.ndarray | None
     values, inverse = np.unique(tau, return_inverse=True)
     if 2 * len(values) > len(tau):
         values, inverse = tau, None
@@ -501,6 +503,7 @@ class LoadResponse:
         if eta is None:
             return (np.zeros((len(t), p), dtype=complex), np.zeros((len(t), r), dtype=complex),
                     np.zeros((len(t), r), dtype=complex))
+        assert xi is not None and zeta is not None  # set with eta
         return eta, xi, zeta
 
 

@@ -17,7 +17,7 @@ import numpy as np
 from ..errors import ParameterError, VibError
 from ..model.exact import exact_residuals, rayleigh_ritz_exact
 from ..model.matrices import Dense
-from ..model.system import EXACT_MAX_DOF, System
+from ..model.system import EXACT_MAX_DOF, ExactMatrix, System
 from .charpoly import exact_characteristic_polynomial, numeric_characteristic_polynomial
 from .numerics import symmetric_eigen
 
@@ -304,9 +304,13 @@ def _refine_exactly(system: System, lam: np.ndarray, shapes: np.ndarray, ref: np
     exact input ratios K/k and M/m where the file's values were exact, else on the doubles) gives
     ω² to the accuracy of the shapes; the residual, also formed exactly, bounds the error.
     """
+    K: ExactMatrix | np.ndarray
+    M: ExactMatrix | np.ndarray
     exact = system.exact_stiffness_ratio is not None and system.exact_mass_ratio is not None
-    K = system.exact_stiffness_ratio if exact else system.stiffness_matrix
-    M = system.exact_mass_ratio if exact else system.mass_matrix
+    if system.exact_stiffness_ratio is not None and system.exact_mass_ratio is not None:
+        K, M = system.exact_stiffness_ratio, system.exact_mass_ratio
+    else:
+        K, M = system.stiffness_matrix, system.mass_matrix
     unit = system.reference.stiffness / system.reference.mass if exact else 1.0
     cols = np.flatnonzero(which)
     try:
@@ -359,7 +363,7 @@ def modal_analysis(system: System, normalization: str = "last", count: int | Non
         raise VibError(f"unknown normalization '{normalization}' (valid: {', '.join(NORMALIZATIONS)})")
     notes: list[str] = []
     count, sparse = _plan(system, count, notes)
-    lam, phi = _eigen_sparse(system, count) if sparse else _eigen_dense(system)
+    lam, phi = _eigen_sparse(system, count) if sparse and count is not None else _eigen_dense(system)
     if count is not None:
         lam, phi = lam[:count], phi[:, :count]
     r = min(system.rigid_modes, len(lam))
@@ -405,7 +409,7 @@ def _plan(system: System, count: int | None, notes: list[str]) -> tuple[int | No
         count = DEFAULT_COUNT
         notes.append(f"{n} DOF: only the lowest {count} modes were computed (ask for more with count)")
     sparse = count is not None and n > 200 and count < n // 2
-    held = 2 * count * n if sparse else n * n  # Lanczos vectors, or the dense matrices
+    held = 2 * count * n if sparse and count is not None else n * n  # Lanczos vectors, or the dense matrices
     if held > MAX_MODE_VALUES:  # before the solver allocates them
         what = (f"{count:,} modes of {n:,} DOFs hold {held:.3g} values (Lanczos vectors)" if sparse else
                 f"{count or n:,} of {n:,} modes are found densely, from {n:,}² = {held:.3g} values")

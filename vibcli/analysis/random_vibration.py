@@ -157,6 +157,7 @@ def _transfer(system, input_index: int | None):
     Z(ω)U = load solved for all frequencies at once (in chunks of at most ~2·10⁶ matrix entries)."""
     M, K = system.mass_matrix, system.stiffness_matrix
     C = damping_matrix(system)
+    assert C is not None  # an undamped system is refused first (its response is infinite)
     n = system.n
     if input_index is None:
         r = influence(system)
@@ -220,7 +221,8 @@ def _gk15(func, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 MAX_INTERVALS = 100_000
 
 
-def adaptive_integral(func, points: np.ndarray, rtol: float = RTOL, max_rounds: int = 60) -> np.ndarray:
+def adaptive_integral(func, points: np.ndarray, rtol: float = RTOL, max_rounds: int = 60
+                      ) -> tuple[np.ndarray, float]:
     """∫ func over [points[0], points[-1]] for every component, to ``rtol`` relative (globally
     adaptive Gauss–Kronrod 15/7, vectorised: every interval's nodes in one call per round).
 

@@ -117,7 +117,7 @@ def _solve(system: System, force: np.ndarray) -> np.ndarray:
         solved = bool(np.isfinite(x).all())
     except np.linalg.LinAlgError:
         x, solved = None, False
-    if solved and (exact is None or np.linalg.cond(K) < 1e12):
+    if x is not None and solved and (exact is None or np.linalg.cond(K) < 1e12):
         return x
     if exact is not None and system.reference.stiffness > 0:
         from fractions import Fraction

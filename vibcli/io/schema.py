@@ -193,7 +193,7 @@ def _damping(doc: Doc) -> Any:
             alpha=number(block["alpha"], ("damping", "alpha")) if "alpha" in block else 0.0,
             beta=number(block["beta"], ("damping", "beta")) if "beta" in block else 0.0)
     ratios = block.get("ratios")
-    if ratios is not None and not isinstance(ratios, list):
+    if "ratios" in block and not isinstance(ratios, list):
         raise SchemaError(("damping", "ratios"), f"must be a list of ratios, got {type_name(ratios)}")
     return damping_kinds.ModalDamping(
         ratio=number(block["ratio"], ("damping", "ratio")) if "ratio" in block else None,
@@ -236,6 +236,7 @@ def _forces(doc: Doc, directory: str | None) -> list:
             if token is not None:
                 SYSTEM_KIND.reset(token)
         if signal is None:
+            assert harmonic is not None  # read when there is no signal
             out.append(load_kinds.HarmonicForce(fname, spec["on"], *harmonic))
         else:
             out.append(load_kinds.Force(fname, spec["on"], signal))

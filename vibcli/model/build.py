@@ -16,6 +16,7 @@ import dataclasses
 import math
 from collections.abc import Mapping, Sequence
 from fractions import Fraction
+from typing import cast
 
 import numpy as np
 
@@ -24,7 +25,7 @@ from . import checks
 from .assembly import Assembler, check_value, initial_state, resolve_reference
 from .damping import DamperSet
 from .dense import body_system
-from .elements import Disc, Mass, Number, Spring
+from .elements import Damper, Disc, Mass, Number, Spring
 from .matrices import Diagonal, Links, components
 from .structure import structure_system
 from .system import (
@@ -66,7 +67,7 @@ def _exact_links(masses: Sequence[Number], values: Sequence[Number], nodes: np.n
         kk[b][b] += ks
         kk[a][b] -= ks
         kk[b][a] -= ks
-    return exact_m, tuple(tuple(row[:n]) for row in kk[:n])
+    return cast("ExactMatrix", exact_m), tuple(tuple(row[:n]) for row in kk[:n])  # masses: all Fractions
 
 
 def assemble(name: str, elements: Sequence, *, units: Units = TRANSLATIONAL,
@@ -173,7 +174,7 @@ def _check_reference(resolved: Reference, given: Reference | None, default_key: 
     checks.ratio(resolved.stiffness, resolved.mass, key, "ω₀² = k/m", shown)
 
 
-def network_system(name: str, masses: Mapping[str, Number], springs: Sequence[Spring], *,
+def network_system(name: str, masses: Mapping[str, Number], springs: Sequence[Spring | Damper], *,
                    units: Units = TRANSLATIONAL, reference: Reference | None = None,
                    initial: Initial | None = None, description: str = "") -> System:
     """A network of point masses (or discs) and springs (shafts).

@@ -9,10 +9,14 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..errors import ModelError
+
+if TYPE_CHECKING:
+    from .system import System
 
 __all__ = ["symmetric", "positive_definite", "semidefinite", "vector", "nonnegative", "frequencies",
            "times", "dense_size", "MAX_DENSE_DOF", "scale", "ratio", "finite_number",
@@ -23,7 +27,7 @@ _TINY = np.finfo(float).tiny
 MAX_DENSE_DOF = 3000
 
 
-def dense_size(system: object, what: str) -> None:
+def dense_size(system: System, what: str) -> None:
     """Refuse, before any matrix is formed, a system of more than :data:`MAX_DENSE_DOF` DOFs for
     ``what`` (a computation on dense n×n matrices, such as "the frequency response")."""
     n = int(system.n)

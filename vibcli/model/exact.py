@@ -83,13 +83,13 @@ def exact_nullity(matrix: np.ndarray | Sequence[Sequence[Fraction]]) -> int:
     matrix : ndarray of float, shape (n, n), or (n, n) nested sequence of Fraction
         n ≤ ``EXACT_RANK_MAX``.
     """
-    exact = not isinstance(matrix, np.ndarray)
     n = len(matrix)
     if n > EXACT_RANK_MAX:
         raise ValueError(f"exact_nullity is limited to {EXACT_RANK_MAX} rows, got {n}")
     rank = 0
     for p in _PRIMES:
-        residues = _residues_of_fractions(matrix, p) if exact else _residues_of_floats(np.asarray(matrix), p)
+        residues = _residues_of_floats(matrix, p) if isinstance(matrix, np.ndarray) else \
+            _residues_of_fractions(matrix, p)
         rank = max(rank, _rank_mod(residues, p))  # rank mod p ≤ rank over ℚ: the larger is right
     return n - rank
 
@@ -152,7 +152,7 @@ def exact_residuals(K: np.ndarray | Sequence[Sequence[Fraction]],
     return out
 
 
-def exact_solve(a: Sequence[Sequence[Fraction]], b: Sequence[float]) -> list[Fraction]:
+def exact_solve(a: Sequence[Sequence[Fraction]], b: Sequence[float] | np.ndarray) -> list[Fraction]:
     """x with a·x = b exactly (Gauss–Jordan on Fractions; b's doubles taken exactly), for a system
     singular to double precision but not in fact (a spring of 1e-154 N/m beside one of 1 N/m).
 

@@ -58,7 +58,7 @@ class PiecewiseLinear:
     values: np.ndarray
     slopes: np.ndarray
     impulses: np.ndarray
-    rises: np.ndarray | None = None
+    rises: np.ndarray = None  # type: ignore[assignment]  # None: from the slopes, in __post_init__
 
     def __post_init__(self) -> None:
         if self.rises is None:
@@ -72,8 +72,9 @@ class PiecewiseLinear:
         """Build from array-likes; omitted arrays are zeros (``rises``: from the slopes)."""
         t = _float(times)
         zero = np.zeros_like(t)
+        given = {} if rises is None else {"rises": _float(rises)}  # omitted: from the slopes
         return cls(t, zero if values is None else _float(values), zero if slopes is None else _float(slopes),
-                   zero if impulses is None else _float(impulses), None if rises is None else _float(rises))
+                   zero if impulses is None else _float(impulses), **given)
 
     @classmethod
     def table(cls, times: np.ndarray, values: np.ndarray, hold: bool = False) -> PiecewiseLinear:
