@@ -517,7 +517,7 @@ def modes(system: System, count: int | None = None, normalize: str = "last") -> 
     --------
     >>> import vibcli
     >>> r = vibcli.modes(vibcli.default_system())
-    >>> [round(w, 3) for w in r.omega_n]
+    >>> [round(float(w), 3) for w in r.omega_n]
     [0.618, 1.618]
     """
     system.require_linear("the modal analysis")
