@@ -55,3 +55,14 @@ def test_the_vib_process_keeps_the_memory_it_frees_where_glibc_allows(tmp_path):
         subprocess.run([sys.executable, "-c", f"import sys; {run}; sys.argv = {argv!r}; main()"], check=True)
         runs.append(path.read_bytes())
     assert runs[0] == runs[1] and runs[0].count(b"\n") == 3002
+
+
+def test_every_command_has_a_whole_sentence_in_the_command_list():
+    """vib --help (and the docs' CLI reference) list each command by its short help: a sentence that
+    fits the list (click cut the docstrings' first lines at 45 characters, mid-sentence)."""
+    from vibcli.cli.app import COMMANDS, main
+
+    ctx = click.Context(main)
+    for name in COMMANDS:
+        text = main.get_command(ctx, name).get_short_help_str(limit=200)
+        assert text.endswith(".") and "..." not in text and len(text) <= 66, (name, text)

@@ -27,7 +27,8 @@ def _output(ctx: click.Context, param: click.Parameter, value: str) -> str:
     return value
 
 
-@click.command(cls=VibCommand, context_settings=CONTEXT)
+@click.command(cls=VibCommand, context_settings=CONTEXT,
+               short_help="Animate a mode shape, or the response.")
 @system_argument
 @click.option("--mode", "mode", type=str, default=None, callback=_mode, metavar="N|all",
               help="The mode to animate (1 = slowest), or 'all' side by side. Default: 1.")

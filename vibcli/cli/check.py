@@ -8,7 +8,8 @@ from .app import CONTEXT, VibCommand
 from .options import format_option, load_system, output_units, outputs, source, system_argument, units_option
 
 
-@click.command(cls=VibCommand, context_settings=CONTEXT)
+@click.command(cls=VibCommand, context_settings=CONTEXT,
+               short_help="Validate a system file and show what vib computes with.")
 @system_argument
 @format_option
 @units_option

@@ -9,7 +9,8 @@ from .app import CONTEXT, VibCommand
 from .options import digits_option, load_system, outputs, source, system_argument
 
 
-@click.command(cls=VibCommand, context_settings=CONTEXT)
+@click.command(cls=VibCommand, context_settings=CONTEXT,
+               short_help="The equations of motion and the frequencies in symbols.")
 @system_argument
 @click.option("--format", "fmt", type=click.Choice(["table", "latex", "json"]), default="table",
               show_default=True, help="table: the notes' notation; latex: for a report (amsmath); "

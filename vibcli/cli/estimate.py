@@ -36,7 +36,8 @@ def _range(ctx: click.Context, param: click.Parameter, value: tuple[float, float
     return value
 
 
-@click.command(cls=VibCommand, context_settings=CONTEXT)
+@click.command(cls=VibCommand, context_settings=CONTEXT,
+               short_help="The hand methods' frequencies beside the exact ones.")
 @system_argument
 @click.option("--method", type=click.Choice(_METHODS), default="all", show_default=True,
               help="The method; 'all' runs every one that applies to the system.")

@@ -20,7 +20,8 @@ from .options import (
 )
 
 
-@click.command(cls=VibCommand, context_settings=CONTEXT)
+@click.command(cls=VibCommand, context_settings=CONTEXT,
+               short_help="Steady-state frequency response: receptance or transmissibility.")
 @system_argument
 @click.option("--input", "input_dof", default=None, metavar="DOF",
               help="Where the unit harmonic force acts (name or 1-based index). Default: the first DOF.")

@@ -12,7 +12,8 @@ class InitCommand(VibCommand):
     output_params = {"file": "FILE"}
 
 
-@click.command(cls=InitCommand, context_settings=CONTEXT)
+@click.command(cls=InitCommand, context_settings=CONTEXT,
+               short_help="Write a commented template system file.")
 @click.argument("file", required=False, metavar="[FILE]")
 @click.option("--kind", type=click.Choice(["chain", "torsional", "matrix"]), default="chain",
               show_default=True,

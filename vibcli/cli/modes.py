@@ -29,7 +29,8 @@ def _check_direction(ctx: click.Context, param: click.Parameter, value: str | No
     return value
 
 
-@click.command(cls=VibCommand, context_settings=CONTEXT)
+@click.command(cls=VibCommand, context_settings=CONTEXT,
+               short_help="Natural frequencies, mode shapes, the characteristic equation.")
 @system_argument
 @format_option
 @click.option("--normalize", type=click.Choice(["last", "max", "mass"]), default="last", show_default=True,

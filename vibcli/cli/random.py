@@ -21,7 +21,8 @@ from .options import (
 )
 
 
-@click.command(cls=VibCommand, context_settings=CONTEXT)
+@click.command(cls=VibCommand, context_settings=CONTEXT,
+               short_help="Random vibration: RMS responses and peak factors under a PSD.")
 @system_argument
 @click.option("--psd", required=True, metavar="FILE", type=INPUT_FILE,
               help="One-sided input PSD: columns f_hz and psd (N²/Hz, or (m/s²)²/Hz with --base).")

@@ -90,7 +90,8 @@ def _figures(model, omitted: list[str]) -> list[tuple[str, str]]:
 TITLE = {"free": "free vibration", "damped": "damped free vibration", "forced": "forced vibration"}
 
 
-@click.command(cls=VibCommand, context_settings=CONTEXT)
+@click.command(cls=VibCommand, context_settings=CONTEXT,
+               short_help="A one-page HTML report of the system and its analyses.")
 @system_argument
 @click.option("-o", "--output", type=str, required=True, metavar="FILE.html|FILE.pdf",
               help="The report: one self-contained HTML page (prints on A4), or its PDF as headless "

@@ -62,7 +62,8 @@ def prepare(system, displacements, velocities, t_end, dt, samples, closed_form: 
 TITLES = {"free": "free vibration", "damped": "damped free vibration", "forced": "forced vibration"}
 
 
-@click.command(cls=InitialConditionCommand, context_settings=CONTEXT)
+@click.command(cls=InitialConditionCommand, context_settings=CONTEXT,
+               short_help="Exact time response: free, damped, forced or under loads.")
 @system_argument
 @initial_condition_options
 @time_grid_options

@@ -23,7 +23,8 @@ SA_UNITS = {"": 1.0, "_m_per_s2": 1.0, "_in_per_s2": 0.0254, "_g": 9.80665, "_ra
 SA_COLUMNS = tuple(f"{name}{unit}" for name in ("acceleration", "pseudo_acceleration") for unit in SA_UNITS)
 
 
-@click.command(cls=VibCommand, context_settings=CONTEXT)
+@click.command(cls=VibCommand, context_settings=CONTEXT,
+               short_help="Response-spectrum analysis: peak modal responses, combined.")
 @system_argument
 @click.option("--spectrum", required=True, metavar="FILE", type=INPUT_FILE,
               help="Design spectrum: columns period_s (or f_hz) and acceleration (pseudo-acceleration, "

@@ -23,7 +23,8 @@ from .options import (
 )
 
 
-@click.command(cls=InitialConditionCommand, context_settings=CONTEXT)
+@click.command(cls=InitialConditionCommand, context_settings=CONTEXT,
+               short_help="FFT amplitude spectrum of the response, and its peaks.")
 @system_argument
 @initial_condition_options
 @time_grid_options

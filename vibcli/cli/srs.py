@@ -21,7 +21,8 @@ from .options import (
 G = 9.80665  # m/s² per g (standard gravity)
 
 
-@click.command(cls=VibCommand, context_settings=CONTEXT)
+@click.command(cls=VibCommand, context_settings=CONTEXT,
+               short_help="Shock response spectrum of an acceleration record.")
 @click.argument("record", metavar="RECORD.csv", type=INPUT_FILE)
 @click.option("--damping", type=float, default=None, callback=finite,
               help="Damping ratio ζ of the oscillators, 0 ≤ ζ < 1. Default 0.05 (Q = 10).")

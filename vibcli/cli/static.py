@@ -18,7 +18,8 @@ from .options import (
 )
 
 
-@click.command(cls=VibCommand, context_settings=CONTEXT)
+@click.command(cls=VibCommand, context_settings=CONTEXT,
+               short_help="Static deflection under the loads (K x = F).")
 @system_argument
 @click.option("--at", "at", type=float, default=None, metavar="T", callback=finite,
               help="Use the loads' values at time T (s). Default: the values they settle to (a step's "

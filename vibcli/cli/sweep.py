@@ -66,7 +66,8 @@ def warn_si(model, command: str, what: str) -> None:
                        f"({what})")
 
 
-@click.command(cls=VibCommand, context_settings=CONTEXT)
+@click.command(cls=VibCommand, context_settings=CONTEXT,
+               short_help="Natural frequencies over a range of one or two inputs' values.")
 @click.argument("system", metavar="SYSTEM.yaml", type=INPUT_FILE)
 @click.option("--vary", "vary", multiple=True, metavar="PATH=START..STOP",
               help="The value to vary, by its key path in the file (as errors name it), and its range; "

@@ -12,7 +12,8 @@ from .options import digits_option, format_option, outputs, source
 _TARGET = re.compile(r"omega_(\d+)=(.+)")
 
 
-@click.command(cls=VibCommand, context_settings=CONTEXT)
+@click.command(cls=VibCommand, context_settings=CONTEXT,
+               short_help="Tune one value: minimise an FRF peak or reach a frequency.")
 @click.argument("system", metavar="SYSTEM.yaml", type=INPUT_FILE)
 @click.option("--vary", "vary", required=True, metavar="PATH=A..B",
               help="The value to tune, by its key path in the file, and the range to search.")
