@@ -32,7 +32,7 @@ _API = {
     "derive": "analysis.derive", "Derivation": "analysis.derive",
     "System": "model.system", "Reference": "model.system", "Initial": "model.system",
     "default_system": "model.build", "network_system": "model.build",
-    "matrix_system": "model.dense", "chain_system": "model.build", "assemble": "model.build",
+    "matrix_system": "model.dense", "chain_system": "model.build", "assemble": "model.forms",
     "Mass": "model.elements", "Disc": "model.elements", "Spring": "model.elements",
     "Shaft": "model.elements", "Damper": "model.elements",
     "RigidBody": "model.elements", "Line": "model.elements", "PointSpring": "model.elements",

@@ -4,7 +4,7 @@ dampers at points and angles and forces at points (docs/yaml.md).
 It is one entry of :data:`vibcli.io.schema.FORMS` (imported when a file has ``bodies``); what it
 reads becomes :class:`~vibcli.model.elements.RigidBody`, :class:`~vibcli.model.elements.PointSpring`
 and :class:`~vibcli.model.elements.PointDamper` elements, assembled by
-:func:`vibcli.model.build.assemble`.  Errors are :class:`~vibcli.io.values.SchemaError` at the key
+:func:`vibcli.model.forms.assemble`.  Errors are :class:`~vibcli.io.values.SchemaError` at the key
 path (the shapes of values); what the values mean is checked by the model (ModelError at the key).
 
 A file is *planar* when nothing in it leaves the x–y plane (2-component points and directions, a
@@ -19,8 +19,8 @@ from collections.abc import Sequence
 from fractions import Fraction
 from typing import Any
 
-from ..model.build import assemble
 from ..model.elements import COORDINATES, Line, PointDamper, PointSpring, RigidBody, unit_vector
+from ..model.forms import assemble
 from ..model.loads import PointForce, PointSignalForce
 from ..model.system import EXACT_MAX_DOF, System
 from ..text import shown

@@ -17,7 +17,7 @@ _HOMES = {
     "DamperSet": "damping", "DampingMatrix": "damping", "ModalDamping": "damping",
     "RayleighDamping": "damping",
     "rayleigh_damping": "damping", "modal_damping": "damping",
-    "assemble": "build", "network_system": "build", "matrix_system": "dense", "chain_system": "build",
+    "assemble": "forms", "network_system": "build", "matrix_system": "dense", "chain_system": "build",
     "CHAIN_ENDS": "build", "default_system": "build", "with_loads_and_damping": "build",
 }
 

@@ -1,12 +1,14 @@
-"""Building systems: from elements (:func:`assemble`), as a chain, the default.
+"""Building networks: from masses and springs, as a chain, the default; and the collection every
+form of system starts from.
 
-:func:`assemble` calls each element's ``contribute`` on an :class:`Assembler`, which collects the
+:func:`collect` calls each element's ``contribute`` on an :class:`Assembler`, which collects the
 DOFs, their masses and the links of K and C as arrays, validates them (naming the offending
 entry's key path) and builds the :class:`~vibcli.model.system.System`: M diagonal, K and C as
 :class:`~vibcli.model.matrices.Links`, the rigid-body shapes from the topology (exact), and the
 exact ratios M/m, K/k when every value is a Fraction and n ≤ 12.  Rigid bodies contribute mass
 blocks and springs at points rank-one terms value·g gᵀ: such a system is dense and is built by
-:func:`vibcli.model.dense.body_system`.  :func:`with_loads_and_damping` adds what C is and the
+:func:`vibcli.model.dense.body_system` (:func:`vibcli.model.forms.assemble` picks the form).
+:func:`with_loads_and_damping` adds what C is and the
 loads, validated against the system.  The matrix form is :func:`vibcli.model.dense.matrix_system`.
 """
 
@@ -24,10 +26,8 @@ from ..errors import ModelError
 from . import checks
 from .assembly import Assembler, check_value, initial_state, resolve_reference
 from .damping import DamperSet
-from .dense import body_system
 from .elements import Damper, Disc, Mass, Number, Spring
 from .matrices import Diagonal, Links, components
-from .structure import structure_system
 from .system import (
     EXACT_MAX_DOF,
     GROUND,
@@ -40,8 +40,8 @@ from .system import (
     Units,
 )
 
-__all__ = ["assemble", "network_system", "chain_system", "CHAIN_ENDS", "MAX_CHAIN", "default_system",
-           "with_loads_and_damping"]
+__all__ = ["collect", "network_from", "network_system", "chain_system", "CHAIN_ENDS", "MAX_CHAIN",
+           "default_system", "with_loads_and_damping"]
 
 
 def _rigid_shapes(n: int, nodes: np.ndarray) -> np.ndarray:
@@ -70,37 +70,10 @@ def _exact_links(masses: Sequence[Number], values: Sequence[Number], nodes: np.n
     return cast("ExactMatrix", exact_m), tuple(tuple(row[:n]) for row in kk[:n])  # masses: all Fractions
 
 
-def assemble(name: str, elements: Sequence, *, units: Units = TRANSLATIONAL,
-             reference: Reference | None = None, initial: Initial | None = None,
-             description: str = "") -> System:
-    """A system from its elements: point masses or discs on springs, shafts and dampers (a
-    network), rigid bodies on springs and dampers at points, nodes and finite elements.
-
-    Parameters
-    ----------
-    name : str
-        The system's name (shown in every output).
-    elements : sequence of elements
-        Each contributes through ``contribute(assembly)`` (:mod:`vibcli.model.protocols`); the
-        elements that make DOFs (masses, discs, bodies, nodes) first, in order.  Several springs
-        (dampers) on one pair add up.
-    units : Units
-        ``TRANSLATIONAL`` or ``TORSIONAL`` for a network (bodies and structures set their own).
-    reference : Reference, optional
-        The symbols m (J) and k; a value left None (or no reference) is the first mass and the
-        first spring's, and the reference's ``source`` says so.
-    initial : Initial, optional
-        Per-DOF initial conditions (m and m/s, or rad and rad/s), by DOF name.
-    description : str
-        Free text about the system.
-
-    Raises
-    ------
-    ModelError
-        No masses, a non-positive or non-finite value, a link naming an unknown body or the
-        same body twice, a mass attached to no spring, a stiffness-to-mass ratio beyond double
-        precision (naming the DOF's key).
-    """
+def collect(elements: Sequence, units: Units = TRANSLATIONAL) -> Assembler:
+    """An :class:`~vibcli.model.assembly.Assembler` of ``elements``: those that make DOFs first, in
+    order, then the others; refused without masses, with a mass named ground, or with point masses
+    beside bodies (the checks every form of system shares)."""
     assembly = Assembler()
     for element in elements:
         if element.declares_dof:
@@ -116,16 +89,10 @@ def assemble(name: str, elements: Sequence, *, units: Units = TRANSLATIONAL,
     for element in elements:
         if not element.declares_dof:
             element.contribute(assembly)
-    if assembly.is_structure:
-        return structure_system(name, assembly, elements, reference=reference, initial=initial,
-                                description=description)
-    if not assembly.is_network:
-        return body_system(name, assembly, elements, reference=reference, initial=initial,
-                           description=description)
-    return _network_system(name, assembly, elements, units, reference, initial, description)
+    return assembly
 
 
-def _network_system(name: str, assembly: Assembler, elements: Sequence, units: Units,
+def network_from(name: str, assembly: Assembler, elements: Sequence, units: Units,
                     reference: Reference | None, initial: Initial | None, description: str) -> System:
     """The network an assembly of point masses (discs) and links collected."""
     section = "inertias" if units is TORSIONAL else "masses"
@@ -190,11 +157,15 @@ def network_system(name: str, masses: Mapping[str, Number], springs: Sequence[Sp
     units : Units
         ``TRANSLATIONAL`` or ``TORSIONAL``.
     reference, initial, description :
-        As for :func:`assemble`.
+        As for :func:`vibcli.model.forms.assemble`.
     """
     kind = Disc if units is TORSIONAL else Mass
-    return assemble(name, [*(kind(d, v) for d, v in masses.items()), *springs], units=units,
-                    reference=reference, initial=initial, description=description)
+    elements = [*(kind(d, v) for d, v in masses.items()), *springs]
+    assembly = collect(elements, units)
+    if not assembly.is_network:
+        raise ModelError("network_system takes masses (discs), springs, shafts and dampers; build bodies "
+                         "and finite elements with vibcli.assemble", "springs")
+    return network_from(name, assembly, elements, units, reference, initial, description)
 
 
 CHAIN_ENDS = ("fixed-free", "fixed-fixed", "free-free")
@@ -229,7 +200,7 @@ def chain_system(name: str, n: int, mass: Number, stiffness: Number, *, ends: st
     reference : Reference, optional
         The symbols m and k; default the chain's mass and spring.
     initial, description :
-        As for :func:`assemble`.
+        As for :func:`vibcli.model.forms.assemble`.
     """
     if ends not in CHAIN_ENDS:
         raise ModelError(f"unknown ends '{ends}' (valid: {', '.join(CHAIN_ENDS)})", "chain.ends")

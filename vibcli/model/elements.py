@@ -1,7 +1,7 @@
 """Elements: what a system is assembled from, each contributing to M, K or C.
 
 Every element has a ``name`` and a ``contribute(assembly)`` method (the one protocol, see
-:class:`Element`); :func:`vibcli.model.build.assemble` calls it on every element and turns what
+:class:`Element`); :func:`vibcli.model.forms.assemble` calls it on every element and turns what
 the :class:`Assembly` collected into the system's operators.  A new kind of element is a class
 here (with its contribution) and a parser in :mod:`vibcli.io.schema`.
 
