@@ -20,7 +20,7 @@ from _timing import best_of, print_table, vib_command
 from vibcli import default_system
 from vibcli import modes as modal_analysis
 from vibcli.analysis.free import free_vibration
-from vibcli.output.files import write_csv
+from vibcli.output.csv_text import write_csv
 
 
 def peak_rss_mb(cmd: list[str]) -> float:

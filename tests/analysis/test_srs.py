@@ -232,7 +232,7 @@ def test_the_floor_spectrum_against_a_converged_cascade(dense_peaks, examples):
     points per period of the highest mode and taken as linear between (up to 1.6e-4 low here)."""
     from vibcli.analysis.damped import damping_matrix
     from vibcli.io.curves import read_record
-    from vibcli.model.loads import influence
+    from vibcli.model.support import influence
 
     t, a = read_record(str(examples / "el_centro_1940_ns.csv"))
     a = a * 9.80665

@@ -157,21 +157,25 @@ def test_output_file_is_written_and_stdout_stays_empty(run, tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["r.csv"]
 
 
-def test_failure_mid_write_leaves_no_partial_file(run, tmp_path, monkeypatch):
-    from vibcli.output import files
-
-    out = tmp_path / "r.csv"
-    out.write_text("previous\n")
+def _failing_at(call: int, real):
+    """format_rows that fails as a full disk does at its ``call``-th call."""
     calls = {"n": 0}
-    real = files.format_rows
 
     def failing(block):
         calls["n"] += 1
-        if calls["n"] == 2:
+        if calls["n"] == call:
             raise OSError(28, "No space left on device")
         return real(block)
 
-    monkeypatch.setattr(files, "format_rows", failing)
+    return failing
+
+
+def test_failure_mid_write_leaves_no_partial_file(run, tmp_path, monkeypatch):
+    from vibcli.output import csv_text
+
+    out = tmp_path / "r.csv"
+    out.write_text("previous\n")
+    monkeypatch.setattr(csv_text, "format_rows", _failing_at(2, csv_text.format_rows))
     r = run("response", "--samples", "200000", "-o", str(out))
     assert (r.exit_code, r.stderr) == (1, "Error: No space left on device\n")
     assert out.read_text() == "previous\n"
@@ -181,27 +185,19 @@ def test_failure_mid_write_leaves_no_partial_file(run, tmp_path, monkeypatch):
 def test_failure_mid_write_by_the_writer_thread_leaves_no_partial_file(run, tmp_path, monkeypatch):
     import threading
 
-    from vibcli.output import files
+    from vibcli.output import csv_text
 
     out = tmp_path / "r.csv"
     out.write_text("previous\n")
-    monkeypatch.setattr(files, "_THREADED_AFTER", 0)  # the writer thread from the first piece on
-    calls = {"n": 0}
-    real = files.format_rows
-
-    def failing(block):
-        calls["n"] += 1
-        if calls["n"] == 5:
-            raise OSError(28, "No space left on device")
-        return real(block)
-
-    monkeypatch.setattr(files, "format_rows", failing)
+    monkeypatch.setattr(csv_text, "_THREADED_AFTER", 0)  # the writer thread from the first piece on
+    real = csv_text.format_rows
+    monkeypatch.setattr(csv_text, "format_rows", _failing_at(5, real))
     r = run("response", "--samples", "200000", "-o", str(out))
     assert (r.exit_code, r.stderr) == (1, "Error: No space left on device\n")
     assert out.read_text() == "previous\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["r.csv"]
     assert not [t for t in threading.enumerate() if t.name == "vib-csv-writer"]
-    monkeypatch.setattr(files, "format_rows", real)  # and whole when nothing fails
+    monkeypatch.setattr(csv_text, "format_rows", real)  # and whole when nothing fails
     r = run("response", "--samples", "200000", "-o", str(out))
     assert r.exit_code == 0 and out.read_bytes() == run("response", "--samples", "200000").stdout_bytes
 

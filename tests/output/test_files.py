@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from vibcli.errors import VibError
-from vibcli.output.files import format_rows, write_csv
+from vibcli.output.csv_text import format_rows, write_csv
 
 
 def test_the_csv_writer_refuses_non_finite_values():
@@ -84,9 +84,9 @@ def _writer_threads() -> list:
 
 
 def test_a_large_csv_file_is_written_by_a_second_thread_in_order(tmp_path, monkeypatch):
-    from vibcli.output import files
+    from vibcli.output import csv_text
 
-    monkeypatch.setattr(files, "_THREADED_AFTER", 100_000)
+    monkeypatch.setattr(csv_text, "_THREADED_AFTER", 100_000)
     header = [f"c{j}" for j in range(40)]
     expected = io.BytesIO()
     assert write_csv(expected, header, _blocks()) == 12 * 900  # no descriptor: all in this thread
@@ -101,9 +101,9 @@ def test_a_large_csv_file_is_written_by_a_second_thread_in_order(tmp_path, monke
 
 
 def test_a_write_that_fails_in_the_writer_thread_fails_write_csv(tmp_path, monkeypatch):
-    from vibcli.output import files
+    from vibcli.output import csv_text
 
-    monkeypatch.setattr(files, "_THREADED_AFTER", 100_000)
+    monkeypatch.setattr(csv_text, "_THREADED_AFTER", 100_000)
     stream = _FileStream(tmp_path / "out.csv", fail_at=8)
     with pytest.raises(OSError, match="No space left on device"):
         write_csv(stream, ["a"] * 40, _blocks())
@@ -113,9 +113,9 @@ def test_a_write_that_fails_in_the_writer_thread_fails_write_csv(tmp_path, monke
 
 
 def test_a_failure_of_the_rows_stops_the_writer_thread(tmp_path, monkeypatch):
-    from vibcli.output import files
+    from vibcli.output import csv_text
 
-    monkeypatch.setattr(files, "_THREADED_AFTER", 100_000)
+    monkeypatch.setattr(csv_text, "_THREADED_AFTER", 100_000)
 
     def blocks():
         yield from _blocks(6)
@@ -187,7 +187,7 @@ def test_the_python_float_text_is_orjsons_and_reads_back():
     and exponent boundaries (orjson writes 10⁻⁵ as 0.00001, repr as 1e-05)."""
     import orjson
 
-    from vibcli.output.files import float_text
+    from vibcli.output.csv_text import float_text
 
     bits = np.random.default_rng(20261223).integers(0, 2**64, 200_000, dtype=np.uint64, endpoint=False)
     random = bits.view(np.float64)
@@ -204,7 +204,7 @@ def test_the_python_float_text_is_orjsons_and_reads_back():
 def test_small_and_large_blocks_are_written_alike():
     """A block at the Python writer's limit and one just above it (orjson) give the bytes orjson
     gives, so a CSV does not depend on its size."""
-    from vibcli.output.files import format_rows
+    from vibcli.output.csv_text import format_rows
 
     values = _special_floats()
     for rows, cols in ((1, 7), (2, 7), (128, 8), (129, 8), (1000, 3)):

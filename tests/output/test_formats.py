@@ -72,7 +72,7 @@ def _numeric_csv_by_lines(rows) -> str:
     line, each line joined to its labels."""
     import numpy as np
 
-    from vibcli.output.files import format_rows
+    from vibcli.output.csv_text import format_rows
 
     values = np.asarray(rows.values, dtype=float)
     empty = np.isnan(values)

@@ -2,7 +2,7 @@
 base acceleration, as a :class:`~vibcli.analysis.oscillators.Drive`.
 
 The motion relative to ground u = x − r·y obeys M ü + C u̇ + K u = −M r a(t) (r the influence
-vector, :func:`vibcli.model.loads.influence`); in the first-order modal form of the model
+vector, :func:`vibcli.model.support.influence`); in the first-order modal form of the model
 (:mod:`vibcli.analysis.first_order`) each coordinate obeys ẇ_p = λ_p w_p + g_p a(t), g = G(−Mr),
 and u = Re(Xw), u̇ = Re(Yw).  The DOF's absolute acceleration is ü_i + r_i a = (M⁻¹(−Mr))_i a + r_i a
 − (M⁻¹C u̇ + M⁻¹K u)_i, that is d·a + Re Σ_p c_p w_p with c = −(M⁻¹C Y + M⁻¹K X)_i and d = 0 (to
@@ -17,8 +17,9 @@ import numpy as np
 
 from ..errors import ModelError
 from ..model.build import with_loads_and_damping
-from ..model.loads import BaseAcceleration, influence, time_terms
+from ..model.loads import time_terms
 from ..model.signals import Table
+from ..model.support import BaseAcceleration, influence
 from .core import make_core
 from .damped import analyze, damping_matrix
 from .first_order import Defective, first_order

@@ -18,7 +18,7 @@ import numpy as np
 
 from ..errors import ParameterError, VibError
 from ..model import checks
-from ..model.loads import ground_connections
+from ..model.support import ground_connections
 from ..model.system import System
 from .damped import damped_modes, damping_matrix
 from .forced import load_response, receptance
@@ -214,7 +214,7 @@ def base_vectors(system, base: bool | str = True,
     for a model of rigid bodies, a rigid translation of the ground along :func:`base_axis`
     (through every spring and damper attached to ground, at its point and angle).  A damping
     matrix, modal and Rayleigh damping act on the deformation x − r·y instead: their c_g is C·r,
-    r the DOFs' rigid motion with the ground (:func:`vibcli.model.loads.ground_connections`;
+    r the DOFs' rigid motion with the ground (:func:`vibcli.model.support.ground_connections`;
     for bodies :func:`vibcli.analysis.participation.influence_vector` along the axis).
 
     Parameters

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ModelError, ParameterError
-from ..model.loads import influence
+from ..model.support import influence
 from ..model.system import System
 from .modal import modes as modal
 

@@ -30,7 +30,7 @@ import numpy as np
 
 from ..errors import ModelError, ParameterError
 from ..model import checks
-from ..model.loads import influence
+from ..model.support import influence
 from .damped import damped_modes, damping_matrix
 from .frf import MAX_F_HZ
 

@@ -18,7 +18,8 @@ import numpy as np
 
 from ..errors import ParameterError, VibError
 from ..model import checks
-from ..model.loads import forcing_frequencies, ground_motion, harmonic_terms, load_events, time_terms
+from ..model.loads import forcing_frequencies, harmonic_terms, load_events, time_terms
+from ..model.support import ground_motion
 from ..model.system import System
 from .damped import analyze, damping_matrix, make_core
 from .first_order import Defective, first_order

@@ -21,8 +21,8 @@ import numpy as np
 
 from ..errors import ParameterError, VibError
 from ..model.build import with_loads_and_damping
-from ..model.loads import BaseAcceleration
 from ..model.signals import Table
+from ..model.support import BaseAcceleration
 from .floor import floor_drive
 from .modal import modes
 from .oscillators import (

@@ -61,7 +61,7 @@ def command(system, input_dof, response_dof, base, along, f_min, f_max, points, 
 
     import vibcli
     from vibcli.model.checks import dense_size
-    from vibcli.output.files import write_csv
+    from vibcli.output.csv_text import write_csv
     from vibcli.output.formats import emit
     from vibcli.output.reports import frf_report
 

@@ -86,7 +86,7 @@ def command(system: str | None, psd: str, input_dof: str | None, base: bool, in_
         plot_psd(result, plot, title=f"{model.name}: response to {one_line(psd)}",
                  stream=outputs().file(plot))
     if output:
-        from vibcli.output.files import write_csv
+        from vibcli.output.csv_text import write_csv
 
         header, block = response_psd_table(result, shown, bodies)
         write_csv(outputs().file(output), header, [block])

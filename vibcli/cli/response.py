@@ -101,7 +101,7 @@ def command(system, displacements, velocities, t_end, dt, samples, velocity, acc
       vib response quake.yaml --relative -o drift.csv   # base: {acceleration: {table: record.csv}}
       vib response examples/us_press.yaml --t-end 1 --dt 0.01   # columns press_in (its units: US)
     """
-    from vibcli.output.files import write_csv
+    from vibcli.output.csv_text import write_csv
     from vibcli.output.formats import emit
     from vibcli.output.solutions import solution_report
 

@@ -59,7 +59,7 @@ def command(system, displacements, velocities, t_end, dt, samples, window, pad, 
     import numpy as np
 
     import vibcli
-    from vibcli.output.files import write_csv
+    from vibcli.output.csv_text import write_csv
     from vibcli.output.formats import emit
     from vibcli.output.reports import peaks_report
 

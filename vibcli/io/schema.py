@@ -17,6 +17,7 @@ from typing import Any
 
 from ..model import damping as damping_kinds
 from ..model import loads as load_kinds
+from ..model import support
 from ..model.build import chain_system, network_system, with_loads_and_damping
 from ..model.dense import matrix_system
 from ..model.elements import Damper, Shaft, Spring
@@ -249,7 +250,7 @@ def _base(doc: Doc, directory: str | None) -> list:
     spec = check_keys(doc["base"], ("base",), SUPPORT_KEYS, "base")
     motions = [k for k in ("displacement", "acceleration") if k in spec]
     if not motions:
-        return [load_kinds.BaseMotion(*sections.harmonic(spec, ("base",)))]
+        return [support.BaseMotion(*sections.harmonic(spec, ("base",)))]
     if len(motions) > 1 or any(k in spec for k in HARMONIC_KEYS):
         raise SchemaError(("base",), "give one support motion: {displacement: {...}}, {acceleration: {...}} "
                           "or a harmonic {amplitude, frequency_hz}")
@@ -261,8 +262,8 @@ def _base(doc: Doc, directory: str | None) -> list:
         if kind == "acceleration":
             raise SchemaError(path, "a harmonic support motion is given as a displacement "
                               "(base: {amplitude, frequency_hz})")
-        return [load_kinds.BaseMotion(*sections.harmonic(inner, path))]
-    make = load_kinds.BaseDisplacement if kind == "displacement" else load_kinds.BaseAcceleration
+        return [support.BaseMotion(*sections.harmonic(inner, path))]
+    make = support.BaseDisplacement if kind == "displacement" else support.BaseAcceleration
     return [make(signal)]
 
 

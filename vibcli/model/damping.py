@@ -6,7 +6,7 @@ mass-normalized), called only by modal damping (the analysis layer supplies it, 
 not depend on the analysis).  :func:`rayleigh_damping` and :func:`modal_damping` are the one
 implementation of each.
 
-Under support motion y(t) (rigid influence vector r, :func:`vibcli.model.loads.influence`) the kinds
+Under support motion y(t) (rigid influence vector r, :func:`vibcli.model.support.influence`) the kinds
 differ in what C acts on.  Dampers are dashpots: each acts on the velocity across its two ends, so
 those to ground already couple the DOFs to the support (``on_deformation`` False: their ground
 links are the coupling).  A damping matrix, modal and Rayleigh damping describe the structure's own

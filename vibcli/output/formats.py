@@ -18,7 +18,8 @@ import numpy as np
 
 from ..errors import VibError
 from ..text import encode_for
-from .files import Outputs, format_rows, orjson_module
+from .csv_text import format_rows
+from .files import Outputs, orjson_module
 from .reports import NumericRows, Report
 
 __all__ = ["FORMATS", "REGISTRY", "JsonFormat", "CsvFormat", "TableFormat", "emit", "render",

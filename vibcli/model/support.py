@@ -1,0 +1,280 @@
+"""Support motion: the ground moving under a network, as a displacement or an acceleration.
+
+:class:`BaseMotion` (harmonic), :class:`BaseDisplacement` and :class:`BaseAcceleration` (of a signal of
+:mod:`vibcli.model.signals`) are loads of the protocol of :mod:`vibcli.model.loads`; they act through
+the springs and dampers attached to ground (:func:`ground_connections`), and :class:`GroundMotion`
+says how the coordinates solved for relate to the absolute and relative ones, with the influence
+vector r of :func:`influence`.  Units: displacements in m (rad), accelerations in m/s² (rad/s²).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ..errors import ModelError
+from ..text import g6
+from . import checks
+from .loads import LoadBase, SignalLoad
+from .matrices import Links, components
+from .primitives import WindowedSine
+from .signals import Impulse, Periodic, Table
+
+if TYPE_CHECKING:
+    from .protocols import Signal
+
+__all__ = ["GroundMotion", "influence", "ground_connections", "BaseMotion", "BaseDisplacement",
+           "BaseAcceleration", "ground_motion"]
+
+
+@dataclass(frozen=True, eq=False)
+class GroundMotion:
+    """How support motion relates the coordinates solved for to the absolute and relative ones.
+
+    ``influence`` (n,): the static displacement of each DOF when ground moves by 1 (1 on DOFs
+    tied to ground through springs or dampers, 0 on free sub-networks: :func:`influence`);
+    ``signal``: the support's displacement (``kind`` "displacement", m) or acceleration (``kind``
+    "acceleration", m/s²).  With displacement the solution is absolute (x), with acceleration
+    relative (u = x − r·y).
+    """
+
+    kind: str
+    influence: np.ndarray
+    signal: Signal
+
+    @property
+    def solves_relative(self) -> bool:
+        return self.kind == "acceleration"
+
+    def motion(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The support's y, ẏ, ÿ at times ``t`` (N,), impulses not counted; each (N,)."""
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        zero = np.zeros_like(t)
+        if self.kind == "acceleration":
+            y, v, a = zero.copy(), zero.copy(), zero.copy()
+            for p in self.signal.pieces():
+                i1, i2 = p.integral_values(t)
+                y, v, a = y + i2, v + i1, a + p.value(t)
+            return y, v, a
+        y = self.signal.value(t)
+        v, a = zero.copy(), zero.copy()
+        for p in self.signal.pieces():
+            for d in p.derivative():
+                v = v + d.value(t)
+                if isinstance(d, WindowedSine):
+                    a = a + d.derivative()[0].value(t)
+        for c, w in self.signal.harmonics():
+            e = np.where(t >= 0, c * np.exp(1j * w * t), 0.0)
+            v, a = v + (w * e).real, a - (w * w * e).imag
+        return y, v, a
+
+
+def influence(system) -> np.ndarray:
+    """r (n,): 1 on the DOFs tied to ground through springs or dampers, 0 on free sub-networks.
+
+    A sub-network held to ground by dampers only follows the ground too (as t → ∞ under a support
+    displacement that settles): with r = 1 there, K·r = k_g and, for dampers, C·r = c_g, so the
+    relative motion x − r·y obeys M ü + C u̇ + K u = −M r ÿ exactly.
+    """
+    shapes = system.rigid_body_shapes
+    if shapes is None or shapes.shape[1] == 0:
+        return np.ones(system.n)
+    r = np.where(np.abs(shapes).max(axis=1) > 0, 0.0, 1.0)
+    damping = system.damping
+    links = getattr(damping, "links", None)
+    if isinstance(system.stiffness, Links) and isinstance(links, Links) and not damping.on_deformation:
+        roots = components(system.n, np.vstack([system.stiffness.nodes, links.nodes]))
+        r = (roots[:-1] == roots[-1]).astype(float)
+    return r
+
+
+def _check_base(system) -> None:
+    if not system.is_network:
+        raise ModelError("base motion needs the network form (springs to ground)", "base")
+    damping = system.damping
+    dashpots = damping is not None and not damping.on_deformation
+    if not (system.ground_stiffness().any() or (dashpots and damping.to_ground().any())):
+        raise ModelError("base motion moves ground, but nothing is attached to ground", "base")
+
+
+@dataclass(frozen=True, eq=False)
+class BaseMotion(LoadBase):
+    """Support ("ground") displacement Y·sin(Ωt + phase): ``amplitude`` m (rad), ``omega`` rad/s.
+
+    It acts through the springs and dampers attached to ground: f = (k_g + iΩc_g)·Y·e^{i·phase}
+    (:func:`ground_connections`: with modal or Rayleigh damping c_g = C·r).
+    """
+
+    amplitude: float
+    omega: float
+    phase: float = 0.0
+    name = "base"
+    section = "base"
+    support = True
+
+    def formula(self) -> str:
+        shift = f" + {self.phase:g}" if self.phase else ""
+        return f"{self.amplitude:g}·sin({self.omega:g}·t{shift})"
+
+    @property
+    def frequencies(self) -> tuple[float, ...]:
+        return (self.omega,)
+
+    def validate(self, system) -> None:
+        checks.finite_number(self.amplitude, "base.amplitude", "amplitude")
+        checks.positive_number(self.omega, "base.frequency_hz", "base frequency")
+        _check_base(system)
+
+    def harmonic_terms(self, system, C: np.ndarray | None = None) -> list[tuple[np.ndarray, float]]:
+        k_g, c_g = ground_connections(system, C)
+        return [((k_g + 1j * self.omega * c_g) * self.amplitude * np.exp(1j * self.phase), self.omega)]
+
+    def ground(self, system) -> GroundMotion:
+        return GroundMotion("displacement", influence(system),
+                            Periodic(self.omega, series=((0.0,), (self.amplitude * math.sin(self.phase),
+                                                                   self.amplitude * math.cos(self.phase)))))
+
+    def force_at(self, system, t: float) -> np.ndarray:
+        return system.ground_stiffness() * self.amplitude * math.sin(self.omega * t + self.phase)
+
+    def held_force(self, system) -> None:
+        return None
+
+    def describe(self) -> dict:
+        return {"amplitude": self.amplitude, "omega_rad_s": self.omega, "phase_rad": self.phase,
+                "kind": "displacement",
+                "text": f"displacement {g6(self.amplitude)}·sin({g6(self.omega)}t + {g6(self.phase)})"}
+
+
+@dataclass(frozen=True, eq=False)
+class BaseDisplacement(SignalLoad):
+    """Support displacement ``signal`` (m, rad): f = k_g·y(t) + c_g·ẏ(t) (:func:`ground_connections`);
+    the solution is absolute."""
+
+    signal: Signal
+    name = "base"
+    section = "base"
+    support = True
+    key = "base.displacement"
+
+    def __post_init__(self) -> None:
+        # a support cannot jump: a displacement table holds its last value (the ground stays there)
+        if isinstance(self.signal, Table) and not self.signal.hold:
+            object.__setattr__(self, "signal", dataclasses.replace(self.signal, hold=True))
+
+    def unit(self, system) -> str:
+        return "rad" if system.units.kind == "torsional" else "m"
+
+    def validate(self, system) -> None:
+        if isinstance(self.signal, Impulse):
+            raise ModelError("an impulse of displacement is not a motion; give an impulse of "
+                             "'acceleration' (a jump of the support's velocity, m/s)", "base.displacement")
+        self.signal.check("base.displacement")
+        _check_base(system)
+
+    def harmonic_terms(self, system, C: np.ndarray | None = None) -> list[tuple[np.ndarray, float]]:
+        k_g, c_g = ground_connections(system, C)
+        return [((k_g + 1j * w * c_g) * c, w) for c, w in self.signal.harmonics()]
+
+    def time_terms(self, system, C: np.ndarray | None = None) -> list[tuple[np.ndarray, object]]:
+        k_g, c_g = ground_connections(system, C)
+        out: list[tuple[np.ndarray, object]] = [(k_g, p) for p in self.signal.pieces()]
+        if c_g.any():
+            out += [(c_g, d) for p in self.signal.pieces() for d in p.derivative()]
+        return out
+
+    def ground(self, system) -> GroundMotion:
+        return GroundMotion("displacement", influence(system), self.signal)
+
+    def force_at(self, system, t: float) -> np.ndarray:
+        return system.ground_stiffness() * float(self.signal.value([t])[0])
+
+    def held_force(self, system) -> np.ndarray | None:
+        held = self.signal.held()
+        return None if held is None else system.ground_stiffness() * held
+
+    def describe(self) -> dict:
+        return {**self.signal.describe(), "motion": "displacement"}
+
+
+@dataclass(frozen=True, eq=False)
+class BaseAcceleration(SignalLoad):
+    """Support acceleration ``signal`` (m/s², rad/s²), from rest: the relative motion
+    u = x − r·y obeys M ü + C u̇ + K u = −M r a(t) (C acting on the motion relative to ground)."""
+
+    signal: Signal
+    name = "base"
+    section = "base"
+    support = True
+    key = "base.acceleration"
+
+    def unit(self, system) -> str:
+        return "rad/s²" if system.units.kind == "torsional" else "m/s²"
+
+    def validate(self, system) -> None:
+        if not self.signal.integrable:
+            raise ModelError("support acceleration takes a step, impulse, ramp, pulse or table (its "
+                             "displacement is their exact double integral)", "base.acceleration")
+        self.signal.check("base.acceleration")
+        _check_base(system)
+
+    static_note = "support acceleration enters as -M r a: the deflection is relative to ground"
+
+    def _vector(self, system) -> np.ndarray:
+        return -system.mass_times(influence(system))
+
+    def time_terms(self, system, C: np.ndarray | None = None) -> list[tuple[np.ndarray, object]]:
+        vec = self._vector(system)
+        return [(vec, p) for p in self.signal.pieces()]
+
+    def ground(self, system) -> GroundMotion:
+        return GroundMotion("acceleration", influence(system), self.signal)
+
+    def force_at(self, system, t: float) -> np.ndarray:
+        return self._vector(system) * float(self.signal.value([t])[0])
+
+    def held_force(self, system) -> np.ndarray | None:
+        held = self.signal.held()
+        return None if held is None else self._vector(system) * held
+
+    def describe(self) -> dict:
+        return {**self.signal.describe(), "motion": "acceleration"}
+
+
+# -- what the analyses ask of all loads at once ----------------------------------------------------
+
+def ground_connections(system, C: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """How a network's DOFs are coupled to a moving ground: (k_g, c_g), each shape (n,), so that the
+    support displacement y(t) loads them with k_g·y + c_g·ẏ.
+
+    k_g is the total spring constant from each DOF to ground (N/m), which is K·r.  c_g (N·s/m) is
+    the total constant of the dampers to ground; with a damping matrix, modal or Rayleigh damping,
+    which act on the deformation x − r·y (:mod:`vibcli.model.damping`), it is C·r: the same motion
+    relative to the ground as under the support acceleration ÿ (M ü + C u̇ + K u = −M r ÿ).
+
+    Parameters
+    ----------
+    system : System
+    C : ndarray, shape (n, n), optional
+        The damping matrix (N·s/m); needed when the damping acts on the deformation.
+    """
+    damping = system.damping
+    if damping is None:
+        c_g = np.zeros(system.n)
+    elif damping.on_deformation:
+        if C is None:
+            raise ModelError(f"support motion with {damping.kind} damping needs its damping matrix C "
+                             "(C acts on the motion relative to the ground)")
+        c_g = np.asarray(C, dtype=float) @ influence(system)
+    else:
+        c_g = damping.to_ground()
+    return system.ground_stiffness(), c_g
+
+
+def ground_motion(system) -> GroundMotion | None:
+    """The support motion of the system's loads, or None."""
+    return next((g for g in (load.ground(system) for load in system.loads) if g is not None), None)
