@@ -372,22 +372,7 @@ def sweep(fam: Any, vary: Sequence[tuple[Any, Any]], *, points: int = 50, log: b
     fam : Family
         The system file's family (:func:`vibcli.family` of a file or a parsed document: parsed
         once; each point substitutes its values).  :func:`vibcli.sweep` takes the file itself.
-    vary : sequence of (path, values)
-        One or two varied keys: a dotted key path of the file (``"springs.k2.k"``, the paths of
-        the error messages) and its values: ``"A..B"`` (a range, ends written as the file writes
-        values: ``"0.1k..10k"``) or a sequence of values.
-    points : int
-        Values per range, both ends included.
-    log : bool
-        Space ranges logarithmically.
-    what : {"modes", "damping", "frf-peak"}
-        The undamped frequencies; also the damping ratios (``zeta``); or the peak of the
-        receptance |H| from ``input`` to ``response`` and its frequency.
-    order : {"shape", "rank"}
-        Track modes by shape (a crossing stays a crossing), or sort the frequencies.
-    input, response : str or int, optional
-        With ``what="frf-peak"``: the DOF of the unit force (default the first) and of the
-        response (default ``input``), by name or 0-based index.
+    The other parameters are documented at :func:`vibcli.sweep`.
 
     Returns
     -------

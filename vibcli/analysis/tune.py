@@ -62,17 +62,7 @@ def tune(fam: Any, path: Any, bounds: Any, *, peak: Any = None, input: Any = Non
     ----------
     fam : Family
         The system file's family (:func:`vibcli.family`); :func:`vibcli.tune` takes the file itself.
-    path : str or tuple
-        The key path of the value to tune (``"springs.k2.k"``).
-    bounds : str or (a, b)
-        The range: ``"A..B"`` (as the file writes values) or two values.
-    peak : str or int, optional
-        Minimise the largest |H| over frequency of this DOF's receptance (name or 0-based index).
-    input : str or int, optional
-        With ``peak``: where the unit force acts (default the ``peak`` DOF).
-    target : (int, float), optional
-        Instead: (j, ω) — find the value where the j-th natural frequency (1-based, ascending)
-        equals ω rad/s (Brent's method; ωⱼ must cross ω in the range).
+    The other parameters are documented at :func:`vibcli.tune`.
 
     Returns
     -------
