@@ -125,24 +125,28 @@ def test_the_modules_import_each_other_without_a_cycle():
     assert not cycles, "import cycles: " + "; ".join(" <-> ".join(c) for c in cycles)
 
 
-#: Imports of the package's own modules left inside functions, each with its reason.  The command
-#: line's modules (vibcli.cli.*) still load the output and analysis parts of a subcommand's optional
-#: features (--plot, --participation, a table format) when they are used: `vib modes --format csv`
-#: on the default system would otherwise load the plotting and participation modules and the loads
-#: (some 40 M instructions more, 1.39 → 1.5 × import numpy); a registry of those features is the
-#: way to move them (issue: one way out for every artifact).
+#: Imports of the package's own modules left inside functions, each with its reason.  A command's
+#: optional figures and writers are loaded by name (vibcli.output.artifacts: FIGURES, KINDS), as the
+#: subcommands are (vibcli.cli.app.COMMANDS), so no command module needs one.
 LAZY = {
     "vibcli.io.signal_schema": "the table reader (io.tables), loaded for a load given as a table only",
+    "vibcli.cli": "the group (app) loaded only when vib runs: `import vibcli.cli` stays cheap",
+    "vibcli.cli.entry": "the console script: the group and the thread limits, loaded once BLAS's "
+                        "environment is set",
+    "vibcli.cli.app": "the output transaction, signal handlers and error mapping, imported inside the "
+                      "signal-handling boundary (a Ctrl-C while they load is one line, not a traceback)",
+    "vibcli.cli.options": "the reader's value grammar (io.values), for a --x or --v value with a unit "
+                          "only: a plain vib modes loads no module of vibcli.io",
 }
 
 
 def test_the_package_imports_its_own_modules_at_module_top():
     """Lazy imports are for heavy third-party modules (scipy, sympy, pint, matplotlib, rich); the
     package's own modules are imported at the top, where the structure shows.  The command line's
-    loader of one subcommand's module (importlib in vibcli/cli/app.py) and the package's PEP 562
-    ``__getattr__`` use importlib, not an import statement; LAZY lists the other exceptions."""
+    loader of one subcommand's module (importlib in vibcli/cli/app.py), the artifact registry's
+    figures and writers and the package's PEP 562 ``__getattr__`` use importlib, not an import
+    statement; LAZY lists the other exceptions."""
     found = [f"{a}:{line} imports {b}" for a, b, _, top, line in _own_imports()
-             if not top and a not in LAZY and not a.startswith("vibcli.cli.") and a != "vibcli.cli"
-             and a != "vibcli.io"]
+             if not top and a not in LAZY and a != "vibcli.io"]
     assert not found, f"{len(found)} imports of the package's own modules inside functions:\n" + \
         "\n".join(found)

@@ -167,8 +167,11 @@ def test_usage_errors(run, tmp_path, assert_one_line_error, args, fragments):
 
 
 def test_unknown_format_and_matrix_systems(run, tmp_path, assert_one_line_error, examples):
-    assert_one_line_error(run("animate", "-o", str(tmp_path / "a.avi")), 2, "unknown animation format '.avi'")
-    assert_one_line_error(run("animate", "-o", "-"), 2, "'-': no file extension")
+    assert_one_line_error(run("animate", "-o", str(tmp_path / "a.avi")), 2,
+                          "cannot tell the animation format of",
+                          "from '.avi' (valid: .gif, .svg, .html, .htm, .mp4)")
+    assert_one_line_error(run("animate", "-o", "-"), 2,
+                          "cannot tell the animation format of '-' from no extension (valid: .gif")
     result = run("animate", str(examples / "bounce_pitch_matrix.yaml"), "-o", str(tmp_path / "a.svg"))
     assert_one_line_error(result, 1, "bounce_pitch_matrix.yaml", "matrices")
 

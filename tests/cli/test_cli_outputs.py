@@ -5,6 +5,7 @@ line naming the file, leaves no other file behind, and exits 1; what a command s
 
 from __future__ import annotations
 
+import json
 import math
 import os
 import subprocess
@@ -231,3 +232,44 @@ def test_a_regular_file_that_cannot_grow_is_named_and_removed(tmp_path):
     assert proc.returncode == 1 and proc.stdout == b""
     assert proc.stderr.decode().splitlines() == [f"Error: {out}: File too large"]
     assert list(tmp_path.iterdir()) == []
+
+
+def _csv_rows(text: str) -> tuple[list[str], list[list[float]]]:
+    header, *rows = [line.split(",") for line in text.splitlines()]
+    return header, [[float(v) for v in row] for row in rows]
+
+
+@pytest.mark.parametrize("args", [
+    ("frf", "examples/tuned_absorber.yaml", "--input", "main", "--points", "50"),
+    ("spectrum", "--x1", "0", "--samples", "64"),
+    ("response", "--x1", "0", "--samples", "100", "--velocity"),
+    ("random", "examples/isolated_box.yaml", "--psd", "examples/random_base.csv", "--base", "--g"),
+])
+def test_output_named_json_holds_the_table_that_csv_holds(vib, tmp_path, args):
+    """-o FILE.json: {"columns", "rows"}, the same numbers as -o FILE.csv, to the last bit."""
+    root = Path(__file__).resolve().parents[2]
+    args = tuple(str(root / a) if a.startswith("examples/") else a for a in args)
+    as_csv, as_json = vib(*args, "-o", str(tmp_path / "t.csv")), vib(*args, "-o", str(tmp_path / "t.json"))
+    assert as_csv.exit_code == 0 and as_json.exit_code == 0, as_json.stderr
+    assert as_csv.stdout == as_json.stdout  # the summary (or nothing) on stdout either way
+    header, rows = _csv_rows((tmp_path / "t.csv").read_text())
+    document = json.loads((tmp_path / "t.json").read_text())
+    assert document["columns"] == header and document["rows"] == rows and len(rows) > 10
+
+
+def test_response_samples_in_json_on_stdout_start_at_the_initial_conditions(vib):
+    """vib response --format json: the samples' JSON; x(0) is the --x given, exactly, v(0) = 0."""
+    document = json.loads(vib("response", "--x1", "0.25", "--x2", "-1", "--samples", "5", "--velocity",
+                              "--format", "json").stdout)
+    assert document["columns"] == ["t", "m1", "m2", "v_m1", "v_m2"]
+    assert document["rows"][0] == [0.0, 0.25, -1.0, 0.0, 0.0]
+    assert len(document["rows"]) == 5
+
+
+def test_sweep_output_named_json_is_what_format_json_prints(vib, tmp_path):
+    args = ("sweep", str(Path(__file__).resolve().parents[2] / "examples" / "two_dof.yaml"),
+            "--vary", "springs.k2.k=1..3", "--points", "5")
+    printed = vib(*args, "--format", "json")
+    written = vib(*args, "-o", str(tmp_path / "s.json"))
+    assert written.exit_code == 0 and written.stdout == ""  # -o: the data in the file, stdout quiet
+    assert json.loads((tmp_path / "s.json").read_text()) == json.loads(printed.stdout)

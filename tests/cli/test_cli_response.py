@@ -212,8 +212,8 @@ def test_failure_mid_write_by_the_writer_thread_leaves_no_partial_file(run, tmp_
     (["--dt", "0.1", "--samples", "10"],
      "Error: Invalid value for '--samples': give --dt or --samples, not both"),
     (["--samples", "1"], "Error: Invalid value for '--samples': must be between 2 and 1e+09, got 1"),
-    (["--format", "json"], "Error: Invalid value for '--format': samples are written as csv; "
-                           "table and json go with --solution"),
+    (["--format", "table"], "Error: Invalid value for '--format': samples are written as csv or json; "
+                            "table goes with --solution"),
     (["-o", "/nonexistent/dir/r.csv"], "Error: Invalid value for '-o': directory "
                                        "'/nonexistent/dir' does not exist"),
     (["--x1"], "Error: Option '--x1' requires a value."),

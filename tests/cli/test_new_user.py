@@ -75,8 +75,8 @@ def test_forced_plot_is_titled_forced(vib, tmp_path, monkeypatch):
     import vibcli.output.plot as vplot
 
     titles = []
-    real = vplot.plot_response
-    monkeypatch.setattr(vplot, "plot_response", lambda *a, **k: titles.append(k["title"]) or real(*a, **k))
+    real = vplot.response_figure
+    monkeypatch.setattr(vplot, "response_figure", lambda *a, **k: titles.append(k["title"]) or real(*a, **k))
     result = vib("response", str(ROOT / "examples" / "tuned_absorber.yaml"),
                  "--plot", str(tmp_path / "f.png"), "-o", str(tmp_path / "f.csv"))
     assert result.exit_code == 0 and titles == ["Tuned vibration absorber: forced vibration"]

@@ -340,13 +340,13 @@ def test_overflow_is_one_error_line_without_numpy_warnings(vib, args, text):
 
 def test_no_output_is_left_when_a_late_step_fails(assert_one_line_error, vib, tmp_path, monkeypatch):
     pytest.importorskip("matplotlib")
-    import vibcli.output.plot as vplot
+    import vibcli.output.plot_frequency as vfrequency
     from vibcli.errors import VibError
 
     def failing(*args, **kwargs):
         raise VibError("the figure could not be drawn")
 
-    monkeypatch.setattr(vplot, "plot_frf", failing)
+    monkeypatch.setattr(vfrequency, "frf_figure", failing)
     out = tmp_path / "frf.csv"
     result = vib("frf", "-o", str(out), "--plot", str(tmp_path / "frf.png"))
     assert_one_line_error(result, 1, "could not be drawn")

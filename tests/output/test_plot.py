@@ -41,11 +41,12 @@ def default_run():
 def _draw(kind: str, run, path) -> None:
     system, modal, response, spectrum, peaks = run
     if kind == "modes":
-        vplot.plot_modes(modal, path)
+        vfigures.save(vplot.modes_figure(modal), path)
     elif kind == "response":
-        vplot.plot_response(response, system.dofs, "m", path, title="Free vibration")
+        vfigures.save(vplot.response_figure(response, system.dofs, "m", title="Free vibration"), path)
     else:
-        vplot.plot_spectrum(spectrum, system.dofs, peaks, modal.omega_n, "m", path, title="Spectrum")
+        figure = vplot.spectrum_figure(spectrum, system.dofs, peaks, modal.omega_n, "m", title="Spectrum")
+        vfigures.save(figure, path)
 
 
 def png_size(data: bytes) -> tuple[int, int]:
@@ -124,7 +125,8 @@ def test_importing_vibcli_does_not_import_matplotlib_until_a_plot_is_drawn(tmp_p
         import vibcli, vibcli.output.plot, vibcli.io.templates
         loaded = sorted(m for m in sys.modules if m.split(".")[0] == "matplotlib")
         assert not loaded, loaded
-        vibcli.output.plot.plot_modes(vibcli.modes(vibcli.default_system()), {str(tmp_path / "m.png")!r})
+        figure = vibcli.output.plot.modes_figure(vibcli.modes(vibcli.default_system()))
+        vibcli.output.figures.save(figure, {str(tmp_path / "m.png")!r})
         assert "matplotlib" in sys.modules
         assert "matplotlib.pyplot" not in sys.modules, "pyplot was imported"
         print("ok")
@@ -143,25 +145,13 @@ def test_global_matplotlib_settings_are_left_as_they_were(default_run, tmp_path)
     assert dict(matplotlib.rcParams) == before
 
 
-@pytest.fixture
-def figures(monkeypatch):
-    """Capture the Figure each plot function would save, to inspect what it drew."""
-    captured = []
-    import vibcli.output.plot_frequency as vfreq
-
-    for module in (vplot, vfreq):  # each binds figures.save by name
-        monkeypatch.setattr(module, "save", lambda fig, path, fmt, stream=None: captured.append(fig))
-    return captured
-
-
 def _texts(ax) -> list[str]:
     return [t.get_text() for t in ax.texts]
 
 
-def test_mode_panels_show_ratios_names_and_frequencies(default_run, figures):
+def test_mode_panels_show_ratios_names_and_frequencies(default_run):
     _, modal, *_ = default_run
-    vplot.plot_modes(modal, "m.png")
-    (fig,) = figures
+    fig = vplot.modes_figure(modal)
     ax1, ax2 = fig.axes
     assert ax1.get_title() == "Mode 1: $\\omega$ = 0.618 rad/s (0.09836 Hz)"
     assert ax2.get_title() == "Mode 2: $\\omega$ = 1.618 rad/s (0.2575 Hz)"
@@ -177,10 +167,9 @@ def test_mode_panels_show_ratios_names_and_frequencies(default_run, figures):
     assert "two-mass" in fig.get_suptitle().lower()
 
 
-def test_rigid_body_mode_is_labelled(examples, figures):
+def test_rigid_body_mode_is_labelled(examples):
     system = vibcli.load(str(examples / "free_free_pair.yaml"))
-    vplot.plot_modes(vibcli.modes(system), "m.png")
-    titles = [ax.get_title() for ax in figures[0].axes]
+    titles = [ax.get_title() for ax in vplot.modes_figure(vibcli.modes(system)).axes]
     assert titles[0] == "Mode 1: rigid-body mode ($\\omega$ = 0)"
     assert titles[1].startswith("Mode 2: $\\omega$ = 31.62 rad/s")
 
@@ -188,16 +177,15 @@ def test_rigid_body_mode_is_labelled(examples, figures):
 def test_many_modes_are_capped_in_a_grid_with_a_note(chain, tmp_path):
     modal = vibcli.modes(chain(15, "fixed-free"))
     path = tmp_path / "modes.png"
-    vplot.plot_modes(modal, path)
+    vfigures.save(vplot.modes_figure(modal), path)
     width, height = vplot.modes_figure_size(15)
     assert (width, height) == (9.6, 8.8)  # 4 rows × 3 columns
     assert png_size(path.read_bytes()) == (round(width * vplot.DPI), round(height * vplot.DPI))
     assert_not_blank(path)
 
 
-def test_many_modes_figure_content(chain, figures):
-    vplot.plot_modes(vibcli.modes(chain(15, "fixed-free")), "m.png")
-    fig = figures[0]
+def test_many_modes_figure_content(chain):
+    fig = vplot.modes_figure(vibcli.modes(chain(15, "fixed-free")))
     assert len(fig.axes) == vplot.MAX_MODE_PANELS
     assert fig.axes[-1].get_title().startswith("Mode 12\n")
     assert "First 12 of 15 modes shown" in fig.get_supxlabel()
@@ -206,10 +194,10 @@ def test_many_modes_figure_content(chain, figures):
         assert labels[0] == "m1" and 2 <= len(labels) < 15
 
 
-def test_response_draws_every_dof_with_legend_and_units(default_run, figures):
+def test_response_draws_every_dof_with_legend_and_units(default_run):
     system, _, response, *_ = default_run
-    vplot.plot_response(response, system.dofs, "m", "r.png", title="Free vibration")
-    (ax,) = figures[0].axes
+    fig = vplot.response_figure(response, system.dofs, "m", title="Free vibration")
+    (ax,) = fig.axes
     assert ax.get_xlabel() == "t (s)"
     assert ax.get_ylabel() == "$x$ (m)"
     assert [t.get_text() for t in ax.get_legend().get_texts()] == ["m1", "m2"]
@@ -217,26 +205,26 @@ def test_response_draws_every_dof_with_legend_and_units(default_run, figures):
         np.testing.assert_array_equal(line.get_xdata(), response.t)
         np.testing.assert_array_equal(line.get_ydata(), response.displacement[:, i])
     assert ax.get_xlim() == (0.0, response.t[-1])
-    assert figures[0].get_suptitle() == "Free vibration"
+    assert fig.get_suptitle() == "Free vibration"
 
 
-def test_torsional_response_is_labelled_in_radians(examples, figures):
+def test_torsional_response_is_labelled_in_radians(examples):
     modal = vibcli.modes(vibcli.load(str(examples / "torsional_shaft.yaml")))
     r = free_vibration(modal, np.ones(2), np.zeros(2)).evaluate(np.linspace(0, 1, 50))
-    vplot.plot_response(r, modal.system.dofs, modal.system.units.coordinate, "r.svg")
-    assert figures[0].axes[0].get_ylabel() == "$\\theta$ (rad)"
+    fig = vplot.response_figure(r, modal.system.dofs, modal.system.units.coordinate)
+    assert fig.axes[0].get_ylabel() == "$\\theta$ (rad)"
 
 
 def test_response_dof_names_must_match(default_run, tmp_path):
     _, _, response, *_ = default_run
     with pytest.raises(VibError, match="2 DOFs but 3 names"):
-        vplot.plot_response(response, ("a", "b", "c"), "m", tmp_path / "r.png")
+        vplot.response_figure(response, ("a", "b", "c"), "m")
 
 
-def test_spectrum_marks_natural_frequencies_and_annotates_peaks(default_run, figures):
+def test_spectrum_marks_natural_frequencies_and_annotates_peaks(default_run):
     system, modal, _, spectrum, peaks = default_run
-    vplot.plot_spectrum(spectrum, system.dofs, peaks, modal.omega_n, "m", "s.png")
-    (ax,) = figures[0].axes
+    fig = vplot.spectrum_figure(spectrum, system.dofs, peaks, modal.omega_n, "m")
+    (ax,) = fig.axes
     assert ax.get_xlabel() == "f (Hz)"
     assert ax.get_ylabel() == "amplitude (m)"
     texts = _texts(ax)
@@ -253,10 +241,10 @@ def test_spectrum_marks_natural_frequencies_and_annotates_peaks(default_run, fig
     assert max(p.amplitude for p in peaks) < ax.get_ylim()[1]
 
 
-def test_spectrum_labels_do_not_overlap(default_run, figures):
+def test_spectrum_labels_do_not_overlap(default_run):
     system, modal, _, spectrum, peaks = default_run
-    vplot.plot_spectrum(spectrum, system.dofs, peaks, modal.omega_n, "m", "s.png")
-    fig = figures[0]
+    fig = vplot.spectrum_figure(spectrum, system.dofs, peaks, modal.omega_n, "m")
+    fig = fig
     fig.draw_without_rendering()
     renderer = fig.canvas.get_renderer()
     (ax,) = fig.axes

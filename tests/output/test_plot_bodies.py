@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import vibcli
+import vibcli.output.figures as vfigures
 import vibcli.output.plot as vplot
 from vibcli.output.drawing import SCALE, BodyDrawing, hull
 from vibcli.output.figures import DPI, modes_figure_size
@@ -25,7 +26,7 @@ def _ink(path) -> float:
 def test_each_example_of_bodies_draws_a_png(examples, tmp_path, example):
     r = vibcli.modes(vibcli.load(str(examples / f"{example}.yaml")))
     path = tmp_path / f"{example}.png"
-    vplot.plot_modes(r, path)
+    vfigures.save(vplot.modes_figure(r), path)
     image = matplotlib.image.imread(path)
     assert 0.02 < _ink(path) < 0.6
     w, h = modes_figure_size(len(r.omega_n))
@@ -35,7 +36,7 @@ def test_each_example_of_bodies_draws_a_png(examples, tmp_path, example):
 def test_svg_of_a_planar_model_is_valid_and_names_the_modes(examples, tmp_path):
     r = vibcli.modes(vibcli.load(str(examples / "bounce_pitch.yaml")))
     path = tmp_path / "car.svg"
-    vplot.plot_modes(r, path)
+    vfigures.save(vplot.modes_figure(r), path)
     root = ET.fromstring(path.read_bytes())
     assert root.tag == "{http://www.w3.org/2000/svg}svg"
 
@@ -70,10 +71,10 @@ def test_plot_from_the_command_line_writes_nothing_on_stderr(vib, examples, tmp_
 
 
 def test_drawing_bodies_of_a_network_is_refused_in_one_line(tmp_path):
-    # plot_body_modes read system.geometry.planar of a network (geometry None): AttributeError
-    from vibcli.output.plot_bodies import plot_body_modes
+    # body_modes_figure (was plot_body_modes) read system.geometry.planar of a network: AttributeError
+    from vibcli.output.plot_bodies import body_modes_figure
 
     r = vibcli.modes(vibcli.loads("masses: {m1: 1}\nsprings: {k1: {between: [m1, ground], k: 1}}\n"))
     with pytest.raises(vibcli.VibError, match="draws a model of bodies"):
-        plot_body_modes(r, tmp_path / "network.png")
+        body_modes_figure(r)
     assert not (tmp_path / "network.png").exists()

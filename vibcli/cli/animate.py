@@ -4,6 +4,13 @@ from __future__ import annotations
 
 import click
 
+import vibcli
+
+from ..errors import VibError
+from ..output import animation_writers as writers
+from ..output.animation import DEFAULT_FRAMES, mode_frames, response_frames
+from ..output.artifacts import KINDS, write
+from ..text import one_line
 from .app import CONTEXT, VibCommand
 from .options import finite, load_system, outputs, source, system_argument
 
@@ -17,11 +24,8 @@ def _mode(ctx: click.Context, param: click.Parameter, value: str | None) -> int 
 
 
 def _output(ctx: click.Context, param: click.Parameter, value: str) -> str:
-    from ..errors import VibError
-    from ..output.animation_writers import animation_format
-
     try:
-        animation_format(value)
+        KINDS["animation"].extension(value)
     except VibError as e:
         raise click.BadParameter(str(e), ctx=ctx, param=param) from None
     return value
@@ -60,16 +64,11 @@ def command(system: str | None, mode, response: bool, output: str, scale: float,
       vib animate examples/bounce_pitch.yaml --mode 2 -o pitch.html
       vib animate examples/two_dof.yaml --response --speed 2 -o response.gif
     """
-    import vibcli
-    from vibcli.output import animation_writers as writers
-    from vibcli.output.animation import DEFAULT_FRAMES, mode_frames, response_frames
-
     if response and mode is not None:
         raise click.UsageError("give --mode or --response, not both")
     if speed is not None and not response:
         raise click.BadParameter("goes with --response", param_hint="'--speed'")
-    fmt = writers.animation_format(output)
-    note = ""
+    fmt = KINDS["animation"].extension(output)
     if fmt == "mp4" and not writers.mp4_available():
         raise click.ClickException(writers.NO_FFMPEG)
     if fmt in ("gif", "mp4"):
@@ -82,22 +81,5 @@ def command(system: str | None, mode, response: bool, output: str, scale: float,
                             scale=scale, result=vibcli.modes(model))
     columns = writers.panel_columns(model)
     title = f"{model.name or source(system)}: {movie.description.split(':')[0]}"
-    stream = outputs().file(output)
-    if fmt == "svg":
-        stream.write(writers.svg(movie, columns, title).encode())
-        size = writers.layout(movie, columns)
-        width, height = size.width, size.height
-    elif fmt == "html":
-        stream.write(writers.html_page(movie, columns, title).encode())
-        size = writers.layout(movie, columns)
-        width, height = size.width, size.height
-    elif fmt == "gif":
-        width, height, stored = writers.write_gif(movie, stream, columns)
-        if stored < movie.count:
-            note = f" ({stored} distinct: alike neighbours are stored once, their time kept)"
-    else:
-        width, height = writers.write_mp4(movie, stream, columns)
-    from ..text import one_line
-
-    outputs().note(f"wrote {one_line(output)}: {movie.description}; {movie.count} frames{note}, "
-                   f"{width}×{height} px")  # printed once the file is written
+    said = write(outputs(), "animation", output, writers.Movie(movie, columns, title))
+    outputs().note(f"wrote {one_line(output)}: {said}")  # printed once the file is written

@@ -16,7 +16,8 @@ from .. import __version__
 from ..errors import VibError
 from .status import ExitStatus
 
-__all__ = ["main", "COMMANDS", "VibCommand", "CONTEXT", "InputFile", "INPUT_FILE", "protect_inputs"]
+__all__ = ["main", "COMMANDS", "VibCommand", "CONTEXT", "InputFile", "INPUT_FILE", "protect_inputs", "Run",
+           "run_of"]
 
 CONTEXT = {"help_option_names": ["-h", "--help"], "max_content_width": 100}
 
@@ -25,6 +26,26 @@ COMMANDS = {"modes": "modes", "response": "response", "spectrum": "spectrum", "f
             "check": "check", "estimate": "estimate", "derive": "derive", "static": "static",
             "animate": "animate", "report": "report", "sweep": "sweep", "tune": "tune",
             "srs": "srs", "random": "random", "rsa": "rsa"}
+
+
+class Run:
+    """What one run of a command carries, as click's ``ctx.obj`` (every context of the run shares
+    it): its output transaction (``outputs``), how the system file is named in errors (``source``,
+    set by :func:`vibcli.cli.options.source`) and the command's context, for the usage errors
+    raised while it runs (``command``)."""
+
+    __slots__ = ("outputs", "source", "command")
+
+    def __init__(self, outputs: Any = None) -> None:
+        self.outputs = outputs
+        self.source: str | None = None
+        self.command: click.Context | None = None
+
+
+def run_of(ctx: click.Context | None) -> Run:
+    """The :class:`Run` of ``ctx`` (an empty one outside a run: a command's callback under test)."""
+    obj = None if ctx is None else ctx.obj
+    return obj if isinstance(obj, Run) else Run()
 
 
 def _show_help(ctx: click.Context, param: click.Parameter, value: bool) -> None:
@@ -87,7 +108,8 @@ class VibCommand(_PlainHelp, click.Command):
         """Refuse output paths that cannot be written, that are an input, or that collide."""
         from ..output.files import resolve_target
 
-        ctx.meta["vib.command"] = ctx  # for usage errors raised while the command runs
+        if isinstance(ctx.obj, Run):
+            ctx.obj.command = ctx  # for usage errors raised while the command runs
 
         given = [ctx.params.get(p.name) for p in self.params if isinstance(p.type, InputFile)]
         protect_inputs(ctx, [v for g in given for v in (g if isinstance(g, tuple) else (g,))])
@@ -145,7 +167,7 @@ class _VibGroup(_PlainHelp, click.Group):
             from ..output.files import Outputs
 
             outputs = Outputs()
-            ctx.meta["vib.outputs"] = outputs
+            ctx.obj = Run(outputs)  # the subcommand's context shares it
             with warnings.catch_warnings(), np.errstate(all="ignore"):
                 warnings.simplefilter("ignore")
                 rv = super().invoke(ctx)
@@ -227,7 +249,8 @@ def _mapped(error: BaseException, ctx: click.Context) -> BaseException:
         return click.exceptions.Exit(error.exit_code)
     if isinstance(error, BrokenPipeError):
         quiet_broken_pipe()
-    source = ctx.meta.get("vib.source")
+    run = run_of(ctx)
+    source = run.source
     if isinstance(error, ParameterError):  # a bad option value: a usage error
         def flag(name: str) -> str:  # the core names its parameters (t_end), the CLI its options
             return "--" + name.replace("_", "-")
@@ -235,7 +258,7 @@ def _mapped(error: BaseException, ctx: click.Context) -> BaseException:
         message = error.render(flag)
         if error.depends_on_input and source:
             message = f"{source}: {message}"
-        return click.BadParameter(message, ctx=ctx.meta.get("vib.command"),
+        return click.BadParameter(message, ctx=run.command,
                                   param_hint=f"'{flag(error.parameter)}'")
     if isinstance(error, VibError):
         message = str(error)

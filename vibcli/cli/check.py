@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import click
 
+from ..output.check_report import check_report
+from ..output.formats import emit
 from .app import CONTEXT, VibCommand
 from .options import format_option, load_system, output_units, outputs, source, system_argument, units_option
 
@@ -27,8 +29,5 @@ def command(system: str | None, fmt: str, units: str | None) -> None:
       vib check system.yaml --format json
       vib check examples/us_press.yaml           # in lbf, in, lbf/in (its units: {system: US})
     """
-    from vibcli.output.check_report import check_report
-    from vibcli.output.formats import emit
-
     model = load_system(system)
     emit(check_report(model, source=source(system), units=output_units(model, units)), fmt, outputs())

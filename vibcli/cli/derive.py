@@ -5,6 +5,10 @@ from __future__ import annotations
 
 import click
 
+import vibcli
+
+from ..output.derivation import derivation_report
+from ..output.formats import emit
 from .app import CONTEXT, VibCommand
 from .options import digits_option, load_system, outputs, source, system_argument
 
@@ -30,9 +34,5 @@ def command(system: str | None, fmt: str, digits: int) -> None:
       vib derive examples/shear_frame.yaml --format latex > derivation.tex
       vib derive --format json | jq -r '.equations[]'
     """
-    import vibcli
-    from vibcli.output.derivation import derivation_report
-    from vibcli.output.formats import emit
-
     derivation = vibcli.derive(load_system(system))
     emit(derivation_report(derivation, source=source(system), digits=digits), fmt, outputs())

@@ -5,6 +5,11 @@ from __future__ import annotations
 
 import click
 
+import vibcli
+
+from ..analysis.hand import Breakdown, check_size
+from ..output.estimates import estimate_report
+from ..output.formats import emit
 from .app import CONTEXT, VibCommand
 from .options import digits_option, format_option, load_system, outputs, source, system_argument
 
@@ -71,10 +76,6 @@ def command(system: str | None, method: str, steps: bool, shape: list[float] | N
       vib estimate examples/torsional_shaft.yaml --method holzer --steps --range 0 300 --points 16
       vib estimate system.yaml --method holzer --steps --format csv > holzer.csv
     """
-    import vibcli
-    from vibcli.output.estimates import estimate_report
-    from vibcli.output.formats import emit
-
     if steps and fmt == "csv" and method == "all":
         raise click.UsageError("--steps --format csv writes the working of one method: give --method")
     model = load_system(system)
@@ -83,8 +84,6 @@ def command(system: str | None, method: str, steps: bool, shape: list[float] | N
     if count is not None and count > model.n:
         raise click.BadParameter(f"{count} is more than the {model.n} DOFs of this system",
                                  param_hint="'--count'")
-    from vibcli.analysis.hand import Breakdown, check_size
-
     check_size(model)  # before any method: each would be skipped
     results, skipped, errors = [], [], []
     for name in _METHODS[1:] if method == "all" else (method,):

@@ -2,8 +2,16 @@
 
 from __future__ import annotations
 
-import click
+import dataclasses
 
+import click
+import numpy as np
+
+import vibcli
+
+from ..model.checks import dense_size
+from ..output.artifacts import Table, deliver, draw, write
+from ..output.reports import column_unit, frf_report
 from .app import CONTEXT, VibCommand
 from .options import (
     digits_option,
@@ -37,7 +45,7 @@ from .options import (
               help="Number of frequencies, both ends included exactly.")
 @click.option("--log", "log_spacing", is_flag=True, help="Space the frequencies logarithmically.")
 @format_option
-@output_option("the FRF CSV (stdout then gets the peaks)")
+@output_option("the FRF table (stdout then gets the peaks)")
 @digits_option
 @units_option
 @plot_option
@@ -45,9 +53,9 @@ def command(system, input_dof, response_dof, base, along, f_min, f_max, points, 
             digits, units, plot) -> None:
     """Steady-state frequency response: receptance (m/N) magnitude and phase of every DOF.
 
-    CSV (to -o FILE, or stdout with --format csv): f_hz, omega_rad_s, then for each DOF its
-    magnitude and its phase in degrees. Stdout gets the resonances (exact and |H| = ∞ when
-    undamped), the antiresonances (zeros of H) and other minima.
+    The table (to -o FILE, or stdout with --format csv): f_hz, omega_rad_s, then for each DOF
+    its magnitude and its phase in degrees; -o FILE.json writes it as JSON. Stdout gets the
+    resonances (exact and |H| = ∞ when undamped), the antiresonances (zeros of H) and other minima.
 
     \b
     Example:
@@ -57,14 +65,6 @@ def command(system, input_dof, response_dof, base, along, f_min, f_max, points, 
       vib frf examples/engine_mounts.yaml --base --along z --log --f-min 1 --f-max 40
       vib frf examples/us_press.yaml --units US          # |H| in in/lbf
     """
-    import numpy as np
-
-    import vibcli
-    from vibcli.model.checks import dense_size
-    from vibcli.output.csv_text import write_csv
-    from vibcli.output.formats import emit
-    from vibcli.output.reports import frf_report
-
     model = load_system(system)
     dense_size(model, "the frequency response")  # before the modes that set the default grid
     dofs = model.dofs
@@ -90,29 +90,20 @@ def command(system, input_dof, response_dof, base, along, f_min, f_max, points, 
     features = vibcli.frf_features(model, H, f, input=None if base else i_in, base=base, dofs=shown)
     tag = ""
     if u.system != "SI" and not base:  # a receptance in the output's units: H·(force unit)/(length unit)
-        import dataclasses
-
-        from vibcli.output.reports import column_unit
-
         factor = u.scale.get("force", 1.0) / u.scale.get("coordinate", 1.0)
         H = H * factor
         features = [dataclasses.replace(e, magnitude=e.magnitude * factor) for e in features]
         tag = f"_{column_unit(unit)}"
-    if output or fmt == "csv":
-        header, columns = ["f_hz", "omega_rad_s"], [f, 2 * np.pi * f]
-        for i in shown:
-            header += [f"{dofs[i]}_mag{tag}", f"{dofs[i]}_phase_deg"]
-            columns += [np.abs(H[:, i]), np.degrees(np.angle(H[:, i]))]
-        write_csv(outputs().file(output), header, [np.column_stack(columns)])
-    if fmt != "csv":
-        emit(frf_report(model, f, features, input_dof=None if base else dofs[i_in], base=base,
-                        source=source(system), digits=digits, unit=unit), fmt, outputs())
+    header, columns = ["f_hz", "omega_rad_s"], [f, 2 * np.pi * f]
+    for i in shown:
+        header += [f"{dofs[i]}_mag{tag}", f"{dofs[i]}_phase_deg"]
+        columns += [np.abs(H[:, i]), np.degrees(np.angle(H[:, i]))]
+    summary = frf_report(model, f, features, input_dof=None if base else dofs[i_in], base=base,
+                         source=source(system), digits=digits, unit=unit)
+    deliver(outputs(), fmt, output, summary=summary, data=Table(header, [np.column_stack(columns)]))
     if plot:
-        from vibcli.output.plot import plot_frf
-
         what = "transmissibility" if base else f"receptance, force on {dofs[i_in]}"
         if isinstance(base, str):
             what += f", ground along {base}"
-        plot_frf(f, H[:, shown], [dofs[i] for i in shown], unit,
-                 plot,
-                 title=f"{model.name}: {what}", stream=outputs().file(plot))
+        write(outputs(), "figure", plot, draw("frf", f, H[:, shown], [dofs[i] for i in shown], unit,
+                                              title=f"{model.name}: {what}"))

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import click
 
+from ..io.templates import template
 from .app import CONTEXT, VibCommand
 from .options import outputs
 
@@ -31,8 +32,6 @@ def command(file: str | None, kind: str, dof: int, force: bool) -> None:
       vib init --kind torsional | vib modes -
     """
     from pathlib import Path
-
-    from vibcli.io.templates import template
 
     text = template(kind, dof)
     if file and file != "-" and Path(file).exists() and not force:

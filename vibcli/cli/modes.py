@@ -4,6 +4,13 @@ from __future__ import annotations
 
 import click
 
+import vibcli
+
+from ..model.elements import COORDINATES
+from ..output.artifacts import draw, write
+from ..output.formats import emit
+from ..output.reports import modes_report
+from ..output.structural import with_participation
 from .app import CONTEXT, VibCommand
 from .options import (
     digits_option,
@@ -19,11 +26,9 @@ from .options import (
 
 
 def _check_direction(ctx: click.Context, param: click.Parameter, value: str | None) -> str | None:
-    if value in (None, ""):  # (click runs the callback without the option too: import nothing then)
+    if value in (None, ""):  # (click runs the callback without the option too)
         return value
-    from vibcli.analysis.participation import DIRECTIONS
-
-    if value not in DIRECTIONS:
+    if value not in COORDINATES:  # the directions of a ground motion: vibcli.participation's
         raise click.BadParameter(f"'{value}' is not a direction (x, y, z, rx, ry or rz); put the file "
                                  "before --participation", ctx=ctx, param=param)
     return value
@@ -69,10 +74,6 @@ def command(system: str | None, fmt: str, normalize: str, matrices: bool, count:
       vib modes examples/shear_frame.yaml --participation --plot mass.png
       vib modes examples/engine_mounts.yaml --participation rz
     """
-    import vibcli
-    from vibcli.output.formats import emit
-    from vibcli.output.reports import modes_report
-
     model = load_system(system)
     if matrices and model.n > 200:
         raise click.BadParameter(f"prints {model.n}×{model.n} matrices; limited to 200 DOF",
@@ -91,22 +92,13 @@ def command(system: str | None, fmt: str, normalize: str, matrices: bool, count:
             part = vibcli.participation(model, participation or None, modes=result)
         except vibcli.ParameterError as e:  # the library's direction is this command's --participation
             raise click.BadParameter(e.render(lambda name: name), param_hint="'--participation'") from None
-    if plot and part is not None:  # with --participation the figure is the effective masses
-        from vibcli.output.plot_structural import plot_participation
-
-        plot_participation(result, part, plot, title=f"{model.name}: participation",
-                           stream=outputs().file(plot))
-    elif plot:
-        from vibcli.output.plot import plot_modes
-
-        plot_modes(result, plot, stream=outputs().file(plot))
-    if fmt == "csv" and result.rigid_body_modes:  # the table and JSON say so; CSV has no room for it
-        outputs().warn(next(note for note in result.notes if "rigid-body mode" in note))
+    if plot:  # with --participation the figure is the effective masses
+        figure = draw("modes", result) if part is None else \
+            draw("participation", result, part, title=f"{model.name}: participation")
+        write(outputs(), "figure", plot, figure)
     shown = output_units(model, units)
     report = modes_report(result, matrices=matrices, source=source(system), digits=digits, damped=damped,
                           units=shown, freq_unit=freq_unit)
     if part is not None:
-        from vibcli.output.structural import with_participation
-
         report = with_participation(report, part, digits, shown)
     emit(report, fmt, outputs())

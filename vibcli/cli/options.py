@@ -13,9 +13,14 @@ from typing import Any
 
 import click
 
-from ..errors import VibError
+import vibcli
+
+from ..errors import ParameterError, VibError
+from ..output.artifacts import KINDS
+from ..output.figures import require_matplotlib
 from ..output.formats import FORMATS
-from .app import INPUT_FILE, VibCommand, protect_inputs
+from ..text import one_line
+from .app import INPUT_FILE, Run, VibCommand, protect_inputs, run_of
 
 __all__ = ["system_argument", "format_option", "digits_option", "plot_option", "output_option",
            "initial_condition_options", "time_grid_options", "InitialConditionCommand", "dof_name",
@@ -50,8 +55,6 @@ def units_option(f: Callable) -> Callable:
 
 def output_units(model: Any, choice: str | None) -> Any:
     """The :class:`~vibcli.model.system.Units` output is written in: ``--units``, else the file's."""
-    from ..errors import ParameterError
-
     try:
         return model.units.in_system(choice or model.output_units)
     except ParameterError as e:  # the file's choice is checked when it is read
@@ -68,10 +71,8 @@ def finite(ctx: click.Context, param: click.Parameter, value: float | None) -> f
 def _check_plot(ctx: click.Context, param: click.Parameter, value: str | None) -> str | None:
     if value is None:
         return None
-    from ..output.plot import output_format, require_matplotlib
-
     try:
-        output_format(value)
+        KINDS["figure"].extension(value)
     except VibError as e:
         raise click.BadParameter(str(e), ctx=ctx, param=param) from None
     try:
@@ -105,7 +106,8 @@ def output_option(what: str = "the CSV") -> Callable[[Callable], Callable]:
     """``-o, --output FILE``: the output file of every subcommand, written atomically."""
     def decorate(f: Callable) -> Callable:
         return click.option("-o", "--output", type=str, default=None, metavar="FILE",
-                            help=f"Write {what} to FILE (atomically: never a partial file).")(f)
+                            help=f"Write {what} to FILE: CSV, or JSON when FILE ends in .json "
+                                 "(atomically: never a partial file).")(f)
     return decorate
 
 
@@ -216,25 +218,21 @@ def initial_values(items: tuple[str, ...], option: str, dofs: tuple[str, ...],
 
 def outputs():
     """The running command's output transaction (see ``app._VibGroup.invoke``)."""
-    return click.get_current_context().meta["vib.outputs"]
+    return run_of(click.get_current_context()).outputs
 
 
 def source(system: str | None) -> str:
     """How the system file is named in output and errors (remembered for the error handler)."""
-    from ..text import one_line
-
     name = "built-in default" if system is None else ("<stdin>" if system == "-" else one_line(system))
     ctx = click.get_current_context(silent=True)
-    if ctx is not None:
-        ctx.meta["vib.source"] = name
+    if ctx is not None and isinstance(ctx.obj, Run):
+        ctx.obj.source = name
     return name
 
 
 def load_system(system: str | None) -> Any:
     """The System of the SYSTEM argument (the built-in default needs neither the reader nor
     PyYAML), with the warnings its input deserves queued for stderr."""
-    import vibcli
-
     source(system)
     model = vibcli.default_system() if system is None else vibcli.load(system)
     protect_system(model)

@@ -4,6 +4,12 @@ from __future__ import annotations
 
 import click
 
+from ..analysis.random_vibration import G, random_response
+from ..errors import InputError, ParameterError
+from ..io.curves import read_curve
+from ..output.artifacts import Table, deliver, draw, write
+from ..output.structural import random_report, response_psd_table
+from ..text import one_line
 from .app import CONTEXT, INPUT_FILE, VibCommand
 from .options import (
     digits_option,
@@ -36,7 +42,7 @@ from .options import (
 @click.option("--duration", type=float, default=1.0, show_default=True, callback=finite,
               help="Exposure T (s) for Davenport's expected peak factor.")
 @format_option
-@output_option("the response PSDs (CSV: f_hz, input_psd, displacement_/velocity_/acceleration_<dof>, each "
+@output_option("the response PSDs (f_hz, input_psd, displacement_/velocity_/acceleration_<dof>, each "
                "with its unit)")
 @digits_option
 @plot_option
@@ -54,13 +60,6 @@ def command(system: str | None, psd: str, input_dof: str | None, base: bool, in_
       vib random system.yaml --psd input.csv --base --loglog -o response_psd.csv --plot psd.png
       vib random examples/us_press.yaml --psd force.csv --input press --units US
     """
-    from vibcli.analysis.random_vibration import G, random_response
-    from vibcli.errors import InputError, ParameterError
-    from vibcli.io.curves import read_curve
-    from vibcli.output.formats import emit
-    from vibcli.output.structural import random_report, response_psd_table
-    from vibcli.text import one_line
-
     if (input_dof is None) == (not base):
         raise click.UsageError("give --input DOF (a random force) or --base (a base acceleration)")
     if in_g and not base:
@@ -81,15 +80,12 @@ def command(system: str | None, psd: str, input_dof: str | None, base: bool, in_
     if plot and shown.system != "SI":
         outputs().warn(f"the plot is in SI ((m/s²)²/Hz); the tables in {shown.system} units")
     if plot:
-        from vibcli.output.plot_structural import plot_psd
-
-        plot_psd(result, plot, title=f"{model.name}: response to {one_line(psd)}",
-                 stream=outputs().file(plot))
-    if output:
-        from vibcli.output.csv_text import write_csv
-
-        header, block = response_psd_table(result, shown, bodies)
-        write_csv(outputs().file(output), header, [block])
+        title = f"{model.name}: response to {one_line(psd)}"
+        write(outputs(), "figure", plot, draw("psd", result, title=title))
     report = random_report(result, source=source(system), psd_source=one_line(psd), digits=digits,
                            units=shown, bodies=bodies)
-    emit(report, fmt, outputs())
+    table = None
+    if output:  # the response PSDs: a file only (--format csv prints the summary's CSV)
+        header, block = response_psd_table(result, shown, bodies)
+        table = Table(header, [block])
+    deliver(outputs(), fmt, output, summary=report, data=table)

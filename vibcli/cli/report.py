@@ -3,18 +3,26 @@
 
 from __future__ import annotations
 
-import click
+import io
 
+import click
+import numpy as np
+
+import vibcli
+
+from ..errors import VibError
+from ..output import animation, animation_writers, derivation, figures, html_report
+from ..output.artifacts import draw, write
+from ..output.check_report import check_report
+from ..output.figures import write_figure
+from ..output.reports import modes_report
+from ..text import one_line
 from .app import CONTEXT, VibCommand
 from .options import library_logs_off, load_system, outputs, source, system_argument
 
 
 def _derivation(model, omitted: list[str]):
     """The equations of motion and det(K − ω²M) in symbols (vib derive's), or an omission."""
-    import vibcli
-    from vibcli.errors import VibError
-    from vibcli.output import derivation
-
     try:
         d = vibcli.derive(model)
     except VibError as e:
@@ -24,11 +32,10 @@ def _derivation(model, omitted: list[str]):
     return derivation.equations(d), determinant, list(d.load_definitions)
 
 
-def _figure(draw, name: str) -> str:
-    import io
-
+def _svg(figure) -> str:
+    """A figure as SVG text, for the page."""
     stream = io.BytesIO()
-    draw(name, stream)
+    write_figure(figure, stream, "svg")
     return stream.getvalue().decode()
 
 
@@ -37,19 +44,12 @@ def _figures(model, omitted: list[str]) -> list[tuple[str, str]]:
     if not (model.initial.given or model.loads):
         return []
     try:
-        from vibcli.output.figures import require_matplotlib
-
         library_logs_off()
-        require_matplotlib()
+        figures.require_matplotlib()
     except Exception:  # noqa: BLE001 - any reason matplotlib cannot draw: say so
         omitted.append("The response and FRF figures: matplotlib is not installed "
                        '(pip install "vibcli[plot]").')
         return []
-    import numpy as np
-
-    import vibcli
-    from vibcli.output.plot import plot_frf, plot_response
-
     solution = vibcli.solve(model)
     try:
         grid = solution.grid(None, None, None)
@@ -60,10 +60,8 @@ def _figures(model, omitted: list[str]) -> list[tuple[str, str]]:
     unit = model.units.coordinate
     out = []
     if np.isfinite(response.displacement).all():
-        def draw(name, stream):
-            plot_response(response, model.dofs, unit, name, title=model.name, stream=stream)
-
-        out.append((f"The response x(t), {TITLE[solution.kind]}.", _figure(draw, "response.svg")))
+        out.append((f"The response x(t), {TITLE[solution.kind]}.",
+                    _svg(draw("response", response, model.dofs, unit, title=model.name))))
     else:  # the page still holds everything else
         omitted.append(f"The response figure: {solution.overflow_message(t)}.")
     given = [load for load in model.loads if not load.support]
@@ -78,9 +76,7 @@ def _figures(model, omitted: list[str]) -> list[tuple[str, str]]:
         what = f"receptance, force on {model.dofs[i_in]}" if forces else "transmissibility from the support"
         frf_unit = f"{unit}/N" if forces else "1"
         out.append((f"The frequency response ({what}).",
-                    _figure(lambda name, stream: plot_frf(f, H, model.dofs, frf_unit, name,
-                                                          title=f"{model.name}: {what}", stream=stream),
-                            "frf.svg")))
+                    _svg(draw("frf", f, H, model.dofs, frf_unit, title=f"{model.name}: {what}"))))
     elif base:
         omitted.append("The FRF of support motion on a model of rigid bodies needs an axis: see "
                        "vib frf --base --along.")
@@ -108,14 +104,7 @@ def command(system: str | None, output: str) -> None:
       vib report examples/tuned_absorber.yaml -o absorber.html
       vib report examples/tuned_absorber.yaml -o absorber.pdf   # printed by Chromium
     """
-    import vibcli
-    from vibcli.errors import VibError
-    from vibcli.output import animation, animation_writers, html_report
-    from vibcli.output.check_report import check_report
-    from vibcli.output.reports import modes_report
-
-    pdf = output.lower().endswith(".pdf")
-    if not (pdf or output.lower().endswith((".html", ".htm"))):
+    if not output.lower().endswith((".pdf", ".html", ".htm")):
         raise click.BadParameter("the report is an HTML page or its PDF: name it FILE.html or FILE.pdf",
                                  param_hint="'-o'")
     model = load_system(system)
@@ -138,14 +127,7 @@ def command(system: str | None, output: str) -> None:
         elements=html_report.element_rows(model), equations=equations, determinant=determinant, loads=loads,
         rest_svg=rest, modes_svg=moving, figures=_figures(model, omitted), omitted=omitted)
     page = html_report.render_html(inputs, model.name or name)
-    if pdf:
-        from vibcli.output.pdf import html_to_pdf
-
-        outputs().file(output).write(html_to_pdf(page))
-    else:
-        outputs().file(output).write(page.encode())
-    from ..text import one_line
-
+    write(outputs(), "report", output, page)
     outputs().note(f"wrote {one_line(output)}: report on {one_line(model.name or name)} ({model.n} DOF, "
                    f"{len(result.omega_n)} modes, {len(inputs.figures)} figures"
                    + (f"; left out: {len(omitted)}, see the page" if omitted else "") + ")")

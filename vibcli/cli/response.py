@@ -3,8 +3,16 @@
 from __future__ import annotations
 
 import click
+import numpy as np
 
-from ..output.formats import FORMATS
+import vibcli
+
+from ..analysis.free import TimeResponse
+from ..errors import VibError
+from ..output.artifacts import Table, deliver, draw, write
+from ..output.figures import streamed_envelope
+from ..output.formats import FORMATS, emit
+from ..output.solutions import solution_report
 from .app import CONTEXT
 from .options import (
     InitialConditionCommand,
@@ -36,8 +44,6 @@ def prepare(system, displacements, velocities, t_end, dt, samples, closed_form: 
     the solution's warnings (accuracy, phase) queued for stderr.  Shared with ``vib spectrum``.
     The closed form (``closed_form``) needs no grid: without a grid option none is made (a
     default grid too fine to count, as of a table's near-step, does not stop it)."""
-    import vibcli
-
     model = load_system(system)
     x = initial_values(displacements, "x", model.dofs, model.units.kind)
     v = initial_values(velocities, "v", model.dofs, model.units.kind)
@@ -75,8 +81,8 @@ TITLES = {"free": "free vibration", "damped": "damped free vibration", "forced":
 @click.option("--solution", "closed_form", is_flag=True,
               help="Print the closed-form solution (amplitudes, phases, x_i(t)) instead of samples.")
 @click.option("--format", "fmt", type=click.Choice(FORMATS), default=None,
-              help="Samples: csv (the default). --solution: table (default), csv or json.")
-@output_option("the samples' CSV")
+              help="Samples: csv (the default) or json. --solution: table (default), csv or json.")
+@output_option("the samples")
 @digits_option
 @units_option
 @plot_option
@@ -86,7 +92,8 @@ def command(system, displacements, velocities, t_end, dt, samples, velocity, acc
     """Exact time response: modal superposition, or the damped/forced closed form.
 
     Writes CSV: a header, then one row per sample: t (s), one displacement column per DOF
-    in file order, then v_<dof> and a_<dof> columns if asked. Every value is the shortest
+    in file order, then v_<dof> and a_<dof> columns if asked (JSON with --format json or -o
+    FILE.json: {"columns": [...], "rows": [[...], ...]}). Every value is the shortest
     text that reads back as the same float64. Initial conditions come from the file's
     `initial` block (DOFs it does not name start at 0); without one, every DOF starts at 1
     (m or rad) for free vibration, at rest under loads. With support motion the values are
@@ -101,14 +108,10 @@ def command(system, displacements, velocities, t_end, dt, samples, velocity, acc
       vib response quake.yaml --relative -o drift.csv   # base: {acceleration: {table: record.csv}}
       vib response examples/us_press.yaml --t-end 1 --dt 0.01   # columns press_in (its units: US)
     """
-    from vibcli.output.csv_text import write_csv
-    from vibcli.output.formats import emit
-    from vibcli.output.solutions import solution_report
-
     if closed_form and output:
         raise click.UsageError("--solution prints the closed form; -o is for samples")
-    if not closed_form and fmt not in (None, "csv"):
-        raise click.BadParameter("samples are written as csv; table and json go with --solution",
+    if not closed_form and fmt == "table":
+        raise click.BadParameter("samples are written as csv or json; table goes with --solution",
                                  param_hint="'--format'")
     if not closed_form:
         one_blas_thread()  # a product per block: a second BLAS thread would spin beside the formatting
@@ -132,30 +135,23 @@ def command(system, displacements, velocities, t_end, dt, samples, velocity, acc
                   *(f"a_{d}{tag}{tag and '_per_s2'}" for d in model.dofs if acceleration)]
         advance, stop = progress_bar(grid.samples, quiet)
         try:
-            write_csv(outputs().file(output), header, _blocks(solution, grid, velocity, acceleration,
-                                                              derivatives, relative, length),
-                      advance)
+            samples_table = Table(header, _blocks(solution, grid, velocity, acceleration, derivatives,
+                                                  relative, length), advance)
+            deliver(outputs(), fmt or "csv", output, data=samples_table)
         finally:
             stop()
     if plot:
-        from vibcli.analysis.free import TimeResponse
-        from vibcli.output.figures import streamed_envelope
-        from vibcli.output.plot import plot_response
-
         blocks = ((r.t, r.displacement / length)  # block by block: constant memory for any grid
                   for r in (solution.evaluate(t, derivatives=0, relative=relative) for t in grid.blocks()))
         t, x = streamed_envelope(blocks, grid.samples)
-        plot_response(TimeResponse(t, x, None, None), model.dofs, u.coordinate, plot,
-                      title=f"{model.name}: {TITLES[solution.kind]}"
-                            + (", relative to the ground" if relative else ""), stream=outputs().file(plot),
-                      reduced=True)
+        title = f"{model.name}: {TITLES[solution.kind]}" + (", relative to the ground" if relative else "")
+        write(outputs(), "figure", plot, draw("response", TimeResponse(t, x, None, None), model.dofs,
+                                              u.coordinate, title=title, reduced=True))
 
 
 def _blocks(solution, grid, velocity: bool, acceleration: bool, derivatives: int, relative: bool = False,
             length: float = 1.0):
     """The samples block by block; lengths divided by ``length`` (the output's unit of length in m)."""
-    import numpy as np
-
     n = solution.system.n
     columns = 1 + n * (1 + velocity + acceleration)
     for t in grid.blocks(max(1024, min(65536, BLOCK_VALUES // columns))):
@@ -166,8 +162,6 @@ def _blocks(solution, grid, velocity: bool, acceleration: bool, derivatives: int
         if acceleration:
             parts.append(r.acceleration)
         if not all(np.isfinite(part).all() for part in parts):  # the cause, not only "not finite"
-            from vibcli.errors import VibError
-
             raise VibError(solution.overflow_message(t))
         block = np.empty((len(r.t), columns))
         block[:, 0] = r.t

@@ -4,6 +4,13 @@ from __future__ import annotations
 
 import click
 
+from ..analysis.rsa import rsa
+from ..errors import InputError, ParameterError
+from ..io.curves import read_curve
+from ..output.artifacts import draw, write
+from ..output.formats import emit
+from ..output.structural import rsa_report
+from ..text import one_line
 from .app import CONTEXT, INPUT_FILE, VibCommand
 from .options import (
     digits_option,
@@ -52,13 +59,6 @@ def command(system: str | None, spectrum: str, direction: str | None, combinatio
       vib rsa examples/engine_mounts.yaml --spectrum spectrum.csv --direction z --g --plot rsa.png
       vib srs record.csv --damping 0.02 -o srs.csv && vib rsa frame.yaml --spectrum srs.csv   # Chopra ch. 13
     """
-    from vibcli.analysis.rsa import rsa
-    from vibcli.errors import InputError, ParameterError
-    from vibcli.io.curves import read_curve
-    from vibcli.output.formats import emit
-    from vibcli.output.structural import rsa_report
-    from vibcli.text import one_line
-
     model = load_system(system)
     shown = output_units(model, units)
     column, x, sa, named = read_curve(spectrum, ("period_s", "f_hz"), SA_COLUMNS)
@@ -80,10 +80,8 @@ def command(system: str | None, spectrum: str, direction: str | None, combinatio
     if plot and shown.system != "SI":
         outputs().warn(f"the plot is in SI (m/s², m); the tables in {shown.system} units")
     if plot:
-        from vibcli.output.plot_structural import plot_rsa
-
-        plot_rsa(result, x, sa, plot, title=f"{model.name}: {one_line(spectrum)}, {combination.upper()}",
-                 stream=outputs().file(plot))
+        title = f"{model.name}: {one_line(spectrum)}, {combination.upper()}"
+        write(outputs(), "figure", plot, draw("rsa", result, x, sa, title=title))
     report = rsa_report(result, source=source(system), spectrum=one_line(spectrum), digits=digits,
                         units=shown)
     emit(report, fmt, outputs())

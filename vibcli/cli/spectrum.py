@@ -3,7 +3,12 @@
 from __future__ import annotations
 
 import click
+import numpy as np
 
+import vibcli
+
+from ..output.artifacts import Table, deliver, draw, write
+from ..output.reports import peaks_report
 from .app import CONTEXT
 from .options import (
     InitialConditionCommand,
@@ -36,7 +41,7 @@ from .options import (
 @click.option("--min-height", type=click.FloatRange(0, 1), default=0.05, show_default=True, callback=finite,
               help="Report peaks above this fraction of the DOF's largest amplitude.")
 @format_option
-@output_option("the spectrum CSV (stdout then gets the peaks)")
+@output_option("the spectrum table (stdout then gets the peaks)")
 @digits_option
 @plot_option
 @click.option("-q", "--quiet", is_flag=True, help="No progress bar, even on a terminal.")
@@ -46,7 +51,8 @@ def command(system, displacements, velocities, t_end, dt, samples, window, pad, 
 
     The spectrum is scaled so a sinusoid of amplitude A shows a peak of height A. Each peak is
     refined between bins and matched to the nearest natural (or forcing) frequency.
-    -o FILE gets the spectrum CSV (f_hz, omega_rad_s, one amplitude column per DOF);
+    -o FILE gets the spectrum (f_hz, omega_rad_s, one amplitude column per DOF; CSV, or JSON
+    for FILE.json);
     stdout gets the peaks (table or json), or with --format csv and no -o the spectrum CSV.
     A warning on stderr says when a frequency lies above Nyquist (aliasing).
 
@@ -56,13 +62,6 @@ def command(system, displacements, velocities, t_end, dt, samples, window, pad, 
       vib spectrum system.yaml --window hann --t-end 500
       vib spectrum --x1 0 --pad 8 --plot spectrum.png
     """
-    import numpy as np
-
-    import vibcli
-    from vibcli.output.csv_text import write_csv
-    from vibcli.output.formats import emit
-    from vibcli.output.reports import peaks_report
-
     model = load_system(system)
     x = initial_values(displacements, "x", model.dofs)
     v = initial_values(velocities, "v", model.dofs)
@@ -75,15 +74,11 @@ def command(system, displacements, velocities, t_end, dt, samples, window, pad, 
     for warning in (*result.solution.modal.warnings, *result.warnings):
         outputs().warn(warning)
     spec = result.spectrum
-    if output or fmt == "csv":
-        write_csv(outputs().file(output), ["f_hz", "omega_rad_s", *model.dofs],
+    table = Table(["f_hz", "omega_rad_s", *model.dofs],
                   [np.column_stack([spec.f_hz, spec.omega_rad_s, spec.amplitude])])
-    if fmt != "csv":
-        emit(peaks_report(result, source=source(system), digits=digits), fmt, outputs())
+    deliver(outputs(), fmt, output, summary=peaks_report(result, source=source(system), digits=digits),
+            data=table)
     if plot:
-        from vibcli.output.plot import plot_spectrum
-
-        plot_spectrum(spec, model.dofs, result.peaks, result.solution.modal.omega_n, model.units.coordinate,
-                      plot,
-                      title=f"{model.name}: amplitude spectrum ({window} window)",
-                      stream=outputs().file(plot))
+        write(outputs(), "figure", plot, draw("spectrum", spec, model.dofs, result.peaks,
+                                              result.solution.modal.omega_n, model.units.coordinate,
+                                              title=f"{model.name}: amplitude spectrum ({window} window)"))

@@ -5,9 +5,17 @@ from __future__ import annotations
 
 import click
 
+from ..analysis import srs as srs_module
+from ..errors import InputError
+from ..io.curves import read_record
+from ..model.signals import Table
+from ..output.artifacts import deliver, draw, write
+from ..output.structural import srs_report
+from ..text import one_line
 from .app import CONTEXT, INPUT_FILE, VibCommand
 from .options import (
     digits_option,
+    dof_name,
     finite,
     format_option,
     load_system,
@@ -44,7 +52,7 @@ G = 9.80665  # m/s² per g (standard gravity)
                    "as base acceleration (with --dof).")
 @click.option("--dof", type=str, default=None, help="The model's DOF (name or 1-based index) for --system.")
 @format_option
-@output_option("the spectrum as CSV")
+@output_option("the spectrum")
 @digits_option
 @plot_option
 @units_option
@@ -64,13 +72,6 @@ def command(record: str, damping: float | None, q: float | None, f_min: float | 
       vib srs examples/el_centro_1940_ns.csv --g --system examples/shear_frame.yaml --dof floor3
       vib srs examples/el_centro_1940_ns.csv --g --f-min 0.5 --f-max 30 -o srs.csv --units US
     """
-    import vibcli.analysis.srs as srs_module
-    from vibcli.io.curves import read_record
-    from vibcli.model.signals import Table
-    from vibcli.output.formats import emit
-    from vibcli.output.structural import srs_report
-    from vibcli.text import one_line
-
     if damping is not None and q is not None:
         raise click.UsageError("give --damping or --q, not both")
     if q is not None:
@@ -91,8 +92,6 @@ def command(record: str, damping: float | None, q: float | None, f_min: float | 
     length, scale, system_name = ("in", 0.0254, "US") if units == "US" else ("m", 1.0, "SI")
     try:
         if model is not None:
-            from .options import dof_name
-
             system = load_system(model)
             assert dof is not None  # --system and --dof go together (refused above)
             name = dof_name(dof, system.dofs, "--dof")
@@ -104,8 +103,6 @@ def command(record: str, damping: float | None, q: float | None, f_min: float | 
         else:
             result = srs_module.srs(t, a, f, damping)
     except srs_module.RecordRangeError as e:  # about the record: named as its other errors are
-        from vibcli.errors import InputError
-
         raise InputError(f"{one_line(record)}: {e}") from None
     report = srs_report(result, source=one_line(record), every=every, digits=digits, where=where,
                         length=length, scale=scale, system=system_name)
@@ -113,13 +110,6 @@ def command(record: str, damping: float | None, q: float | None, f_min: float | 
         outputs().warn("the plot is in SI (m/s², m/s); the spectrum in " + ", ".join(
             (f"{length}/s²", f"{length}/s")))
     if plot:
-        from vibcli.output.plot_structural import plot_srs
-
-        plot_srs(result, plot, title=f"SRS of {one_line(record)}" + (f" at {where}" if where else "")
-                 + f", ζ = {damping:g}", stream=outputs().file(plot))
-    if output:  # the CSV to the file, nothing on stdout (as vib response -o)
-        from vibcli.output.formats import render
-
-        outputs().file(output).write(render(report, "csv").encode("utf-8"))
-    else:
-        emit(report, fmt, outputs())
+        write(outputs(), "figure", plot, draw("srs", result, title=f"SRS of {one_line(record)}"
+                                              + (f" at {where}" if where else "") + f", ζ = {damping:g}"))
+    deliver(outputs(), fmt, output, data=report)  # -o: the spectrum to the file, nothing on stdout

@@ -4,6 +4,10 @@ from __future__ import annotations
 
 import click
 
+import vibcli
+
+from ..output.formats import emit
+from ..output.reports import static_report
 from .app import CONTEXT, VibCommand
 from .options import (
     digits_option,
@@ -36,10 +40,6 @@ def command(system: str | None, at: float | None, fmt: str, digits: int, units: 
       vib static system.yaml --at 2.5 --format json     # the loads' values at t = 2.5 s
       vib static examples/us_press.yaml --units US      # lbf and in
     """
-    import vibcli
-    from vibcli.output.formats import emit
-    from vibcli.output.reports import static_report
-
     model = load_system(system)
     emit(static_report(vibcli.static(model, at=at), source=source(system), digits=digits,
                        units=output_units(model, units)), fmt, outputs())

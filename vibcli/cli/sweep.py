@@ -4,9 +4,22 @@ from __future__ import annotations
 
 import click
 
+import vibcli
+
 from ..errors import VibError
+from ..output.artifacts import deliver, draw, write
+from ..output.sweep import sweep_report
 from .app import CONTEXT, INPUT_FILE, VibCommand
-from .options import digits_option, format_option, output_option, outputs, plot_option, protect_system, source
+from .options import (
+    digits_option,
+    dof_name,
+    format_option,
+    output_option,
+    outputs,
+    plot_option,
+    protect_system,
+    source,
+)
 
 
 def vary_items(items: tuple[str, ...], values: str | None) -> list[tuple[str, object]]:
@@ -88,7 +101,7 @@ def warn_si(model, command: str, what: str) -> None:
 @click.option("--order", type=click.Choice(["shape", "rank"]), default="shape", show_default=True,
               help="Track modes by shape (MAC; crossings stay crossings) or sort the frequencies.")
 @format_option
-@output_option("the CSV (or the JSON with --format json)")
+@output_option("the table of the sweep")
 @digits_option
 @plot_option
 def command(system, vary, values, points, log_spacing, what, input_dof, response_dof, order, fmt, output,
@@ -107,10 +120,6 @@ def command(system, vary, values, points, log_spacing, what, input_dof, response
       vib sweep examples/two_dof.yaml --vary masses.m2=0.5..2 --vary springs.k2.k=1..3 --points 20 -o grid.csv
       vib sweep examples/tuned_absorber.yaml --vary springs.k2.k=150..250 --what frf-peak --input main
     """
-    import vibcli
-    from vibcli.output.formats import emit, render
-    from vibcli.output.sweep import sweep_report
-
     items = vary_items(vary, values)
     if values is not None and log_spacing:
         raise click.UsageError("--log spaces the values of a range; --values lists them")
@@ -128,8 +137,6 @@ def command(system, vary, values, points, log_spacing, what, input_dof, response
         protect_system(model)
     dofs_of = None
     if what == "frf-peak":
-        from .options import dof_name
-
         dofs_of = model.dofs
         input_dof = dof_name(input_dof, dofs_of, "--input") if input_dof is not None else None
         response_dof = dof_name(response_dof, dofs_of, "--response") if response_dof is not None else None
@@ -147,15 +154,9 @@ def command(system, vary, values, points, log_spacing, what, input_dof, response
     report = sweep_report(result, name=str(title), source=name, digits=digits, units=named,
                           magnitude=magnitude)
     if plot:
-        from vibcli.output.plot_sweep import plot_sweep
-
         units = model.units
         symbol = fam.symbol(fam.path(items[0][0]))
         unit = {"k": units.stiffness, "m": units.mass, "J": units.mass}.get(symbol, "")
-        plot_sweep(result, plot, title=f"{title}: natural frequencies", log=log_spacing,
-                   unit="" if unit == "SI" else unit, stream=outputs().file(plot))
-    if output:
-        outputs().file(output).write(render(report, "json" if fmt == "json" else "csv").encode("utf-8"))
-        if fmt != "table":
-            return
-    emit(report, fmt, outputs())
+        write(outputs(), "figure", plot, draw("sweep", result, title=f"{title}: natural frequencies",
+                                              log=log_spacing, unit="" if unit == "SI" else unit))
+    deliver(outputs(), fmt, output, data=report)

@@ -6,8 +6,13 @@ import re
 
 import click
 
+import vibcli
+
+from ..output.formats import emit
+from ..output.sweep import tune_report
 from .app import CONTEXT, INPUT_FILE, VibCommand
-from .options import digits_option, format_option, outputs, source
+from .options import digits_option, dof_name, format_option, outputs, source
+from .sweep import receptance_unit, value_units, vary_items, warn_si
 
 _TARGET = re.compile(r"omega_(\d+)=(.+)")
 
@@ -33,13 +38,6 @@ def command(system, vary, minimize, input_dof, target, fmt, digits) -> None:
       vib tune examples/den_hartog.yaml --vary springs.k2.k=150..250 --minimize peak:main
       vib tune examples/two_dof.yaml --vary springs.k2.k=0.1..10 --target omega_2=2 --format json
     """
-    import vibcli
-    from vibcli.output.formats import emit
-    from vibcli.output.sweep import tune_report
-
-    from .options import dof_name
-    from .sweep import receptance_unit, value_units, vary_items, warn_si
-
     [(path, bounds)] = vary_items((vary,), None)
     if (minimize is None) == (target is None):
         raise click.UsageError("give one goal: --minimize peak:DOF or --target omega_J=W")

@@ -17,14 +17,12 @@ from typing import IO
 import numpy as np
 
 from ..errors import VibError
-from ..text import one_line
 from .animation import Frames
 
-__all__ = ["FORMATS", "Layout", "layout", "svg", "html_page", "write_gif", "write_mp4", "animation_format",
-           "MAX_WIDTH", "MAX_HEIGHT", "mp4_available", "require_pillow",
+__all__ = ["Layout", "layout", "svg", "html_page", "write_gif", "write_mp4", "Movie",
+           "write_movie", "MAX_WIDTH", "MAX_HEIGHT", "mp4_available", "require_pillow",
            "panel_columns", "raster_frames"]
 
-FORMATS = ("gif", "svg", "html", "mp4")
 #: The largest image (px); a drawing larger than this is scaled down.
 MAX_WIDTH, MAX_HEIGHT = 1280, 1600
 _CELL_WIDTH, _CELL_HEIGHT = 560, 260
@@ -48,17 +46,6 @@ class Layout:
     cells: tuple[tuple[float, float, float, float], ...]  # left, top, width, height (with the title)
     width: int
     height: int
-
-
-def animation_format(path: str) -> str:
-    """The format a file name asks for (its extension), or a one-line error."""
-    ext = path.rsplit(".", 1)[-1].lower() if "." in path else ""
-    if ext in ("htm", "html"):
-        return "html"
-    if ext not in FORMATS:
-        what = f"unknown animation format '.{one_line(ext)}'" if ext else "no file extension"
-        raise VibError(f"'{one_line(path)}': {what} (name it .gif, .svg, .html or .mp4)")
-    return ext
 
 
 def layout(frames: Frames, columns: int = 1) -> Layout:
@@ -365,3 +352,34 @@ def panel_columns(system) -> int:
     geometry = getattr(system, "geometry", None)
     return 2 if geometry is not None and not geometry.planar else 1
 
+
+class Movie:
+    """An animation as written: its ``frames``, the panels per row (``columns``) and the ``title``."""
+
+    __slots__ = ("frames", "columns", "title")
+
+    def __init__(self, frames: Frames, columns: int = 1, title: str = "") -> None:
+        self.frames, self.columns, self.title = frames, columns, title
+
+
+def write_movie(movie: Movie, stream: IO[bytes], fmt: str, name: str = "") -> str:
+    """Write ``movie`` in format ``fmt`` (``gif``, ``svg``, ``html``/``htm`` or ``mp4``): the animation
+    entry of :data:`vibcli.output.artifacts.KINDS`.  Returns what it wrote, in a phrase
+    (``"…; 60 frames, 560×284 px"``)."""
+    frames, columns = movie.frames, movie.columns
+    note = ""
+    if fmt == "svg":
+        stream.write(svg(frames, columns, movie.title).encode())
+        size = layout(frames, columns)
+        width, height = size.width, size.height
+    elif fmt in ("html", "htm"):
+        stream.write(html_page(frames, columns, movie.title).encode())
+        size = layout(frames, columns)
+        width, height = size.width, size.height
+    elif fmt == "gif":
+        width, height, stored = write_gif(frames, stream, columns)
+        if stored < frames.count:
+            note = f" ({stored} distinct: alike neighbours are stored once, their time kept)"
+    else:
+        width, height = write_mp4(frames, stream, columns)
+    return f"{frames.description}; {frames.count} frames{note}, {width}×{height} px"

@@ -19,6 +19,7 @@ from typing import IO, TYPE_CHECKING, Any
 import numpy as np
 
 from ..errors import VibError
+from .artifacts import KINDS, write
 from .files import Outputs
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -29,10 +30,10 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = ["FORMATS", "FIGSIZE", "DPI", "MAX_MODE_PANELS", "MAX_LEGEND_ENTRIES", "MAX_PEAK_MARKERS",
            "MAX_POINTS",
-           "require_matplotlib", "output_format", "modes_figure_size", "figure", "save"]
+           "require_matplotlib", "modes_figure_size", "figure", "write_figure", "save"]
 
 #: Output formats, chosen by the path's extension.
-FORMATS = ("png", "svg", "pdf")
+FORMATS = KINDS["figure"].extensions
 #: Size of the response and spectrum figures (and of mode figures with up to 4 modes), inches.
 FIGSIZE = (6.4, 4.8)
 #: Resolution of PNG output, dots per inch: 6.4 × 4.8 in → 960 × 720 px.
@@ -85,22 +86,6 @@ def require_matplotlib() -> None:
         raise VibError(INSTALL_HINT) from None
 
 
-def output_format(path: str | os.PathLike[str]) -> str:
-    """The figure format named by the extension of ``path``: ``"png"``, ``"svg"`` or ``"pdf"``.
-
-    Raises
-    ------
-    VibError
-        The extension is missing or not one of :data:`FORMATS`.
-    """
-    ext = os.path.splitext(os.fspath(path))[1].lower().lstrip(".")
-    if ext not in FORMATS:
-        valid = ", ".join(f".{f}" for f in FORMATS)
-        got = f"'.{ext}'" if ext else "no extension"
-        raise VibError(f"cannot tell the figure format of '{os.fspath(path)}' from {got} (valid: {valid})")
-    return ext
-
-
 def panel_grid(count: int) -> tuple[int, int]:
     """Rows and columns of the mode panels for ``count`` (≤ MAX_MODE_PANELS) modes."""
     if count <= 3:
@@ -137,21 +122,35 @@ def figure(figsize: tuple[float, float]) -> Iterator[Figure]:
         yield fig
 
 
-def save(fig: Figure, path: str | os.PathLike[str], fmt: str, stream: IO[bytes] | None = None) -> None:
-    """Write ``fig`` to ``stream`` (a command's output transaction), or to ``path`` atomically."""
+def write_figure(fig: Figure, stream: IO[bytes], fmt: str, name: str = "the figure") -> None:
+    """Write ``fig`` to ``stream`` in format ``fmt`` (``"png"``, ``"svg"`` or ``"pdf"``), under the
+    style it was drawn in (the same bytes whatever the user's matplotlibrc says); ``name``, the
+    file as the user gave it, is named by the errors.  The figure entry of
+    :data:`vibcli.output.artifacts.KINDS`."""
+    import matplotlib.style
+
     metadata = {"png": {"Software": None}, "svg": {"Date": None}, "pdf": {"CreationDate": None}}[fmt]
     try:
-        if stream is not None:
+        with matplotlib.style.context(["default", RC]):
             fig.savefig(stream, format=fmt, dpi=DPI, metadata=metadata)
-            return
-        with Outputs() as outputs:
-            fig.savefig(outputs.file(os.fspath(path)), format=fmt, dpi=DPI, metadata=metadata)
     except OSError as e:
-        raise VibError(f"cannot write '{os.fspath(path)}': {e.strerror or e}") from None
+        raise VibError(f"cannot write '{name}': {e.strerror or e}") from None
     except (OverflowError, ValueError):  # matplotlib's transforms on values near 1e308
-        raise VibError(f"the figure '{os.fspath(path)}' cannot be drawn: its values are beyond what the "
+        raise VibError(f"the figure '{name}' cannot be drawn: its values are beyond what the "
                        "plotting library's transforms hold (near the top of double range); rescale the "
                        "units") from None
+
+
+def save(fig: Figure, path: str | os.PathLike[str]) -> None:
+    """Write ``fig`` to ``path`` atomically (never a partial file), its extension (``.png``,
+    ``.svg``, ``.pdf``) picking the format: for a script or a notebook; a command writes through
+    its own output transaction (:func:`vibcli.output.artifacts.write`)."""
+    name = os.fspath(path)
+    try:
+        with Outputs() as outputs:
+            write(outputs, "figure", name, fig)
+    except OSError as e:
+        raise VibError(f"cannot write '{name}': {e.strerror or e}") from None
 
 
 def escape_text(s: str) -> str:

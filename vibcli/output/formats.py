@@ -196,5 +196,5 @@ def emit(report: Report, fmt: str, outputs: Outputs) -> None:
     stream = outputs.stdout()
     encoding = getattr(sys.stdout, "encoding", None) or "utf-8"
     stream.write(encode_for(text, encoding, json=fmt == "json"))
-    for warning in report.warnings:
+    for warning in report.warnings_in(fmt):
         outputs.warn(warning)

@@ -12,10 +12,11 @@ import os
 import shutil
 import subprocess
 import tempfile
+from typing import IO
 
 from ..errors import VibError
 
-__all__ = ["BROWSERS", "browser", "html_to_pdf"]
+__all__ = ["BROWSERS", "browser", "html_to_pdf", "write_page"]
 
 #: Program names tried on the PATH, in order.
 BROWSERS = ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable")
@@ -70,3 +71,9 @@ def html_to_pdf(html: str, timeout: float = 120.0) -> bytes:
             raise VibError(f"Chromium could not print the PDF (exit {done.returncode}){hint}")
         with open(pdf, "rb") as f:
             return f.read()
+
+
+def write_page(page: str, stream: IO[bytes], fmt: str, name: str = "") -> None:
+    """Write an HTML page (``vib report``'s) as itself or, for ``pdf``, as headless Chromium prints
+    it: the report entry of :data:`vibcli.output.artifacts.KINDS`."""
+    stream.write(html_to_pdf(page) if fmt == "pdf" else page.encode("utf-8"))

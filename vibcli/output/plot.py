@@ -9,9 +9,8 @@ format (``.png``, ``.svg`` or ``.pdf``).  The spectrum and FRF figures are in
 from __future__ import annotations
 
 import math
-import os
 from collections.abc import Sequence
-from typing import IO, TYPE_CHECKING
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -30,24 +29,23 @@ from .figures import (
     legend,
     modes_figure_size,
     num,
-    output_format,
     panel_grid,
     require_matplotlib,
-    save,
     suptitle,
     tick_step,
 )
-from .plot_bodies import plot_body_modes
-from .plot_frequency import plot_frf, plot_spectrum  # noqa: F401 - drawn from here too
+from .plot_bodies import body_modes_figure
+from .plot_frequency import frf_figure, spectrum_figure  # noqa: F401 - drawn from here too
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
     from ..analysis.free import TimeResponse
     from ..analysis.modal import ModalResult
 
-__all__ = ["FORMATS", "FIGSIZE", "DPI", "MAX_MODE_PANELS", "require_matplotlib", "output_format",
-           "modes_figure_size", "plot_modes", "plot_response", "plot_spectrum", "plot_frf"]
+__all__ = ["FORMATS", "FIGSIZE", "DPI", "MAX_MODE_PANELS", "require_matplotlib",
+           "modes_figure_size", "modes_figure", "response_figure", "spectrum_figure", "frf_figure"]
 
 
 def _normalization_note(result: ModalResult, shown: int) -> str:
@@ -114,8 +112,8 @@ def _mode_panel(ax: Axes, result: ModalResult, j: int, width_pt: float, network:
         ax.set_title(f"Mode {j + 1}{sep}" + r"$\omega$" + f" = {num(omega)} rad/s ({num(f)} Hz)")
 
 
-def plot_modes(result: ModalResult, path: str | os.PathLike[str], stream: IO[bytes] | None = None) -> None:
-    """Draw the mode shapes, one panel per mode, and save the figure.
+def modes_figure(result: ModalResult) -> Figure:
+    """Draw the mode shapes, one panel per mode.
 
     Each panel shows the DOFs' amplitudes as a displaced chain: a stem per DOF
     at positions 1 … n (DOF names on the x axis), the zero line, the amplitude
@@ -127,23 +125,20 @@ def plot_modes(result: ModalResult, path: str | os.PathLike[str], stream: IO[byt
     ----------
     result : ModalResult
         Shapes as normalized there (the labels are the numbers of the table).
-    path : str or path-like
-        Output file; its extension (``.png``, ``.svg``, ``.pdf``) picks the format.
 
     Raises
     ------
     VibError
-        Unknown extension, matplotlib missing, or the file cannot be written.
+        matplotlib missing.
 
     Notes
     -----
     The figure is :func:`modes_figure_size` inches (6.4 × 4.8 up to 4 modes),
     PNG at :data:`DPI` dots per inch.
     """
-    fmt = output_format(path)
     require_matplotlib()
     if result.system.geometry is not None:  # rigid bodies: the drawing itself, undeformed and in each mode
-        return plot_body_modes(result, path, stream)
+        return body_modes_figure(result)
     n_modes = len(result.omega_n)
     shown = min(n_modes, MAX_MODE_PANELS)
     rows, cols = panel_grid(shown)
@@ -165,17 +160,16 @@ def plot_modes(result: ModalResult, path: str | os.PathLike[str], stream: IO[byt
         if name:
             suptitle(fig, name)
         fig.supxlabel(_normalization_note(result, shown), fontsize=FONT_PT)
-        save(fig, path, fmt, stream)
+        return fig
 
 
 def _symbol(coordinate_unit: str) -> str:
     return r"$\theta$" if coordinate_unit == "rad" else r"$x$"
 
 
-def plot_response(response: TimeResponse, dofs: Sequence[str], coordinate_unit: str,
-                  path: str | os.PathLike[str], title: str = "", stream: IO[bytes] | None = None,
-                  reduced: bool = False) -> None:
-    """Draw the displacement xᵢ(t) of every DOF on a shared time axis and save the figure.
+def response_figure(response: TimeResponse, dofs: Sequence[str], coordinate_unit: str, title: str = "",
+                    reduced: bool = False) -> Figure:
+    """Draw the displacement xᵢ(t) of every DOF on a shared time axis.
 
     Parameters
     ----------
@@ -185,8 +179,6 @@ def plot_response(response: TimeResponse, dofs: Sequence[str], coordinate_unit: 
         DOF names, for the legend (the first :data:`MAX_LEGEND_ENTRIES` are named).
     coordinate_unit : str
         Unit of the displacements (``"m"``, ``"rad"``, ...), for the y label.
-    path : str or path-like
-        Output file; its extension (``.png``, ``.svg``, ``.pdf``) picks the format.
     title : str, optional
         Shown above the plot.
     reduced : bool
@@ -196,14 +188,13 @@ def plot_response(response: TimeResponse, dofs: Sequence[str], coordinate_unit: 
     Raises
     ------
     VibError
-        Unknown extension, matplotlib missing, mismatched shapes, or the file cannot be written.
+        matplotlib missing, mismatched shapes.
 
     Notes
     -----
     :data:`FIGSIZE` inches, PNG at :data:`DPI`.  Series longer than
     :data:`MAX_POINTS` samples are drawn as their min/max envelope.
     """
-    fmt = output_format(path)
     require_matplotlib()
     t = np.asarray(response.t, dtype=float)
     x = np.asarray(response.displacement, dtype=float).reshape(len(t), -1)
@@ -226,4 +217,4 @@ def plot_response(response: TimeResponse, dofs: Sequence[str], coordinate_unit: 
             suptitle(fig, title)
         k = min(len(dofs), MAX_LEGEND_ENTRIES)
         legend(ax, lines[:k], [escape_text(d) for d in dofs[:k]], hidden=len(dofs) - k)
-        save(fig, path, fmt, stream)
+        return fig

@@ -12,8 +12,7 @@ plane is drawn in that plane; one in space in an orthographic 3-D view.  Importe
 from __future__ import annotations
 
 import math
-import os
-from typing import IO, TYPE_CHECKING, cast
+from typing import TYPE_CHECKING, cast
 
 import numpy as np
 
@@ -26,18 +25,17 @@ from .figures import (
     figure,
     modes_figure_size,
     num,
-    output_format,
     panel_grid,
-    save,
     suptitle,
 )
 
 if TYPE_CHECKING:  # pragma: no cover
+    from matplotlib.figure import Figure
     from mpl_toolkits.mplot3d import Axes3D
 
     from ..analysis.modal import ModalResult
 
-__all__ = ["SCALE", "plot_body_modes"]
+__all__ = ["SCALE", "body_modes_figure"]
 
 #: The largest displacement drawn, as a fraction of the drawing's size.
 _GHOST = {"color": "0.6", "linestyle": "--", "linewidth": 0.9}
@@ -125,28 +123,22 @@ def _frame(ax, drawing: BodyDrawing, planar: bool) -> None:
     ax.tick_params(labelsize=FONT_PT - 2, pad=0)
 
 
-def plot_body_modes(result: ModalResult, path: str | os.PathLike[str],
-                    stream: IO[bytes] | None = None) -> None:
-    """Draw the bodies undeformed and in each mode shape, one panel per mode, and save the figure.
+def body_modes_figure(result: ModalResult) -> Figure:
+    """Draw the bodies undeformed and in each mode shape, one panel per mode.
 
     Parameters
     ----------
     result : ModalResult
         The modes of a model of rigid bodies (``result.system.geometry`` is set).
-    path : str or path-like
-        Output file; its extension (``.png``, ``.svg``, ``.pdf``) picks the format.
-    stream : binary file, optional
-        Where to write instead of ``path`` (the command's output transaction).
 
     Raises
     ------
     VibError
-        Unknown extension, matplotlib missing, or the file cannot be written.
+        matplotlib missing.
     """
-    fmt = output_format(path)
     system = result.system
     if system.geometry is None:
-        raise VibError("plot_body_modes draws a model of bodies; this system has none")
+        raise VibError("body_modes_figure draws a model of bodies; this system has none")
     planar = system.geometry.planar
     drawing = BodyDrawing(system)
     n_modes = len(result.omega_n)
@@ -175,4 +167,4 @@ def plot_body_modes(result: ModalResult, path: str | os.PathLike[str],
         if shown < n_modes:
             note += f"\nFirst {shown} of {n_modes} modes shown"
         fig.supxlabel(escape_text(note), fontsize=FONT_PT)
-        save(fig, path, fmt, stream)
+        return fig

@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 import math
-import os
 from collections.abc import Sequence
-from typing import IO, TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -23,18 +22,17 @@ from .figures import (
     figure,
     legend,
     num,
-    output_format,
     require_matplotlib,
-    save,
     subscript,
     suptitle,
 )
 
 if TYPE_CHECKING:  # pragma: no cover
+    from matplotlib.figure import Figure
 
     from ..analysis.spectrum import Peak, Spectrum
 
-__all__ = ["plot_spectrum", "plot_frf"]
+__all__ = ["spectrum_figure", "frf_figure"]
 
 
 def _peak_groups(peaks: Sequence[Peak]) -> list[Peak]:
@@ -75,10 +73,9 @@ def _frequency_labels(omega: np.ndarray, f_n: np.ndarray, f_max: float,
     return out
 
 
-def plot_spectrum(spectrum: Spectrum, dofs: Sequence[str], peaks: Sequence[Peak], omega_n: np.ndarray,
-                  coordinate_unit: str, path: str | os.PathLike[str], title: str = "",
-                  stream: IO[bytes] | None = None) -> None:
-    """Draw the amplitude spectrum of every DOF against frequency and save the figure.
+def spectrum_figure(spectrum: Spectrum, dofs: Sequence[str], peaks: Sequence[Peak], omega_n: np.ndarray,
+                    coordinate_unit: str, title: str = "") -> Figure:
+    """Draw the amplitude spectrum of every DOF against frequency.
 
     The natural frequencies are dashed vertical lines labelled ωⱼ = … rad/s; the
     detected peaks are marked in their DOF's colour and annotated with their
@@ -97,21 +94,18 @@ def plot_spectrum(spectrum: Spectrum, dofs: Sequence[str], peaks: Sequence[Peak]
         Natural frequencies in rad/s (rigid-body modes, ω = 0, are not marked).
     coordinate_unit : str
         Unit of the amplitudes (``"m"``, ``"rad"``, ...), for the y label.
-    path : str or path-like
-        Output file; its extension (``.png``, ``.svg``, ``.pdf``) picks the format.
     title : str, optional
         Shown above the plot.
 
     Raises
     ------
     VibError
-        Unknown extension, matplotlib missing, mismatched shapes, or the file cannot be written.
+        matplotlib missing, mismatched shapes.
 
     Notes
     -----
     :data:`FIGSIZE` inches, PNG at :data:`DPI`.
     """
-    fmt = output_format(path)
     require_matplotlib()
     f = np.asarray(spectrum.f_hz, dtype=float)
     amp = np.asarray(spectrum.amplitude, dtype=float).reshape(len(f), -1)
@@ -186,12 +180,11 @@ def plot_spectrum(spectrum: Spectrum, dofs: Sequence[str], peaks: Sequence[Peak]
             labels.append("peak (refined between bins)")
         legend(ax, handles, labels, hidden=len(dofs) - k)
         avoid_overlaps(fig, ax, notes, obstacles)
-        save(fig, path, fmt, stream)
+        return fig
 
 
-def plot_frf(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], unit: str,
-             path: str | os.PathLike[str], title: str = "", stream: IO[bytes] | None = None) -> None:
-    """Draw |H| (log scale) and its phase against frequency for each DOF and save the figure.
+def frf_figure(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], unit: str, title: str = "") -> Figure:
+    """Draw |H| (log scale) and its phase against frequency for each DOF.
 
     Parameters
     ----------
@@ -202,10 +195,7 @@ def plot_frf(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], unit: str,
     dofs : sequence of str, length k
     unit : str
         Unit of |H| for the y label (``"m/N"``, ``"1"``).
-    path : str or path-like
-        Output file (.png, .svg or .pdf).
     """
-    fmt = output_format(path)
     require_matplotlib()
     f = np.asarray(f_hz, dtype=float)
     H = np.asarray(H).reshape(len(f), -1)
@@ -231,4 +221,4 @@ def plot_frf(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], unit: str,
             suptitle(fig, title)
         k = min(len(dofs), MAX_LEGEND_ENTRIES)
         legend(ax_mag, lines[:k], [escape_text(d) for d in dofs[:k]], hidden=len(dofs) - k)
-        save(fig, path, fmt, stream)
+        return fig

@@ -2,31 +2,27 @@
 
 from __future__ import annotations
 
-import os
-from typing import IO, Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .figures import FIGSIZE, escape_text, figure, output_format, require_matplotlib, save, suptitle
+from .figures import FIGSIZE, escape_text, figure, require_matplotlib, suptitle
 
-__all__ = ["plot_srs", "plot_psd", "plot_rsa", "plot_participation"]
+if TYPE_CHECKING:  # pragma: no cover
+    from matplotlib.figure import Figure
+
+__all__ = ["srs_figure", "psd_figure", "rsa_figure", "participation_figure"]
 
 
-def plot_srs(result: Any, path: str | os.PathLike[str], title: str = "",
-             stream: IO[bytes] | None = None) -> None:
+def srs_figure(result: Any, title: str = "") -> Figure:
     """The maximax absolute-acceleration SRS with its primary and residual parts (log–log), and the
     pseudo-velocity, against frequency.
 
     Parameters
     ----------
     result : SrsResult
-    path : str or path-like
-        Output file (.png, .svg or .pdf).
     title : str
-    stream : file, optional
-        Where to write (the command's output transaction).
     """
-    fmt = output_format(path)
     require_matplotlib()
     f = result.f_hz
     with figure(FIGSIZE) as fig:
@@ -49,23 +45,17 @@ def plot_srs(result: Any, path: str | os.PathLike[str], title: str = "",
             a.grid(True, which="both", linewidth=0.3)
         if title:
             suptitle(fig, escape_text(title))
-        save(fig, path, fmt, stream)
+        return fig
 
 
-def plot_psd(result: Any, path: str | os.PathLike[str], title: str = "",
-             stream: IO[bytes] | None = None) -> None:
+def psd_figure(result: Any, title: str = "") -> Figure:
     """The input PSD and each DOF's acceleration PSD (log–log), with the RMS in the legend.
 
     Parameters
     ----------
     result : RandomResult
-    path : str or path-like
-        Output file (.png, .svg or .pdf).
     title : str
-    stream : file, optional
-        Where to write (the command's output transaction).
     """
-    fmt = output_format(path)
     require_matplotlib()
     f = result.f_hz
     keep = f > 0
@@ -85,11 +75,10 @@ def plot_psd(result: Any, path: str | os.PathLike[str], title: str = "",
         ax.legend(loc="best", fontsize="small")
         if title:
             suptitle(fig, escape_text(title))
-        save(fig, path, fmt, stream)
+        return fig
 
 
-def plot_rsa(result: Any, periods: np.ndarray, sa: np.ndarray, path: str | os.PathLike[str], title: str = "",
-             stream: IO[bytes] | None = None) -> None:
+def rsa_figure(result: Any, periods: np.ndarray, sa: np.ndarray, title: str = "") -> Figure:
     """The design spectrum with the modes' (T, Sa) marked, and each DOF's peak displacement per mode
     and combined.
 
@@ -98,13 +87,8 @@ def plot_rsa(result: Any, periods: np.ndarray, sa: np.ndarray, path: str | os.Pa
     result : RsaResult
     periods, sa : ndarray, shape (R,)
         The spectrum's rows (s, m/s²).
-    path : str or path-like
-        Output file (.png, .svg or .pdf).
     title : str
-    stream : file, optional
-        Where to write (the command's output transaction).
     """
-    fmt = output_format(path)
     require_matplotlib()
     with figure((FIGSIZE[0] * 1.5, FIGSIZE[1])) as fig:
         ax, ax_u = fig.subplots(1, 2)
@@ -131,11 +115,10 @@ def plot_rsa(result: Any, periods: np.ndarray, sa: np.ndarray, path: str | os.Pa
         ax_u.legend(loc="best", fontsize="small")
         if title:
             suptitle(fig, escape_text(title))
-        save(fig, path, fmt, stream)
+        return fig
 
 
-def plot_participation(modal: Any, part: Any, path: str | os.PathLike[str], title: str = "",
-                       stream: IO[bytes] | None = None) -> None:
+def participation_figure(modal: Any, part: Any, title: str = "") -> Figure:
     """Each mode's effective-mass fraction (bars) and the cumulative fraction (line) against mode
     number, with the codes' 90 % line.
 
@@ -144,13 +127,8 @@ def plot_participation(modal: Any, part: Any, path: str | os.PathLike[str], titl
     modal : ModalResult
         The modes (for their frequencies on the axis labels).
     part : Participation
-    path : str or path-like
-        Output file (.png, .svg or .pdf).
     title : str
-    stream : file, optional
-        Where to write (the command's output transaction).
     """
-    fmt = output_format(path)
     require_matplotlib()
     count = min(len(part.effective_mass), 60)
     modes = np.arange(1, count + 1)
@@ -169,4 +147,4 @@ def plot_participation(modal: Any, part: Any, path: str | os.PathLike[str], titl
         ax.legend(loc="center right", fontsize="small")
         if title:
             suptitle(fig, escape_text(title))
-        save(fig, path, fmt, stream)
+        return fig

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import os
-from typing import IO, TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 if TYPE_CHECKING:
+    from matplotlib.figure import Figure
     from matplotlib.typing import LineStyleType
 
 from .figures import (
@@ -17,35 +17,28 @@ from .figures import (
     figure,
     legend,
     num,
-    output_format,
-    save,
     suptitle,
 )
 
-__all__ = ["plot_sweep"]
+__all__ = ["sweep_figure"]
 
 #: Lines of the second parameter of a 2-D grid drawn (evenly chosen among its values).
 _MAX_LINES = 4
 
 
-def plot_sweep(result: Any, path: str | os.PathLike[str], *, title: str = "", log: bool = False,
-               unit: str = "", stream: IO[bytes] | None = None) -> None:
+def sweep_figure(result: Any, *, title: str = "", log: bool = False,
+                 unit: str = "") -> Figure:
     """Draw ω of each mode against the first varied value (and the FRF peak below, if computed).
 
     Parameters
     ----------
     result : SweepResult
-    path : str or path-like
-        Output file (.png, .svg or .pdf).
     title : str
     log : bool
         Logarithmic parameter axis.
     unit : str
         The unit of the first parameter, for its axis label (none: no unit shown).
-    stream : binary file, optional
-        Where to write (a command's output transaction); default ``path``.
     """
-    fmt = output_format(path)
     first = result.shape[0]
     lines = result.values.shape[0] // first
     chosen = np.unique(np.linspace(0, lines - 1, min(lines, _MAX_LINES)).round().astype(int))
@@ -91,4 +84,4 @@ def plot_sweep(result: Any, path: str | os.PathLike[str], *, title: str = "", lo
         legend(ax, handles, labels, hidden=n - k)
         if title:
             suptitle(fig, title)
-        save(fig, path, fmt, stream)
+        return fig

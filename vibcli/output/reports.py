@@ -55,7 +55,8 @@ class Report:
     ``data`` is the JSON object; ``header``/``rows`` the CSV table (``rows`` a sequence of
     rows, or :class:`NumericRows` for large numeric tables); ``render`` draws the human table on
     a rich console (called only for ``--format table``); ``extra`` builds the text of formats
-    only this report has (``vib derive``'s latex).
+    only this report has (``vib derive``'s latex); ``csv_warnings`` say on stderr what the table
+    and the JSON hold that a CSV has no room for (a rigid-body mode's note), when it is one.
     """
 
     data: dict[str, Any]
@@ -64,6 +65,11 @@ class Report:
     render: Callable[[Any], None]
     warnings: Sequence[str] = field(default_factory=tuple)
     extra: dict[str, Callable[[], str]] = field(default_factory=dict)
+    csv_warnings: Sequence[str] = field(default_factory=tuple)
+
+    def warnings_in(self, fmt: str) -> tuple[str, ...]:
+        """The warnings the report deserves when written in format ``fmt``."""
+        return (*(self.csv_warnings if fmt == "csv" else ()), *self.warnings)
 
 
 def _json_float(x: float) -> float | None:
@@ -199,7 +205,9 @@ def modes_report(result: ModalResult, *, matrices: bool = False, source: str = "
         render_modes(console, result, data, matrices=matrices, digits=digits, damped=damped, units=u,
                      freq_unit=freq_unit)
 
-    return Report(data, header, rows, render, tuple(result.warnings))
+    rigid = [note for note in result.notes if "rigid-body mode" in note][:1] if result.rigid_body_modes \
+        else []
+    return Report(data, header, rows, render, tuple(result.warnings), csv_warnings=tuple(rigid))
 
 
 # -- spectrum: the peaks --------------------------------------------------------------------
