@@ -146,3 +146,33 @@ def test_the_package_imports_its_own_modules_at_module_top():
              and a != "vibcli.io"]
     assert not found, f"{len(found)} imports of the package's own modules inside functions:\n" + \
         "\n".join(found)
+
+
+def _hidden_state(tree: ast.Module) -> list[tuple[int, str]]:
+    """(line, what) of each ContextVar or thread-local in a module: its import or use."""
+    found = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            found += [(node.lineno, f"import {a.name}") for a in node.names if a.name == "contextvars"]
+        elif isinstance(node, ast.ImportFrom) and node.module in ("contextvars", "threading"):
+            found += [(node.lineno, f"from {node.module} import {a.name}") for a in node.names
+                      if node.module == "contextvars" or a.name == "local"]
+        elif isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and \
+                (node.value.id, node.attr) in (("threading", "local"), ("contextvars", "ContextVar")):
+            found.append((node.lineno, f"{node.value.id}.{node.attr}"))
+    return found
+
+
+def test_the_finder_of_hidden_state_finds_context_variables_and_thread_locals():
+    tree = ast.parse("import contextvars\nfrom contextvars import ContextVar\nimport threading\n"
+                     "state = threading.local()\nfrom threading import Lock\n")
+    assert [line for line, _ in _hidden_state(tree)] == [1, 2, 4]
+
+
+def test_no_state_is_hidden_in_context_variables_or_thread_locals():
+    """What a call depends on is in its arguments: the reader's state (the system's kind, its notes,
+    the files it read) is one :class:`vibcli.io.literals.Reading` passed down the readers, not a
+    ContextVar set around them."""
+    found = [f"{name}:{line}: {what}" for name, (_, tree) in sorted(_modules().items())
+             for line, what in _hidden_state(tree)]
+    assert not found, "state hidden in context variables or thread-locals:\n" + "\n".join(found)

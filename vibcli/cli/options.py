@@ -179,16 +179,14 @@ def _valid(dofs: tuple[str, ...]) -> str:
 
 def _with_unit(text: str, option: str, name: str, kind: str, shown: str) -> float:
     """A ``--x``/``--v`` value with a unit (``0.1 in``), in SI, read as the file's ``initial`` block."""
-    from ..io.values import SYSTEM_KIND, SchemaError, quantity
+    from ..io.values import Reading, SchemaError, quantity
 
-    token = SYSTEM_KIND.set({"planar": "bodies", "spatial": "bodies"}.get(kind, kind))
+    reading = Reading({"planar": "bodies", "spatial": "bodies"}.get(kind, kind))
     try:
         return float(quantity(text, ("initial", "displacement" if option == "x" else "velocity", name),
-                              None)[0])
+                              None, reading)[0])
     except SchemaError as e:
         raise click.BadParameter(e.message, param_hint=f"'{shown}'") from None
-    finally:
-        SYSTEM_KIND.reset(token)
 
 
 def initial_values(items: tuple[str, ...], option: str, dofs: tuple[str, ...],

@@ -25,7 +25,7 @@ from ..model.loads import PointForce, PointSignalForce
 from ..model.system import EXACT_MAX_DOF, System
 from ..text import shown
 from . import sections
-from .values import SchemaError, Values, check_keys, name, not_a_mapping, type_name
+from .values import Reading, SchemaError, Values, check_keys, name, not_a_mapping, type_name
 
 __all__ = ["BODY_KEYS", "SPRING_KEYS", "DAMPER_KEYS", "POINT_FORCE_KEYS", "bodies_form", "point_force"]
 
@@ -272,8 +272,9 @@ def _point_elements(doc: Doc, section: str, values: Values, planar: bool) -> lis
 
 # -- the form -----------------------------------------------------------------------------------------
 
-def bodies_form(doc: Doc, title: str) -> System:
-    """``bodies``, ``springs`` (and ``dampers``) at points: a system of rigid bodies and point masses."""
+def bodies_form(doc: Doc, title: str, reading: Reading) -> System:
+    """``bodies``, ``springs`` (and ``dampers``) at points: a system of rigid bodies and point masses
+    (``reading``: how its values are read, :class:`~vibcli.io.literals.Reading`)."""
     for wrong in _OTHER_FORMS:
         if wrong in doc:
             hint = " (a point mass is a body without inertia)" if wrong == "masses" else ""
@@ -285,12 +286,12 @@ def bodies_form(doc: Doc, title: str) -> System:
                           "springs); a model of bodies takes it in the frequency response (frf with base "
                           "along an axis)")
     planar = _planar(doc)
-    ref, has_ref = sections.reference(doc, "m")
-    values = Values(isinstance(doc["bodies"], dict) and len(doc["bodies"]) <= EXACT_MAX_DOF, ref)
+    ref, has_ref = sections.reference(doc, "m", reading)
+    values = Values(isinstance(doc["bodies"], dict) and len(doc["bodies"]) <= EXACT_MAX_DOF, ref, reading)
     elements = [*_bodies(doc, values, planar), *_point_elements(doc, "springs", values, planar),
                 *_point_elements(doc, "dampers", values, planar)]
     return assemble(title, elements, reference=sections.references(ref, has_ref, values, "m"),
-                    initial=sections.initial(doc))
+                    initial=sections.initial(doc, reading))
 
 
 def _xyz(v: Sequence[Any]) -> tuple[float, float, float]:
@@ -298,11 +299,12 @@ def _xyz(v: Sequence[Any]) -> tuple[float, float, float]:
     return (float(v[0]), float(v[1]), float(v[2]) if len(v) == 3 else 0.0)
 
 
-def point_force(fname: str, spec: Doc, path: Path, signal: Any = None) -> Any:
+def point_force(fname: str, spec: Doc, path: Path, reading: Reading, signal: Any = None) -> Any:
     """A force at a point of a body along a direction: ``{on: body, at: [x, y], direction: y,
     amplitude: F, frequency_hz: f}`` (``at`` defaults to the body's position), or with a
-    time-domain ``signal`` (``step: F`` …) in place of the harmonic keys."""
-    values = Values(True, {"m": Fraction(1), "k": Fraction(1)})
+    time-domain ``signal`` (``step: F`` …) in place of the harmonic keys; its values read as
+    ``reading`` says."""
+    values = Values(True, {"m": Fraction(1), "k": Fraction(1)}, reading)
     if not isinstance(spec["on"], str):
         raise SchemaError((*path, "on"), f"must be a body name, got {type_name(spec['on'])}")
     direction = _direction(spec, path, values)
@@ -313,4 +315,4 @@ def point_force(fname: str, spec: Doc, path: Path, signal: Any = None) -> Any:
     point = None if at is None else _xyz(at)
     if signal is not None:
         return PointSignalForce(fname, spec["on"], signal, at=point, direction=unit)
-    return PointForce(fname, spec["on"], *sections.harmonic(spec, path), at=point, direction=unit)
+    return PointForce(fname, spec["on"], *sections.harmonic(spec, path, reading), at=point, direction=unit)

@@ -1,5 +1,6 @@
 """The literals of system files, below the value grammar and the units: decimal literals scanned and
-read exactly, the error at a key path, and what a read records (its notes and the files it reads).
+read exactly, the error at a key path, and what one read carries (:class:`Reading`: the system's
+kind, its notes and the files it reads).
 
 :mod:`vibcli.io.values` (the grammar) and :mod:`vibcli.io.units` (values with a unit) both stand on
 this module; neither imports the other's internals.
@@ -8,30 +9,70 @@ this module; neither imports the other's internals.
 from __future__ import annotations
 
 import math
-from contextvars import ContextVar
 from fractions import Fraction
 from typing import Any
 
 from ..text import shown
 
-__all__ = ["Path", "SchemaError", "dotted", "SYMBOLS", "SYSTEM_KIND", "NOTES", "SOURCES", "read_from", "note",
-           "finite", "decimal", "scan_number"]
+__all__ = ["Path", "SchemaError", "dotted", "SYMBOLS", "Reading", "finite", "decimal", "scan_number"]
 
 Path = tuple[Any, ...]
 
 #: Symbols of the format and what each stands for, for hints on a symbol used in the wrong place.
 SYMBOLS = {"m": "mass", "J": "inertia", "k": "stiffness"}
-#: The kind of system being read (set while :func:`vibcli.io.schema.build` runs): how the
-#: dimension of a key is read (:func:`vibcli.io.units.dimension_of`: a torsional system's force is
-#: a torque).
-SYSTEM_KIND: ContextVar[str] = ContextVar("vibcli_system_kind", default="translational")
-#: The notes on how values were read, ``(key path, message)``, collected while
-#: :func:`vibcli.io.schema.build` runs (None elsewhere: a note is then dropped); the System carries
-#: them as warnings.
-NOTES: ContextVar[list[tuple[Any, str]] | None] = ContextVar("vibcli_notes", default=None)
-#: The files read while :func:`vibcli.io.schema.build` runs (the tables), as opened; the System
-#: carries them in ``sources``.
-SOURCES: ContextVar[list[str] | None] = ContextVar("vibcli_sources", default=None)
+
+
+class Reading:
+    """What one read of a system file carries down its readers, passed to each as an argument.
+
+    :func:`vibcli.io.schema.build` makes one per document (:meth:`recording`); a reader called on
+    its own takes ``Reading()``, a translational system whose notes and files go nowhere.
+
+    Parameters
+    ----------
+    kind : str
+        The kind of system being read, which says how the dimension of a key is read
+        (:func:`vibcli.io.units.dimension_of`: a torsional system's force is a torque):
+        ``"translational"``, ``"torsional"``, ``"bodies"`` or ``"matrix"``.
+    notes : list of (tuple, str), or None
+        The notes on how values were read, ``(key path, message)`` in reading order, each once
+        (the System carries them as warnings); None: a note is dropped.
+    sources : list of str, or None
+        The files read (the tables), as opened, in reading order, each once (the System's
+        ``sources``); None: not recorded.
+    """
+
+    __slots__ = ("kind", "notes", "sources")
+
+    def __init__(self, kind: str = "translational", notes: list[tuple[Path, str]] | None = None,
+                 sources: list[str] | None = None) -> None:
+        self.kind = kind
+        self.notes = notes
+        self.sources = sources
+
+    @classmethod
+    def recording(cls, kind: str) -> Reading:
+        """A reading of a system of ``kind`` that keeps its notes and sources (empty lists)."""
+        return cls(kind, [], [])
+
+    def of_kind(self, kind: str) -> Reading:
+        """This reading with another kind (a torque on a body's rotation is read as torsional),
+        its notes and sources the same lists: what either records, both have."""
+        return Reading(kind, self.notes, self.sources)
+
+    def note(self, path: Path, message: str) -> None:
+        """Note how the value at ``path`` was read (a warning line of the System)."""
+        if self.notes is not None and (path, message) not in self.notes:
+            self.notes.append((path, message))
+
+    def read_from(self, path: str) -> None:
+        """Record that the system being read reads the file ``path``."""
+        if self.sources is not None and path not in self.sources:
+            self.sources.append(path)
+
+    def __repr__(self) -> str:
+        return f"Reading({self.kind!r}, notes={self.notes!r}, sources={self.sources!r})"
+
 
 class SchemaError(Exception):
     """A schema error at a key path (the loader adds the file and line)."""
@@ -44,20 +85,6 @@ class SchemaError(Exception):
 
 def dotted(path: Path) -> str:
     return ".".join(shown(p) for p in path)
-
-
-def read_from(path: str) -> None:
-    """Record that the system being built reads the file ``path`` (see :data:`SOURCES`)."""
-    sources = SOURCES.get()
-    if sources is not None and path not in sources:
-        sources.append(path)
-
-
-def note(path: Path, message: str) -> None:
-    """Note how the value at ``path`` was read (a warning line of the System; see :data:`NOTES`)."""
-    notes = NOTES.get()
-    if notes is not None and (path, message) not in notes:
-        notes.append((path, message))
 
 
 def finite(value: Fraction, path: Path, text: str) -> float:

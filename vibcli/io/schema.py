@@ -28,9 +28,7 @@ from .bodies import bodies_form, point_force
 from .signal_schema import HARMONIC_KEYS, SIGNALS
 from .signal_schema import signal as signal_of
 from .values import (
-    NOTES,
-    SOURCES,
-    SYSTEM_KIND,
+    Reading,
     SchemaError,
     Values,
     check_keys,
@@ -56,7 +54,7 @@ BASE_KEYS = ("amplitude", "frequency_hz", "omega_rad_s", "phase_deg", "frequency
 
 # -- the forms ------------------------------------------------------------------------------------
 
-def _network(doc: Doc, title: str) -> System:
+def _network(doc: Doc, title: str, reading: Reading) -> System:
     """``masses``/``springs`` or ``inertias``/``shafts``: point masses (discs) on springs (shafts)."""
     torsional = "inertias" in doc
     units = TORSIONAL if torsional else TRANSLATIONAL
@@ -64,16 +62,16 @@ def _network(doc: Doc, title: str) -> System:
     for wrong in ("springs", "shafts", "dofs", "mass_matrix", "stiffness_matrix", "masses"):
         if wrong in doc and wrong not in (msec, ssec):
             raise SchemaError((wrong,), f"'{wrong}' cannot be combined with '{msec}'")
-    ref, has_ref = sections.reference(doc, units.mass_symbol)
-    values = Values(isinstance(doc[msec], dict) and len(doc[msec]) <= EXACT_MAX_DOF, ref)
+    ref, has_ref = sections.reference(doc, units.mass_symbol, reading)
+    values = Values(isinstance(doc[msec], dict) and len(doc[msec]) <= EXACT_MAX_DOF, ref, reading)
     masses = _masses(doc, msec, values, units, "inertia" if torsional else "mass")
     springs = _springs(doc, ssec, values, Shaft if torsional else Spring)
-    dampers = [Damper(dname, sections.between(spec, path), number(spec["c"], (*path, "c")))
+    dampers = [Damper(dname, sections.between(spec, path), number(spec["c"], (*path, "c"), reading))
                for dname, spec, path in sections.entries(doc, "dampers", DAMPER_KEYS, ("between", "c"),
                                                  "{between: [body, body], c: value}")]
     return network_system(title, masses, [*springs, *dampers], units=units,
                           reference=sections.references(ref, has_ref, values, units.mass_symbol),
-                          initial=sections.initial(doc))
+                          initial=sections.initial(doc, reading))
 
 
 def _masses(doc: Doc, msec: str, values: Values, units: Units, what: str) -> dict[str, float | Fraction]:
@@ -119,7 +117,7 @@ def _springs(doc: Doc, ssec: str, values: Values, kind: type) -> list:
     return springs
 
 
-def _chain(doc: Doc, title: str) -> System:
+def _chain(doc: Doc, title: str, reading: Reading) -> System:
     """``chain: {n: 100000, m: 1, k: 1, ends: fixed-free}``: n equal masses on equal springs."""
     for other in ("masses", "inertias", "springs", "shafts", "dofs", "mass_matrix", "stiffness_matrix"):
         if other in doc:
@@ -136,8 +134,8 @@ def _chain(doc: Doc, title: str) -> System:
     n = block["n"]
     if type(n) is not int or n < 1:
         raise SchemaError(("chain", "n"), f"must be a whole number ≥ 1, got {shown(n)}")
-    ref, has_ref = sections.reference(doc, sym)
-    values = Values(n <= EXACT_MAX_DOF, ref)
+    ref, has_ref = sections.reference(doc, sym, reading)
+    values = Values(n <= EXACT_MAX_DOF, ref, reading)
     mass = values.get(block[sym], ("chain", sym), sym)
     stiffness = values.get(block["k"], ("chain", "k"), "k")
     prefix = block.get("prefix", "x" if kind == "torsional" else "m")
@@ -146,10 +144,10 @@ def _chain(doc: Doc, title: str) -> System:
     name(prefix + "1", ("chain", "prefix"), "prefix")
     return chain_system(title, n, mass, stiffness, ends=block.get("ends", "fixed-free"), prefix=prefix,
                         units=units, reference=sections.references(ref, has_ref, values, sym),
-                        initial=sections.initial(doc))
+                        initial=sections.initial(doc, reading))
 
 
-def _matrix(doc: Doc, title: str) -> System:
+def _matrix(doc: Doc, title: str, reading: Reading) -> System:
     """``dofs``, ``mass_matrix``, ``stiffness_matrix``: coupled coordinates given by their matrices."""
     for key in ("dofs", "mass_matrix", "stiffness_matrix"):
         if key not in doc:
@@ -166,8 +164,8 @@ def _matrix(doc: Doc, title: str) -> System:
     if not isinstance(dofs, list) or not dofs:
         raise SchemaError(("dofs",), f"must be a list of DOF names, got {type_name(dofs)}")
     names = [name(d, ("dofs", i), "DOF") for i, d in enumerate(dofs)]
-    ref, has_ref = sections.reference(doc, "m")
-    values = Values(len(names) <= EXACT_MAX_DOF, ref)
+    ref, has_ref = sections.reference(doc, "m", reading)
+    values = Values(len(names) <= EXACT_MAX_DOF, ref, reading)
     mats = []
     for key, symbol in (("mass_matrix", "m"), ("stiffness_matrix", "k")):
         rows = doc[key]
@@ -177,12 +175,12 @@ def _matrix(doc: Doc, title: str) -> System:
                      r in enumerate(rows)])
     return matrix_system(title, names, mats[0], mats[1],
                          reference=sections.references(ref, has_ref, values, "m"),
-                         initial=sections.initial(doc))
+                         initial=sections.initial(doc, reading))
 
 
 # -- damping and loads ------------------------------------------------------------------------------
 
-def _damping(doc: Doc) -> Any:
+def _damping(doc: Doc, reading: Reading) -> Any:
     block = check_keys(doc["damping"], ("damping",), DAMPING_KEYS, "damping")
     modal = [k for k in ("ratio", "ratios") if k in block]
     rayleigh = [k for k in ("alpha", "beta") if k in block]
@@ -191,23 +189,23 @@ def _damping(doc: Doc) -> Any:
                           "{alpha: α, beta: β}, one of them")
     if rayleigh:
         return damping_kinds.RayleighDamping(
-            alpha=number(block["alpha"], ("damping", "alpha")) if "alpha" in block else 0.0,
-            beta=number(block["beta"], ("damping", "beta")) if "beta" in block else 0.0)
+            alpha=number(block["alpha"], ("damping", "alpha"), reading) if "alpha" in block else 0.0,
+            beta=number(block["beta"], ("damping", "beta"), reading) if "beta" in block else 0.0)
     ratios = block.get("ratios")
     if "ratios" in block and not isinstance(ratios, list):
         raise SchemaError(("damping", "ratios"), f"must be a list of ratios, got {type_name(ratios)}")
     return damping_kinds.ModalDamping(
-        ratio=number(block["ratio"], ("damping", "ratio")) if "ratio" in block else None,
-        ratios=None if ratios is None else tuple(number(z, ("damping", "ratios", i))
+        ratio=number(block["ratio"], ("damping", "ratio"), reading) if "ratio" in block else None,
+        ratios=None if ratios is None else tuple(number(z, ("damping", "ratios", i), reading)
                                                 for i, z in enumerate(ratios)))
 
 
-def _damping_matrix(doc: Doc) -> Any:
+def _damping_matrix(doc: Doc, reading: Reading) -> Any:
     rows = doc["damping_matrix"]
     if not isinstance(rows, list) or not all(isinstance(r, list) for r in rows):
         raise SchemaError(("damping_matrix",), f"must be a list of rows, got {type_name(rows)}")
-    return damping_kinds.DampingMatrix([[number(v, ("damping_matrix", i, j)) for j, v in enumerate(r)]
-                                        for i, r in enumerate(rows)])
+    return damping_kinds.DampingMatrix([[number(v, ("damping_matrix", i, j), reading)
+                                         for j, v in enumerate(r)] for i, r in enumerate(rows)])
 
 
 #: The time-domain entries' keys (one kind per entry, :mod:`vibcli.io.signal_schema`), and where a
@@ -218,24 +216,20 @@ LOAD_KEYS = (*FORCE_KEYS, *MOTION_KEYS[len(HARMONIC_KEYS):])
 SUPPORT_KEYS = (*BASE_KEYS, "displacement", "acceleration")
 
 
-def _forces(doc: Doc, directory: str | None) -> list:
+def _forces(doc: Doc, directory: str | None, reading: Reading) -> list:
     out = []
     for fname, spec, path in sections.entries(doc, "forces", LOAD_KEYS, ("on",),
                                       "{on: body, amplitude: F, frequency_hz: f} or {on: body, step: F}"):
         if any(k in spec for k in ("at", "direction", "angle_deg")):  # at a point of a rigid body
-            out.append(point_force(fname, spec, path, signal_of(spec, path, directory)))
+            out.append(point_force(fname, spec, path, reading, signal_of(spec, path, directory, reading)))
             continue
         if not isinstance(spec["on"], str):
             raise SchemaError((*path, "on"), f"must be a body name, got {type_name(spec['on'])}")
         # a force on a body's rotation (on: car.rz) is a torque: its values with units read so
-        token = SYSTEM_KIND.set("torsional") if spec["on"].rpartition(".")[2] in ("rx", "ry", "rz") \
-            and SYSTEM_KIND.get() == "bodies" else None
-        try:
-            signal = signal_of(spec, path, directory)
-            harmonic = sections.harmonic(spec, path) if signal is None else None
-        finally:
-            if token is not None:
-                SYSTEM_KIND.reset(token)
+        torque = reading.kind == "bodies" and spec["on"].rpartition(".")[2] in ("rx", "ry", "rz")
+        entry = reading.of_kind("torsional") if torque else reading
+        signal = signal_of(spec, path, directory, entry)
+        harmonic = sections.harmonic(spec, path, entry) if signal is None else None
         if signal is None:
             assert harmonic is not None  # read when there is no signal
             out.append(load_kinds.HarmonicForce(fname, spec["on"], *harmonic))
@@ -244,47 +238,49 @@ def _forces(doc: Doc, directory: str | None) -> list:
     return out
 
 
-def _base(doc: Doc, directory: str | None) -> list:
+def _base(doc: Doc, directory: str | None, reading: Reading) -> list:
     if doc.get("base") is None:
         return []
     spec = check_keys(doc["base"], ("base",), SUPPORT_KEYS, "base")
     motions = [k for k in ("displacement", "acceleration") if k in spec]
     if not motions:
-        return [support.BaseMotion(*sections.harmonic(spec, ("base",)))]
+        return [support.BaseMotion(*sections.harmonic(spec, ("base",), reading))]
     if len(motions) > 1 or any(k in spec for k in HARMONIC_KEYS):
         raise SchemaError(("base",), "give one support motion: {displacement: {...}}, {acceleration: {...}} "
                           "or a harmonic {amplitude, frequency_hz}")
     kind = motions[0]
     path = ("base", kind)
     inner = check_keys(spec[kind], path, MOTION_KEYS, f"base {kind}")
-    signal = signal_of(inner, path, directory)
+    signal = signal_of(inner, path, directory, reading)
     if signal is None:
         if kind == "acceleration":
             raise SchemaError(path, "a harmonic support motion is given as a displacement "
                               "(base: {amplitude, frequency_hz})")
-        return [support.BaseMotion(*sections.harmonic(inner, path))]
+        return [support.BaseMotion(*sections.harmonic(inner, path, reading))]
     make = support.BaseDisplacement if kind == "displacement" else support.BaseAcceleration
     return [make(signal)]
 
 
 # -- the tables ---------------------------------------------------------------------------------------
 
-def _bodies(doc: Doc, title: str) -> System:
+def _bodies(doc: Doc, title: str, reading: Reading) -> System:
     """``bodies`` with ``springs`` and ``dampers`` at points (:mod:`vibcli.io.bodies`)."""
-    return bodies_form(doc, title)
+    return bodies_form(doc, title, reading)
 
 
-#: The forms, in the order they are looked for: (the keys that select it, its parser).
-FORMS: tuple[tuple[tuple[str, ...], Callable[[Doc, str], System]], ...] = (
+#: The forms, in the order they are looked for: (the keys that select it, its parser).  Each parser
+#: here (and in DAMPING and LOADS) takes, last, the :class:`~vibcli.io.literals.Reading` that
+#: :func:`build` made for the document: how its values are read, where notes and files read go.
+FORMS: tuple[tuple[tuple[str, ...], Callable[[Doc, str, Reading], System]], ...] = (
     (("bodies",), _bodies),
     (("chain",), _chain),
     (("masses", "inertias"), _network),
     (("dofs", "mass_matrix", "stiffness_matrix"), _matrix),
 )
 #: What C is (at most one; ``dampers`` are elements of the network form) and the loads.
-DAMPING: dict[str, Callable[[Doc], Any]] = {"damping": _damping, "damping_matrix": _damping_matrix}
+DAMPING: dict[str, Callable[[Doc, Reading], Any]] = {"damping": _damping, "damping_matrix": _damping_matrix}
 #: Each takes the document and the folder table files are relative to (None: the current one).
-LOADS: tuple[Callable[[Doc, str | None], list], ...] = (_forces, _base)
+LOADS: tuple[Callable[[Doc, str | None, Reading], list], ...] = (_forces, _base)
 #: Sections read by the forms themselves.
 EXTRAS = ("name", "description", "reference", "initial", "dampers")
 
@@ -324,17 +320,14 @@ def _kind(doc: Doc) -> str:
 
 def build(doc: Any, source: str, directory: str | None = None) -> System:
     """The System a parsed document describes (SchemaError or ModelError naming the key); load
-    tables are read relative to ``directory`` (None: the current directory)."""
-    token = SYSTEM_KIND.set(_kind(doc) if isinstance(doc, dict) else "translational")
-    notes: list[tuple[Any, str]] = []
-    sources: list[str] = []
-    noted, read = NOTES.set(notes), SOURCES.set(sources)
-    try:
-        system = _build(doc, source, directory)
-    finally:
-        SYSTEM_KIND.reset(token)
-        NOTES.reset(noted)
-        SOURCES.reset(read)
+    tables are read relative to ``directory`` (None: the current directory).
+
+    One :class:`~vibcli.io.literals.Reading` of the document's kind goes down every parser: the
+    notes on how values were read become the System's warnings, the tables it read its sources.
+    """
+    reading = Reading.recording(_kind(doc) if isinstance(doc, dict) else "translational")
+    system = _build(doc, source, directory, reading)
+    notes, sources = reading.notes or [], reading.sources or []
     if notes or sources:
         import dataclasses
 
@@ -344,7 +337,7 @@ def build(doc: Any, source: str, directory: str | None = None) -> System:
     return system
 
 
-def _build(doc: Any, source: str, directory: str | None) -> System:
+def _build(doc: Any, source: str, directory: str | None, reading: Reading) -> System:
     if doc is None:
         raise SchemaError((), "the file is empty; expected a mapping with 'masses' and 'springs'")
     if not isinstance(doc, dict):
@@ -357,7 +350,7 @@ def _build(doc: Any, source: str, directory: str | None) -> System:
         raise SchemaError(("inertias",), "give 'masses' or 'inertias', not both")
     for keys, parse in FORMS:
         if any(k in doc for k in keys):
-            system = parse(doc, title)
+            system = parse(doc, title, reading)
             break
     else:
         raise SchemaError((), "no system: give 'masses' and 'springs', 'inertias' and 'shafts', 'bodies' "
@@ -373,13 +366,13 @@ def _build(doc: Any, source: str, directory: str | None) -> System:
     damping = None
     for key, parse_damping in DAMPING.items():
         if key in doc:
-            given = parse_damping(doc)
+            given = parse_damping(doc, reading)
             if damping is not None or system.damping is not None:
                 first = "dampers" if system.damping is not None else "damping"
                 raise SchemaError((key,), f"give one of 'dampers', 'damping' or 'damping_matrix', not "
                                   f"{first} and {key}: each says what the damping matrix is")
             damping = given
-    loads = [load for parse_loads in LOADS for load in parse_loads(doc, directory)]
+    loads = [load for parse_loads in LOADS for load in parse_loads(doc, directory, reading)]
     if damping is None and not loads:
         return system
     return with_loads_and_damping(system, damping=damping, loads=loads)

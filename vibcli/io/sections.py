@@ -13,7 +13,7 @@ from typing import Any
 from ..model.system import Initial, Reference
 from ..text import shown
 from .signal_schema import omega as omega_of
-from .values import SchemaError, Values, check_keys, name, not_a_mapping, number, quantity, type_name
+from .values import Reading, SchemaError, Values, check_keys, name, not_a_mapping, number, quantity, type_name
 
 __all__ = ["Doc", "INITIAL_KEYS", "reference", "initial", "references", "between", "entries", "harmonic"]
 
@@ -21,20 +21,20 @@ Doc = dict[str, Any]
 INITIAL_KEYS = ("displacement", "velocity")
 
 
-def reference(doc: Doc, mass_symbol: str) -> tuple[dict[str, Fraction], bool]:
+def reference(doc: Doc, mass_symbol: str, reading: Reading) -> tuple[dict[str, Fraction], bool]:
     ref = {mass_symbol: Fraction(1), "k": Fraction(1)}
     if "reference" not in doc:
         return ref, False
     block = check_keys(doc["reference"], ("reference",), (mass_symbol, "k"), "reference")
     for key, value in block.items():
-        v, _ = quantity(value, ("reference", key), None)
+        v, _ = quantity(value, ("reference", key), None, reading)
         if v <= 0:
             raise SchemaError(("reference", key), f"must be positive, got {value}")
         ref[key] = v
     return ref, True
 
 
-def initial(doc: Doc) -> Initial | None:
+def initial(doc: Doc, reading: Reading) -> Initial | None:
     """The ``initial`` block (None when the file has none)."""
     if "initial" not in doc:
         return None
@@ -46,7 +46,8 @@ def initial(doc: Doc) -> Initial | None:
             continue
         if not isinstance(values, dict):
             raise SchemaError(("initial", key), f"must map DOF names to numbers, got {not_a_mapping(values)}")
-        given[key] = {str(n): float(quantity(v, ("initial", key, n), None)[0]) for n, v in values.items()}
+        given[key] = {str(n): float(quantity(v, ("initial", key, n), None, reading)[0])
+                      for n, v in values.items()}
     return Initial(given["displacement"], given["velocity"], True)
 
 
@@ -94,10 +95,11 @@ def entries(doc: Doc, section: str, allowed: tuple[str, ...], required: tuple[st
         yield entry, spec, path
 
 
-def harmonic(spec: Doc, path: tuple[Any, ...]) -> tuple[float, float, float]:
+def harmonic(spec: Doc, path: tuple[Any, ...], reading: Reading) -> tuple[float, float, float]:
     """(amplitude, Ω rad/s, phase rad) of a forcing or base-motion entry."""
     if "amplitude" not in spec:
         raise SchemaError(path, "needs 'amplitude'")
-    omega = omega_of(spec, path)
-    phase = math.radians(number(spec["phase_deg"], (*path, "phase_deg"))) if "phase_deg" in spec else 0.0
-    return number(spec["amplitude"], (*path, "amplitude")), omega, phase
+    omega = omega_of(spec, path, reading)
+    phase = math.radians(number(spec["phase_deg"], (*path, "phase_deg"), reading)) if "phase_deg" in spec \
+        else 0.0
+    return number(spec["amplitude"], (*path, "amplitude"), reading), omega, phase

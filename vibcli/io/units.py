@@ -26,7 +26,7 @@ from fractions import Fraction
 from typing import Any
 
 from ..text import article, one_line, shown
-from .literals import SYMBOLS, SchemaError, decimal, finite, note, scan_number
+from .literals import SYMBOLS, Reading, SchemaError, decimal, finite, scan_number
 
 __all__ = ["DIMENSIONS", "KEY_DIMENSIONS", "SIGNAL_DIMENSIONS", "TORSIONAL", "Dimension", "dimension_of",
            "convert"]
@@ -386,14 +386,14 @@ def _factor(unit: str, si: str) -> tuple[Fraction | None, str, bool]:
     return factor, "", angular
 
 
-def convert(text: str, path: Path, dimension: Dimension) -> Fraction:
+def convert(text: str, path: Path, dimension: Dimension, reading: Reading) -> Fraction:
     """The exact SI value of ``text`` (a number and a unit) as a value of ``dimension``.
 
     A frequency comes out in rad/s: ``1500 rpm`` and ``157.08 rad/s`` are angular, ``25 Hz`` and
     ``25 1/s`` are cycles per second (× 2π).  Where an acceleration is expected ``g`` is standard
     gravity (9.80665 m/s², exact), elsewhere it is the gram, except after ``/`` in a mass that the
-    gram would not make a mass (``100 kip/g``: a weight over g), which is noted
-    (:func:`~vibcli.io.values.note`).  Raises
+    gram would not make a mass (``100 kip/g``: a weight over g), which is noted in ``reading``
+    (:meth:`~vibcli.io.literals.Reading.note`).  Raises
     :class:`~vibcli.io.values.SchemaError` at ``path`` for a missing number, an unknown unit or a
     unit of another dimension.
     """
@@ -416,8 +416,8 @@ def convert(text: str, path: Path, dimension: Dimension) -> Fraction:
         weight = _factor(_OVER_G.sub(r"\1g_0", unit), dimension.si)  # a weight over g: W/g is a mass
         if weight[0] is not None:
             factor, problem, angular = weight
-            note(path, f"g in '{shown(text)}' is standard gravity (9.80665 m/s²): a weight over g is a "
-                 "mass (elsewhere in a mass, g is the gram)")
+            reading.note(path, f"g in '{shown(text)}' is standard gravity (9.80665 m/s²): a weight over g "
+                         "is a mass (elsewhere in a mass, g is the gram)")
     if factor is None:
         hint = f" ('{unit}' is the {SYMBOLS[unit]} symbol)" if unit in SYMBOLS else ""
         if problem.startswith("'"):

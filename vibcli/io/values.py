@@ -22,25 +22,11 @@ from fractions import Fraction
 from typing import Any
 
 from ..text import shown
-from .literals import (
-    NOTES,
-    SOURCES,
-    SYMBOLS,
-    SYSTEM_KIND,
-    Path,
-    SchemaError,
-    decimal,
-    dotted,
-    finite,
-    note,
-    read_from,
-    scan_number,
-)
+from .literals import SYMBOLS, Path, Reading, SchemaError, decimal, dotted, finite, scan_number
 from .units import convert, dimension_of
 
 __all__ = ["SchemaError", "type_name", "not_a_mapping", "check_keys", "dotted", "quantity", "number", "name",
-           "Values", "SYMBOLS", "SYSTEM_KIND", "NOTES", "note", "SOURCES", "read_from",
-           "angular_frequency"]
+           "Values", "SYMBOLS", "Reading", "angular_frequency"]
 
 _SYMBOL_DIMENSIONS = ("mass", "inertia", "stiffness", "rotational stiffness")
 #: Other names of keys: a key written so suggests the key (with what it is), whatever difflib finds.
@@ -177,11 +163,7 @@ def _parse_expression(text: str, path: Path) -> tuple[Fraction, str | None] | No
     return coef, symbol
 
 
-def _dimension(path: Path) -> Any:
-    return dimension_of(path, SYSTEM_KIND.get())
-
-
-def _carries_unit(value: str, path: Path, symbol: str | None) -> bool:
+def _carries_unit(value: str, path: Path, symbol: str | None, kind: str) -> bool:
     """Whether a string value is a number with a unit rather than a number or a symbol multiple
     (decided without pint: letters other than one symbol, or characters the grammar has not)."""
     s = value.strip()
@@ -197,7 +179,7 @@ def _carries_unit(value: str, path: Path, symbol: str | None) -> bool:
     if len(letters) == 1 and letters[0] in SYMBOLS:  # a lone symbol: the symbol in a key of its kind
         if symbol is not None:
             return False
-        dim = _dimension(path)
+        dim = dimension_of(path, kind)
         return dim is None or dim.name not in _SYMBOL_DIMENSIONS
     return True
 
@@ -213,31 +195,34 @@ def _plain_only(value: Any, path: Path) -> SchemaError:
     return SchemaError(path, f"expected a plain number (this key takes no unit), got '{shown(value)}'")
 
 
-def _unit_value(value: Any, path: Path, symbol: str | None) -> Fraction | None:
+def _unit_value(value: Any, path: Path, symbol: str | None, reading: Reading) -> Fraction | None:
     """The exact SI value of a string with a unit (frequencies in rad/s), or None for any other value."""
-    if not isinstance(value, str) or not _carries_unit(value, path, symbol):
+    if not isinstance(value, str) or not _carries_unit(value, path, symbol, reading.kind):
         return None
-    dim = _dimension(path)
+    dim = dimension_of(path, reading.kind)
     if dim is None:
         raise _plain_only(value, path)
-    return convert(value, path, dim)
+    return convert(value, path, dim, reading)
 
 
-def angular_frequency(value: Any, path: Path) -> float:
+def angular_frequency(value: Any, path: Path, reading: Reading) -> float:
     """Ω (rad/s) of a ``frequency`` value: a plain number is in Hz, or a unit says (``1500 rpm``)."""
-    with_unit = _unit_value(value, path, None)
+    with_unit = _unit_value(value, path, None, reading)
     if with_unit is not None:
         return float(with_unit)
-    return 2 * math.pi * number(value, path)
+    return 2 * math.pi * number(value, path, reading)
 
 
-def quantity(value: Any, path: Path, symbol: str | None) -> tuple[Fraction, bool]:
+def quantity(value: Any, path: Path, symbol: str | None, reading: Reading | None = None
+             ) -> tuple[Fraction, bool]:
     """A number or a multiple of ``symbol``: ``(coefficient, uses_symbol)``, exact.
 
     A string with a unit (``"18 kN/m"``) is converted exactly to SI for the dimension the key
-    path has (:data:`vibcli.io.units.KEY_DIMENSIONS`), a frequency to rad/s.
+    path has (:data:`vibcli.io.units.KEY_DIMENSIONS`) in a system of ``reading.kind``, a frequency
+    to rad/s; how a value was read is noted in ``reading`` (None: ``Reading()``, a translational
+    system, the notes dropped).
     """
-    with_unit = _unit_value(value, path, symbol)
+    with_unit = _unit_value(value, path, symbol, Reading() if reading is None else reading)
     if with_unit is not None:
         return with_unit, False
     what = f"a number or a multiple of {symbol} (e.g. 2{symbol})" if symbol else "a number"
@@ -265,9 +250,9 @@ def quantity(value: Any, path: Path, symbol: str | None) -> tuple[Fraction, bool
     raise SchemaError(path, f"expected {what}, got '{shown(value)}'")
 
 
-def number(value: Any, path: Path) -> float:
-    """A plain number (no symbol) as a float."""
-    return float(quantity(value, path, None)[0])
+def number(value: Any, path: Path, reading: Reading) -> float:
+    """A plain number (no symbol) as a float (``reading``: as in :func:`quantity`)."""
+    return float(quantity(value, path, None, reading)[0])
 
 
 def _name_char(c: str, first: bool) -> bool:
@@ -294,12 +279,14 @@ def name(key: Any, path: Path, what: str) -> str:
 class Values:
     """Reads the quantities of one system: exact (Fraction) for small systems, float otherwise.
 
-    ``symbolic`` records whether any value used a symbol (then ω₀ comes from the symbols).
+    ``symbolic`` records whether any value used a symbol (then ω₀ comes from the symbols);
+    ``reading`` is how the values are read (:func:`quantity`).
     """
 
-    def __init__(self, exact: bool, ref: dict[str, Fraction]) -> None:
+    def __init__(self, exact: bool, ref: dict[str, Fraction], reading: Reading) -> None:
         self.exact = exact
         self.ref = ref
+        self.reading = reading
         self.symbolic = False
 
     def get(self, value: Any, path: Path, symbol: str | None) -> float | Fraction:
@@ -317,7 +304,7 @@ class Values:
                 else:
                     if 0 < abs(f) < math.inf:
                         return f
-        coef, sym = quantity(value, path, symbol)
+        coef, sym = quantity(value, path, symbol, self.reading)
         if sym:
             assert symbol is not None  # a symbol is used only when one is given
             self.symbolic = True
