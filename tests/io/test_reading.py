@@ -139,3 +139,16 @@ def test_a_reading_made_without_lists_drops_its_notes_and_files():
     assert float(value) == pytest.approx(100 * LB, rel=1e-15)
     reading.read_from("a.csv")
     assert (reading.notes, reading.sources) == (None, None)
+
+
+def test_a_swept_value_with_a_unit_is_read_as_the_file_reads_it(tmp_path):
+    """--vary on a torsional chain: k in N·m/rad (read as the file's own k is), N/m refused; the
+    value in SI whatever the unit (20 lbf·in/rad = 20 × 4.4482216152605 × 0.0254 N·m/rad)."""
+    path = tmp_path / "shaft.yaml"
+    path.write_text("name: torsional chain\nchain: {kind: torsional, n: 3, J: 0.2, k: 1000}\n")
+    fam = vibcli.family(str(path))
+    assert fam.value(("chain", "k"), "20 N*m/rad") == pytest.approx(20.0, rel=1e-15)
+    lbf_in = 4.4482216152605 * 0.0254  # N·m
+    assert fam.value(("chain", "k"), "20 lbf*in/rad") == pytest.approx(20 * lbf_in, rel=1e-12)
+    with pytest.raises(vibcli.ParameterError, match=r"rotational stiffness \(N·m/rad\), got '20 N/m'"):
+        fam.value(("chain", "k"), "20 N/m")

@@ -308,7 +308,7 @@ def _output_units(doc: Doc) -> str:
     raise SchemaError(("units", "system"), f"must be SI or US, got {shown(system)}")
 
 
-def _kind(doc: Doc) -> str:
+def system_kind(doc: Doc) -> str:
     """How the keys of the document read units (:func:`vibcli.io.units.dimension_of`)."""
     if "bodies" in doc:
         return "bodies"
@@ -325,7 +325,7 @@ def build(doc: Any, source: str, directory: str | None = None) -> System:
     One :class:`~vibcli.io.literals.Reading` of the document's kind goes down every parser: the
     notes on how values were read become the System's warnings, the tables it read its sources.
     """
-    reading = Reading.recording(_kind(doc) if isinstance(doc, dict) else "translational")
+    reading = Reading.recording(system_kind(doc) if isinstance(doc, dict) else "translational")
     system = _build(doc, source, directory, reading)
     notes, sources = reading.notes or [], reading.sources or []
     if notes or sources:

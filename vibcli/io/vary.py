@@ -24,8 +24,8 @@ from ..errors import InputError, ModelError, ParameterError
 from ..model.system import System
 from ..text import key_text, one_line
 from .safe_yaml import parse_yaml, read_text
-from .schema import build
-from .values import SchemaError, quantity
+from .schema import build, system_kind
+from .values import Reading, SchemaError, quantity
 
 __all__ = ["Family", "family", "key_path"]
 
@@ -38,29 +38,30 @@ def key_path(path: str | Sequence[Any]) -> Path:
     return tuple(int(p) if isinstance(p, str) and p.isdigit() else p for p in parts)
 
 
-def _numeric(value: Any, path: Path = ()) -> bool:
+def _numeric(value: Any, path: Path, reading: Reading) -> bool:
     """Whether a value of the file at ``path`` is a number (a multiple of a reference symbol,
-    ``2m``, or a value with a unit of the key's dimension, ``800 lb``)."""
+    ``2m``, or a value with a unit of the key's dimension, ``800 lb``, read as ``reading``'s kind
+    of system reads it)."""
     if isinstance(value, bool) or not isinstance(value, (int, float, str)):
         return False
     if not isinstance(value, str):
         return True
     for symbol in (None, "m", "J", "k"):
         try:
-            quantity(value, path, symbol)
+            quantity(value, path, symbol, reading)
             return True
         except SchemaError:
             continue
     return False
 
 
-def _leaves(data: Any, prefix: Path = ()) -> list[Path]:
+def _leaves(data: Any, reading: Reading, prefix: Path = ()) -> list[Path]:
     """Every path of a number in the document, in document order."""
     if isinstance(data, dict):
-        return [leaf for k, v in data.items() for leaf in _leaves(v, (*prefix, k))]
+        return [leaf for k, v in data.items() for leaf in _leaves(v, reading, (*prefix, k))]
     if isinstance(data, list):
-        return [leaf for i, v in enumerate(data) for leaf in _leaves(v, (*prefix, i))]
-    return [prefix] if prefix and _numeric(data, prefix) else []
+        return [leaf for i, v in enumerate(data) for leaf in _leaves(v, reading, (*prefix, i))]
+    return [prefix] if prefix and _numeric(data, prefix, reading) else []
 
 
 #: The reference symbol a key takes: (first key, last key) → symbol; see :meth:`Family.symbol`.
@@ -93,6 +94,11 @@ class Family:
     document: Any = None
     file: str | None = None
 
+    @property
+    def reading(self) -> Reading:
+        """How the file's values are read (its kind of system: a torsional file's k is N·m/rad)."""
+        return Reading(system_kind(self.data) if isinstance(self.data, dict) else "translational")
+
     def path(self, path: str | Sequence[Any], parameter: str = "vary") -> Path:
         """The key tuple of a dotted path naming a number of the file (ParameterError if none)."""
         key = key_path(path)
@@ -105,7 +111,7 @@ class Family:
             else:
                 node = None
                 break
-        if key and node is not None and _numeric(node, key):
+        if key and node is not None and _numeric(node, key, self.reading):
             return key
         if key and isinstance(node, (str, bool)):
             raise ParameterError(parameter, f"'{one_line(key_text(key))}' is not a number of the file (it is "
@@ -115,7 +121,7 @@ class Family:
     def _no_value(self, key: Path) -> str:
         import difflib
 
-        leaves = [key_text(p) for p in _leaves(self.data)]
+        leaves = [key_text(p) for p in _leaves(self.data, self.reading)]
         text = one_line(key_text(key))
         close = difflib.get_close_matches(text, leaves, n=1, cutoff=0.5)
         if close:
@@ -142,7 +148,7 @@ class Family:
             return float(given)
         symbol = self.symbol(path)
         try:
-            coef, used = quantity(given, path, symbol)
+            coef, used = quantity(given, path, symbol, self.reading)
         except SchemaError as e:
             raise ParameterError(parameter, f"{key_text(path)}: {e.message}") from None
         if not used:
