@@ -23,7 +23,7 @@ from hypothesis import strategies as st
 import vibcli
 from vibcli.errors import InputError
 from vibcli.io.safe_yaml import parse_yaml
-from vibcli.io.schema import _kind
+from vibcli.io.schema import system_kind
 from vibcli.io.units import dimension_of
 from vibcli.io.values import quantity
 
@@ -251,7 +251,7 @@ def _json(run, *args):
 def test_every_example_with_units_gives_the_same_numbers(examples, run, tmp_path, example):
     doc = parse_yaml((examples / example).read_text(), example).data  # as vib reads it ("on" is a key)
     count: list = []
-    rewritten = _with_units(doc, (), _kind(doc), count)
+    rewritten = _with_units(doc, (), system_kind(doc), count)
     for table in examples.glob("*.csv"):
         shutil.copy(table, tmp_path)
     path = tmp_path / example
