@@ -37,6 +37,8 @@ _API = {
     "Shaft": "model.elements", "Damper": "model.elements",
     "RigidBody": "model.elements", "Line": "model.elements", "PointSpring": "model.elements",
     "PointDamper": "model.elements", "Node": "model.members", "Beam": "model.members",
+    "SpaceBeam": "model.members", "Bar": "model.members", "ShaftMember": "model.members",
+    "NodeBody": "model.members",
     "HarmonicForce": "model.loads", "PointForce": "model.loads", "BaseMotion": "model.support",
     "Force": "model.loads", "BaseDisplacement": "model.support", "BaseAcceleration": "model.support",
     "Step": "model.signals", "Impulse": "model.signals", "Ramp": "model.signals", "Pulse": "model.signals",
