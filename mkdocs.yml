@@ -65,6 +65,7 @@ nav:
       - vib spectrum: spectrum.md
       - Damping, forcing and vib frf: damping.md
       - Rigid bodies: bodies.md
+      - Structures: structures.md
       - Time-domain loads and vib static: loads.md
       - vib derive: derive.md
       - vib estimate: estimate.md

@@ -23,7 +23,7 @@ from ..model.dense import matrix_system
 from ..model.elements import Damper, Shaft, Spring
 from ..model.system import EXACT_MAX_DOF, GROUND, TORSIONAL, TRANSLATIONAL, System, Units
 from ..text import shown
-from . import sections
+from . import frames, sections
 from .bodies import bodies_form, point_force
 from .signal_schema import HARMONIC_KEYS, SIGNALS
 from .signal_schema import signal as signal_of
@@ -272,6 +272,7 @@ def _bodies(doc: Doc, title: str, reading: Reading) -> System:
 #: here (and in DAMPING and LOADS) takes, last, the :class:`~vibcli.io.literals.Reading` that
 #: :func:`build` made for the document: how its values are read, where notes and files read go.
 FORMS: tuple[tuple[tuple[str, ...], Callable[[Doc, str, Reading], System]], ...] = (
+    (("nodes",), frames.frames_form),
     (("bodies",), _bodies),
     (("chain",), _chain),
     (("masses", "inertias"), _network),
@@ -286,7 +287,7 @@ EXTRAS = ("name", "description", "reference", "initial", "dampers")
 
 TOP_KEYS = (*EXTRAS[:2], "masses", "inertias", "springs", "shafts", "dofs", "mass_matrix",
             "stiffness_matrix", "chain", "bodies", "reference", "initial", "dampers", *DAMPING, "forces",
-            "base", "units")
+            "base", "units", *frames.TOP_KEYS)
 
 
 def _text(doc: Doc, key: str) -> str:
@@ -310,7 +311,7 @@ def _output_units(doc: Doc) -> str:
 
 def system_kind(doc: Doc) -> str:
     """How the keys of the document read units (:func:`vibcli.io.units.dimension_of`)."""
-    if "bodies" in doc:
+    if "bodies" in doc or "nodes" in doc:
         return "bodies"
     chain = doc.get("chain")
     if "inertias" in doc or (isinstance(chain, dict) and chain.get("kind") == "torsional"):
@@ -354,7 +355,8 @@ def _build(doc: Any, source: str, directory: str | None, reading: Reading) -> Sy
             break
     else:
         raise SchemaError((), "no system: give 'masses' and 'springs', 'inertias' and 'shafts', 'bodies' "
-                          "and 'springs', or 'dofs', 'mass_matrix' and 'stiffness_matrix'")
+                          "and 'springs', 'nodes' and 'beams', or 'dofs', 'mass_matrix' and "
+                          "'stiffness_matrix'")
     output_units = _output_units(doc)
     if output_units != "SI" and system.units.kind not in ("translational", "torsional"):
         raise SchemaError(("units", "system"), f"US output is for translational and torsional systems "

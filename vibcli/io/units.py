@@ -51,6 +51,10 @@ DIMENSIONS: dict[str, tuple[str, str]] = {
     "angular velocity": ("rad/s", "rad/s"),
     "acceleration": ("m/s^2", "m/s²"),
     "angular acceleration": ("rad/s^2", "rad/s²"),
+    "pressure": ("Pa", "Pa"),
+    "density": ("kg/m^3", "kg/m³"),
+    "area": ("m^2", "m²"),
+    "second moment of area": ("m^4", "m⁴"),
 }
 
 #: A translational dimension → its counterpart in a torsional system (inertias and shafts, or a
@@ -89,6 +93,14 @@ KEY_DIMENSIONS: dict[tuple[str, ...], str] = {
     ("reference", "k"): "stiffness",
     ("initial", "displacement", "*"): "length",
     ("initial", "velocity", "*"): "velocity",
+    # the structural form (io/frames.py)
+    ("materials", "*", "E"): "pressure",
+    ("materials", "*", "G"): "pressure",
+    ("materials", "*", "density"): "density",
+    **{("sections", "*", key): "length" for key in ("b", "h", "d", "t")},
+    ("sections", "*", "A"): "area",
+    **{("sections", "*", key): "second moment of area" for key in ("Iy", "Iz", "J")},
+    ("nodes", "*", "#"): "length",
 }
 
 #: The keys of a load relative to the load (``forces.NAME``, ``base``, ``base.displacement``,
@@ -126,7 +138,8 @@ def _pattern(path: Path) -> tuple[str, ...]:
     for i, p in enumerate(path):
         if isinstance(p, int):
             out.append("#")
-        elif i == 1 and path[0] in ("masses", "inertias", "springs", "shafts", "dampers", "bodies", "forces"):
+        elif i == 1 and path[0] in ("masses", "inertias", "springs", "shafts", "dampers", "bodies", "forces",
+                                    "materials", "sections", "nodes"):
             out.append("*")
         elif i == 2 and path[0] == "initial":
             out.append("*")
