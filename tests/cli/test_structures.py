@@ -1,0 +1,99 @@
+"""The commands on a structure read from its file (examples/cantilever_tip_mass.yaml and a
+cantilever under a tip load): vib modes (JSON against the continuous beam), vib static (PL³/3EI),
+vib response with --x on a node's coordinate, vib check, vib frf, vib estimate and the
+participation of a support motion."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from vibcli.analysis.continuous import continuous_modes
+from vibcli.model.continuous import End, EulerBernoulliBeam
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLE = str(ROOT / "examples" / "cantilever_tip_mass.yaml")
+E, I, RHO, A, L = 200e9, 0.05 * 0.01**3 / 12, 7850.0, 0.05 * 0.01, 1.2  # noqa: E741 - the second moment
+
+LOADED = """name: Cantilever under a tip load
+materials:
+  steel: {E: 200 GPa, density: 7850 kg/m^3}
+sections:
+  flat: {shape: rectangle, b: 50 mm, h: 10 mm}
+nodes:
+  A: [0, 0]
+  B: [1.2, 0]
+beams:
+  arm: {from: A, to: B, material: steel, section: flat, elements: 4}
+supports:
+  A: clamped
+forces:
+  P: {on: B.y, step: 10 N}
+damping: {ratio: 0.02}
+"""
+
+
+@pytest.fixture
+def loaded(tmp_path):
+    path = tmp_path / "loaded.yaml"
+    path.write_text(LOADED, encoding="utf-8")
+    return str(path)
+
+
+def test_vib_modes_json_of_the_example_is_the_continuous_beams_to_the_elements_error(vib):
+    result = vib("modes", EXAMPLE, "--count", "3", "--format", "json")
+    assert result.exit_code == 0, result.stderr
+    data = json.loads(result.stdout)
+    omega = np.array([m["omega_rad_s"] for m in data["modes"]])
+    exact = continuous_modes(EulerBernoulliBeam(E=E, I=I, rho=RHO, A=A, L=L), "clamped",
+                             End("free", mass=2.5, rotary_inertia=0.001, spring=5000.0), count=3).omega_n
+    np.testing.assert_allclose(omega, exact, rtol=2e-4)      # 10 elements: the third high by 1.7e-4
+    assert data["dofs"][-3:] == ["B.x", "B.y", "B.rz"] and "A.x" not in data["dofs"]
+
+
+def test_vib_static_gives_the_tip_deflection_pl3_over_3ei_and_the_cubic_along_the_beam(vib, loaded):
+    result = vib("static", loaded, "--format", "csv")
+    assert result.exit_code == 0, result.stderr
+    rows = list(csv.reader(io.StringIO(result.stdout)))
+    assert rows[0] == ["dof", "force", "displacement"]
+    x = {r[0]: float(r[2]) for r in rows[1:]}
+    P = 10.0
+    assert x["B.y"] == pytest.approx(P * L**3 / (3 * E * I), rel=1e-12)
+    assert x["B.rz"] == pytest.approx(P * L**2 / (2 * E * I), rel=1e-12)
+    s = 0.3                                                 # arm.1: v = P s²(3L − s)/6EI (exact: cubic)
+    assert x["arm.1.y"] == pytest.approx(P * s**2 * (3 * L - s) / (6 * E * I), rel=1e-12)
+
+
+def test_vib_response_takes_an_initial_displacement_of_a_nodes_coordinate(vib):
+    result = vib("response", EXAMPLE, "--x", "B.y=0.01", "--t-end", "0.001", "--dt", "0.0005")
+    assert result.exit_code == 0, result.stderr
+    rows = list(csv.reader(io.StringIO(result.stdout)))
+    assert rows[0][0] == "t" and "B.y" in rows[0]
+    assert float(rows[1][rows[0].index("B.y")]) == 0.01
+
+
+@pytest.mark.parametrize("command", [("check",), ("frf", "--format", "csv"), ("estimate",),
+                                     ("modes", "--participation", "y", "--count", "3")])
+def test_the_other_commands_run_on_a_structure(vib, command):
+    """vib estimate and --participation failed (exit 70: a Node had no labels) before the nodes'
+    DOFs were named like the bodies'."""
+    result = vib(command[0], EXAMPLE, *command[1:])
+    assert result.exit_code == 0, result.stderr
+    assert result.stdout
+
+
+def test_rayleighs_estimate_of_the_example_bounds_the_first_frequency_from_above(vib):
+    result = vib("estimate", EXAMPLE, "--format", "json")
+    assert result.exit_code == 0, result.stderr
+    found = {e["method"]: e for e in json.loads(result.stdout)["estimates"]}
+    exact = continuous_modes(EulerBernoulliBeam(E=E, I=I, rho=RHO, A=A, L=L), "clamped",
+                             End("free", mass=2.5, rotary_inertia=0.001, spring=5000.0), count=1).omega_n[0]
+    fe_first = found["iteration"]["estimate_rad_s"][0]
+    assert fe_first == pytest.approx(exact, rel=1e-6)       # 10 elements: high by 3.9e-7
+    # Rayleigh's quotient with the static deflection under the weights: above ω₁, within 1 %
+    assert fe_first < found["rayleigh"]["estimate_rad_s"][0] < 1.01 * fe_first
