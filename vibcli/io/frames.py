@@ -30,8 +30,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -103,8 +102,7 @@ def _positive(spec: Doc, key: str, path: Path, values: Values, what: str) -> flo
     return v
 
 
-@dataclass(frozen=True)
-class Material:
+class Material(NamedTuple):
     """E (Pa), ρ (kg/m³), ν or None, G (Pa) or None: a material as the file gives it."""
 
     name: str
@@ -141,8 +139,7 @@ def _materials(doc: Doc, values: Values) -> dict[str, Material]:
     return out
 
 
-@dataclass(frozen=True)
-class SectionProperties:
+class SectionProperties(NamedTuple):
     """A cross-section: ``A`` (m²), ``Iy``, ``Iz`` (m⁴, about the local y and z axes), ``J`` (m⁴,
     torsion constant), ``polar`` (m⁴, Iy + Iz: the torsional inertia per length is ρ·polar), its
     ``shape`` (rectangle, circle, tube or "" when given by its properties) and ``m`` (a tube's inner
@@ -269,8 +266,7 @@ def _nodes(doc: Doc, values: Values) -> tuple[dict[str, tuple[float, float, floa
     return out, 2 in sizes
 
 
-@dataclass(frozen=True)
-class _Member:
+class _Member(NamedTuple):
     section: str       # beams, bars, shafts
     name: str
     ends: tuple[str, str]
