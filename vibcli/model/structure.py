@@ -207,7 +207,8 @@ def _rigid_shapes(M: Operator, K: Operator, R: np.ndarray) -> np.ndarray:
         null = R
     else:
         W = residual[rows] / scale[rows, None]
-        _, sigma, vt = np.linalg.svd(W, full_matrices=True)
+        # V only (k × k, k ≤ 6): the full U of a fine mesh's rows would be n × n
+        _, sigma, vt = np.linalg.svd(W, full_matrices=W.shape[0] < W.shape[1])
         sigma = np.concatenate([sigma, np.zeros(vt.shape[0] - len(sigma))])
         null = R @ vt[sigma <= 1e3 * np.finfo(float).eps * np.sqrt(R.shape[0])].T
     if null.shape[1]:
