@@ -207,3 +207,13 @@ def test_a_supported_beam_that_is_a_mechanism_names_the_coordinates_that_move():
         vibcli.loads(roller)
     free = vibcli.loads(CANTILEVER.replace("supports:\n  A: clamped", ""))  # no supports: free, 3 rigid modes
     assert free.rigid_modes == 3
+
+
+@pytest.mark.parametrize("key, hint", [("mass", "; did you mean 'masses'?"), ("supports", ""),
+                                       ("theory", ""), ("beams", "")])
+def test_a_structures_key_in_a_network_file_is_refused_not_ignored(key, hint):
+    network = "masses: {m1: 1}\nsprings: {k1: {between: [ground, m1], k: 4}}\n"
+    with pytest.raises(vibcli.InputError) as e:
+        vibcli.loads(f"{network}{key}: x\n", "n.yaml")
+    assert str(e.value) == f"n.yaml:3: {key}: '{key}' is a key of a structure, whose 'nodes' this file has " \
+                           f"not{hint}"

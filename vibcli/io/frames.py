@@ -58,7 +58,8 @@ from .values import Reading, SchemaError, Values, check_keys, name, not_a_mappin
 
 __all__ = ["MATERIAL_KEYS", "SECTION_KEYS", "SHAPES", "MEMBER_KEYS", "BAR_KEYS", "SUPPORT_KINDS",
            "FRAME_BODY_KEYS", "FRAME_SPRING_KEYS", "FRAME_DAMPER_KEYS", "TOP_KEYS", "DEFAULT_ELEMENTS",
-           "MAX_ELEMENTS", "frames_form", "SectionProperties", "section_properties", "cowper"]
+           "MAX_ELEMENTS", "STRUCTURE_ONLY", "frames_form", "refuse_structure_keys", "SectionProperties",
+           "section_properties", "cowper"]
 
 Doc = dict[str, Any]
 Path = tuple[Any, ...]
@@ -74,6 +75,8 @@ FRAME_SPRING_KEYS = ("between", "k", "kr", "direction", "axis")
 FRAME_DAMPER_KEYS = ("between", "c", "cr", "direction", "axis")
 #: The top-level keys of this form (besides name, description, reference, initial, damping, forces).
 TOP_KEYS = ("materials", "sections", "nodes", "beams", "bars", "shafts", "supports", "theory", "mass")
+#: The top-level keys only a structure has (``shafts`` are a network's too).
+STRUCTURE_ONLY = tuple(k for k in TOP_KEYS if k not in ("nodes", "shafts"))
 #: Finite elements per beam or shaft when ``elements`` is absent (a bar: one, a truss member).
 DEFAULT_ELEMENTS = 10
 #: Most finite elements in one file (every size is checked before it is allocated).
@@ -608,6 +611,18 @@ def _rotation(spec: Doc, path: Path, field: str, planar: bool, values: Values) -
 
 
 # -- the form -------------------------------------------------------------------------------------------
+
+def refuse_structure_keys(doc: Doc) -> None:
+    """A structure's own top-level keys in a file without ``nodes`` (another form) are refused, not
+    ignored (``mass`` for ``masses``: a typo)."""
+    if "nodes" in doc:
+        return
+    for key in STRUCTURE_ONLY:
+        if key in doc:
+            hint = "; did you mean 'masses'?" if key == "mass" else ""
+            raise SchemaError((key,), f"'{key}' is a key of a structure, whose 'nodes' this file has "
+                              f"not{hint}")
+
 
 def frames_form(doc: Doc, title: str, reading: Reading) -> System:
     """``nodes``, ``materials``, ``sections``, members (``beams``, ``bars``, ``shafts``), ``supports``,

@@ -349,6 +349,7 @@ def _build(doc: Any, source: str, directory: str | None, reading: Reading) -> Sy
     description = _text(doc, "description")
     if "masses" in doc and "inertias" in doc:
         raise SchemaError(("inertias",), "give 'masses' or 'inertias', not both")
+    frames.refuse_structure_keys(doc)
     for keys, parse in FORMS:
         if any(k in doc for k in keys):
             system = parse(doc, title, reading)
