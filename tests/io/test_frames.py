@@ -175,6 +175,7 @@ def test_a_spring_between_two_nodes_acts_along_the_line_between_them():
     (("A: clamped", "A: welded"), "supports.A", "must be clamped, pinned or a list of coordinates"),
     (("A: clamped", "A: [x, z]"), "supports.A.1", "must be one of x, y, rz, got z"),
     (("B: [1.2, 0]", "B: [1.2, 0, 0]"), "nodes.B", "has 3 numbers but node 'A' 2"),
+    (("B: [1.2, 0]", "B: [1.2, false]"), "nodes.B.1", "expected a number, got a boolean (false)"),
     (("elements: 4}", "elements: 4, orientation: [0, 0, 1]}"), "beams.arm.orientation",
      "'orientation' is for a model in space"),
     (("poisson: 0.3", "poisson: 0.7"), "materials.steel.poisson", "Poisson's ratio must lie in"),

@@ -264,7 +264,7 @@ def _nodes(doc: Doc, values: Values) -> tuple[dict[str, tuple[float, float, floa
             other = sizes[5 - len(value)]
             raise SchemaError(path, f"has {len(value)} numbers but node '{other}' {5 - len(value)}: a model "
                               "is planar (every node [x, y]) or in space (every node [x, y, z])")
-        xyz = [float(values.get(v, (*path, i), None)) if v != 0 else 0.0 for i, v in enumerate(value)]
+        xyz = [float(values.get(v, (*path, i), None)) for i, v in enumerate(value)]
         out[node] = (xyz[0], xyz[1], xyz[2] if len(xyz) == 3 else 0.0)
     return out, 2 in sizes
 
