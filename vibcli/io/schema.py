@@ -19,7 +19,7 @@ from ..model import damping as damping_kinds
 from ..model import loads as load_kinds
 from ..model import support
 from ..model.build import chain_system, network_system, with_loads_and_damping
-from ..model.dense import matrix_system
+from ..model.dense import matrix_system, stiffness_of_flexibility
 from ..model.elements import Damper, Shaft, Spring
 from ..model.system import EXACT_MAX_DOF, GROUND, TORSIONAL, TRANSLATIONAL, System, Units
 from ..text import shown
@@ -148,11 +148,17 @@ def _chain(doc: Doc, title: str, reading: Reading) -> System:
 
 
 def _matrix(doc: Doc, title: str, reading: Reading) -> System:
-    """``dofs``, ``mass_matrix``, ``stiffness_matrix``: coupled coordinates given by their matrices."""
-    for key in ("dofs", "mass_matrix", "stiffness_matrix"):
+    """``dofs``, ``mass_matrix``, ``stiffness_matrix`` (or ``flexibility_matrix``, its inverse: the
+    influence coefficients): coupled coordinates given by their matrices."""
+    given = [key for key in ("stiffness_matrix", "flexibility_matrix") if key in doc]
+    if len(given) > 1:
+        raise SchemaError(("flexibility_matrix",), "give stiffness_matrix or flexibility_matrix (its "
+                          "inverse), not both")
+    stiffness_key = given[0] if given else "stiffness_matrix"
+    for key in ("dofs", "mass_matrix", stiffness_key):
         if key not in doc:
-            raise SchemaError((), "the matrix form needs 'dofs', 'mass_matrix' and 'stiffness_matrix'; "
-                              f"'{key}' is missing")
+            raise SchemaError((), "the matrix form needs 'dofs', 'mass_matrix' and 'stiffness_matrix' (or "
+                              f"'flexibility_matrix'); '{key}' is missing")
     for wrong in ("masses", "inertias", "springs", "shafts"):
         if wrong in doc:
             raise SchemaError((wrong,), f"'{wrong}' cannot be combined with the matrix form "
@@ -167,13 +173,17 @@ def _matrix(doc: Doc, title: str, reading: Reading) -> System:
     ref, has_ref = sections.reference(doc, "m", reading)
     values = Values(len(names) <= EXACT_MAX_DOF, ref, reading)
     mats = []
-    for key, symbol in (("mass_matrix", "m"), ("stiffness_matrix", "k")):
+    # a flexibility is in m/N: no multiple of a reference symbol
+    k_symbol = "k" if stiffness_key == "stiffness_matrix" else None
+    for key, symbol in (("mass_matrix", "m"), (stiffness_key, k_symbol)):
         rows = doc[key]
         if not isinstance(rows, list) or not all(isinstance(r, list) for r in rows):
             raise SchemaError((key,), f"must be a list of rows (a list of lists), got {type_name(rows)}")
         mats.append([[values.get(v, (key, i, j), symbol) for j, v in enumerate(r)] for i,
                      r in enumerate(rows)])
-    return matrix_system(title, names, mats[0], mats[1],
+    if stiffness_key == "flexibility_matrix":
+        mats[1] = stiffness_of_flexibility(mats[1], len(names))
+    return matrix_system(title, names, mats[0], mats[1], stiffness_key=stiffness_key,
                          reference=sections.references(ref, has_ref, values, "m"),
                          initial=sections.initial(doc, reading))
 
@@ -275,7 +285,7 @@ FORMS: tuple[tuple[tuple[str, ...], Callable[[Doc, str, Reading], System]], ...]
     (("bodies",), _bodies),
     (("chain",), _chain),
     (("masses", "inertias"), _network),
-    (("dofs", "mass_matrix", "stiffness_matrix"), _matrix),
+    (("dofs", "mass_matrix", "stiffness_matrix", "flexibility_matrix"), _matrix),
 )
 #: What C is (at most one; ``dampers`` are elements of the network form) and the loads.
 DAMPING: dict[str, Callable[[Doc, Reading], Any]] = {"damping": _damping, "damping_matrix": _damping_matrix}
@@ -285,8 +295,8 @@ LOADS: tuple[Callable[[Doc, str | None, Reading], list], ...] = (_forces, _base)
 EXTRAS = ("name", "description", "reference", "initial", "dampers")
 
 TOP_KEYS = (*EXTRAS[:2], "masses", "inertias", "springs", "shafts", "dofs", "mass_matrix",
-            "stiffness_matrix", "chain", "bodies", "reference", "initial", "dampers", *DAMPING, "forces",
-            "base", "units")
+            "stiffness_matrix", "flexibility_matrix", "chain", "bodies", "reference", "initial", "dampers",
+            *DAMPING, "forces", "base", "units")
 
 
 def _text(doc: Doc, key: str) -> str:

@@ -21,14 +21,14 @@ from . import checks
 from .assembly import Assembler, initial_state, resolve_reference
 from .damping import DamperSet
 from .elements import Number, length_scale, unit_vector
-from .exact import EXACT_RANK_MAX, exact_nullity, rayleigh_ritz_exact
+from .exact import EXACT_RANK_MAX, exact_inverse, exact_nullity, rayleigh_ritz_exact
 from .matrices import Dense
 from .system import EXACT_MAX_DOF, MATRIX, PLANAR, SPATIAL, Contribution, Geometry, Initial, Reference, System
 
 if TYPE_CHECKING:
     from .system import ExactMatrix
 
-__all__ = ["matrix_system", "body_system", "dense_rigid_shapes", "contributions"]
+__all__ = ["matrix_system", "body_system", "dense_rigid_shapes", "contributions", "stiffness_of_flexibility"]
 
 
 def _exact_null_space(given_m, given_k, M: np.ndarray, K: np.ndarray, candidates: np.ndarray) -> np.ndarray:
@@ -91,9 +91,36 @@ def dense_rigid_shapes(given_m: Sequence[Sequence[Number]], given_k: Sequence[Se
     return null
 
 
+def stiffness_of_flexibility(flexibility: Sequence[Sequence[Number]], n: int,
+                             key: str = "flexibility_matrix") -> list[list[Number]]:
+    """K = F⁻¹ of a flexibility (influence-coefficient) matrix F, shape (n, n): aᵢⱼ is the
+    displacement of coordinate i under a unit force at j (m/N; rad/(N·m) for a moment).
+
+    Exact (Fractions) when every entry is exact (a file of at most EXACT_MAX_DOF coordinates),
+    else in floating point.  Refused (naming ``key``): not a symmetric n×n matrix, not positive
+    definite (a flexibility exists only where the supports hold every rigid motion).
+
+    >>> from fractions import Fraction as Fr
+    >>> stiffness_of_flexibility([[Fr(2), Fr(1)], [Fr(1), Fr(1)]], 2)
+    [[Fraction(1, 1), Fraction(-1, 1)], [Fraction(-1, 1), Fraction(2, 1)]]
+    """
+    F = checks.symmetric(flexibility, n=n, key=key)
+    try:
+        checks.positive_definite(F, key=key)
+    except ModelError:
+        raise ModelError("must be positive definite: a flexibility matrix exists only for a structure "
+                         "its supports hold (give stiffness_matrix for one that can move rigidly)",
+                         key) from None
+    if all(isinstance(v, Fraction) for row in flexibility for v in row):
+        return cast("list[list[Number]]", exact_inverse(flexibility))
+    K = np.linalg.inv(F)
+    return (K / 2 + K.T / 2).tolist()
+
+
 def matrix_system(name: str, dofs: Sequence[str], mass_matrix: Sequence[Sequence[Number]],
                   stiffness_matrix: Sequence[Sequence[Number]], *, reference: Reference | None = None,
-                  initial: Initial | None = None, description: str = "") -> System:
+                  initial: Initial | None = None, description: str = "",
+                  stiffness_key: str = "stiffness_matrix") -> System:
     """A system given by its matrices (coupled coordinates, e.g. bounce and pitch).
 
     Parameters
@@ -112,6 +139,8 @@ def matrix_system(name: str, dofs: Sequence[str], mass_matrix: Sequence[Sequence
         Per-DOF initial conditions (m and m/s, or rad and rad/s).
     description : str
         Free text about the system.
+    stiffness_key : str
+        The key errors about K name (``flexibility_matrix`` when K is its inverse).
 
     Raises
     ------
@@ -126,14 +155,16 @@ def matrix_system(name: str, dofs: Sequence[str], mass_matrix: Sequence[Sequence
         dup = next(d for d in dofs if dofs.count(d) > 1)
         raise ModelError(f"DOF '{dup}' is listed twice", "dofs")
     M = checks.symmetric(mass_matrix, n=n, key="mass_matrix")
-    K = checks.symmetric(stiffness_matrix, n=n, key="stiffness_matrix")
+    K = checks.symmetric(stiffness_matrix, n=n, key=stiffness_key)
     checks.positive_definite(M, key="mass_matrix")
-    checks.scale(M, K, dofs, "stiffness_matrix")
-    null = dense_rigid_shapes(mass_matrix, stiffness_matrix, M, K)
+    checks.scale(M, K, dofs, stiffness_key)
+    null = dense_rigid_shapes(mass_matrix, stiffness_matrix, M, K, stiffness_key)
     positive = [stiffness_matrix[i][i] for i in range(n) if float(stiffness_matrix[i][i]) > 0]
     m_ref, k_ref, resolved = resolve_reference(reference, mass_matrix[0][0], positive[0] if positive else
                                                Fraction(1),
-                                               "first diagonal entries of mass_matrix and stiffness_matrix")
+                                               "first diagonal entries of mass_matrix and "
+                                               + ("stiffness_matrix" if stiffness_key == "stiffness_matrix"
+                                                  else "K = flexibility_matrix⁻¹"))
     key = "reference" if reference is not None and reference.mass is not None else "mass_matrix"
     checks.ratio(resolved.stiffness, resolved.mass, key, "ω₀² = k/m")
     exact_m = exact_k = None

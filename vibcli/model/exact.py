@@ -20,7 +20,8 @@ from fractions import Fraction
 
 import numpy as np
 
-__all__ = ["EXACT_RANK_MAX", "exact_nullity", "rayleigh_ritz_exact", "exact_residuals", "exact_solve"]
+__all__ = ["EXACT_RANK_MAX", "exact_nullity", "rayleigh_ritz_exact", "exact_residuals", "exact_solve",
+           "exact_inverse"]
 
 #: Largest n for which :func:`exact_nullity` runs (O(n³) integer work: ~0.6 s at 500).
 EXACT_RANK_MAX = 500
@@ -175,3 +176,31 @@ def exact_solve(a: Sequence[Sequence[Fraction]], b: Sequence[float] | np.ndarray
                 f = aug[r][col]
                 aug[r] = [v - f * w for v, w in zip(aug[r], aug[col])]
     return [row[n] for row in aug]
+
+
+def exact_inverse(a: Sequence[Sequence[Fraction | float]]) -> list[list[Fraction]]:
+    """a⁻¹ exactly (Gauss–Jordan on Fractions, each double taken exactly): the stiffness matrix of
+    the flexibility (influence-coefficient) matrix a system was given.
+
+    >>> exact_inverse([[Fraction(2), Fraction(1)], [Fraction(1), Fraction(1)]])
+    [[Fraction(1, 1), Fraction(-1, 1)], [Fraction(-1, 1), Fraction(2, 1)]]
+
+    Raises
+    ------
+    ZeroDivisionError
+        ``a`` is singular.
+    """
+    n = len(a)
+    aug = [[Fraction(v) for v in row] + [Fraction(int(i == j)) for j in range(n)] for i, row in enumerate(a)]
+    for col in range(n):
+        pivot = max(range(col, n), key=lambda r: abs(aug[r][col]))
+        if aug[pivot][col] == 0:
+            raise ZeroDivisionError("singular matrix")
+        aug[col], aug[pivot] = aug[pivot], aug[col]
+        p = aug[col][col]
+        aug[col] = [v / p for v in aug[col]]
+        for r in range(n):
+            if r != col and aug[r][col] != 0:
+                f = aug[r][col]
+                aug[r] = [v - f * w for v, w in zip(aug[r], aug[col])]
+    return [row[n:] for row in aug]
