@@ -256,8 +256,8 @@ def test_every_example_with_units_gives_the_same_numbers(examples, run, tmp_path
         shutil.copy(table, tmp_path)
     path = tmp_path / example
     path.write_text(yaml.safe_dump(rewritten, allow_unicode=True, sort_keys=False))
-    # the matrix form takes plain numbers; us_press.yaml has units already
-    assert count or example in ("bounce_pitch_matrix.yaml", "us_press.yaml")
+    # the matrix form (dofs) takes plain numbers; us_press.yaml has units already
+    assert count or "dofs" in doc or example == "us_press.yaml"
     for command in ("check", "modes"):
         assert _json(run, command, str(path)) == _json(run, command, str(examples / example)), command
 
