@@ -31,7 +31,7 @@ import textwrap
 from _timing import print_table, ratio_spread, vib_command, wall_times
 
 E, RHO, B, H, LENGTH = 200e9, 7850.0, 0.05, 0.01, 1.2
-A, I = B * H, B * H**3 / 12
+AREA, INERTIA = B * H, B * H**3 / 12  # m², m⁴ (about the bending axis)
 #: (βL)ₙ of the clamped–free Euler–Bernoulli beam (Rao, table 8.4; the roots of cos βL cosh βL = −1).
 BETA_L = (1.875104069, 4.694091133, 7.854757438, 10.99554073, 14.13716839, 17.27875953, 20.42035225,
           23.56194490, 26.70353756, 29.84513021)
@@ -59,8 +59,8 @@ OPENSEES_SCRIPT = textwrap.dedent(f"""\
     ops.fix(1, 1, 1, 1)
     ops.geomTransf("Linear", 1)
     for i in range(n):
-        ops.element("elasticBeamColumn", i + 1, i + 1, i + 2, {A!r}, {E!r}, {I!r}, 1, "-mass", {RHO * A!r},
-                    "-cMass")
+        ops.element("elasticBeamColumn", i + 1, i + 1, i + 2, {AREA!r}, {E!r}, {INERTIA!r}, 1,
+                    "-mass", {RHO * AREA!r}, "-cMass")
     lam = ops.eigen("-fullGenLapack", 10)
     omega = [math.sqrt(v) for v in lam]
     json.dump({{"omega_rad_s": omega}}, sys.stdout)
@@ -73,12 +73,14 @@ SPARSE_SCRIPT = textwrap.dedent(f"""\
     import scipy.sparse as sp
     from scipy.sparse.linalg import eigsh
     n = int(sys.argv[1])
-    E, A, I, rho, L = {E!r}, {A!r}, {I!r}, {RHO!r}, {LENGTH!r} / n
+    E, A, I, rho, L = {E!r}, {AREA!r}, {INERTIA!r}, {RHO!r}, {LENGTH!r} / n
     k = np.zeros((6, 6)); m = np.zeros((6, 6))
     ea, ei = E * A / L, E * I / L**3
     k[np.ix_([0, 3], [0, 3])] = ea * np.array([[1, -1], [-1, 1]])
-    k[np.ix_([1, 2, 4, 5], [1, 2, 4, 5])] = ei * np.array([[12, 6 * L, -12, 6 * L], [6 * L, 4 * L**2, -6 * L, 2 * L**2],
-                                                          [-12, -6 * L, 12, -6 * L], [6 * L, 2 * L**2, -6 * L, 4 * L**2]])
+    k[np.ix_([1, 2, 4, 5], [1, 2, 4, 5])] = ei * np.array([[12, 6 * L, -12, 6 * L],
+                                                          [6 * L, 4 * L**2, -6 * L, 2 * L**2],
+                                                          [-12, -6 * L, 12, -6 * L],
+                                                          [6 * L, 2 * L**2, -6 * L, 4 * L**2]])
     mu = rho * A * L
     m[np.ix_([0, 3], [0, 3])] = mu / 6 * np.array([[2, 1], [1, 2]])
     m[np.ix_([1, 2, 4, 5], [1, 2, 4, 5])] = mu / 420 * np.array([[156, 22 * L, 54, -13 * L],
@@ -104,7 +106,7 @@ def _omega(command: list[str]) -> list[float]:
 
 
 def _exact() -> list[float]:
-    return [b**2 * math.sqrt(E * I / (RHO * A)) / LENGTH**2 for b in BETA_L]
+    return [b**2 * math.sqrt(E * INERTIA / (RHO * AREA)) / LENGTH**2 for b in BETA_L]
 
 
 def opensees_part(folder: str, runs: int) -> list[tuple]:
