@@ -517,3 +517,54 @@ def test_table_value_inside_a_near_step_is_its_rise_over_the_piece(hold):
     table = Table(np.array([0.0, 1e-310, 1.0]), np.array([0.0, 1e10, 1e10]), hold=hold)
     values = table.value([0.0, 5e-311, 1e-310, 0.5, 1.0, 2.0])
     np.testing.assert_allclose(values, [0.0, 5e9, 1e10, 1e10, 1e10, 1e10 if hold else 0.0], rtol=1e-12)
+
+
+def _pulse_value(shape: str, a: float, d: float, s: float, rise: float | None = None):
+    """The pulses of the shock-test standards written here by hand: value at time t."""
+    r = d / 10 if rise is None else rise
+
+    def value(t: float) -> float:
+        tau = t - s
+        if not 0 <= tau < d:
+            return 0.0
+        return {"haversine": a * (1 - math.cos(2 * math.pi * tau / d)) / 2,
+                "terminal-peak-sawtooth": a * tau / d,
+                "initial-peak-sawtooth": a * (1 - tau / d),
+                "trapezoidal": a * min(1.0, tau / r, (d - tau) / r)}[shape]
+    return value
+
+
+@pytest.mark.parametrize(("shape", "rise"), [("haversine", None), ("terminal-peak-sawtooth", None),
+                                             ("initial-peak-sawtooth", None), ("trapezoidal", None),
+                                             ("trapezoidal", 0.15)])
+def test_shock_pulses_against_solve_ivp(shape, rise):
+    """Each pulse on the damped three-mass chain, from rest, against DOP853 at rtol 1e-12 restarted at
+    the pulse's corners, at the corners and past the end of the pulse."""
+    a, d, s = 4.0, 0.4, 0.3
+    pulse = Pulse(a, d, shape, s, rise)
+    value = _pulse_value(shape, a, d, s, rise)
+    t_probe = np.linspace(0.01, 3.0, 23)
+    assert [float(pulse.value([t])[0]) for t in t_probe] == pytest.approx([value(t) for t in t_probe],
+                                                                          rel=1e-13, abs=1e-13)
+    system = loaded(CHAIN, Force("f", "b", pulse))
+    r = pulse.rise_time
+    corners = [s, s + d] if shape != "trapezoidal" else [s, s + r, s + d - r, s + d]
+    edges, truth = _ivp_segments(system, [*corners, 1.0, 1.7, 2.4], lambda t: np.array([0.0, value(t), 0.0]),
+                                 3.0)
+    np.testing.assert_allclose(x_of(system, edges), truth, rtol=0, atol=1e-10 * np.abs(truth).max())
+
+
+def test_a_pulse_from_yaml_with_a_rise_time_in_ms(tmp_path):
+    text = SDOF + ("forces: {f: {on: m, pulse: {amplitude: 2 kN, duration: 11 ms, shape: trapezoidal, "
+                   "rise: 2 ms}}}\n")
+    system = vibcli.loads(text)
+    (force,) = system.loads
+    assert force.signal.rise_time == pytest.approx(0.002, rel=1e-15)
+    assert float(force.signal.value([0.005])[0]) == pytest.approx(2000.0, rel=1e-15)
+    assert float(force.signal.value([0.001])[0]) == pytest.approx(1000.0, rel=1e-12)
+    with pytest.raises(vibcli.VibError, match=r":3: forces.f.pulse.rise: the rise and the fall \(0.6 s"):
+        vibcli.loads(SDOF + "forces: {f: {on: m, pulse: {amplitude: 1, duration: 1, shape: trapezoidal, "
+                            "rise: 0.6}}}\n")
+    with pytest.raises(vibcli.VibError, match="forces.f.pulse.rise: a rise time is a trapezoidal pulse.s"):
+        vibcli.loads(SDOF + "forces: {f: {on: m, pulse: {amplitude: 1, duration: 1, shape: haversine, "
+                            "rise: 0.1}}}\n")

@@ -67,7 +67,7 @@ def _impulse(spec: Doc, path: tuple[Any, ...], directory: str | None, reading: R
 
 
 def _pulse(spec: Doc, path: tuple[Any, ...], directory: str | None, reading: Reading) -> Any:
-    block = _block(spec, path, "pulse", ("amplitude", "duration", "shape"), ("amplitude", "duration"))
+    block = _block(spec, path, "pulse", ("amplitude", "duration", "shape", "rise"), ("amplitude", "duration"))
     where = (*path, "pulse")
     duration = number(block["duration"], (*where, "duration"), reading)
     if not duration > 0:
@@ -78,7 +78,8 @@ def _pulse(spec: Doc, path: tuple[Any, ...], directory: str | None, reading: Rea
         raise SchemaError((*where, "shape"), f"must be one of {', '.join(load_kinds.PULSE_SHAPES)}, "
                           f"got {shown(shape)}")
     amplitude = number(block["amplitude"], (*where, "amplitude"), reading)
-    return load_kinds.Pulse(amplitude, duration, shape, _start(spec, path, reading))
+    rise = number(block["rise"], (*where, "rise"), reading) if "rise" in block else None
+    return load_kinds.Pulse(amplitude, duration, shape, _start(spec, path, reading), rise)
 
 
 def _ramp(spec: Doc, path: tuple[Any, ...], directory: str | None, reading: Reading) -> Any:

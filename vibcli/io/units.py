@@ -96,7 +96,7 @@ KEY_DIMENSIONS: dict[tuple[str, ...], str] = {
 #: integral (an impulse) and rate (a ramp's slope).
 SIGNAL_DIMENSIONS: dict[tuple[str, ...], str] = {
     ("amplitude",): "S", ("step",): "S", ("scale",): "S", ("impulse",): "S*time",
-    ("pulse", "amplitude"): "S", ("pulse", "duration"): "time",
+    ("pulse", "amplitude"): "S", ("pulse", "duration"): "time", ("pulse", "rise"): "time",
     ("ramp", "slope"): "S/time", ("ramp", "until"): "time", ("start",): "time",
     ("periodic", "amplitude"): "S", ("periodic", "series", "#"): "S", ("periodic", "frequency"): "frequency",
     ("frequency",): "frequency",

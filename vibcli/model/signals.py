@@ -29,7 +29,8 @@ from .primitives import PeriodicWave, PiecewiseLinear, WindowedSine
 
 __all__ = ["Step", "Impulse", "Ramp", "Pulse", "Table", "Periodic", "PULSE_SHAPES", "WAVE_SHAPES"]
 
-PULSE_SHAPES = ("rectangular", "half-sine", "triangular")
+PULSE_SHAPES = ("rectangular", "half-sine", "triangular", "haversine", "terminal-peak-sawtooth",
+                "initial-peak-sawtooth", "trapezoidal")
 WAVE_SHAPES = ("square", "triangle", "sawtooth")
 
 
@@ -178,13 +179,27 @@ class Ramp(_Signal):
 
 @dataclass(frozen=True, eq=False)
 class Pulse(_Signal):
-    """A pulse of peak ``amplitude`` lasting ``duration`` (s) from ``start``: ``shape``
-    rectangular, half-sine (A·sin(π(t − start)/duration)) or triangular (peak at mid-duration)."""
+    """A pulse of peak ``amplitude`` A lasting ``duration`` d (s) from ``start`` s, τ = t − s on
+    0 ≤ τ < d, of ``shape``:
+
+    * rectangular: A;
+    * half-sine: A·sin(πτ/d);
+    * triangular: rising to A at d/2, back to 0 at d;
+    * haversine: A·(1 − cos(2πτ/d))/2 (a versed sine: no jump, no kink at either end);
+    * terminal-peak-sawtooth: A·τ/d, then a drop to 0 (the shock-test sawtooth);
+    * initial-peak-sawtooth: a jump to A, then A·(1 − τ/d);
+    * trapezoidal: rising to A over ``rise`` (s), held, falling to 0 over ``rise`` at d (default
+      rise d/10).
+
+    Each is exact: made of pieces of constant slope and windowed sines, whose responses are closed
+    forms (:mod:`vibcli.analysis.loading`).
+    """
 
     amplitude: float
     duration: float
     shape: str = "rectangular"
     start: float = 0.0
+    rise: float | None = None
     kind = "pulse"
 
     def pieces(self) -> tuple:
@@ -193,7 +208,23 @@ class Pulse(_Signal):
             return (WindowedSine(s, s + d, a, math.pi / d),)
         if self.shape == "triangular":
             return (PiecewiseLinear.of([s, s + d / 2, s + d], [0.0, a, 0.0], [2 * a / d, -2 * a / d, 0.0]),)
+        if self.shape == "haversine":  # A/2 − (A/2)·cos(2πτ/d) = A/2 + (A/2)·sin(2πτ/d − π/2)
+            return (PiecewiseLinear.of([s, s + d], [a / 2, 0.0]),
+                    WindowedSine(s, s + d, a / 2, 2 * math.pi / d, -math.pi / 2))
+        if self.shape == "terminal-peak-sawtooth":
+            return (PiecewiseLinear.of([s, s + d], [0.0, 0.0], [a / d, 0.0], rises=[a, 0.0]),)
+        if self.shape == "initial-peak-sawtooth":
+            return (PiecewiseLinear.of([s, s + d], [a, 0.0], [-a / d, 0.0], rises=[-a, 0.0]),)
+        if self.shape == "trapezoidal":
+            r = self.rise_time
+            return (PiecewiseLinear.of([s, s + r, s + d - r, s + d], [0.0, a, a, 0.0],
+                                       [a / r, 0.0, -a / r, 0.0], rises=[a, 0.0, -a, 0.0]),)
         return (PiecewiseLinear.of([s, s + d], [a, 0.0]),)
+
+    @property
+    def rise_time(self) -> float:
+        """A trapezoid's rise (and fall) time (s): ``rise``, or a tenth of the duration."""
+        return self.duration / 10 if self.rise is None else float(self.rise)
 
     def held(self) -> float:
         return 0.0
@@ -211,10 +242,18 @@ class Pulse(_Signal):
         if self.shape not in PULSE_SHAPES:
             raise ModelError(f"unknown pulse shape '{self.shape}' (valid: {', '.join(PULSE_SHAPES)})",
                              f"{key}.pulse.shape")
+        if self.rise is not None and self.shape != "trapezoidal":
+            raise ModelError("a rise time is a trapezoidal pulse's", f"{key}.pulse.rise")
+        if self.shape == "trapezoidal":
+            checks.positive_number(self.rise_time, f"{key}.pulse.rise", "rise time")
+            if not 2 * self.rise_time <= self.duration:
+                raise ModelError(f"the rise and the fall ({g6(self.rise_time)} s each) take longer than the "
+                                 f"pulse ({g6(self.duration)} s)", f"{key}.pulse.rise")
 
     def describe(self) -> dict:
+        rise = {"rise_s": self.rise_time} if self.shape == "trapezoidal" else {}
         return {"kind": self.kind, "shape": self.shape, "amplitude": self.amplitude,
-                "duration_s": self.duration, "start_s": self.start,
+                "duration_s": self.duration, "start_s": self.start, **rise,
                 "text": f"{self.shape} pulse of {g6(self.amplitude)} for {g6(self.duration)} s "
                         f"from {g6(self.start)} s"}
 
