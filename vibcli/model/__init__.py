@@ -7,7 +7,8 @@ first use, so importing one module of the package does not import them all.
 _HOMES = {
     "System": "system", "Units": "system", "Reference": "system", "Initial": "system", "GROUND": "system",
     "TRANSLATIONAL": "system", "TORSIONAL": "system", "MATRIX": "system",
-    "Mass": "elements", "Disc": "elements", "Spring": "elements", "Shaft": "elements", "Damper": "elements",
+    "Mass": "network_elements", "Disc": "network_elements", "Spring": "network_elements",
+    "Shaft": "network_elements", "Damper": "network_elements",
     "RigidBody": "elements", "Line": "elements", "PointSpring": "elements", "PointDamper": "elements",
     "PointForce": "loads", "Geometry": "system", "Contribution": "system", "PLANAR": "system",
     "SPATIAL": "system",

@@ -26,8 +26,8 @@ from ..errors import ModelError
 from . import checks
 from .assembly import Assembler, check_value, initial_state, resolve_reference
 from .damping import DamperSet
-from .elements import Damper, Disc, Mass, Number, Spring
 from .matrices import Diagonal, Links, components
+from .network_elements import Damper, Disc, Mass, Number, Spring
 from .system import (
     EXACT_MAX_DOF,
     GROUND,

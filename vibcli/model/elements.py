@@ -1,13 +1,13 @@
 """Elements: what a system is assembled from, each contributing to M, K or C.
 
 Every element has a ``name`` and a ``contribute(assembly)`` method (the one protocol, see
-:class:`Element`); :func:`vibcli.model.forms.assemble` calls it on every element and turns what
-the :class:`Assembly` collected into the system's operators.  A new kind of element is a class
-here (with its contribution) and a parser in :mod:`vibcli.io.schema`.
-
-Values are SI: kg and kg·m² (masses, discs), N/m and N·m/rad (springs, shafts), N·s/m and
-N·m·s/rad (dampers).  A value may be a :class:`fractions.Fraction`: exact inputs give an exact
-characteristic polynomial.
+:class:`~vibcli.model.protocols.Element`); :func:`vibcli.model.forms.assemble` calls it on every
+element and turns what the :class:`~vibcli.model.protocols.Assembly` collected into the system's
+operators.  A new kind of element is a class (with its contribution) and a parser in
+:mod:`vibcli.io.schema`.  Every element class is importable from here: the network elements
+(:class:`Mass`, :class:`Disc`, :class:`Spring`, :class:`Shaft`, :class:`Damper`) and the
+protocol's defaults (:class:`BaseElement`) are defined in :mod:`vibcli.model.network_elements`,
+all a network such as the default system needs; the elements placed in space are defined here.
 
 Geometry (rigid bodies and point masses in the plane and in space): a :class:`RigidBody` has the
 coordinates ``x, y, z`` (small translations of its reference point, its centre of mass, m) and
@@ -16,166 +16,36 @@ coordinates ``x, y, z`` (small translations of its reference point, its centre o
 value·g gᵀ to K (C), where g is the row of the term's elongation
 δ = n·(u_B + θ_B × (r_B − p_B)) − n·(u_A + θ_A × (r_A − p_A)) over the DOFs (coordinates a body
 does not have are held at zero: they drop out), or δ = n·(θ_B − θ_A) for a rotation term.  No
-pre-load and no geometric stiffness: the springs are linear about the drawn configuration.
+pre-load and no geometric stiffness: the springs are linear about the drawn configuration.  Values
+are SI, and may be :class:`fractions.Fraction`: the geometry is computed in exact arithmetic.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import numbers
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any, ClassVar, cast
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from ..errors import ModelError
+from .network_elements import BaseElement, Damper, Disc, Mass, Number, Parameter, Shaft, Spring
 
 if TYPE_CHECKING:
-    from _typeshed import DataclassInstance
-
     from .protocols import Assembly
 
 __all__ = ["Number", "Vector", "vector", "ORIGIN", "Parameter", "BaseElement", "Mass", "Disc", "Spring",
            "Shaft", "Damper", "COORDINATES", "RigidBody", "Line", "PointSpring", "PointDamper", "body_row",
            "rotation_row", "support_row", "exact", "length_scale", "unit_vector"]
 
-Number = float | Fraction
 Vector = tuple[Number, Number, Number]
 
 #: The coordinates of a rigid body: translations (m) and rotations about the global axes (rad).
 COORDINATES = ("x", "y", "z", "rx", "ry", "rz")
 ROTATIONS = COORDINATES[3:]
-
-
-@dataclass(frozen=True)
-class Parameter:
-    """A parameter of an element that ``vib derive`` writes as a symbol: the dataclass ``field``
-    holding it, the symbol's ``prefix`` (used when the element's name clashes with another
-    symbol) and the ``reference`` value it is a multiple of (``"mass"``, ``"stiffness"`` or "")."""
-
-    field: str
-    prefix: str
-    reference: str = ""
-
-
-class BaseElement:
-    """The defaults of the element protocol (:mod:`vibcli.model.protocols`).
-
-    An element is a frozen dataclass with a ``name`` and these class attributes: ``section`` (the
-    input section it comes from), ``what`` (what it is, in messages), ``drawing`` (how it is drawn:
-    a key of the output's drawing registry), ``linear`` (False: an internal force that linear
-    analyses refuse), ``declares_dof`` (it makes DOFs, so it contributes before the others),
-    ``parameters`` (what ``vib derive`` writes as symbols).  It implements ``contribute``.
-    """
-
-    section: ClassVar[str] = ""
-    what: ClassVar[str] = "element"
-    drawing: ClassVar[str] = ""
-    linear: ClassVar[bool] = True
-    declares_dof: ClassVar[bool] = False
-    parameters: ClassVar[tuple[Parameter, ...]] = ()
-
-    if TYPE_CHECKING:  # every element's dataclass field
-        @property
-        def name(self) -> str: ...
-
-    def contribute(self, assembly: Assembly) -> None:  # pragma: no cover - every element has its own
-        raise NotImplementedError
-
-    def describe(self) -> list[dict[str, Any]]:
-        """One record per term: ``name``, ``kind`` (``what``), ``section``, ``bodies`` (what it joins,
-        or the body it is), and the numbers (``values``: parameter name → SI value), JSON-ready;
-        elements at points add ``points``, ``direction`` and ``rotation``."""
-        values = {p.field: float(getattr(self, p.field)) for p in self.parameters}
-        bodies = list(getattr(self, "bodies", ()))
-        return [{"name": self.name, "kind": self.what, "section": self.section, "bodies": bodies,
-                 "values": values}]
-
-    def symbolic(self, symbol: Callable[[Any, Parameter], Any]) -> Any:
-        """A copy with ``symbol(self, parameter)`` in place of each of its ``parameters`` (itself
-        when it has none: its numbers enter the derivation as they are)."""
-        if not self.parameters:
-            return self
-        element = cast("DataclassInstance", self)  # every element is a dataclass
-        return dataclasses.replace(element, **{p.field: symbol(self, p) for p in self.parameters})
-
-
-@dataclass(frozen=True, eq=False)
-class Mass(BaseElement):
-    """A point mass (kg) moving along its own coordinate: one DOF named ``name``."""
-
-    name: str
-    value: Number
-    section = "masses"
-    what = "mass"
-    drawing = "mass"
-    declares_dof = True
-    parameters = (Parameter("value", "m", "mass"),)
-
-    def describe(self) -> list[dict[str, Any]]:
-        return [{"name": self.name, "kind": self.what, "section": self.section, "bodies": [self.name],
-                 "values": {"m": float(self.value)}}]
-
-    def contribute(self, assembly: Assembly) -> None:
-        assembly.add_dof(self, self.value)
-
-
-@dataclass(frozen=True, eq=False)
-class Disc(Mass):
-    """A disc of polar moment of inertia ``value`` (kg·m²) turning about the shaft axis."""
-
-    section = "inertias"
-    what = "inertia"
-    drawing = "disc"
-    parameters = (Parameter("value", "J", "mass"),)
-
-    def describe(self) -> list[dict[str, Any]]:
-        return [{"name": self.name, "kind": self.what, "section": self.section, "bodies": [self.name],
-                 "values": {"J": float(self.value)}}]
-
-
-@dataclass(frozen=True, eq=False)
-class Spring(BaseElement):
-    """A linear spring (N/m) between two bodies: DOF names or ``"ground"``."""
-
-    name: str
-    bodies: tuple[str, str]
-    k: Number
-    section = "springs"
-    what = "spring"
-    drawing = "spring"
-    parameters = (Parameter("k", "k", "stiffness"),)
-
-    def contribute(self, assembly: Assembly) -> None:
-        assembly.add_link("stiffness", self, self.bodies, self.k)
-
-
-@dataclass(frozen=True, eq=False)
-class Shaft(Spring):
-    """A torsional shaft segment (N·m/rad) between two discs (or a disc and ``"ground"``)."""
-
-    section = "shafts"
-    what = "shaft"
-    drawing = "shaft"
-
-
-@dataclass(frozen=True, eq=False)
-class Damper(BaseElement):
-    """A viscous dashpot (N·s/m, or N·m·s/rad) between two bodies (or a body and ground)."""
-
-    name: str
-    bodies: tuple[str, str]
-    c: Number
-    section = "dampers"
-    what = "damper"
-    drawing = "damper"
-    parameters = (Parameter("c", "c"),)
-
-    def contribute(self, assembly: Assembly) -> None:
-        assembly.add_link("damping", self, self.bodies, self.c)
 
 
 # -- geometry: rigid bodies, springs and dampers at points ---------------------------------------
