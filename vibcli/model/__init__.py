@@ -15,7 +15,7 @@ _HOMES = {
     "HarmonicForce": "loads", "BaseMotion": "support", "Force": "loads", "BaseDisplacement": "support",
     "BaseAcceleration": "support", "Step": "signals", "Impulse": "signals", "Ramp": "signals",
     "Pulse": "signals", "Table": "signals", "Periodic": "signals",
-    "DamperSet": "damping", "DampingMatrix": "damping", "ModalDamping": "damping",
+    "DamperSet": "dampers", "DampingMatrix": "damping", "ModalDamping": "damping",
     "RayleighDamping": "damping",
     "rayleigh_damping": "damping", "modal_damping": "damping",
     "assemble": "forms", "network_system": "build", "matrix_system": "dense", "chain_system": "build",

@@ -25,7 +25,7 @@ import numpy as np
 from ..errors import ModelError
 from . import checks
 from .assembly import Assembler, check_value, initial_state, resolve_reference
-from .damping import DamperSet
+from .dampers import DamperSet
 from .matrices import Diagonal, Links, components
 from .network_elements import Damper, Disc, Mass, Number, Spring
 from .system import (

@@ -1,6 +1,8 @@
 """What C is: dampers, a damping matrix, modal damping or Rayleigh damping (one of them).
 
-Each kind is a small frozen dataclass with ``kind`` and ``matrix(system, modes)``, C of shape
+Dampers (:class:`~vibcli.model.dampers.DamperSet`, in :mod:`vibcli.model.dampers`) are assembled
+from the dashpot elements; the three kinds here give the structure's damping as a whole.  Each kind
+is a small frozen dataclass with ``kind`` and ``matrix(system, modes)``, C of shape
 (n, n) in N·s/m (N·m·s/rad); ``modes`` is a callable returning the undamped (ω (m,), Φ (n, m)
 mass-normalized), called only by modal damping (the analysis layer supplies it, so the model does
 not depend on the analysis).  :func:`rayleigh_damping` and :func:`modal_damping` are the one
@@ -16,7 +18,7 @@ loads the DOFs with C·r·ẏ, in every form of support motion alike.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -24,39 +26,11 @@ import numpy as np
 from ..errors import ModelError
 from . import checks
 from .assembly import non_negative
-from .matrices import Links, Operator
+from .dampers import Modes
 
-__all__ = ["DamperSet", "DampingMatrix", "ModalDamping", "RayleighDamping", "rayleigh_damping",
-           "modal_damping"]
+__all__ = ["DampingMatrix", "ModalDamping", "RayleighDamping", "rayleigh_damping", "modal_damping"]
 
 _ORTHO_TOL = 1e-8  # modal_damping: |ΦᵀMΦ − I| allowed after normalization
-
-Modes = Callable[[], tuple[np.ndarray, np.ndarray]]
-
-
-@dataclass(frozen=True, eq=False)
-class DamperSet:
-    """Viscous dashpots, as links like the springs (``links``: :class:`Links`; a model of bodies or a
-    structure assembles them into a :class:`Dense` or :class:`Sparse` C)."""
-
-    links: Operator
-    kind = "dampers"
-    section = "dampers"
-    #: Dashpots act through their own links (those to ground couple the DOFs to the support).
-    on_deformation = False
-
-    def matrix(self, system, modes: Modes | None = None) -> np.ndarray:
-        return self.links.dense()
-
-    def checked(self, n: int) -> DamperSet:
-        """Itself: the dampers were checked when they were assembled."""
-        return self
-
-    def to_ground(self) -> np.ndarray:
-        """Total damping constant from each DOF to ground, shape (n,) (support motion of a network:
-        only a network's dampers are links)."""
-        assert isinstance(self.links, Links), "dampers to ground are links of a network"
-        return self.links.to_ground()
 
 
 @dataclass(frozen=True, eq=False)

@@ -19,7 +19,7 @@ import numpy as np
 from ..errors import ModelError
 from . import checks
 from .assembly import Assembler, initial_state, resolve_reference
-from .damping import DamperSet
+from .dampers import DamperSet
 from .elements import Number, length_scale, unit_vector
 from .exact import EXACT_RANK_MAX, exact_nullity, rayleigh_ritz_exact
 from .matrices import Dense

@@ -18,7 +18,7 @@ import numpy as np
 from ..errors import ModelError
 from . import checks
 from .assembly import Assembler, initial_state, resolve_reference
-from .damping import DamperSet
+from .dampers import DamperSet
 from .dense import contributions
 from .elements import support_row
 from .matrices import Dense, Operator, Sparse
