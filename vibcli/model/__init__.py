@@ -10,7 +10,7 @@ _HOMES = {
     "Mass": "network_elements", "Disc": "network_elements", "Spring": "network_elements",
     "Shaft": "network_elements", "Damper": "network_elements",
     "RigidBody": "elements", "Line": "elements", "PointSpring": "elements", "PointDamper": "elements",
-    "PointForce": "loads", "Geometry": "system", "Contribution": "system", "PLANAR": "system",
+    "PointForce": "loads", "Geometry": "geometry", "Contribution": "geometry", "PLANAR": "system",
     "SPATIAL": "system",
     "HarmonicForce": "loads", "BaseMotion": "support", "Force": "loads", "BaseDisplacement": "support",
     "BaseAcceleration": "support", "Step": "signals", "Impulse": "signals", "Ramp": "signals",

@@ -22,8 +22,9 @@ from .assembly import Assembler, initial_state, resolve_reference
 from .dampers import DamperSet
 from .elements import Number, length_scale, unit_vector
 from .exact import EXACT_RANK_MAX, exact_nullity, rayleigh_ritz_exact
+from .geometry import Contribution, Geometry
 from .matrices import Dense
-from .system import EXACT_MAX_DOF, MATRIX, PLANAR, SPATIAL, Contribution, Geometry, Initial, Reference, System
+from .system import EXACT_MAX_DOF, MATRIX, PLANAR, SPATIAL, Initial, Reference, System
 
 if TYPE_CHECKING:
     from .system import ExactMatrix

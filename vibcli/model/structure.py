@@ -21,8 +21,9 @@ from .assembly import Assembler, initial_state, resolve_reference
 from .dampers import DamperSet
 from .dense import contributions
 from .elements import support_row
+from .geometry import Geometry
 from .matrices import Dense, Operator, Sparse
-from .system import PLANAR, SPATIAL, Geometry, Initial, Reference, System
+from .system import PLANAR, SPATIAL, Initial, Reference, System
 
 __all__ = ["structure_system", "rigid_motions", "DENSE_MAX"]
 
