@@ -14,9 +14,8 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
@@ -62,8 +61,7 @@ def valid_names(names: Sequence[str]) -> str:
     return ", ".join(names if len(names) <= 12 else [*names[:5], "...", *names[-2:]])
 
 
-@dataclass(frozen=True, eq=False)
-class RankOne:
+class RankOne(NamedTuple):
     """``value``·g gᵀ on ``matrix`` at the DOFs ``indices`` (a spring or damper at points);
     ``ground``: the row (6,) of the ground end over the ground's rigid motion; ``line``: the term."""
 
@@ -76,8 +74,7 @@ class RankOne:
     line: Any
 
 
-@dataclass(frozen=True, eq=False)
-class Block:
+class Block(NamedTuple):
     """A dense block (k, k) on ``matrix`` at ``indices`` (-1: a coordinate the support holds);
     ``ground`` (k, 6) or None: each coordinate's motion per rigid motion of the ground."""
 
