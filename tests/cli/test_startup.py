@@ -63,13 +63,13 @@ with open(RECORD, "w") as f:
 """
 
 
-def _imports(tmp_path: Path, *args: str) -> dict[str, list[str]]:
+def _imports(tmp_path: Path, *args: str, watched: tuple[str, ...] = _HEAVY) -> dict[str, list[str]]:
     """Run ``vib ARGS`` in a fresh interpreter; {watched module: importers} of what it imported."""
     record = tmp_path / "record.txt"
     probe = _PROBE.replace("RECORD", repr(str(record)))
     paths = [str(_ROOT), *site.getsitepackages(), site.getusersitepackages()]
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(paths)}
-    proc = subprocess.run([sys.executable, "-S", "-c", probe, ",".join(_HEAVY), *args],
+    proc = subprocess.run([sys.executable, "-S", "-c", probe, ",".join(watched), *args],
                           capture_output=True, text=True, env=env, cwd=tmp_path, timeout=120)
     assert proc.returncode == 0, proc.stderr
     result = ast.literal_eval(record.read_text())
@@ -95,6 +95,22 @@ def test_a_plain_vib_modes_imports_nothing_heavy(tmp_path, args, allowed):
     unwanted = _unwanted(_imports(tmp_path, *args), allowed)
     assert unwanted == {}, "imported, innermost importer first: " + "; ".join(
         f"{name} <- {' <- '.join(chain[:6])}" for name, chain in unwanted.items())
+
+
+#: The model's modules that a network (the default system) does not need: the elements placed in
+#: space, the damping kinds given whole (matrix, modal, Rayleigh), the bodies' geometry, the body and
+#: structure builders.  Each dataclass costs some 3-4 M instructions to create at import.
+_NOT_FOR_A_NETWORK = ("vibcli.model.elements", "vibcli.model.damping", "vibcli.model.geometry",
+                      "vibcli.model.dense", "vibcli.model.structure", "vibcli.model.protocols")
+
+
+@pytest.mark.parametrize("args", [["modes", "--format", "csv"], ["modes"]], ids=["csv", "table"])
+def test_the_default_vib_modes_loads_only_the_network_model(tmp_path, args):
+    """The default system is a network of point masses and springs: start-up pays for neither the
+    rigid bodies and springs at points, nor damping kinds it does not have, nor the bodies' builders."""
+    seen = _imports(tmp_path, *args, watched=_NOT_FOR_A_NETWORK)
+    assert seen == {}, "imported, innermost importer first: " + "; ".join(
+        f"{name} <- {' <- '.join(chain[:6])}" for name, chain in seen.items())
 
 
 def test_the_probe_sees_an_import(tmp_path):
