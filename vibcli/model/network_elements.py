@@ -19,7 +19,7 @@ import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any, ClassVar, cast
+from typing import TYPE_CHECKING, Any, ClassVar, NamedTuple, cast
 
 if TYPE_CHECKING:
     from _typeshed import DataclassInstance
@@ -30,8 +30,7 @@ __all__ = ["Number", "Parameter", "BaseElement", "Mass", "Disc", "Spring", "Shaf
 
 Number = float | Fraction
 
-@dataclass(frozen=True)
-class Parameter:
+class Parameter(NamedTuple):
     """A parameter of an element that ``vib derive`` writes as a symbol: the dataclass ``field``
     holding it, the symbol's ``prefix`` (used when the element's name clashes with another
     symbol) and the ``reference`` value it is a multiple of (``"mass"``, ``"stiffness"`` or "")."""
