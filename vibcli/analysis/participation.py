@@ -15,13 +15,13 @@ import numpy as np
 
 from ..errors import ModelError, ParameterError
 from ..model.support import influence
-from ..model.system import System
+from ..model.system import COORDINATES, System
 from .modal import modes as modal
 
 __all__ = ["DIRECTIONS", "Participation", "participation", "influence_vector", "ground_direction"]
 
 #: The rigid ground motions of a model of bodies: translations along and rotations about the axes.
-DIRECTIONS = ("x", "y", "z", "rx", "ry", "rz")
+DIRECTIONS = COORDINATES  # a unit ground motion along or about an axis
 #: The codes' criterion: enough modes for this fraction of the total mass.
 CODE_FRACTION = 0.9
 

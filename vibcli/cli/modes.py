@@ -6,7 +6,7 @@ import click
 
 import vibcli
 
-from ..model.elements import COORDINATES
+from ..model.system import COORDINATES
 from ..output.artifacts import draw, write
 from ..output.formats import emit
 from ..output.reports import modes_report

@@ -33,6 +33,7 @@ import numpy as np
 
 from ..errors import ModelError
 from .network_elements import BaseElement, Damper, Disc, Mass, Number, Parameter, Shaft, Spring
+from .system import COORDINATES
 
 if TYPE_CHECKING:
     from .protocols import Assembly
@@ -44,7 +45,6 @@ __all__ = ["Number", "Vector", "vector", "ORIGIN", "Parameter", "BaseElement", "
 Vector = tuple[Number, Number, Number]
 
 #: The coordinates of a rigid body: translations (m) and rotations about the global axes (rad).
-COORDINATES = ("x", "y", "z", "rx", "ry", "rz")
 ROTATIONS = COORDINATES[3:]
 
 

@@ -23,10 +23,13 @@ from .matrices import Diagonal, Links, Operator
 if TYPE_CHECKING:
     from .geometry import Geometry
 
-__all__ = ["GROUND", "EXACT_MAX_DOF", "Units", "TRANSLATIONAL", "TORSIONAL", "MATRIX", "PLANAR", "SPATIAL",
-           "Reference", "Initial", "System"]
+__all__ = ["GROUND", "COORDINATES", "EXACT_MAX_DOF", "Units", "TRANSLATIONAL", "TORSIONAL", "MATRIX",
+           "PLANAR", "SPATIAL", "Reference", "Initial", "System"]
 
 GROUND = "ground"
+#: The coordinates of a body or a node: translations along and rotations about x, y, z (a ground
+#: motion's directions too).
+COORDINATES = ("x", "y", "z", "rx", "ry", "rz")
 #: Largest system for which exact (Fraction) matrices and polynomials are kept.
 EXACT_MAX_DOF = 12
 
