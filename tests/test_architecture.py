@@ -133,8 +133,6 @@ LAZY = {
     "vibcli.cli": "the group (app) loaded only when vib runs: `import vibcli.cli` stays cheap",
     "vibcli.cli.entry": "the console script: the group and the thread limits, loaded once BLAS's "
                         "environment is set",
-    "vibcli.cli.app": "the output transaction, signal handlers and error mapping, imported inside the "
-                      "signal-handling boundary (a Ctrl-C while they load is one line, not a traceback)",
     "vibcli.cli.options": "the reader's value grammar (io.values), for a --x or --v value with a unit "
                           "only: a plain vib modes loads no module of vibcli.io",
 }

@@ -13,7 +13,10 @@ from typing import Any
 import click
 
 from .. import __version__
-from ..errors import VibError
+from ..errors import ParameterError, VibError
+from ..output.files import Outputs, check_output_path, resolve_target
+from ..text import one_line, write_stderr_line
+from .signals import Terminated, handle_signals
 from .status import ExitStatus
 
 __all__ = ["main", "COMMANDS", "VibCommand", "CONTEXT", "InputFile", "INPUT_FILE", "protect_inputs", "Run",
@@ -89,8 +92,6 @@ def protect_inputs(ctx: click.Context, inputs: Any, what: str = "the input file"
     command runs; :func:`vibcli.cli.options.load_system` (and ``vib sweep``) with the System's
     ``sources`` — the system file and the tables it reads — once they are known.
     """
-    from ..output.files import check_output_path
-
     inputs = [path for path in inputs if path is not None]
     for name, flag in getattr(ctx.command, "output_params", VibCommand.output_params).items():
         problem = check_output_path(ctx.params.get(name), inputs)
@@ -106,8 +107,6 @@ class VibCommand(_PlainHelp, click.Command):
 
     def invoke(self, ctx: click.Context) -> Any:
         """Refuse output paths that cannot be written, that are an input, or that collide."""
-        from ..output.files import resolve_target
-
         if isinstance(ctx.obj, Run):
             ctx.obj.command = ctx  # for usage errors raised while the command runs
 
@@ -162,9 +161,7 @@ class _VibGroup(_PlainHelp, click.Group):
 
         outputs = None
         try:
-            import numpy as np  # inside the try: a Ctrl-C during these imports is one line too
-
-            from ..output.files import Outputs
+            import numpy as np  # inside the try: a Ctrl-C while it loads is one line too
 
             outputs = Outputs()
             ctx.obj = Run(outputs)  # the subcommand's context shares it
@@ -180,8 +177,6 @@ class _VibGroup(_PlainHelp, click.Group):
 
     def main(self, args: Any = None, prog_name: str | None = None, complete_var: str | None = None,
              standalone_mode: bool = True, **extra: Any) -> Any:
-        from .signals import Terminated, handle_signals
-
         try:
             with handle_signals():
                 rv = super().main(args, prog_name or "vib", complete_var, standalone_mode=False, **extra)
@@ -223,22 +218,15 @@ class _VibGroup(_PlainHelp, click.Group):
 
 
 def _one_line(text: Any) -> str:
-    from ..text import one_line
-
     return one_line(str(text))
 
 
 def _error_line(text: str) -> None:
-    from ..text import write_stderr_line
-
     write_stderr_line(_one_line(text))
 
 
 def _mapped(error: BaseException, ctx: click.Context) -> BaseException:
     """The one place where exceptions become exit codes (1 data, 2 usage, 130 interrupted, ...)."""
-    from ..errors import ParameterError
-    from .signals import Terminated
-
     if isinstance(error, (click.ClickException, click.exceptions.Exit, click.Abort, SystemExit)):
         return error
     if isinstance(error, KeyboardInterrupt):

@@ -75,8 +75,10 @@ def _pulse(spec: Doc, path: tuple[Any, ...], directory: str | None, reading: Rea
                           f"a pulse lasts a positive time, got {shown(block['duration'])}")
     shape = block.get("shape", "rectangular")
     if shape not in load_kinds.PULSE_SHAPES:
+        hint = " (a sawtooth peaks at its end or at its start: terminal-peak-sawtooth or " \
+               "initial-peak-sawtooth)" if shape == "sawtooth" else ""
         raise SchemaError((*where, "shape"), f"must be one of {', '.join(load_kinds.PULSE_SHAPES)}, "
-                          f"got {shown(shape)}")
+                          f"got {shown(shape)}{hint}")
     amplitude = number(block["amplitude"], (*where, "amplitude"), reading)
     rise = number(block["rise"], (*where, "rise"), reading) if "rise" in block else None
     return load_kinds.Pulse(amplitude, duration, shape, _start(spec, path, reading), rise)
