@@ -27,7 +27,49 @@ from .numerics import solver_errors
 from .participation import influence_vector
 
 __all__ = ["frf", "frequency_grid", "FrfExtrema", "frf_extrema", "FrfFeature", "frf_features",
-           "undamped_zeros", "base_axis", "base_vectors", "MAX_POINTS", "MAX_VALUES", "MAX_F_HZ"]
+           "undamped_zeros", "base_axis", "base_vectors", "FRF_TYPES", "frf_of_type", "MAX_POINTS",
+           "MAX_VALUES", "MAX_F_HZ"]
+
+#: The types of a force FRF, by name: the power p of iω in (iω)ᵖ·H, H the receptance X/F (m/N) —
+#: mobility V/F = iωH (m/(N·s)), accelerance A/F = −ω²H (m/(N·s²)).
+FRF_TYPES: dict[str, int] = {"receptance": 0, "mobility": 1, "accelerance": 2}
+
+
+def frf_of_type(H: object, f_hz: object, type: str = "receptance") -> np.ndarray:
+    """A receptance as the FRF of another type: (iω)ᵖ·H, p = :data:`FRF_TYPES` [``type``].
+
+    Parameters
+    ----------
+    H : array_like of complex, shape (N,) or (N, k)
+        The receptance X/F (m/N, rad/(N·m)) on the grid ``f_hz``, one row per frequency.
+    f_hz : array_like, shape (N,)
+        The frequencies (Hz).
+    type : str
+        ``"receptance"`` (H itself), ``"mobility"`` (iωH, velocity over force, m/(N·s)) or
+        ``"accelerance"`` (−ω²H, acceleration over force, m/(N·s²)).
+
+    Returns
+    -------
+    ndarray of complex, the shape of ``H``
+
+    Raises
+    ------
+    ParameterError
+        Naming ``type``: none of the three.
+
+    Examples
+    --------
+    >>> frf_of_type([[2.0 + 0j]], [1 / (2 * math.pi)], "accelerance").tolist()  # ω = 1 rad/s
+    [[(-2+0j)]]
+    """
+    if type not in FRF_TYPES:
+        raise ParameterError("type", f"must be one of {', '.join(FRF_TYPES)}, got {type!r}")
+    H = np.asarray(H)
+    if FRF_TYPES[type] == 0:
+        return H.astype(complex)
+    iw = 2j * math.pi * np.asarray(f_hz, dtype=float)
+    iw = iw.reshape((-1,) + (1,) * (H.ndim - 1))
+    return H * iw ** FRF_TYPES[type]
 
 
 @dataclass(frozen=True, eq=False)
@@ -249,7 +291,8 @@ def base_vectors(system, base: bool | str = True,
     return k_g, c_g
 
 
-def frf(system, input: str | int | None = None, f_hz: object = None, base: bool | str = False) -> np.ndarray:
+def frf(system, input: str | int | None = None, f_hz: object = None, base: bool | str = False,
+        type: str = "receptance") -> np.ndarray:
     """The steady-state frequency response of every DOF.
 
     Parameters
@@ -266,12 +309,17 @@ def frf(system, input: str | int | None = None, f_hz: object = None, base: bool 
         relative to the ground: :func:`base_vectors`): True for a network; for a model of rigid
         bodies a rigid translation of the ground along an axis, ``"x"``, ``"y"`` or ``"z"``
         (True: its only translation axis).  X/Y of a rotation is in rad/m.
+    type : str
+        For a force: ``"receptance"`` X/F, ``"mobility"`` V/F = iωX/F or ``"accelerance"``
+        A/F = −ω²X/F (:func:`frf_of_type`).  Under ``base`` only the receptance's place holds:
+        the transmissibility X/Y is also the ratio of the velocities and of the accelerations.
 
     Returns
     -------
     H : ndarray of complex, shape (N, n_dof)
-        Receptance Hᵢ,input(ω) in m/N (rad/(N·m)): x = Re(H F e^{iωt}); or, with ``base``, the
-        dimensionless transmissibility Xᵢ/Y (|·| the amplitude ratio, arg the phase lead).
+        Receptance Hᵢ,input(ω) in m/N (rad/(N·m)): x = Re(H F e^{iωt}) — mobility in m/(N·s),
+        accelerance in m/(N·s²); or, with ``base``, the dimensionless transmissibility Xᵢ/Y
+        (|·| the amplitude ratio, arg the phase lead).
 
     Raises
     ------
@@ -286,6 +334,11 @@ def frf(system, input: str | int | None = None, f_hz: object = None, base: bool 
     >>> H.real.round(6).tolist()  # the static compliance K⁻¹ e₁ (m/N)
     [[1.0, 1.0]]
     """
+    if type not in FRF_TYPES:
+        raise ParameterError("type", f"must be one of {', '.join(FRF_TYPES)}, got {type!r}")
+    if base and type != "receptance":
+        raise ParameterError("type", "is for a force input; under base motion the transmissibility X/Y is "
+                             "also the ratio of the velocities and of the accelerations")
     system.require_linear("the frequency response")
     checks.dense_size(system, "the frequency response")
     f = frequency_grid(system) if f_hz is None else checks.frequencies(f_hz, "f_hz")
@@ -301,7 +354,8 @@ def frf(system, input: str | int | None = None, f_hz: object = None, base: bool 
             return load_response(M, C, K, k_g, c_g, omega, rigid=system.rigid_modes)
     i = 0 if input is None else system.dof_index(input, parameter="input")
     with solver_errors():
-        return receptance(M, C, K, omega, i, rigid=system.rigid_modes)
+        H = receptance(M, C, K, omega, i, rigid=system.rigid_modes)
+    return frf_of_type(H, f, type)
 
 
 def undamped_zeros(K: np.ndarray, M: np.ndarray, load: np.ndarray, dof: int) -> np.ndarray:
@@ -356,7 +410,9 @@ def frf_features(system, H: np.ndarray, f_hz: object, input: str | int | None = 
     ----------
     system : System
     H : ndarray, shape (N, n)
-        :func:`frf` of the system on ``f_hz`` for that ``input`` (or ``base``).
+        :func:`frf` of the system on ``f_hz`` for that ``input`` (or ``base``), of any type: the
+        features are those of the |H| given (a damped mobility peaks at another frequency than
+        its receptance), found and refined on its grid alike.
     f_hz : array_like, shape (N,)
         The grid (Hz), increasing.
     input, base :

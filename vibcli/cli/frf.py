@@ -9,6 +9,7 @@ import numpy as np
 
 import vibcli
 
+from ..analysis.frf import FRF_TYPES
 from ..model.checks import dense_size
 from ..output.artifacts import Table, deliver, draw, write
 from ..output.reports import column_unit, frf_report
@@ -27,6 +28,9 @@ from .options import (
     units_option,
 )
 
+#: The figures of --plot-type, by name: the entries of vibcli.output.artifacts.FIGURES that draw them.
+PLOT_TYPES = {"bode": "frf", "nyquist": "frf_nyquist", "real-imag": "frf_real_imag"}
+
 
 @click.command(cls=VibCommand, context_settings=CONTEXT,
                short_help="Steady-state frequency response: receptance or transmissibility.")
@@ -44,18 +48,29 @@ from .options import (
 @click.option("--points", type=int, default=2000, show_default=True,
               help="Number of frequencies, both ends included exactly.")
 @click.option("--log", "log_spacing", is_flag=True, help="Space the frequencies logarithmically.")
+@click.option("--type", "frf_type", type=click.Choice(list(FRF_TYPES)), default=None,
+              help="What H is for a force: receptance X/F (m/N, the default), mobility V/F = iωX/F "
+                   "(m/(N·s)) or accelerance A/F = −ω²X/F (m/(N·s²)); its CSV columns are <dof>_mag and "
+                   "<dof>_phase_deg, <dof>_mobility_mag and <dof>_mobility_phase_deg, or "
+                   "<dof>_accelerance_mag and <dof>_accelerance_phase_deg. Not with --base (X/Y is "
+                   "also the ratio of velocities and of accelerations). E.g. --type mobility.")
 @format_option
 @output_option("the FRF table (stdout then gets the peaks)")
 @digits_option
 @units_option
 @plot_option
-def command(system, input_dof, response_dof, base, along, f_min, f_max, points, log_spacing, fmt, output,
-            digits, units, plot) -> None:
-    """Steady-state frequency response: receptance (m/N) magnitude and phase of every DOF.
+@click.option("--plot-type", type=click.Choice(list(PLOT_TYPES)), default=None,
+              help="The figure of --plot: bode (|H| and phase against f, the default), nyquist (Im H "
+                   "against Re H) or real-imag (Re H and Im H against f), e.g. --plot n.png "
+                   "--plot-type nyquist.")
+def command(system, input_dof, response_dof, base, along, f_min, f_max, points, log_spacing, frf_type, fmt,
+            output, digits, units, plot, plot_type) -> None:
+    """Steady-state frequency response: receptance (m/N), mobility or accelerance of every DOF.
 
     The table (to -o FILE, or stdout with --format csv): f_hz, omega_rad_s, then for each DOF
     its magnitude and its phase in degrees; -o FILE.json writes it as JSON. Stdout gets the
-    resonances (exact and |H| = ∞ when undamped), the antiresonances (zeros of H) and other minima.
+    resonances (exact and |H| = ∞ when undamped), the antiresonances (zeros of H) and other minima
+    of the |H| of the --type asked for (a damped mobility peaks elsewhere than its receptance).
 
     \b
     Example:
@@ -64,29 +79,20 @@ def command(system, input_dof, response_dof, base, along, f_min, f_max, points, 
       vib frf examples/tuned_absorber.yaml --input main --response main --plot frf.png
       vib frf examples/engine_mounts.yaml --base --along z --log --f-min 1 --f-max 40
       vib frf examples/us_press.yaml --units US          # |H| in in/lbf
+      vib frf examples/tuned_absorber.yaml --input main --type mobility --plot m.png --plot-type nyquist
     """
     model = load_system(system)
     dense_size(model, "the frequency response")  # before the modes that set the default grid
     dofs = model.dofs
-    if base and input_dof is not None:
-        raise click.UsageError("--base excites the support; --input goes with a force")
-    if along is not None and not (base and model.geometry is not None):
-        raise click.UsageError("--along is the axis of --base on a model of rigid bodies (bodies)")
-    if base and model.geometry is not None:
-        translations = sorted({c for b in model.geometry.bodies for c in b.dofs if c in "xyz"})
-        if along is None and len(translations) != 1:
-            raise click.UsageError("--base on a model of rigid bodies moves the ground along one axis: give "
-                                   f"--along x, y or z (it translates along {', '.join(translations)})")
-        base = along or translations[0]
+    _check_options(base, input_dof, frf_type, plot, plot_type)
+    frf_type = frf_type or "receptance"
+    base = _support(model, base, along)
     i_in = dofs.index(dof_name(input_dof, dofs, "--input")) if input_dof is not None else 0
     shown = [dofs.index(dof_name(response_dof, dofs, "--response"))] if response_dof else list(range(model.n))
     f = vibcli.frequency_grid(model, f_min, f_max, points, log_spacing, dofs=len(shown))
-    H = vibcli.frf(model, input=None if base else i_in, f_hz=f, base=base)
+    H = vibcli.frf(model, input=None if base else i_in, f_hz=f, base=base, type=frf_type)
     u = output_units(model, units)
-    unit = f"{u.coordinate}/({u.force})" if "·" in u.force else f"{u.coordinate}/{u.force}"
-    if base:
-        rotates = model.geometry is not None and any(d.rpartition(".")[2].startswith("r") for d in dofs)
-        unit = "1, rad/m" if rotates else "1"
+    unit = _unit(model, u, base, frf_type)
     features = vibcli.frf_features(model, H, f, input=None if base else i_in, base=base, dofs=shown)
     tag = ""
     if u.system != "SI" and not base:  # a receptance in the output's units: H·(force unit)/(length unit)
@@ -95,15 +101,49 @@ def command(system, input_dof, response_dof, base, along, f_min, f_max, points, 
         features = [dataclasses.replace(e, magnitude=e.magnitude * factor) for e in features]
         tag = f"_{column_unit(unit)}"
     header, columns = ["f_hz", "omega_rad_s"], [f, 2 * np.pi * f]
+    prefix = "" if frf_type == "receptance" else f"_{frf_type}"
     for i in shown:
-        header += [f"{dofs[i]}_mag{tag}", f"{dofs[i]}_phase_deg"]
+        header += [f"{dofs[i]}{prefix}_mag{tag}", f"{dofs[i]}{prefix}_phase_deg"]
         columns += [np.abs(H[:, i]), np.degrees(np.angle(H[:, i]))]
     summary = frf_report(model, f, features, input_dof=None if base else dofs[i_in], base=base,
-                         source=source(system), digits=digits, unit=unit)
+                         source=source(system), digits=digits, unit=unit, frf_type=frf_type)
     deliver(outputs(), fmt, output, summary=summary, data=Table(header, [np.column_stack(columns)]))
     if plot:
-        what = "transmissibility" if base else f"receptance, force on {dofs[i_in]}"
+        what = "transmissibility" if base else f"{frf_type}, force on {dofs[i_in]}"
         if isinstance(base, str):
             what += f", ground along {base}"
-        write(outputs(), "figure", plot, draw("frf", f, H[:, shown], [dofs[i] for i in shown], unit,
-                                              title=f"{model.name}: {what}"))
+        write(outputs(), "figure", plot, draw(PLOT_TYPES[plot_type or "bode"], f, H[:, shown],
+                                              [dofs[i] for i in shown], unit, title=f"{model.name}: {what}"))
+
+
+def _check_options(base, input_dof, frf_type, plot, plot_type) -> None:
+    if base and input_dof is not None:
+        raise click.UsageError("--base excites the support; --input goes with a force")
+    if base and frf_type is not None:
+        raise click.UsageError(f"--type {frf_type} is for a force input: under --base the transmissibility "
+                               "X/Y is also the ratio of the velocities and of the accelerations")
+    if plot_type is not None and plot is None:
+        raise click.UsageError("--plot-type is the kind of figure --plot FILE draws: give --plot FILE")
+
+
+def _support(model, base: bool, along: str | None) -> bool | str:
+    """``base`` as :func:`vibcli.frf` takes it: for a model of rigid bodies the ground's axis."""
+    if along is not None and not (base and model.geometry is not None):
+        raise click.UsageError("--along is the axis of --base on a model of rigid bodies (bodies)")
+    if base and model.geometry is not None:
+        translations = sorted({c for b in model.geometry.bodies for c in b.dofs if c in "xyz"})
+        if along is None and len(translations) != 1:
+            raise click.UsageError("--base on a model of rigid bodies moves the ground along one axis: give "
+                                   f"--along x, y or z (it translates along {', '.join(translations)})")
+        return along or translations[0]
+    return base
+
+
+def _unit(model, u, base: bool | str, frf_type: str) -> str:
+    """The unit of |H|: m/N, m/(N·s), m/(N·s²) (in the output's units), or 1 for X/Y."""
+    if base:
+        rotates = model.geometry is not None and any(d.rpartition(".")[2].startswith("r") for d in model.dofs)
+        return "1, rad/m" if rotates else "1"
+    if frf_type != "receptance":
+        return f"{u.coordinate}/({u.force}·{'s' if frf_type == 'mobility' else 's²'})"
+    return f"{u.coordinate}/({u.force})" if "·" in u.force else f"{u.coordinate}/{u.force}"

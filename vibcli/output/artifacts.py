@@ -80,6 +80,8 @@ FIGURES: dict[str, str] = {
     "response": "vibcli.output.plot:response_figure",
     "spectrum": "vibcli.output.plot_frequency:spectrum_figure",
     "frf": "vibcli.output.plot_frequency:frf_figure",
+    "frf_nyquist": "vibcli.output.plot_frequency:frf_nyquist_figure",
+    "frf_real_imag": "vibcli.output.plot_frequency:frf_real_imag_figure",
     "srs": "vibcli.output.plot_structural:srs_figure",
     "psd": "vibcli.output.plot_structural:psd_figure",
     "rsa": "vibcli.output.plot_structural:rsa_figure",

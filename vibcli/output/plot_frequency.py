@@ -1,4 +1,5 @@
-"""Figures in the frequency domain: the amplitude spectrum with its peaks, and the FRF (|H| and phase)."""
+"""Figures in the frequency domain: the amplitude spectrum with its peaks, and the FRF (Bode: |H| and
+phase; Nyquist: Im H against Re H; Re H and Im H against f)."""
 
 from __future__ import annotations
 
@@ -32,7 +33,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
     from ..analysis.spectrum import Peak, Spectrum
 
-__all__ = ["spectrum_figure", "frf_figure"]
+__all__ = ["spectrum_figure", "frf_figure", "frf_nyquist_figure", "frf_real_imag_figure"]
 
 
 def _peak_groups(peaks: Sequence[Peak]) -> list[Peak]:
@@ -191,17 +192,13 @@ def frf_figure(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], unit: str, 
     f_hz : ndarray, shape (N,)
         Frequencies in Hz.
     H : ndarray of complex, shape (N, k)
-        Receptance (m/N) or transmissibility, one column per name in ``dofs``.
+        Receptance (m/N), mobility, accelerance or transmissibility, one column per name in ``dofs``.
     dofs : sequence of str, length k
     unit : str
         Unit of |H| for the y label (``"m/N"``, ``"1"``).
     """
     require_matplotlib()
-    f = np.asarray(f_hz, dtype=float)
-    H = np.asarray(H).reshape(len(f), -1)
-    dofs = list(dofs)
-    if H.shape[1] != len(dofs):
-        raise VibError(f"the FRF has {H.shape[1]} columns but {len(dofs)} names were given")
+    f, H, dofs = _frf_columns(f_hz, H, dofs)
     with figure(FIGSIZE) as fig:
         ax_mag, ax_phase = fig.subplots(2, 1, sharex=True, gridspec_kw={"height_ratios": [2, 1]})
         lines = []
@@ -221,4 +218,76 @@ def frf_figure(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], unit: str, 
             suptitle(fig, title)
         k = min(len(dofs), MAX_LEGEND_ENTRIES)
         legend(ax_mag, lines[:k], [escape_text(d) for d in dofs[:k]], hidden=len(dofs) - k)
+        return fig
+
+
+def _frf_columns(f_hz: np.ndarray, H: np.ndarray,
+                 dofs: Sequence[str]) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    f = np.asarray(f_hz, dtype=float)
+    H = np.asarray(H).reshape(len(f), -1)
+    dofs = list(dofs)
+    if H.shape[1] != len(dofs):
+        raise VibError(f"the FRF has {H.shape[1]} columns but {len(dofs)} names were given")
+    return f, H, dofs
+
+
+def frf_nyquist_figure(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], unit: str,
+                       title: str = "") -> Figure:
+    """Draw the Nyquist plot of each DOF's FRF: Im H against Re H, equal scales on both axes.
+
+    Each curve starts at a circle (the lowest frequency of the grid) and its direction of rising
+    frequency is shown by an arrow where |H| is largest.  Parameters as :func:`frf_figure`.
+    """
+    require_matplotlib()
+    f, H, dofs = _frf_columns(f_hz, H, dofs)
+    with figure(FIGSIZE) as fig:
+        ax = fig.subplots()
+        lines = []
+        for i, dof in enumerate(dofs):
+            re, im = H[:, i].real, H[:, i].imag
+            (line,) = ax.plot(re, im, linewidth=1.2, label=escape_text(dof))
+            color = line.get_color()
+            ax.plot(re[:1], im[:1], "o", color=color, markersize=4, markerfacecolor="none")
+            mid = min(int(np.argmax(np.abs(H[:, i]))), len(f) - 2)
+            if len(f) > 2:
+                ax.annotate("", (re[mid + 1], im[mid + 1]), xytext=(re[mid], im[mid]),
+                            arrowprops={"arrowstyle": "->", "color": color, "lw": 1.2})
+            lines.append(line)
+        ax.axhline(0.0, color="0.6", linewidth=0.6, zorder=0)
+        ax.axvline(0.0, color="0.6", linewidth=0.6, zorder=0)
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_xlabel(f"Re H ({escape_text(unit)})")
+        ax.set_ylabel(f"Im H ({escape_text(unit)})")
+        if title:
+            suptitle(fig, title)
+        k = min(len(dofs), MAX_LEGEND_ENTRIES)
+        legend(ax, lines[:k], [escape_text(d) for d in dofs[:k]], hidden=len(dofs) - k)
+        return fig
+
+
+def frf_real_imag_figure(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], unit: str,
+                         title: str = "") -> Figure:
+    """Draw Re H (top) and Im H (bottom) of each DOF's FRF against frequency, linear scales.
+
+    Parameters as :func:`frf_figure`.
+    """
+    require_matplotlib()
+    f, H, dofs = _frf_columns(f_hz, H, dofs)
+    with figure(FIGSIZE) as fig:
+        ax_re, ax_im = fig.subplots(2, 1, sharex=True)
+        lines = []
+        for i, dof in enumerate(dofs):
+            (line,) = ax_re.plot(f, H[:, i].real, linewidth=1.2, label=escape_text(dof))
+            ax_im.plot(f, H[:, i].imag, linewidth=1.2, color=line.get_color())
+            lines.append(line)
+        for ax in (ax_re, ax_im):
+            ax.axhline(0.0, color="0.6", linewidth=0.6, zorder=0)
+        ax_re.set_ylabel(f"Re H ({escape_text(unit)})")
+        ax_im.set_ylabel(f"Im H ({escape_text(unit)})")
+        ax_im.set_xlabel("f (Hz)")
+        ax_im.set_xlim(float(f[0]), float(f[-1]))
+        if title:
+            suptitle(fig, title)
+        k = min(len(dofs), MAX_LEGEND_ENTRIES)
+        legend(ax_re, lines[:k], [escape_text(d) for d in dofs[:k]], hidden=len(dofs) - k)
         return fig

@@ -261,15 +261,18 @@ def peaks_report(result: Any, *, source: str = "", digits: int = 4) -> Report:
 # -- frf ----------------------------------------------------------------------------------------
 
 def frf_report(system: System, f_hz: np.ndarray, features: Sequence[Any], *, input_dof: str | None,
-               base: bool | str, source: str = "", digits: int = 4, unit: str | None = None) -> Report:
+               base: bool | str, source: str = "", digits: int = 4, unit: str | None = None,
+               frf_type: str = "receptance") -> Report:
     """The report of ``vib frf``: the resonances, antiresonances and other minima of |H| per DOF.
 
     ``features`` from :func:`vibcli.frf_features`.  JSON keys: ``name``, ``source``, ``kind``
-    (``receptance`` or ``transmissibility``), ``input``, ``unit``, ``points``, ``f_min_hz``,
+    (``frf_type`` — ``receptance``, ``mobility``, ``accelerance`` — or, with ``base``,
+    ``transmissibility``), ``input``, ``unit``, ``points``, ``f_min_hz``,
     ``f_max_hz``, ``extrema`` (``dof``, ``type`` resonance|peak|antiresonance|minimum, ``f_hz``,
     ``omega_rad_s``, ``magnitude`` — null where unbounded, an undamped resonance —, ``exact``),
     ``notes``; ``base_axis``: the axis the ground of a model of rigid bodies translates along
-    (null otherwise).  ``unit`` overrides the unit of |H| (default m/N, or 1 with ``base``).
+    (null otherwise).  ``unit`` overrides the unit of |H| (default m/N, or 1 with ``base``; give
+    the type's own: m/(N·s) for a mobility, m/(N·s²) for an accelerance).
     """
     extrema = [{"dof": e.dof, "type": e.kind, "f_hz": e.omega_rad_s / (2 * math.pi),
                 "omega_rad_s": e.omega_rad_s,
@@ -282,7 +285,7 @@ def frf_report(system: System, f_hz: np.ndarray, features: Sequence[Any], *, inp
     data = {
         "name": system.name,
         "source": source,
-        "kind": "transmissibility" if base else "receptance",
+        "kind": "transmissibility" if base else frf_type,
         "input": "base" if base else input_dof,
         "base_axis": base if isinstance(base, str) else None,
         "unit": unit,

@@ -362,8 +362,9 @@ def _equations(console: Any, system: Any, lines: list[str]) -> None:
 def render_frf(console: Any, system: Any, data: dict, digits: int) -> None:
     """``vib frf``: peaks and anti-resonances of each DOF's |H|."""
     fmt = lambda v: format_number(float(v), digits)  # noqa: E731
+    ratio = {"receptance": "X/F", "mobility": "V/F", "accelerance": "A/F"}.get(data["kind"], "")
     what = "transmissibility X/Y under base motion" if data["kind"] == "transmissibility" else \
-        f"receptance X/F for a force on {data['input']}"
+        f"{data['kind']} {ratio} for a force on {data['input']}"
     if data.get("base_axis"):
         what += f" along {data['base_axis']}"
     render_title(console, system.name, f": {what}")
