@@ -10,13 +10,16 @@ import numpy as np
 import vibcli
 
 from ..analysis.frf import FRF_TYPES
+from ..analysis.transmitted import ground_attachments, isolation, transmitted_features, transmitted_force
+from ..errors import ParameterError
 from ..model.checks import dense_size
 from ..output.artifacts import Table, deliver, draw, write
-from ..output.reports import column_unit, frf_report
+from ..output.reports import column_unit, frf_report, isolation_report, transmitted_report
 from .app import CONTEXT, VibCommand
 from .options import (
     digits_option,
     dof_name,
+    finite,
     format_option,
     load_system,
     output_option,
@@ -54,6 +57,18 @@ PLOT_TYPES = {"bode": "frf", "nyquist": "frf_nyquist", "real-imag": "frf_real_im
                    "<dof>_phase_deg, <dof>_mobility_mag and <dof>_mobility_phase_deg, or "
                    "<dof>_accelerance_mag and <dof>_accelerance_phase_deg. Not with --base (X/Y is "
                    "also the ratio of velocities and of accelerations). E.g. --type mobility.")
+@click.option("--transmitted", is_flag=True,
+              help="The force transmitted to ground over the exciting force F_T/F instead, per ground "
+                   "attachment (each spring and damper to ground) and total: CSV columns <name>_tr_mag, "
+                   "<name>_tr_phase_deg, then total_tr_mag, total_tr_phase_deg; stdout its peaks, minima "
+                   "and crossovers (F_T/F = 1). Under --base the absolute displacement transmissibility "
+                   "X/Y (as --base alone). E.g. vib frf examples/isolated_box.yaml --transmitted.")
+@click.option("--isolate", type=click.FloatRange(min=0, min_open=True), default=None, metavar="F_HZ",
+              callback=finite,
+              help="The isolation table at F_HZ on stdout instead of the peaks (implies --transmitted): "
+                   "the frequency ratio r = ω/ω₁, TR, the isolation efficiency (1 − TR)·100 % and the "
+                   "static deflection g/ω₁² that gives this r for a single oscillator, "
+                   "e.g. --isolate 100.")
 @format_option
 @output_option("the FRF table (stdout then gets the peaks)")
 @digits_option
@@ -63,8 +78,8 @@ PLOT_TYPES = {"bode": "frf", "nyquist": "frf_nyquist", "real-imag": "frf_real_im
               help="The figure of --plot: bode (|H| and phase against f, the default), nyquist (Im H "
                    "against Re H) or real-imag (Re H and Im H against f), e.g. --plot n.png "
                    "--plot-type nyquist.")
-def command(system, input_dof, response_dof, base, along, f_min, f_max, points, log_spacing, frf_type, fmt,
-            output, digits, units, plot, plot_type) -> None:
+def command(system, input_dof, response_dof, base, along, f_min, f_max, points, log_spacing, frf_type,
+            transmitted, isolate, fmt, output, digits, units, plot, plot_type) -> None:
     """Steady-state frequency response: receptance (m/N), mobility or accelerance of every DOF.
 
     The table (to -o FILE, or stdout with --format csv): f_hz, omega_rad_s, then for each DOF
@@ -80,13 +95,23 @@ def command(system, input_dof, response_dof, base, along, f_min, f_max, points, 
       vib frf examples/engine_mounts.yaml --base --along z --log --f-min 1 --f-max 40
       vib frf examples/us_press.yaml --units US          # |H| in in/lbf
       vib frf examples/tuned_absorber.yaml --input main --type mobility --plot m.png --plot-type nyquist
+      vib frf examples/isolated_box.yaml --transmitted --isolate 100
     """
     model = load_system(system)
     dense_size(model, "the frequency response")  # before the modes that set the default grid
     dofs = model.dofs
+    transmitted = transmitted or isolate is not None
     _check_options(base, input_dof, frf_type, plot, plot_type)
+    if transmitted and not base and (frf_type is not None or response_dof is not None):
+        option = "--type" if frf_type is not None else "--response"
+        raise click.UsageError(f"{option} is for the FRF of a DOF; --transmitted reports the forces "
+                               "to ground (the ratio F_T/F of each spring and damper to ground)")
     frf_type = frf_type or "receptance"
     base = _support(model, base, along)
+    if transmitted and not base:
+        _transmitted(model, system, input_dof, f_min, f_max, points, log_spacing, isolate, fmt, output,
+                     digits, units, plot, plot_type)
+        return
     i_in = dofs.index(dof_name(input_dof, dofs, "--input")) if input_dof is not None else 0
     shown = [dofs.index(dof_name(response_dof, dofs, "--response"))] if response_dof else list(range(model.n))
     f = vibcli.frequency_grid(model, f_min, f_max, points, log_spacing, dofs=len(shown))
@@ -107,6 +132,9 @@ def command(system, input_dof, response_dof, base, along, f_min, f_max, points, 
         columns += [np.abs(H[:, i]), np.degrees(np.angle(H[:, i]))]
     summary = frf_report(model, f, features, input_dof=None if base else dofs[i_in], base=base,
                          source=source(system), digits=digits, unit=unit, frf_type=frf_type)
+    if isolate is not None:
+        summary = isolation_report(model, _isolation(model, isolate, None, base), input_dof=None,
+                                   source=source(system), digits=digits, units=u)
     deliver(outputs(), fmt, output, summary=summary, data=Table(header, [np.column_stack(columns)]))
     if plot:
         what = "transmissibility" if base else f"{frf_type}, force on {dofs[i_in]}"
@@ -147,3 +175,39 @@ def _unit(model, u, base: bool | str, frf_type: str) -> str:
     if frf_type != "receptance":
         return f"{u.coordinate}/({u.force}·{'s' if frf_type == 'mobility' else 's²'})"
     return f"{u.coordinate}/({u.force})" if "·" in u.force else f"{u.coordinate}/{u.force}"
+
+
+def _isolation(model, f_hz: float, input_index: int | None, base: bool | str):
+    try:
+        return isolation(model, f_hz, input=input_index, base=bool(base))
+    except ParameterError as e:
+        if e.parameter != "f_hz":
+            raise
+        raise click.BadParameter(e.template, param_hint="'--isolate'") from None
+
+
+def _transmitted(model, system, input_dof, f_min, f_max, points, log_spacing, isolate, fmt, output, digits,
+                 units, plot, plot_type) -> None:
+    """``vib frf --transmitted``: F_T/F of each ground attachment and the total, or --isolate's table."""
+    dofs = model.dofs
+    i_in = dofs.index(dof_name(input_dof, dofs, "--input")) if input_dof is not None else 0
+    attachments = ground_attachments(model)  # before the grid: a model with none is one line
+    f = vibcli.frequency_grid(model, f_min, f_max, points, log_spacing, dofs=len(attachments) + 1)
+    result = transmitted_force(model, i_in, f)
+    names = [*(a.name for a in result.attachments), "total"]
+    T = np.column_stack([result.ratio, result.total])
+    header, columns = ["f_hz", "omega_rad_s"], [f, 2 * np.pi * f]
+    for j, name in enumerate(names):
+        header += [f"{name}_tr_mag", f"{name}_tr_phase_deg"]
+        columns += [np.abs(T[:, j]), np.degrees(np.angle(T[:, j]))]
+    if isolate is not None:
+        summary = isolation_report(model, _isolation(model, isolate, i_in, False), input_dof=dofs[i_in],
+                                   source=source(system), digits=digits, units=output_units(model, units))
+    else:
+        summary = transmitted_report(model, result, transmitted_features(model, result),
+                                     source=source(system), digits=digits)
+    deliver(outputs(), fmt, output, summary=summary, data=Table(header, [np.column_stack(columns)]))
+    if plot:
+        title = f"{model.name}: force to ground F_T/F, force on {dofs[i_in]}"
+        write(outputs(), "figure", plot, draw(PLOT_TYPES[plot_type or "bode"], f, T, names, "1", title=title,
+                                              quantity="F_T/F"))

@@ -184,7 +184,8 @@ def spectrum_figure(spectrum: Spectrum, dofs: Sequence[str], peaks: Sequence[Pea
         return fig
 
 
-def frf_figure(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], unit: str, title: str = "") -> Figure:
+def frf_figure(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], unit: str, title: str = "",
+               quantity: str = "H") -> Figure:
     """Draw |H| (log scale) and its phase against frequency for each DOF.
 
     Parameters
@@ -196,6 +197,9 @@ def frf_figure(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], unit: str, 
     dofs : sequence of str, length k
     unit : str
         Unit of |H| for the y label (``"m/N"``, ``"1"``).
+    title : str, optional
+    quantity : str, optional
+        What the columns are, for the labels: ``"H"``, or ``"F_T/F"`` for forces to ground.
     """
     require_matplotlib()
     f, H, dofs = _frf_columns(f_hz, H, dofs)
@@ -209,7 +213,7 @@ def frf_figure(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], unit: str, 
                                           label=escape_text(dof))
                 ax_phase.plot(f, np.degrees(np.angle(H[:, i])), linewidth=1.0, color=line.get_color())
                 lines.append(line)
-        ax_mag.set_ylabel(f"|H| ({escape_text(unit)})")
+        ax_mag.set_ylabel(f"|{escape_text(quantity)}| ({escape_text(unit)})")
         ax_phase.set_ylabel("phase (deg)")
         ax_phase.set_yticks([-180, -90, 0, 90, 180])
         ax_phase.set_xlabel("f (Hz)")
@@ -232,7 +236,7 @@ def _frf_columns(f_hz: np.ndarray, H: np.ndarray,
 
 
 def frf_nyquist_figure(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], unit: str,
-                       title: str = "") -> Figure:
+                       title: str = "", quantity: str = "H") -> Figure:
     """Draw the Nyquist plot of each DOF's FRF: Im H against Re H, equal scales on both axes.
 
     Each curve starts at a circle (the lowest frequency of the grid) and its direction of rising
@@ -256,8 +260,8 @@ def frf_nyquist_figure(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], uni
         ax.axhline(0.0, color="0.6", linewidth=0.6, zorder=0)
         ax.axvline(0.0, color="0.6", linewidth=0.6, zorder=0)
         ax.set_aspect("equal", adjustable="datalim")
-        ax.set_xlabel(f"Re H ({escape_text(unit)})")
-        ax.set_ylabel(f"Im H ({escape_text(unit)})")
+        ax.set_xlabel(f"Re {escape_text(quantity)} ({escape_text(unit)})")
+        ax.set_ylabel(f"Im {escape_text(quantity)} ({escape_text(unit)})")
         if title:
             suptitle(fig, title)
         k = min(len(dofs), MAX_LEGEND_ENTRIES)
@@ -266,7 +270,7 @@ def frf_nyquist_figure(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], uni
 
 
 def frf_real_imag_figure(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], unit: str,
-                         title: str = "") -> Figure:
+                         title: str = "", quantity: str = "H") -> Figure:
     """Draw Re H (top) and Im H (bottom) of each DOF's FRF against frequency, linear scales.
 
     Parameters as :func:`frf_figure`.
@@ -282,8 +286,8 @@ def frf_real_imag_figure(f_hz: np.ndarray, H: np.ndarray, dofs: Sequence[str], u
             lines.append(line)
         for ax in (ax_re, ax_im):
             ax.axhline(0.0, color="0.6", linewidth=0.6, zorder=0)
-        ax_re.set_ylabel(f"Re H ({escape_text(unit)})")
-        ax_im.set_ylabel(f"Im H ({escape_text(unit)})")
+        ax_re.set_ylabel(f"Re {escape_text(quantity)} ({escape_text(unit)})")
+        ax_im.set_ylabel(f"Im {escape_text(quantity)} ({escape_text(unit)})")
         ax_im.set_xlabel("f (Hz)")
         ax_im.set_xlim(float(f[0]), float(f[-1]))
         if title:

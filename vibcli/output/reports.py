@@ -16,7 +16,7 @@ import numpy as np
 from ..analysis.modal import ModalResult
 from ..model.system import System, Units
 from .notation import format_coefficient, format_number, format_polynomial, omega0_text
-from .table import render_frf, render_modes, render_peaks, render_static
+from .table import render_frf, render_isolation, render_modes, render_peaks, render_static, render_transmitted
 
 __all__ = [
     "Report",
@@ -28,6 +28,8 @@ __all__ = [
     "modes_report",
     "peaks_report",
     "frf_report",
+    "transmitted_report",
+    "isolation_report",
     "static_report",
     "column_unit",
     "matrix_data",
@@ -302,6 +304,80 @@ def frf_report(system: System, f_hz: np.ndarray, features: Sequence[Any], *, inp
         render_frf(console, system, data, digits)
 
     return Report(data, header, rows, render)
+
+
+def transmitted_report(system: System, result: Any, features: Sequence[Any], *, source: str = "",
+                       digits: int = 4) -> Report:
+    """The report of ``vib frf --transmitted``: the features of the force transmitted to ground over
+    the exciting force, per ground attachment and total.
+
+    ``result`` a :class:`~vibcli.analysis.transmitted.TransmittedForce`, ``features`` from
+    :func:`~vibcli.analysis.transmitted.transmitted_features`.  JSON keys: ``name``, ``source``,
+    ``kind`` (``transmitted force``), ``input``, ``unit`` (``1``), ``points``, ``f_min_hz``,
+    ``f_max_hz``, ``attachments`` (``name``, ``kind`` spring|damper|damping, ``dof``, ``k``, ``c``
+    in SI), ``extrema`` (``attachment`` — a name or ``total`` —, ``type``
+    peak|resonance|minimum|crossover, ``f_hz``, ``omega_rad_s``, ``magnitude``, null where unbounded,
+    ``exact``), ``notes``.
+    """
+    extrema = [{"attachment": e.dof, "type": e.kind, "f_hz": e.omega_rad_s / (2 * math.pi),
+                "omega_rad_s": e.omega_rad_s, "magnitude": _json_float(e.magnitude), "exact": e.exact}
+               for e in features]
+    notes = []
+    if any(e.kind == "resonance" for e in features):
+        notes.append("undamped: each resonance is a natural frequency, exactly, where |F_T/F| is unbounded "
+                     "(null in JSON)")
+    if any(e.kind == "crossover" for e in features):
+        notes.append("crossover: |F_T/F| = 1, a root between grid points, where the force to ground turns "
+                     "from amplified (above 1) to attenuated (below 1) or back")
+    f = result.f_hz
+    data = {
+        "name": system.name, "source": source, "kind": "transmitted force",
+        "input": system.dofs[result.input], "unit": "1", "points": int(len(f)),
+        "f_min_hz": float(f[0]), "f_max_hz": float(f[-1]),
+        "attachments": [{"name": a.name, "kind": a.kind, "dof": system.dofs[a.dof], "k": a.k, "c": a.c}
+                        for a in result.attachments],
+        "extrema": extrema, "notes": notes,
+    }
+    header = ["attachment", "type", "f_hz", "omega_rad_s", "magnitude", "exact"]
+    rows = [[e["attachment"], e["type"], e["f_hz"], e["omega_rad_s"], e["magnitude"], e["exact"]]
+            for e in extrema]
+
+    def render(console: Any) -> None:
+        render_transmitted(console, system, data, digits)
+
+    return Report(data, header, rows, render)
+
+
+def isolation_report(system: System, result: Any, *, input_dof: str | None, source: str = "",
+                     digits: int = 4, units: Units | None = None) -> Report:
+    """The report of ``vib frf --isolate F_HZ``: the isolation table at one frequency.
+
+    ``result`` an :class:`~vibcli.analysis.transmitted.Isolation`.  JSON keys: ``name``,
+    ``source``, ``kind`` (``force``: transmitted force over exciting force; ``base``: absolute
+    displacement transmissibility X/Y), ``input`` (null under base), ``f_hz``, ``omega_rad_s``,
+    ``omega_1_rad_s``, ``frequency_ratio``, ``static_deflection`` (g/ω₁², null for a torsional
+    system) and ``static_deflection_unit``, ``rows`` (``name``, ``transmissibility``,
+    ``isolation_percent``).  CSV: ``name,transmissibility,isolation_percent``.
+    """
+    u = units or system.units
+    delta = result.static_deflection_m
+    rows = [{"name": n, "transmissibility": tr, "isolation_percent": e}
+            for n, tr, e in zip(result.names, result.transmissibility, result.efficiency_percent)]
+    data = {
+        "name": system.name, "source": source, "kind": result.kind, "input": input_dof,
+        "f_hz": result.f_hz, "omega_rad_s": result.omega_rad_s, "omega_1_rad_s": result.omega_1_rad_s,
+        "frequency_ratio": result.frequency_ratio,
+        "static_deflection": None if delta is None else float(u.value("coordinate", delta)),
+        "static_deflection_unit": None if delta is None else u.coordinate,
+        "rows": rows,
+    }
+    header = ["name", "transmissibility", "isolation_percent"]
+    table_rows = [[r["name"], r["transmissibility"], r["isolation_percent"]] for r in rows]
+
+    def render(console: Any) -> None:
+        render_isolation(console, system, data, digits)
+
+    return Report(data, header, table_rows, render)
 
 
 # -- static ---------------------------------------------------------------------------------------

@@ -382,6 +382,46 @@ def render_frf(console: Any, system: Any, data: dict, digits: int) -> None:
         console.print(f"Note: {note}", highlight=False)
 
 
+def render_transmitted(console: Any, system: Any, data: dict, digits: int) -> None:
+    """``vib frf --transmitted``: peaks, minima and crossovers of each attachment's |F_T/F|."""
+    fmt = lambda v: format_number(float(v), digits)  # noqa: E731
+    render_title(console, system.name, f": force transmitted to ground F_T/F for a force on {data['input']}")
+    names = ", ".join(f"{a['name']} ({a['kind']} at {a['dof']})" if a["kind"] != "damping" else
+                      f"{a['name']} (the damping's C·r at {a['dof']})"
+                      for a in data["attachments"][:MAX_ROWS])
+    console.print(f"{data['points']} frequencies from {fmt(data['f_min_hz'])} to {fmt(data['f_max_hz'])} Hz; "
+                  f"to ground: {names}", highlight=False)
+    table = _plain_table("attachment", "", "f (Hz)", "ω (rad/s)", "|F_T/F|")
+    for e in data["extrema"][:MAX_ROWS]:
+        magnitude = "∞" if e["magnitude"] is None else fmt(e["magnitude"])
+        table.add_row(e["attachment"], e["type"], fmt(e["f_hz"]), fmt(e["omega_rad_s"]), magnitude)
+    console.print(table)
+    _more(console, len(data["extrema"]), "rows")
+    if not data["extrema"]:
+        console.print("No peaks, minima or crossovers inside the range.", highlight=False)
+    for note in data["notes"]:
+        console.print(f"Note: {note}", highlight=False)
+
+
+def render_isolation(console: Any, system: Any, data: dict, digits: int) -> None:
+    """``vib frf --isolate F``: r, TR and the isolation efficiency at one frequency."""
+    fmt = lambda v: format_number(float(v), digits)  # noqa: E731
+    what = "absolute displacement transmissibility X/Y" if data["kind"] == "base" else \
+        f"force transmitted to ground over the force on {data['input']}"
+    render_title(console, system.name, f": isolation at {fmt(data['f_hz'])} Hz ({what})")
+    console.print(f"ω = {fmt(data['omega_rad_s'])} rad/s, ω₁ = {fmt(data['omega_1_rad_s'])} rad/s: "
+                  f"frequency ratio r = ω/ω₁ = {fmt(data['frequency_ratio'])}", highlight=False)
+    table = _plain_table("", "TR", "isolation (%)")
+    for r in data["rows"][:MAX_ROWS]:
+        table.add_row(r["name"], fmt(r["transmissibility"]), fmt(r["isolation_percent"]))
+    console.print(table)
+    _more(console, len(data["rows"]), "rows")
+    if data["static_deflection"] is not None:
+        console.print(f"Static deflection for this r (a single oscillator, δ = g/ω₁²): "
+                      f"{fmt(data['static_deflection'])} {data['static_deflection_unit']}", highlight=False)
+    console.print("Isolation (%) = (1 − TR)·100: negative where the mount amplifies.", highlight=False)
+
+
 def render_static(console: Any, result: Any, data: dict, digits: int) -> None:
     """``vib static``: F and x per DOF."""
     system = result.system
