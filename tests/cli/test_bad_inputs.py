@@ -24,6 +24,8 @@ BAD = Path(__file__).resolve().parents[1] / "bad_inputs"
 MANIFEST = BAD / "CATALOGUE.tsv"
 #: The load tables the catalogue's table_*.yaml files name (CSV, not system files themselves).
 TABLES = BAD / "tables"
+#: Broken files of vib continuous, not system files: their own catalogue (test_continuous_bad_inputs.py).
+CONTINUOUS = BAD / "continuous"
 SUBCOMMANDS = ("modes", "response", "spectrum", "frf", "check", "static", "estimate", "derive")
 
 #: (file, subcommand) -> reason, for cases whose fix lies outside vibcli/io.
@@ -55,11 +57,11 @@ ROWS = read_manifest()
 def test_catalogue_lists_every_file_and_only_files_that_exist():
     names = [name for name, _, _ in ROWS]
     assert len(names) == len(set(names)), "a file is listed twice"
-    on_disk = {p.name for p in BAD.iterdir() if p not in (MANIFEST, TABLES)}
+    on_disk = {p.name for p in BAD.iterdir() if p not in (MANIFEST, TABLES, CONTINUOUS)}
     assert set(names) == on_disk, (f"not listed: {sorted(on_disk - set(names))}; "
                                    f"listed but missing: {sorted(set(names) - on_disk)}")
     for path in BAD.iterdir():  # git keeps no empty directory: a directory holds only its .gitkeep
-        if path.is_dir() and path != TABLES:
+        if path.is_dir() and path not in (TABLES, CONTINUOUS):
             assert [p.name for p in path.iterdir()] == [".gitkeep"], path
     assert len(names) >= 45
 

@@ -138,23 +138,21 @@ def _located(document: Document, path: Path, message: str) -> InputError:
     return InputError(f"{where}:{key} {one_line(message)}")
 
 
-def _si(value: Any, path: Path, dimension: Dimension | None, reading: Reading) -> float:
-    """A positive finite value in SI: a plain number, or (when the key has a dimension) a number
-    with a unit."""
+def _si(value: Any, path: Path, dimension: Dimension | None, reading: Reading, zero: bool = False) -> float:
+    """A positive (``zero``: or zero) finite value in SI: a plain number, or (when the key has a
+    dimension) a number with a unit."""
     if dimension is not None and isinstance(value, str) and not _PLAIN.fullmatch(value):
         exact = convert(value, path, dimension, reading)
     else:
         exact = quantity(value, path, None, reading)[0]
     result = float(exact)
-    if not exact > 0:
-        raise SchemaError(path, f"must be positive, got {shown(value)}")
+    if not (exact >= 0 if zero else exact > 0):
+        raise SchemaError(path, f"must be {'zero or ' if zero else ''}positive, got {shown(value)}")
     return result
 
 
 def _attachment(value: Any, path: Path, reading: Reading) -> float:
-    if isinstance(value, (int, float)) and not isinstance(value, bool) and value == 0:
-        return 0.0
-    return _si(value, path, END_DIMENSIONS[path[-1]], reading)
+    return _si(value, path, END_DIMENSIONS[path[-1]], reading, zero=True)
 
 
 def _kind(spec: Any, path: Path) -> tuple[str, str | None]:

@@ -1,0 +1,7 @@
+member:
+  kind: beam
+  length: 0.5 m
+  E: 210 GPa
+  density: 7850 kg/m^3
+  A: 1e-4 m^2
+ends: {left: clamped, right: free}

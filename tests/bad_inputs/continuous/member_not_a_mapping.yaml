@@ -1,0 +1,2 @@
+member: 3
+ends: {left: fixed, right: free}
