@@ -73,6 +73,7 @@ nav:
       - vib sweep and vib tune: studies.md
       - Structural and shock outputs: structural.md
       - Large systems: large.md
+      - Exact continuous members (vib continuous): continuous.md
       - vib init and vib check: init-check.md
       - Everyday comforts: comforts.md
       - Units: units.md

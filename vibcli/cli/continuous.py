@@ -19,7 +19,7 @@ POINTS_MAX = 100_000
 
 
 @click.command(cls=VibCommand, context_settings=CONTEXT,
-               short_help="Exact frequencies and mode shapes of one uniform beam, bar, shaft or string.")
+               short_help="Exact modes of one uniform beam, bar, shaft or string.")
 @click.argument("member_file", metavar="MEMBER.yaml", type=INPUT_FILE)
 @click.option("--count", type=click.IntRange(1, COUNT_MAX), default=5, show_default=True, metavar="N",
               help=f"How many modes, the lowest first, rigid-body modes included (at most {COUNT_MAX}), "
