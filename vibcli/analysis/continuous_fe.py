@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ParameterError
-from ..model.continuous import End, Member, TimoshenkoBeam, TorsionShaft, check_end
+from ..model.continuous import End, EulerBernoulliBeam, Member, TimoshenkoBeam, TorsionShaft, check_end
 from ..model.finite_elements import bar_mass, bar_stiffness, beam_mass, beam_stiffness, shear_parameter
 
 __all__ = ["ELEMENTS_MAX", "FiniteElementModes", "finite_element_modes", "default_elements",
@@ -68,14 +68,13 @@ class FiniteElementModes:
 def _matrices(member: Member, n: int) -> tuple[np.ndarray, np.ndarray, int]:
     """The assembled K and M over every node's coordinates, and the coordinates per node."""
     h = member.L / n
-    if member.is_beam:
-        if isinstance(member, TimoshenkoBeam):
-            phi = shear_parameter(member.E, member.I, member.G, member.A, member.kappa, h)
-            k = beam_stiffness(member.E, member.I, h, phi)
-            m = beam_mass(member.rho * member.A, h, phi, member.rho * member.I)
-        else:
-            k, m = beam_stiffness(member.E, member.I, h), beam_mass(member.rho * member.A, h)
+    if isinstance(member, TimoshenkoBeam):
+        phi = shear_parameter(member.E, member.I, member.G, member.A, member.kappa, h)
+        k = beam_stiffness(member.E, member.I, h, phi)
+        m = beam_mass(member.rho * member.A, h, phi, member.rho * member.I)
         per = 2
+    elif isinstance(member, EulerBernoulliBeam):
+        k, m, per = beam_stiffness(member.E, member.I, h), beam_mass(member.rho * member.A, h), 2
     else:
         k, m, per = bar_stiffness(member.stiffness, 1.0, h), bar_mass(member.mass_per_length, h), 1
     size = per * (n + 1)

@@ -14,8 +14,8 @@ from ..output.plot_continuous import continuous_figure
 from .app import CONTEXT, INPUT_FILE, VibCommand
 from .options import digits_option, format_option, output_option, outputs, plot_option, source
 
-#: Most shape samples per mode (-o, --format csv).
-POINTS_MAX = 100_000
+#: Most shape samples per mode (-o, --format csv): 100 modes × 10,001 points take some 10 s.
+POINTS_MAX = 10_001
 
 
 @click.command(cls=VibCommand, context_settings=CONTEXT,
