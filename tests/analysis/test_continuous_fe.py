@@ -106,3 +106,14 @@ def test_bad_parameters_name_themselves():
     with pytest.raises(ParameterError, match="count"):
         finite_element_modes(BEAM, "clamped", "free", 4, 0)
     assert default_elements(5) == 20 and default_elements(10) == 40
+
+
+@pytest.mark.parametrize("left, right", [
+    ("clamped", End("free", mass=20.0, rotary_inertia=0.5)),
+    (End("pinned", torsional_spring=1e6), End("sliding", mass=5.0, spring=1e7))])
+def test_timoshenko_end_bodies_and_springs_act_on_the_same_coordinates_as_the_exact_ones(left, right):
+    """The FE rotation is the section's ψ, the one the exact solver's rotary inertia and torsional
+    spring act on: with them the error still falls as h², from above (a mismatch would stall it)."""
+    b = TimoshenkoBeam(E=200e9, G=76.9e9, I=0.1**4 / 12, A=0.01, rho=7800.0, kappa=5 / 6, L=1.0)
+    e = np.array([_errors(b, left, right, n, count=3) for n in (20, 40, 80)])
+    assert np.all(e > 0) and np.all(np.abs(np.log2(e[:-1] / e[1:]) - 2) < 0.05), e

@@ -37,6 +37,7 @@ RECIPES: dict[str, tuple[list[str], dict[str, str]]] = {
     "random": (["{system}", "--psd", "{psd}", "--input", "m2"], {"system": "system", "psd": "psd"}),
     "rsa": (["{system}", "--spectrum", "{spectrum}"], {"system": "system", "spectrum": "spectrum"}),
     "init": ([], {}),
+    "continuous": (["{member}"], {"member_file": "member"}),
 }
 
 SYSTEM = """masses: {m1: 1, m2: 1}
@@ -45,8 +46,9 @@ dampers: {c1: {between: [ground, m1], c: 1}}
 forces: {f: {on: m2, table: load%s}}
 """
 CONTENTS = {"table": "t,F\n0,0\n0.1,1\n0.2,0\n", "record": "t,a\n0,0\n0.01,1\n0.02,0\n0.03,0\n",
-            "psd": "f_hz,psd\n0.1,1\n100,1\n", "spectrum": "period_s,acceleration\n0.01,1\n10,1\n"}
-NAMES = {"system": "sys", "table": "load", "record": "rec", "psd": "psd", "spectrum": "spec"}
+            "psd": "f_hz,psd\n0.1,1\n100,1\n", "spectrum": "period_s,acceleration\n0.01,1\n10,1\n",
+            "member": "member: {kind: bar, length: 1, E: 1, density: 1, A: 1}\nends: {left: fixed, right: free}\n"}
+NAMES = {"system": "sys", "table": "load", "record": "rec", "psd": "psd", "spectrum": "spec", "member": "member"}
 
 
 def _command(name: str) -> click.Command:
