@@ -29,6 +29,7 @@ _SRS = ["srs", "{record}", "--f-min", "10", "--f-max", "100", "--points", "3"]  
 _SWEEP = ["sweep", str(EXAMPLES / "three_mass_fixed_fixed.yaml"), "--vary", "springs.k12.k=0.5..1.5",
           "--points", "3"]
 _RSA = ["rsa", str(EXAMPLES / "shear_frame.yaml"), "--spectrum", str(EXAMPLES / "design_spectrum.csv")]
+_CONTINUOUS = ["continuous", str(EXAMPLES / "cantilever_tip_mass.yaml"), "--count", "2"]
 
 #: (command, output parameter) → the command line without the output, the option and the extension.
 CASES = {
@@ -49,6 +50,8 @@ CASES = {
     ("rsa", "plot"): (_RSA, "--plot", "png"),
     ("srs", "plot"): (_SRS, "--plot", "png"),
     ("sweep", "plot"): (_SWEEP, "--plot", "png"),
+    ("continuous", "output"): (_CONTINUOUS, "-o", "csv"),
+    ("continuous", "plot"): (_CONTINUOUS, "--plot", "png"),
 }
 #: Other formats of vib animate's -o, each its own writer.
 ANIMATIONS = ["gif", "html"]

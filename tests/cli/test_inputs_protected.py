@@ -47,8 +47,10 @@ forces: {f: {on: m2, table: load%s}}
 """
 CONTENTS = {"table": "t,F\n0,0\n0.1,1\n0.2,0\n", "record": "t,a\n0,0\n0.01,1\n0.02,0\n0.03,0\n",
             "psd": "f_hz,psd\n0.1,1\n100,1\n", "spectrum": "period_s,acceleration\n0.01,1\n10,1\n",
-            "member": "member: {kind: bar, length: 1, E: 1, density: 1, A: 1}\nends: {left: fixed, right: free}\n"}
-NAMES = {"system": "sys", "table": "load", "record": "rec", "psd": "psd", "spectrum": "spec", "member": "member"}
+            "member": "member: {kind: bar, length: 1, E: 1, density: 1, A: 1}\n"
+                      "ends: {left: fixed, right: free}\n"}
+NAMES = {"system": "sys", "table": "load", "record": "rec", "psd": "psd", "spectrum": "spec",
+         "member": "member"}
 
 
 def _command(name: str) -> click.Command:
