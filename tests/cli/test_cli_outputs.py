@@ -29,7 +29,8 @@ _SRS = ["srs", "{record}", "--f-min", "10", "--f-max", "100", "--points", "3"]  
 _SWEEP = ["sweep", str(EXAMPLES / "three_mass_fixed_fixed.yaml"), "--vary", "springs.k12.k=0.5..1.5",
           "--points", "3"]
 _RSA = ["rsa", str(EXAMPLES / "shear_frame.yaml"), "--spectrum", str(EXAMPLES / "design_spectrum.csv")]
-_CONTINUOUS = ["continuous", str(EXAMPLES / "cantilever_tip_mass.yaml"), "--count", "2"]
+_CONTINUOUS = ["continuous", str(EXAMPLES / "continuous" / "cantilever_tip_mass.yaml"), "--count",
+               "2"]
 
 #: (command, output parameter) → the command line without the output, the option and the extension.
 CASES = {

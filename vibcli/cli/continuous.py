@@ -51,11 +51,11 @@ def command(member_file, count, normalize, points, compare, elements, fmt, outpu
 
     \b
     Example:
-      vib continuous examples/cantilever_tip_mass.yaml
-      vib continuous examples/cantilever_tip_mass.yaml --count 8 --format json
-      vib continuous examples/cantilever_tip_mass.yaml --compare --elements 10
-      vib continuous examples/cantilever_tip_mass.yaml -o shapes.csv --points 201
-      vib continuous examples/cantilever_tip_mass.yaml --plot shapes.png
+      vib continuous examples/continuous/cantilever_tip_mass.yaml
+      vib continuous examples/continuous/cantilever_tip_mass.yaml --count 8 --format json
+      vib continuous examples/continuous/cantilever_tip_mass.yaml --compare --elements 10
+      vib continuous examples/continuous/cantilever_tip_mass.yaml -o shapes.csv --points 201
+      vib continuous examples/continuous/cantilever_tip_mass.yaml --plot shapes.png
     """
     if elements is not None and not compare:
         raise click.UsageError("--elements sets the mesh of --compare; give --compare too")
