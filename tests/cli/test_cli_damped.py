@@ -229,3 +229,19 @@ def test_frf_response_option_reports_one_dof(run, tmp_path):
     assert (r.exit_code, r.stdout) == (2, "")
     assert r.stderr == ("Error: Invalid value for '--response': unknown DOF 'm9' (valid: 1..2 or m1, m2) "
                         "(see 'vib frf --help')\n")
+
+
+def test_check_prints_the_rayleigh_coefficients_two_modes_fix(run, examples):
+    """α = 2ζω₁ω₃/(ω₁ + ω₃), β = 2ζ/(ω₁ + ω₃) for one ζ at modes 1 and 3 (the 2 × 2 system's closed form)."""
+    import json
+    import math
+
+    data = json.loads(run("check", str(examples / "rayleigh_frame.yaml"), "--format", "json").stdout)
+    # the fixed-free chain of three equal masses and springs: ω_j = 2√(k/m)·sin((2j − 1)π/14)
+    w1, w3 = (math.sqrt(2e7 / 1e4) * 2 * math.sin((2 * j - 1) * math.pi / 14) for j in (1, 3))
+    assert data["damping"]["kind"] == "rayleigh"
+    assert data["damping"]["alpha_per_s"] == pytest.approx(2 * 0.05 * w1 * w3 / (w1 + w3), rel=1e-12)
+    assert data["damping"]["beta_s"] == pytest.approx(2 * 0.05 / (w1 + w3), rel=1e-12)
+    assert data["damping"]["from_modes"] == [1, 3] and data["damping"]["ratios"] == [0.05, 0.05]
+    table = run("check", str(examples / "rayleigh_frame.yaml")).stdout
+    assert "Rayleigh damping C = αM + βK: α = 1.596 1/s, β = 0.0009951 s (ζ = 0.05 at mode 1" in table

@@ -136,3 +136,52 @@ def test_modal_damping_without_a_ratio_is_refused_by_key():
     with pytest.raises(VibError, match="modal damping needs 'ratio' or 'ratios'") as caught:
         ModalDamping().checked(2)
     assert caught.value.key == "damping"
+
+
+# -- Rayleigh damping fixed by two modes ------------------------------------------------------------
+
+FRAME = ("masses: {floor1: 10000, floor2: 10000, floor3: 10000}\n"
+         "springs:\n  k1: {between: [ground, floor1], k: 2.0e7}\n"
+         "  k2: {between: [floor1, floor2], k: 2.0e7}\n"
+         "  k3: {between: [floor2, floor3], k: 2.0e7}\n")
+
+
+@pytest.mark.parametrize(("spec", "modes", "ratios"), [
+    ("{modes: [1, 3], ratio: 0.05}", (1, 3), (0.05, 0.05)),
+    ("{modes: [1, 2], ratios: [0.02, 0.05]}", (1, 2), (0.02, 0.05)),
+    ("{modes: [3, 2], ratios: [0.04, 0.03]}", (3, 2), (0.04, 0.03)),
+])
+def test_rayleigh_damping_from_two_modes_gives_them_their_ratios(spec, modes, ratios):
+    """α, β from the 2 × 2 system ζ = α/(2ω) + βω/2 at the two modes (numpy.linalg.solve here); the
+    damped eigenproblem then gives exactly those two ratios, and the third mode its own."""
+    import vibcli
+
+    system = vibcli.loads(FRAME + f"damping: {{rayleigh: {spec}}}\n")
+    omega = vibcli.modes(vibcli.loads(FRAME)).omega_n
+    (i, j), (zi, zj) = modes, ratios
+    a = np.array([[1 / (2 * omega[i - 1]), omega[i - 1] / 2], [1 / (2 * omega[j - 1]), omega[j - 1] / 2]])
+    alpha, beta = np.linalg.solve(a, [zi, zj])
+    C = vibcli.damping_matrix(system)
+    np.testing.assert_allclose(C, alpha * system.mass_matrix + beta * system.stiffness_matrix, rtol=1e-12,
+                               atol=1e-9 * np.abs(C).max())
+    zeta = vibcli.damped_modes(system).damping_ratio
+    expected = alpha / (2 * omega) + beta * omega / 2
+    np.testing.assert_allclose(zeta, expected, rtol=1e-10)
+    assert zeta[i - 1] == pytest.approx(zi, rel=1e-10) and zeta[j - 1] == pytest.approx(zj, rel=1e-10)
+
+
+@pytest.mark.parametrize(("spec", "message"), [
+    ("{modes: [2, 2], ratio: 0.05}", "damping.rayleigh.modes: two different modes fix α and β, got mode 2"),
+    ("{modes: [1, 4], ratio: 0.05}", "damping.rayleigh.modes: mode 4 is not one of the system's 3 (1…3)"),
+    ("{modes: [1, 3], ratios: [0.05, 0.001]}", "damping.rayleigh.ratios: ζ = 0.05 at mode 1"),
+    ("{modes: [1, 3], ratios: [0.001, 0.2]}", "a negative α gives some modes negative damping"),
+    ("{modes: 1, ratio: 0.05}", "damping.rayleigh.modes: must be two mode numbers, such as [1, 3]"),
+    ("{modes: [1, 3]}", "damping.rayleigh: give 'ratio' (one ζ for both modes) or 'ratios'"),
+    ("{modes: [1, 3], ratio: -0.05}", "damping.rayleigh.ratios.0"),
+])
+def test_rayleigh_damping_from_modes_refuses_in_one_line(spec, message):
+    import vibcli
+
+    with pytest.raises(vibcli.VibError) as caught:  # on reading, or (α, β need the modes) when C is formed
+        vibcli.damping_matrix(vibcli.loads(FRAME + f"damping: {{rayleigh: {spec}}}\n"))
+    assert message in str(caught.value)

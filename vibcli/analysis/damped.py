@@ -88,6 +88,7 @@ __all__ = [
     "DampedModes",
     "damped_modes",
     "damping_matrix",
+    "modes_of",
     "Core",
     "make_core",
     "analyze",
@@ -320,12 +321,17 @@ def damping_matrix(system) -> np.ndarray | None:
     """
     if system.damping is None:
         return None
+    return system.damping.matrix(system, modes_of(system))
 
+
+def modes_of(system):
+    """What a damping kind asks for the undamped modes with: a callable returning (ω (m,) in rad/s,
+    Φ (n, m) mass-normalized), computed when called."""
     def modes():
         modal = modal_analysis(system, "mass")
         return modal.omega_n, modal.mode_shapes
 
-    return system.damping.matrix(system, modes)
+    return modes
 
 
 def damped_modes(system: object, C: object = None, K: object = None, rigid: int | None = None) -> DampedModes:

@@ -46,7 +46,7 @@ Doc = dict[str, Any]
 CHAIN_KEYS = ("n", "m", "J", "k", "ends", "prefix", "kind")
 SPRING_KEYS = ("between", "k")
 DAMPER_KEYS = ("between", "c")
-DAMPING_KEYS = ("ratio", "ratios", "alpha", "beta")
+DAMPING_KEYS = ("ratio", "ratios", "alpha", "beta", "rayleigh")
 FORCE_KEYS = ("on", "amplitude", "frequency_hz", "omega_rad_s", "phase_deg", "at", "direction", "angle_deg",
               "frequency")
 BASE_KEYS = ("amplitude", "frequency_hz", "omega_rad_s", "phase_deg", "frequency")
@@ -192,6 +192,8 @@ def _matrix(doc: Doc, title: str, reading: Reading) -> System:
 
 def _damping(doc: Doc, reading: Reading) -> Any:
     block = check_keys(doc["damping"], ("damping",), DAMPING_KEYS, "damping")
+    if "rayleigh" in block:
+        return _rayleigh_from_modes(block, reading)
     modal = [k for k in ("ratio", "ratios") if k in block]
     rayleigh = [k for k in ("alpha", "beta") if k in block]
     if len(modal) > 1 or (modal and rayleigh) or not (modal or rayleigh):
@@ -208,6 +210,36 @@ def _damping(doc: Doc, reading: Reading) -> Any:
         ratio=number(block["ratio"], ("damping", "ratio"), reading) if "ratio" in block else None,
         ratios=None if ratios is None else tuple(number(z, ("damping", "ratios", i), reading)
                                                 for i, z in enumerate(ratios)))
+
+
+def _rayleigh_from_modes(block: Doc, reading: Reading) -> Any:
+    """``damping: {rayleigh: {modes: [1, 3], ratio: 0.05}}`` (or ``ratios: [ζ1, ζ3]``): α and β
+    that give these two modes these damping ratios."""
+    if len(block) > 1:
+        other = next(k for k in block if k != "rayleigh")
+        raise SchemaError(("damping", other), "'rayleigh' gives α and β from two modes; it cannot be "
+                          f"combined with '{other}'")
+    where = ("damping", "rayleigh")
+    spec = check_keys(block["rayleigh"], where, ("modes", "ratio", "ratios"), "damping.rayleigh")
+    modes = spec.get("modes")
+    if not (isinstance(modes, list) and len(modes) == 2
+            and all(isinstance(m, int) and not isinstance(m, bool) for m in modes)):
+        raise SchemaError((*where, "modes"), "must be two mode numbers, such as [1, 3], got "
+                          f"{type_name(modes) if not isinstance(modes, list) else modes}")
+    given = [k for k in ("ratio", "ratios") if k in spec]
+    if len(given) != 1:
+        raise SchemaError(where, "give 'ratio' (one ζ for both modes) or 'ratios' (one each), one of them")
+    if given[0] == "ratio":
+        z = number(spec["ratio"], (*where, "ratio"), reading)
+        ratios = (z, z)
+    else:
+        listed = spec["ratios"]
+        if not (isinstance(listed, list) and len(listed) == 2):
+            raise SchemaError((*where, "ratios"), "must be two ratios, one per mode, got "
+                              f"{type_name(listed)}")
+        ratios = (number(listed[0], (*where, "ratios", 0), reading),
+                  number(listed[1], (*where, "ratios", 1), reading))
+    return damping_kinds.RayleighDamping(modes=(modes[0], modes[1]), ratios=ratios)
 
 
 def _damping_matrix(doc: Doc, reading: Reading) -> Any:

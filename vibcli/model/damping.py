@@ -90,22 +90,72 @@ class ModalDamping:
 
 @dataclass(frozen=True, eq=False)
 class RayleighDamping:
-    """C = αM + βK: mode j gets ζⱼ = (α/ωⱼ + βωⱼ)/2.  α in 1/s, β in s."""
+    """C = αM + βK: mode j gets ζⱼ = (α/ωⱼ + βωⱼ)/2.  α in 1/s, β in s.
+
+    Given α and β, or the two undamped modes (1-based, ``modes``) and their damping ratios
+    (``ratios``) that fix them: ζᵢ = α/(2ωᵢ) + βωᵢ/2 at both, so that
+    α = 2ωᵢωⱼ(ζᵢωⱼ − ζⱼωᵢ)/(ωⱼ² − ωᵢ²) and β = 2(ζⱼωⱼ − ζᵢωᵢ)/(ωⱼ² − ωᵢ²).
+    """
 
     alpha: float = 0.0
     beta: float = 0.0
+    modes: tuple[int, int] | None = None
+    ratios: tuple[float, float] | None = None
     kind = "rayleigh"
     #: C acts on the deformation x − r·y under support motion (see the module docstring).
     on_deformation = True
     section = "damping"
 
+    def coefficients(self, modes: Modes | None = None) -> tuple[float, float]:
+        """(α, β): as given, or solved from the two modes' ω (``modes``: the undamped modes).
+
+        Raises
+        ------
+        ModelError
+            The two modes have one ω, or the ratios asked for need a negative α or β (C would
+            then not be positive semi-definite: some mode would gain energy).
+        """
+        if self.modes is None:
+            return self.alpha, self.beta
+        if modes is None:
+            raise ModelError("Rayleigh damping from two modes needs the undamped modes")
+        assert self.ratios is not None  # checked: given with the modes
+        omega = modes()[0]
+        (i, j), (zi, zj) = self.modes, self.ratios
+        wi, wj = float(omega[i - 1]), float(omega[j - 1])
+        gap = (wj - wi) * (wj + wi)
+        if not abs(gap) > 1e-12 * wj * wj:
+            raise ModelError(f"modes {i} and {j} have one natural frequency ({wi:.6g} rad/s): they cannot "
+                             "fix both α and β", "damping.rayleigh.modes")
+        alpha = 2 * wi * wj * (zi * wj - zj * wi) / gap
+        beta = 2 * (zj * wj - zi * wi) / gap
+        if alpha < 0 or beta < 0:
+            which = "α" if alpha < 0 else "β"
+            raise ModelError(f"ζ = {zi:g} at mode {i} ({wi:.6g} rad/s) and {zj:g} at mode {j} "
+                             f"({wj:.6g} rad/s) need α = {alpha:.6g} 1/s, β = {beta:.6g} s: a negative "
+                             f"{which} gives some modes negative damping", "damping.rayleigh.ratios")
+        return alpha, beta
+
     def matrix(self, system, modes: Modes | None = None) -> np.ndarray:
-        return rayleigh_damping(system.mass_matrix, system.stiffness_matrix, self.alpha, self.beta)
+        alpha, beta = self.coefficients(modes)
+        return rayleigh_damping(system.mass_matrix, system.stiffness_matrix, alpha, beta)
 
     def checked(self, n: int) -> RayleighDamping:
-        """α and β non-negative and finite (ModelError at ``damping.alpha``, ``damping.beta``)."""
+        """α and β non-negative and finite (ModelError at ``damping.alpha``, ``damping.beta``); the
+        two modes distinct, each 1…n, their ratios non-negative."""
         non_negative(self.alpha, "damping.alpha", "alpha")
         non_negative(self.beta, "damping.beta", "beta")
+        if self.modes is not None:
+            key = "damping.rayleigh.modes"
+            if self.ratios is None or len(self.modes) != 2 or len(self.ratios) != 2:
+                raise ModelError("Rayleigh damping from modes needs two modes and their two ratios", key)
+            if self.modes[0] == self.modes[1]:
+                raise ModelError(f"two different modes fix α and β, got mode {self.modes[0]} twice", key)
+            for m in self.modes:
+                if not 1 <= m <= n:
+                    raise ModelError(f"mode {m} is not one of the system's {n} (1…{n})", key)
+            for k, z in enumerate(self.ratios):
+                non_negative(z, f"damping.rayleigh.ratios.{k}", "damping ratio")
         return self
 
 

@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from ..analysis.damped import damping_matrix
+from ..analysis.damped import damping_matrix, modes_of
 from ..model.loads import harmonic_terms
 from ..model.matrices import Links
 from ..model.system import System, Units
@@ -102,6 +102,8 @@ def check_report(system: System, *, source: str = "", units: Units | None = None
     — harmonic, step, impulse, pulse, ramp, table, periodic —, its parameters and a ``text``; a
     force at a point of a rigid body also ``at``, null for the body's reference point, and
     ``direction``), ``base`` (the same, with ``motion`` displacement|acceleration; or null),
+    ``damping`` (``kind`` dampers|matrix|modal|rayleigh, null when undamped; Rayleigh damping also
+    ``alpha_per_s`` and ``beta_s``, and ``from_modes`` and ``ratios`` when two modes fixed them),
     ``warnings``; for a model of rigid bodies also ``contributions`` (each term of K and C:
     ``element``, ``section``, ``term``, ``matrix``, ``rate`` k or c, ``g`` the elongation per unit
     of each DOF, ``bodies``, ``points``, ``direction``) and ``equations_of_motion`` (one line per
@@ -131,6 +133,7 @@ def check_report(system: System, *, source: str = "", units: Units | None = None
         "damping_matrix": None if not small or damping is None else matrix_data(u.value("damping", damping)),
         "forces": [_scaled_load(f, force).describe() for f in system.loads if f.section == "forces"],
         "base": next((_scaled_load(b, length).describe() for b in system.loads if b.section == "base"), None),
+        "damping": _damping_data(system),
         "warnings": warnings,
     }
     if system.geometry is not None:
@@ -148,3 +151,17 @@ def check_report(system: System, *, source: str = "", units: Units | None = None
         render_check(console, system, data, units=u)
 
     return Report(data, header, rows, render, tuple(warnings))
+
+
+def _damping_data(system: System) -> dict[str, Any] | None:
+    """What C is, and Rayleigh damping's α and β (solved from two modes when they fix them)."""
+    damping = system.damping
+    if damping is None:
+        return None
+    out: dict[str, Any] = {"kind": damping.kind}
+    if damping.kind == "rayleigh":
+        alpha, beta = damping.coefficients(modes_of(system))
+        out.update({"alpha_per_s": alpha, "beta_s": beta})
+        if damping.modes is not None:
+            out.update({"from_modes": list(damping.modes), "ratios": list(damping.ratios)})
+    return out

@@ -302,6 +302,13 @@ def render_check(console: Any, system: Any, data: dict, units: Any = None) -> No
                           system.dofs)
     else:
         console.print(f"Matrices not printed for {system.n} > 200 DOF.", highlight=False)
+    damping = data.get("damping")
+    if damping and damping["kind"] == "rayleigh":
+        given = (f" (ζ = {format_number(damping['ratios'][0])} at mode {damping['from_modes'][0]}, "
+                 f"{format_number(damping['ratios'][1])} at mode {damping['from_modes'][1]})"
+                 if "from_modes" in damping else "")
+        console.print(f"Rayleigh damping C = αM + βK: α = {format_number(damping['alpha_per_s'])} 1/s, "
+                      f"β = {format_number(damping['beta_s'])} s{given}", highlight=False)
     if data.get("equations_of_motion"):
         _equations(console, system, data["equations_of_motion"])
     for f in data["forces"]:
