@@ -18,11 +18,12 @@ import numpy as np
 from ..errors import ModelError
 from . import checks
 from .assembly import Assembler, initial_state, resolve_reference
-from .damping import DamperSet
+from .dampers import DamperSet
 from .dense import contributions
 from .elements import support_row
+from .geometry import Geometry
 from .matrices import Dense, Operator, Sparse
-from .system import PLANAR, SPATIAL, Geometry, Initial, Reference, System
+from .system import PLANAR, SPATIAL, Initial, Reference, System
 
 __all__ = ["structure_system", "rigid_motions", "DENSE_MAX"]
 
