@@ -8,9 +8,8 @@ from ..analysis.continuous import COUNT_MAX, NORMALIZATIONS, continuous_modes
 from ..analysis.continuous_fe import ELEMENTS_MAX, default_elements, finite_element_modes
 from ..errors import ModelError
 from ..io.continuous import load_continuous
-from ..output.artifacts import deliver, write
+from ..output.artifacts import deliver, draw, write
 from ..output.continuous import continuous_report, shape_samples
-from ..output.plot_continuous import continuous_figure
 from .app import CONTEXT, INPUT_FILE, VibCommand
 from .options import digits_option, format_option, output_option, outputs, plot_option, source
 
@@ -73,4 +72,4 @@ def command(member_file, count, normalize, points, compare, elements, fmt, outpu
                                 theory=member.theory, properties=member.properties, digits=digits)
     deliver(outputs(), fmt, output, summary=summary, data=shape_samples(result, points))
     if plot:
-        write(outputs(), "figure", plot, continuous_figure(result, member.name))
+        write(outputs(), "figure", plot, draw("continuous", result, member.name))

@@ -85,6 +85,7 @@ FIGURES: dict[str, str] = {
     "rsa": "vibcli.output.plot_structural:rsa_figure",
     "participation": "vibcli.output.plot_structural:participation_figure",
     "sweep": "vibcli.output.plot_sweep:sweep_figure",
+    "continuous": "vibcli.output.plot_continuous:continuous_figure",
 }
 
 
