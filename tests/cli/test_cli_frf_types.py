@@ -89,3 +89,24 @@ def test_bad_type_options_are_one_line_usage_errors(run, assert_one_line_error, 
     monkeypatch.chdir(tmp_path)
     assert_one_line_error(run("frf", *args), 2, fragment)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_nyquist_figure_is_drawn_from_a_grid_fine_enough_for_its_circles(vib, examples, tmp_path,
+                                                                            monkeypatch):
+    """Near a light resonance the circle is swept in a few steps of a 2000-point table: the figure
+    gets its own grid of CURVE_POINTS frequencies over the same range (the table keeps its own)."""
+    pytest.importorskip("matplotlib")
+    import vibcli.output.plot_frequency as vfrequency
+    from vibcli.cli.frf import CURVE_POINTS
+
+    grids = []
+    real = vfrequency.frf_nyquist_figure
+    monkeypatch.setattr(vfrequency, "frf_nyquist_figure",
+                        lambda f, *a, **k: grids.append(f) or real(f, *a, **k))
+    out = tmp_path / "frf.csv"
+    result = vib("frf", str(examples / "tuned_absorber.yaml"), "--input", "main", "--f-min", "0.5",
+                 "--f-max", "6", "--plot", str(tmp_path / "n.png"), "--plot-type", "nyquist", "-o", str(out))
+    assert result.exit_code == 0, result.stderr
+    (f,) = grids
+    assert len(f) == CURVE_POINTS and f[0] == 0.5 and f[-1] == 6.0
+    assert len(out.read_text().splitlines()) == 2001  # the table's 2000 rows and the header

@@ -33,6 +33,9 @@ from .options import (
 
 #: The figures of --plot-type, by name: the entries of vibcli.output.artifacts.FIGURES that draw them.
 PLOT_TYPES = {"bode": "frf", "nyquist": "frf_nyquist", "real-imag": "frf_real_imag"}
+#: Frequencies a Nyquist or real–imaginary figure is drawn from (at least): near a light resonance the
+#: circle is swept in a few steps of the table's grid.
+CURVE_POINTS = 40_000
 
 
 @click.command(cls=VibCommand, context_settings=CONTEXT,
@@ -119,7 +122,7 @@ def command(system, input_dof, response_dof, base, along, f_min, f_max, points, 
     u = output_units(model, units)
     unit = _unit(model, u, base, frf_type)
     features = vibcli.frf_features(model, H, f, input=None if base else i_in, base=base, dofs=shown)
-    tag = ""
+    tag, factor = "", 1.0
     if u.system != "SI" and not base:  # a receptance in the output's units: H·(force unit)/(length unit)
         factor = u.scale.get("force", 1.0) / u.scale.get("coordinate", 1.0)
         H = H * factor
@@ -140,7 +143,13 @@ def command(system, input_dof, response_dof, base, along, f_min, f_max, points, 
         what = "transmissibility" if base else f"{frf_type}, force on {dofs[i_in]}"
         if isinstance(base, str):
             what += f", ground along {base}"
-        write(outputs(), "figure", plot, draw(PLOT_TYPES[plot_type or "bode"], f, H[:, shown],
+        f_plot, H_plot = f, H[:, shown]
+        if plot_type in ("nyquist", "real-imag") and len(f) < CURVE_POINTS:
+            f_plot = vibcli.frequency_grid(model, float(f[0]), float(f[-1]), CURVE_POINTS, log_spacing,
+                                           dofs=len(shown))
+            H_plot = factor * vibcli.frf(model, input=None if base else i_in, f_hz=f_plot, base=base,
+                                         type=frf_type)[:, shown]
+        write(outputs(), "figure", plot, draw(PLOT_TYPES[plot_type or "bode"], f_plot, H_plot,
                                               [dofs[i] for i in shown], unit, title=f"{model.name}: {what}"))
 
 
