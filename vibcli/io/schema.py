@@ -19,7 +19,7 @@ from ..model import damping as damping_kinds
 from ..model import loads as load_kinds
 from ..model import support
 from ..model.build import chain_system, network_system, with_loads_and_damping
-from ..model.dense import matrix_system
+from ..model.dense import matrix_system, stiffness_of_flexibility
 from ..model.elements import Damper, Shaft, Spring
 from ..model.system import EXACT_MAX_DOF, GROUND, TORSIONAL, TRANSLATIONAL, System, Units
 from ..text import shown
@@ -46,7 +46,7 @@ Doc = dict[str, Any]
 CHAIN_KEYS = ("n", "m", "J", "k", "ends", "prefix", "kind")
 SPRING_KEYS = ("between", "k")
 DAMPER_KEYS = ("between", "c")
-DAMPING_KEYS = ("ratio", "ratios", "alpha", "beta")
+DAMPING_KEYS = ("ratio", "ratios", "alpha", "beta", "rayleigh")
 FORCE_KEYS = ("on", "amplitude", "frequency_hz", "omega_rad_s", "phase_deg", "at", "direction", "angle_deg",
               "frequency")
 BASE_KEYS = ("amplitude", "frequency_hz", "omega_rad_s", "phase_deg", "frequency")
@@ -148,11 +148,17 @@ def _chain(doc: Doc, title: str, reading: Reading) -> System:
 
 
 def _matrix(doc: Doc, title: str, reading: Reading) -> System:
-    """``dofs``, ``mass_matrix``, ``stiffness_matrix``: coupled coordinates given by their matrices."""
-    for key in ("dofs", "mass_matrix", "stiffness_matrix"):
+    """``dofs``, ``mass_matrix``, ``stiffness_matrix`` (or ``flexibility_matrix``, its inverse: the
+    influence coefficients): coupled coordinates given by their matrices."""
+    given = [key for key in ("stiffness_matrix", "flexibility_matrix") if key in doc]
+    if len(given) > 1:
+        raise SchemaError(("flexibility_matrix",), "give stiffness_matrix or flexibility_matrix (its "
+                          "inverse), not both")
+    stiffness_key = given[0] if given else "stiffness_matrix"
+    for key in ("dofs", "mass_matrix", stiffness_key):
         if key not in doc:
-            raise SchemaError((), "the matrix form needs 'dofs', 'mass_matrix' and 'stiffness_matrix'; "
-                              f"'{key}' is missing")
+            raise SchemaError((), "the matrix form needs 'dofs', 'mass_matrix' and 'stiffness_matrix' (or "
+                              f"'flexibility_matrix'); '{key}' is missing")
     for wrong in ("masses", "inertias", "springs", "shafts"):
         if wrong in doc:
             raise SchemaError((wrong,), f"'{wrong}' cannot be combined with the matrix form "
@@ -167,13 +173,17 @@ def _matrix(doc: Doc, title: str, reading: Reading) -> System:
     ref, has_ref = sections.reference(doc, "m", reading)
     values = Values(len(names) <= EXACT_MAX_DOF, ref, reading)
     mats = []
-    for key, symbol in (("mass_matrix", "m"), ("stiffness_matrix", "k")):
+    # a flexibility is in m/N: no multiple of a reference symbol
+    k_symbol = "k" if stiffness_key == "stiffness_matrix" else None
+    for key, symbol in (("mass_matrix", "m"), (stiffness_key, k_symbol)):
         rows = doc[key]
         if not isinstance(rows, list) or not all(isinstance(r, list) for r in rows):
             raise SchemaError((key,), f"must be a list of rows (a list of lists), got {type_name(rows)}")
         mats.append([[values.get(v, (key, i, j), symbol) for j, v in enumerate(r)] for i,
                      r in enumerate(rows)])
-    return matrix_system(title, names, mats[0], mats[1],
+    if stiffness_key == "flexibility_matrix":
+        mats[1] = stiffness_of_flexibility(mats[1], len(names))
+    return matrix_system(title, names, mats[0], mats[1], stiffness_key=stiffness_key,
                          reference=sections.references(ref, has_ref, values, "m"),
                          initial=sections.initial(doc, reading))
 
@@ -182,6 +192,8 @@ def _matrix(doc: Doc, title: str, reading: Reading) -> System:
 
 def _damping(doc: Doc, reading: Reading) -> Any:
     block = check_keys(doc["damping"], ("damping",), DAMPING_KEYS, "damping")
+    if "rayleigh" in block:
+        return _rayleigh_from_modes(block, reading)
     modal = [k for k in ("ratio", "ratios") if k in block]
     rayleigh = [k for k in ("alpha", "beta") if k in block]
     if len(modal) > 1 or (modal and rayleigh) or not (modal or rayleigh):
@@ -198,6 +210,36 @@ def _damping(doc: Doc, reading: Reading) -> Any:
         ratio=number(block["ratio"], ("damping", "ratio"), reading) if "ratio" in block else None,
         ratios=None if ratios is None else tuple(number(z, ("damping", "ratios", i), reading)
                                                 for i, z in enumerate(ratios)))
+
+
+def _rayleigh_from_modes(block: Doc, reading: Reading) -> Any:
+    """``damping: {rayleigh: {modes: [1, 3], ratio: 0.05}}`` (or ``ratios: [ζ1, ζ3]``): α and β
+    that give these two modes these damping ratios."""
+    if len(block) > 1:
+        other = next(k for k in block if k != "rayleigh")
+        raise SchemaError(("damping", other), "'rayleigh' gives α and β from two modes; it cannot be "
+                          f"combined with '{other}'")
+    where = ("damping", "rayleigh")
+    spec = check_keys(block["rayleigh"], where, ("modes", "ratio", "ratios"), "damping.rayleigh")
+    modes = spec.get("modes")
+    if not (isinstance(modes, list) and len(modes) == 2
+            and all(isinstance(m, int) and not isinstance(m, bool) for m in modes)):
+        raise SchemaError((*where, "modes"), "must be two mode numbers, such as [1, 3], got "
+                          f"{type_name(modes) if not isinstance(modes, list) else modes}")
+    given = [k for k in ("ratio", "ratios") if k in spec]
+    if len(given) != 1:
+        raise SchemaError(where, "give 'ratio' (one ζ for both modes) or 'ratios' (one each), one of them")
+    if given[0] == "ratio":
+        z = number(spec["ratio"], (*where, "ratio"), reading)
+        ratios = (z, z)
+    else:
+        listed = spec["ratios"]
+        if not (isinstance(listed, list) and len(listed) == 2):
+            raise SchemaError((*where, "ratios"), "must be two ratios, one per mode, got "
+                              f"{type_name(listed)}")
+        ratios = (number(listed[0], (*where, "ratios", 0), reading),
+                  number(listed[1], (*where, "ratios", 1), reading))
+    return damping_kinds.RayleighDamping(modes=(modes[0], modes[1]), ratios=ratios)
 
 
 def _damping_matrix(doc: Doc, reading: Reading) -> Any:
@@ -276,7 +318,7 @@ FORMS: tuple[tuple[tuple[str, ...], Callable[[Doc, str, Reading], System]], ...]
     (("bodies",), _bodies),
     (("chain",), _chain),
     (("masses", "inertias"), _network),
-    (("dofs", "mass_matrix", "stiffness_matrix"), _matrix),
+    (("dofs", "mass_matrix", "stiffness_matrix", "flexibility_matrix"), _matrix),
 )
 #: What C is (at most one; ``dampers`` are elements of the network form) and the loads.
 DAMPING: dict[str, Callable[[Doc, Reading], Any]] = {"damping": _damping, "damping_matrix": _damping_matrix}
@@ -286,8 +328,8 @@ LOADS: tuple[Callable[[Doc, str | None, Reading], list], ...] = (_forces, _base)
 EXTRAS = ("name", "description", "reference", "initial", "dampers")
 
 TOP_KEYS = (*EXTRAS[:2], "masses", "inertias", "springs", "shafts", "dofs", "mass_matrix",
-            "stiffness_matrix", "chain", "bodies", "reference", "initial", "dampers", *DAMPING, "forces",
-            "base", "units", *frames.TOP_KEYS)
+            "stiffness_matrix", "flexibility_matrix", "chain", "bodies", "reference", "initial", "dampers",
+            *DAMPING, "forces", "base", "units", *frames.TOP_KEYS)
 
 
 def _text(doc: Doc, key: str) -> str:

@@ -67,7 +67,7 @@ def _impulse(spec: Doc, path: tuple[Any, ...], directory: str | None, reading: R
 
 
 def _pulse(spec: Doc, path: tuple[Any, ...], directory: str | None, reading: Reading) -> Any:
-    block = _block(spec, path, "pulse", ("amplitude", "duration", "shape"), ("amplitude", "duration"))
+    block = _block(spec, path, "pulse", ("amplitude", "duration", "shape", "rise"), ("amplitude", "duration"))
     where = (*path, "pulse")
     duration = number(block["duration"], (*where, "duration"), reading)
     if not duration > 0:
@@ -75,10 +75,13 @@ def _pulse(spec: Doc, path: tuple[Any, ...], directory: str | None, reading: Rea
                           f"a pulse lasts a positive time, got {shown(block['duration'])}")
     shape = block.get("shape", "rectangular")
     if shape not in load_kinds.PULSE_SHAPES:
+        hint = " (a sawtooth peaks at its end or at its start: terminal-peak-sawtooth or " \
+               "initial-peak-sawtooth)" if shape == "sawtooth" else ""
         raise SchemaError((*where, "shape"), f"must be one of {', '.join(load_kinds.PULSE_SHAPES)}, "
-                          f"got {shown(shape)}")
+                          f"got {shown(shape)}{hint}")
     amplitude = number(block["amplitude"], (*where, "amplitude"), reading)
-    return load_kinds.Pulse(amplitude, duration, shape, _start(spec, path, reading))
+    rise = number(block["rise"], (*where, "rise"), reading) if "rise" in block else None
+    return load_kinds.Pulse(amplitude, duration, shape, _start(spec, path, reading), rise)
 
 
 def _ramp(spec: Doc, path: tuple[Any, ...], directory: str | None, reading: Reading) -> Any:
