@@ -120,3 +120,13 @@ def test_the_probe_sees_an_import(tmp_path):
                                             "k2: {between: [m1, m2], k: 1}}\n")
     seen = _imports(tmp_path, "modes", "anchored.yaml", "--format", "csv")
     assert "vibcli.io.compose" in seen["yaml"], seen
+
+
+def test_a_network_file_loads_neither_the_structure_reader_nor_its_elements(tmp_path):
+    """The structure form (nodes, members) is read by io.frames, loaded by name only for a file with
+    nodes: a file of masses and springs does not pay for it (some 30 M instructions)."""
+    (tmp_path / "two.yaml").write_text("masses: {m1: 1, m2: 1}\nsprings: {k1: {between: [ground, m1], k: 1}, "
+                                       "k2: {between: [m1, m2], k: 1}}\n")
+    seen = _imports(tmp_path, "modes", "two.yaml", "--format", "csv",
+                    watched=("vibcli.io.frames", "vibcli.model.members", "vibcli.model.finite_elements"))
+    assert seen == {}, seen

@@ -54,29 +54,29 @@ from ..model.structure import DENSE_MAX
 from ..model.system import GROUND, System
 from ..text import shown
 from . import sections as common
+from .frame_keys import (
+    BAR_KEYS,
+    FRAME_BODY_KEYS,
+    FRAME_DAMPER_KEYS,
+    FRAME_SPRING_KEYS,
+    MATERIAL_KEYS,
+    MEMBER_KEYS,
+    SECTION_KEYS,
+    SHAPES,
+    STRUCTURE_ONLY,
+    SUPPORT_KINDS,
+    TOP_KEYS,
+)
 from .values import Reading, SchemaError, Values, check_keys, name, not_a_mapping, type_name
 
 __all__ = ["MATERIAL_KEYS", "SECTION_KEYS", "SHAPES", "MEMBER_KEYS", "BAR_KEYS", "SUPPORT_KINDS",
            "FRAME_BODY_KEYS", "FRAME_SPRING_KEYS", "FRAME_DAMPER_KEYS", "TOP_KEYS", "DEFAULT_ELEMENTS",
-           "MAX_ELEMENTS", "STRUCTURE_ONLY", "frames_form", "refuse_structure_keys", "SectionProperties",
+           "MAX_ELEMENTS", "STRUCTURE_ONLY", "frames_form", "SectionProperties",
            "section_properties", "cowper"]
 
 Doc = dict[str, Any]
 Path = tuple[Any, ...]
 
-MATERIAL_KEYS = ("E", "density", "poisson", "G")
-SHAPES = ("rectangle", "circle", "tube")
-SECTION_KEYS = ("shape", "b", "h", "d", "t", "A", "Iy", "Iz", "J", "shear_coefficient")
-BAR_KEYS = ("from", "to", "material", "section", "elements", "mass")
-MEMBER_KEYS = (*BAR_KEYS, "theory", "orientation")
-SUPPORT_KINDS = ("clamped", "pinned")
-FRAME_BODY_KEYS = ("mass", "inertia", "at")
-FRAME_SPRING_KEYS = ("between", "k", "kr", "direction", "axis")
-FRAME_DAMPER_KEYS = ("between", "c", "cr", "direction", "axis")
-#: The top-level keys of this form (besides name, description, reference, initial, damping, forces).
-TOP_KEYS = ("materials", "sections", "nodes", "beams", "bars", "shafts", "supports", "theory", "mass")
-#: The top-level keys only a structure has (``shafts`` are a network's too).
-STRUCTURE_ONLY = tuple(k for k in TOP_KEYS if k not in ("nodes", "shafts"))
 #: Finite elements per beam or shaft when ``elements`` is absent (a bar: one, a truss member).
 DEFAULT_ELEMENTS = 10
 #: Most finite elements in one file (every size is checked before it is allocated).
@@ -611,18 +611,6 @@ def _rotation(spec: Doc, path: Path, field: str, planar: bool, values: Values) -
 
 
 # -- the form -------------------------------------------------------------------------------------------
-
-def refuse_structure_keys(doc: Doc) -> None:
-    """A structure's own top-level keys in a file without ``nodes`` (another form) are refused, not
-    ignored (``mass`` for ``masses``: a typo)."""
-    if "nodes" in doc:
-        return
-    for key in STRUCTURE_ONLY:
-        if key in doc:
-            hint = "; did you mean 'masses'?" if key == "mass" else ""
-            raise SchemaError((key,), f"'{key}' is a key of a structure, whose 'nodes' this file has "
-                              f"not{hint}")
-
 
 def frames_form(doc: Doc, title: str, reading: Reading) -> System:
     """``nodes``, ``materials``, ``sections``, members (``beams``, ``bars``, ``shafts``), ``supports``,

@@ -11,6 +11,7 @@ here plus its class in :mod:`vibcli.model`.
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable
 from fractions import Fraction
 from typing import Any
@@ -23,7 +24,7 @@ from ..model.dense import matrix_system, stiffness_of_flexibility
 from ..model.elements import Damper, Shaft, Spring
 from ..model.system import EXACT_MAX_DOF, GROUND, TORSIONAL, TRANSLATIONAL, System, Units
 from ..text import shown
-from . import frames, sections
+from . import frame_keys, sections
 from .bodies import bodies_form, point_force
 from .signal_schema import HARMONIC_KEYS, SIGNALS
 from .signal_schema import signal as signal_of
@@ -310,11 +311,17 @@ def _bodies(doc: Doc, title: str, reading: Reading) -> System:
     return bodies_form(doc, title, reading)
 
 
+def _structure(doc: Doc, title: str, reading: Reading) -> System:
+    """``nodes`` and members: a structure of finite elements, read by :mod:`vibcli.io.frames`, loaded
+    by name here (it and the elements it builds cost some 30 M instructions on every other file)."""
+    return importlib.import_module("vibcli.io.frames").frames_form(doc, title, reading)
+
+
 #: The forms, in the order they are looked for: (the keys that select it, its parser).  Each parser
 #: here (and in DAMPING and LOADS) takes, last, the :class:`~vibcli.io.literals.Reading` that
 #: :func:`build` made for the document: how its values are read, where notes and files read go.
 FORMS: tuple[tuple[tuple[str, ...], Callable[[Doc, str, Reading], System]], ...] = (
-    (("nodes",), frames.frames_form),
+    (("nodes",), _structure),
     (("bodies",), _bodies),
     (("chain",), _chain),
     (("masses", "inertias"), _network),
@@ -329,7 +336,7 @@ EXTRAS = ("name", "description", "reference", "initial", "dampers")
 
 TOP_KEYS = (*EXTRAS[:2], "masses", "inertias", "springs", "shafts", "dofs", "mass_matrix",
             "stiffness_matrix", "flexibility_matrix", "chain", "bodies", "reference", "initial", "dampers",
-            *DAMPING, "forces", "base", "units", *frames.TOP_KEYS)
+            *DAMPING, "forces", "base", "units", *frame_keys.TOP_KEYS)
 
 
 def _text(doc: Doc, key: str) -> str:
@@ -391,7 +398,7 @@ def _build(doc: Any, source: str, directory: str | None, reading: Reading) -> Sy
     description = _text(doc, "description")
     if "masses" in doc and "inertias" in doc:
         raise SchemaError(("inertias",), "give 'masses' or 'inertias', not both")
-    frames.refuse_structure_keys(doc)
+    frame_keys.refuse_structure_keys(doc)
     for keys, parse in FORMS:
         if any(k in doc for k in keys):
             system = parse(doc, title, reading)

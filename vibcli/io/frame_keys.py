@@ -1,0 +1,43 @@
+"""The keys of the structure form (``nodes``, members, ``supports`` …), apart from its reader.
+
+:mod:`vibcli.io.schema` checks every file's top level against them, and refuses a structure's own keys
+in a file of another form, without loading the reader and the finite elements it builds
+(:mod:`vibcli.io.frames`, loaded by name only for a file with ``nodes``).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from .literals import SchemaError
+
+__all__ = ["MATERIAL_KEYS", "SECTION_KEYS", "SHAPES", "MEMBER_KEYS", "BAR_KEYS", "SUPPORT_KINDS",
+           "FRAME_BODY_KEYS", "FRAME_SPRING_KEYS", "FRAME_DAMPER_KEYS", "TOP_KEYS", "STRUCTURE_ONLY",
+           "refuse_structure_keys"]
+
+Doc = dict[str, Any]
+
+MATERIAL_KEYS = ("E", "density", "poisson", "G")
+SHAPES = ("rectangle", "circle", "tube")
+SECTION_KEYS = ("shape", "b", "h", "d", "t", "A", "Iy", "Iz", "J", "shear_coefficient")
+BAR_KEYS = ("from", "to", "material", "section", "elements", "mass")
+MEMBER_KEYS = (*BAR_KEYS, "theory", "orientation")
+SUPPORT_KINDS = ("clamped", "pinned")
+FRAME_BODY_KEYS = ("mass", "inertia", "at")
+FRAME_SPRING_KEYS = ("between", "k", "kr", "direction", "axis")
+FRAME_DAMPER_KEYS = ("between", "c", "cr", "direction", "axis")
+#: The top-level keys of this form (besides name, description, reference, initial, damping, forces).
+TOP_KEYS = ("materials", "sections", "nodes", "beams", "bars", "shafts", "supports", "theory", "mass")
+#: The top-level keys only a structure has (``shafts`` are a network's too).
+STRUCTURE_ONLY = tuple(k for k in TOP_KEYS if k not in ("nodes", "shafts"))
+
+def refuse_structure_keys(doc: Doc) -> None:
+    """A structure's own top-level keys in a file without ``nodes`` (another form) are refused, not
+    ignored (``mass`` for ``masses``: a typo)."""
+    if "nodes" in doc:
+        return
+    for key in STRUCTURE_ONLY:
+        if key in doc:
+            hint = "; did you mean 'masses'?" if key == "mass" else ""
+            raise SchemaError((key,), f"'{key}' is a key of a structure, whose 'nodes' this file has "
+                              f"not{hint}")
