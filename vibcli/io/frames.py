@@ -565,10 +565,10 @@ def _point_elements(doc: Doc, section: str, nodes: dict[str, tuple[float, float,
             raise SchemaError(path, f"{kind.what} '{ename}' needs '{field}' (along a direction) or "
                               f"'{field}r' (on a rotation)")
         points = [nodes[b] if b != GROUND else None for b in bodies]
-        a = points[0] if points[0] is not None else points[1]
-        b = points[1] if points[1] is not None else points[0]
-        assert a is not None and b is not None  # one end at least is a node
-        lines = _line(spec, path, field, f"{kind.what} '{ename}'", a, b, values)
+        start = points[0] if points[0] is not None else points[1]
+        end = points[1] if points[1] is not None else points[0]
+        assert start is not None and end is not None  # one end at least is a node
+        lines = _line(spec, path, field, f"{kind.what} '{ename}'", start, end, values)
         lines += _rotation(spec, path, field, planar, values)
         out.append(kind(ename, bodies, tuple(lines)))
     return out

@@ -353,7 +353,7 @@ class SpaceBeam(BaseElement):
         key = f"{self.section}.{self.name}"
         indices, ground, d = _ends(self, assembly, SPACE_COORDINATES)
         try:
-            R = fe.space_rotation(d, self.orientation)
+            R = fe.space_rotation([float(c) for c in d], self.orientation)
         except ModelError as e:
             raise ModelError(str(e).partition(": ")[2] or str(e), f"{key}.orientation") from None
         K, M = self.local_matrices(float(np.linalg.norm(d)))
