@@ -218,3 +218,18 @@ def test_a_structures_key_in_a_network_file_is_refused_not_ignored(key, hint):
         vibcli.loads(f"{network}{key}: x\n", "n.yaml")
     assert str(e.value) == f"n.yaml:3: {key}: '{key}' is a key of a structure, whose 'nodes' this file has " \
                            f"not{hint}"
+
+
+@pytest.mark.parametrize(("b", "message"), [
+    ("1e120", "sections.flat: its second moments are beyond double precision for b = 1e120, h = 10 mm"),
+    ("1e-120", "sections.flat: its Iy (0) is beyond double precision for b = 1e-120, h = 10 mm"),
+])
+def test_a_section_beyond_double_range_is_one_line(vib, assert_one_line_error, b, message):
+    """A rectangle 1e120 m wide: b³ overflows (it was exit 70, OverflowError, found by the fuzzer); 1e-120 m:
+    h·b³/12 underflows to 0."""
+    text = ("materials: {steel: {E: 200 GPa, density: 7850 kg/m^3, poisson: 0.3}}\n"
+            f"sections: {{flat: {{shape: rectangle, b: {b}, h: 10 mm}}}}\n"
+            "nodes: {A: [0, 0], B: [1.2, 0]}\n"
+            "beams: {arm: {from: A, to: B, material: steel, section: flat}}\n"
+            "supports: {A: clamped}\n")
+    assert_one_line_error(vib("modes", "-", input=text), 1, message)

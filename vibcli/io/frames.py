@@ -166,7 +166,8 @@ def section_properties(shape: str, b: float = 0.0, h: float = 0.0, d: float = 0.
     (d, t); m is a tube's ratio of inner to outer diameter (0 otherwise).  SI units."""
     if shape == "rectangle":
         a, c = max(b, h), min(b, h)
-        J = a * c ** 3 * (1 / 3 - 0.21 * c / a * (1 - c ** 4 / (12 * a ** 4)))
+        r = c / a  # (c/a)⁴ rather than c⁴/a⁴: no overflow of either power
+        J = a * c ** 3 * (1 / 3 - 0.21 * r * (1 - r ** 4 / 12))
         return b * h, h * b ** 3 / 12, b * h ** 3 / 12, J, 0.0
     inner = d - 2 * t if shape == "tube" else 0.0
     area = math.pi * (d ** 2 - inner ** 2) / 4
@@ -231,7 +232,16 @@ def _shaped_section(sname: str, spec: Doc, path: Path, values: Values, kappa: fl
     if shape == "tube" and dims["t"] > dims["d"] / 2:
         raise SchemaError((*path, "t"), f"a tube's wall is at most half its diameter (a circle), got "
                           f"t = {shown(spec['t'])} with d = {shown(spec['d'])}")
-    A, Iy, Iz, J, m = section_properties(shape, **dims)
+    size = ", ".join(f"{k} = {shown(spec[k])}" for k in needs)
+    try:
+        A, Iy, Iz, J, m = section_properties(shape, **dims)
+    except OverflowError:
+        raise SchemaError(path, f"its second moments are beyond double precision for {size}: rescale "
+                          "the units") from None
+    for what, value in (("A", A), ("Iy", Iy), ("Iz", Iz), ("J", J), ("Iy + Iz", Iy + Iz)):
+        if not (math.isfinite(value) and value > 0):
+            raise SchemaError(path, f"its {what} ({value:.6g}) is beyond double precision for {size}: "
+                              "rescale the units")
     return SectionProperties(sname, shape, A, Iy, Iz, J, Iy + Iz, m, kappa)
 
 
