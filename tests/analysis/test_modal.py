@@ -224,3 +224,24 @@ def test_torsional_example_matches_two_dof_closed_form(examples):
 def test_residuals_reported_small_for_well_conditioned_system(chain):
     r = modal_analysis(chain(30, "fixed-free"))
     assert np.all(r.residuals < 1e-13) and not r.warnings
+
+
+def test_the_mass_norm_of_a_sparse_model_is_the_dense_cholesky_one(tmp_path):
+    """The accuracy estimate's ‖r‖ in the M⁻¹-norm, from scipy's sparse LU of a large model's consistent
+    (non-diagonal) M, equals √(rᵀM⁻¹r) from the dense Cholesky factor, to 1e-13 (it took 26 s of a
+    6000-DOF beam's vib modes, three dense factorizations and general solves)."""
+    from vibcli.analysis.modal import _inverse_mass_norms, _scaled_norm
+    from vibcli.model.matrices import Sparse
+
+    path = tmp_path / "beam.yaml"
+    path.write_text("materials: {steel: {E: 200 GPa, density: 7850 kg/m^3, poisson: 0.3}}\n"
+                    "sections: {flat: {shape: rectangle, b: 50 mm, h: 10 mm}}\n"
+                    "nodes: {A: [0, 0], B: [1.2, 0]}\n"
+                    "beams: {arm: {from: A, to: B, material: steel, section: flat, elements: 300}}\n"
+                    "supports: {A: clamped}\n")
+    system = load(str(path))
+    assert isinstance(system.mass, Sparse) and system.mass_diagonal is None
+    rng = np.random.default_rng(1)
+    r = rng.standard_normal((system.n, 4)) * 10.0 ** rng.integers(-5, 5, (1, 4))
+    dense = _scaled_norm(np.linalg.solve(np.linalg.cholesky(system.mass_matrix), r))
+    np.testing.assert_allclose(_inverse_mass_norms(system)(r), dense, rtol=1e-13)

@@ -68,14 +68,14 @@ def test_a_clamped_clamped_beam_has_its_first_root_4_730041():
     assert beta_l(np.array([w]))[0] == pytest.approx(CLAMPED_CLAMPED, rel=1e-7)   # 40 elements: 6.8e-8
 
 
-def test_a_cantilever_with_a_tip_mass_inertia_and_spring_is_the_continuous_beams():
+def test_a_cantilever_with_a_tip_mass_inertia_and_spring_is_the_continuous_beams(examples):
     tip = ("bodies:\n  tip: {mass: 2.5, inertia: 0.001, at: B}\n"
            "springs:\n  k1: {between: [ground, B], k: 5000, direction: y}")
     exact = continuous_modes(EulerBernoulliBeam(E=E, I=IZ, rho=RHO, A=AREA, L=LENGTH), "clamped",
                              End("free", mass=2.5, rotary_inertia=0.001, spring=5000.0), count=3).omega_n
     np.testing.assert_allclose(omega(beam_file(40, "  A: clamped", tip))[:3], exact, rtol=1e-6)  # 6.6e-7
     # the example file (10 elements) is as docs/structures.md says: high by 3.9e-7, 1.7e-5, 1.7e-4
-    example = vibcli.load("examples/cantilever_tip_mass.yaml")
+    example = vibcli.load(str(examples / "cantilever_tip_mass.yaml"))
     w = np.sort(vibcli.modes(example).omega_n)
     np.testing.assert_allclose(w[:3] / exact - 1, [3.9e-7, 1.7e-5, 1.7e-4], rtol=0.03)
     np.testing.assert_allclose(exact, [41.98042, 170.5631, 517.4997], rtol=1e-6)

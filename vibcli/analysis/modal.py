@@ -16,7 +16,7 @@ import numpy as np
 
 from ..errors import ParameterError, VibError
 from ..model.exact import exact_residuals, rayleigh_ritz_exact
-from ..model.matrices import Dense
+from ..model.matrices import Dense, Sparse
 from ..model.system import EXACT_MAX_DOF, ExactMatrix, System
 from .charpoly import exact_characteristic_polynomial, numeric_characteristic_polynomial
 from .numerics import symmetric_eigen
@@ -134,10 +134,13 @@ MAX_MODE_VALUES = 100_000_000
 ACCURACY_TOL = 1e-6
 
 
-def _mass_for_normalizing(system: System) -> np.ndarray:
-    """M's diagonal (n,) when M is diagonal, else M (n, n): what normalize_shapes takes."""
+def _mass_for_normalizing(system: System):
+    """M's diagonal (n,) when M is diagonal, else M (n, n): what normalize_shapes takes (a large
+    model's scipy.sparse M as it is: never densified, 3.2 GB at 20,000 DOF)."""
     diagonal = system.mass_diagonal
-    return diagonal if diagonal is not None else system.mass_matrix
+    if diagonal is not None:
+        return diagonal
+    return system.mass.matrix if isinstance(system.mass, Sparse) else system.mass_matrix
 
 
 def _eigen_dense(system: System) -> tuple[np.ndarray, np.ndarray]:
@@ -186,7 +189,7 @@ def normalize_shapes(
     ----------
     shapes : ndarray, shape (n, m)
         Mode shapes as columns.
-    mass : ndarray, shape (n,) or (n, n)
+    mass : ndarray, shape (n,) or (n, n), or a scipy.sparse (n, n) matrix
         The mass matrix, or its diagonal.
     normalization : {"last", "max", "mass"}
         ``last``: the last DOF is 1 (the amplitude ratios of the lecture notes);
@@ -236,10 +239,29 @@ def _scaled_norm(y: np.ndarray) -> np.ndarray:
 
 def _inverse_mass_norm(system: System, r: np.ndarray) -> np.ndarray:
     """‖rⱼ‖ in the M⁻¹-norm, √(rⱼᵀM⁻¹rⱼ), per column."""
+    return _inverse_mass_norms(system)(r)
+
+
+def _inverse_mass_norms(system: System):
+    """r ↦ ‖rⱼ‖ in the M⁻¹-norm per column, M factored once: its diagonal; a sparse M by scipy's
+    sparse LU (a 6000-DOF beam mesh: 0.02 s, against 26 s for three dense Cholesky factorizations and
+    general solves of its 6000 × 6000 M); a small dense M by Cholesky."""
     if system.mass_diagonal is not None:
-        return _scaled_norm(r / np.sqrt(system.mass_diagonal)[:, None])
+        root = np.sqrt(system.mass_diagonal)[:, None]
+        return lambda r: _scaled_norm(r / root)
+    if isinstance(system.mass, Sparse):
+        from scipy.sparse.linalg import splu  # a large model's: scipy is loaded already
+
+        lu = splu(system.mass.matrix.tocsc())
+
+        def sparse_norms(r: np.ndarray) -> np.ndarray:
+            peak = np.abs(r).max(axis=0)
+            y = r / np.where(peak > 0, peak, 1.0)
+            return peak * np.sqrt(np.maximum(np.einsum("ij,ij->j", y, lu.solve(y)), 0.0))
+
+        return sparse_norms
     L = np.linalg.cholesky(system.mass_matrix)
-    return _scaled_norm(np.linalg.solve(L, r))
+    return lambda r: _scaled_norm(np.linalg.solve(L, r))
 
 
 def _checks(system: System, omega_sq: np.ndarray, phi: np.ndarray, k_phi: np.ndarray,
@@ -265,7 +287,8 @@ def _checks(system: System, omega_sq: np.ndarray, phi: np.ndarray, k_phi: np.nda
     residuals = np.abs(r).max(axis=0) / np.where(denom > 0, denom, 1.0)
     m_abs = abs_m(abs_unit)
     cancel_m = np.einsum("ij,ij->j", abs_unit, m_abs)  # φᵀMφ = 1 for unit
-    residual = _inverse_mass_norm(system, r)
+    mass_norms = _inverse_mass_norms(system)  # M factored once for the three norms
+    residual = mass_norms(r)
     # |Δω²| ≤ ‖r‖ always, and ≤ ‖r‖²/gap for a Rayleigh quotient (Kato–Temple), the gap
     # being the distance to the nearest other computed ω² (unknown above the last one
     # of a partial set, where the linear bound is kept).
@@ -280,9 +303,9 @@ def _checks(system: System, omega_sq: np.ndarray, phi: np.ndarray, k_phi: np.nda
     # ‖S + ω²|M||φ|‖/ω² ≤ ‖S‖/ω² + ‖|M||φ|‖.
     with np.errstate(divide="ignore", invalid="ignore"):
         shrink = np.where(gap > 0, np.minimum(1.0, residual / (0.5 * gap)), 1.0)
-        rounding = _inverse_mass_norm(system, system.stiffness_rounding_scale(unit))
+        rounding = mass_norms(system.stiffness_rounding_scale(unit))
         error = (residual * shrink + _ROUNDING * rounding) / omega_sq \
-            + _ROUNDING * (_inverse_mass_norm(system, m_abs) + cancel_m)
+            + _ROUNDING * (mass_norms(m_abs) + cancel_m)
         accuracy = np.where(omega_sq > 0, error, np.where(residual + rounding > 0, np.inf, 0.0))
     return residuals, accuracy
 

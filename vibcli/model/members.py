@@ -177,11 +177,15 @@ def _support_row(point: np.ndarray, coordinate: str) -> np.ndarray:
     """:func:`~vibcli.model.elements.support_row` in floating point (a rigid motion of the ground
     about the origin moves a held translation along e by e·t + θ·(p × e), a rotation by e·θ), shape
     (6,): some 60 times faster than the exact one, for meshes of thousands of nodes."""
-    e = np.zeros(3)
-    e["xyz".index(coordinate[-1])] = 1.0
+    axis = "xyz".index(coordinate[-1])
+    row = np.zeros(6)
     if coordinate.startswith("r"):
-        return np.concatenate((np.zeros(3), e))
-    return np.concatenate((e, np.cross(point, e)))
+        row[3 + axis] = 1.0
+        return row
+    row[axis] = 1.0
+    x, y, z = (float(c) for c in point)
+    row[3:] = ((0.0, z, -y), (-z, 0.0, x), (y, -x, 0.0))[axis]  # p × e, e the unit vector along axis
+    return row
 
 
 def _add(element: Any, assembly: Assembly, indices: Sequence[int], ground: np.ndarray,
