@@ -114,7 +114,8 @@ class ModalResult:
         where M couples coordinates, as a product of inertia does)."""
         phi = self.mode_shapes
         system = self.system
-        diagonal = system.mass_diagonal if system.mass_diagonal is not None else np.diag(system.mass_matrix)
+        diagonal = system.mass_diagonal if system.mass_diagonal is not None else (
+            system.mass.matrix.diagonal() if isinstance(system.mass, Sparse) else np.diag(system.mass_matrix))
         e_phi = np.frexp(np.abs(phi).max(axis=0, initial=0.0))[1]  # each mode's
         e_m = math.frexp(float(np.abs(diagonal).max(initial=0.0)))[1]
         if abs(e_m) > 250 or (np.abs(e_phi) > 250).any():  # φᵢ(Mφ)ᵢ near the edge of double range (M

@@ -32,7 +32,7 @@ import numpy as np
 
 from ..errors import ModelError
 from . import finite_elements as fe
-from .elements import COORDINATES, ORIGIN, ROTATIONS, BaseElement, Number, vector
+from .elements import COORDINATES, ORIGIN, ROTATIONS, BaseElement, Number, support_vector, vector
 
 if TYPE_CHECKING:
     from .protocols import Assembly
@@ -165,27 +165,12 @@ def _ends(element: Any, assembly: Assembly, coordinates: Sequence[str]
                 raise ModelError(f"node '{node.name}' has no coordinate {c}: this {element.what} needs "
                                  f"{', '.join(coordinates)} at both ends", key)
             indices.append(index[c])
-            rows.append(_support_row(point, c))
+            rows.append(support_vector(point, c))
         points.append(point)
     d = points[1] - points[0]
     if not float(np.linalg.norm(d)) > 0:
         raise ModelError("has zero length (its nodes are at one point)", key)
     return indices, np.array(rows), d
-
-
-def _support_row(point: np.ndarray, coordinate: str) -> np.ndarray:
-    """:func:`~vibcli.model.elements.support_row` in floating point (a rigid motion of the ground
-    about the origin moves a held translation along e by e·t + θ·(p × e), a rotation by e·θ), shape
-    (6,): some 60 times faster than the exact one, for meshes of thousands of nodes."""
-    axis = "xyz".index(coordinate[-1])
-    row = np.zeros(6)
-    if coordinate.startswith("r"):
-        row[3 + axis] = 1.0
-        return row
-    row[axis] = 1.0
-    x, y, z = (float(c) for c in point)
-    row[3:] = ((0.0, z, -y), (-z, 0.0, x), (y, -x, 0.0))[axis]  # p × e, e the unit vector along axis
-    return row
 
 
 def _add(element: Any, assembly: Assembly, indices: Sequence[int], ground: np.ndarray,

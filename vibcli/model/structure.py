@@ -20,7 +20,7 @@ from . import checks
 from .assembly import Assembler, initial_state, resolve_reference
 from .dampers import DamperSet
 from .dense import contributions
-from .elements import support_row
+from .elements import support_vector
 from .geometry import Geometry
 from .matrices import Dense, Operator, Sparse
 from .system import PLANAR, SPATIAL, Initial, Reference, System
@@ -184,7 +184,7 @@ def rigid_motions(assembly: Assembler) -> np.ndarray:
     for body, index in assembly.bodies.values():
         for c, i in index.items():
             if i >= 0:
-                R[i] = [float(v) for v in support_row(body.position, c)]
+                R[i] = support_vector(body.position, c)
     return R
 
 
