@@ -212,3 +212,15 @@ def test_a_beam_between_a_node_and_ground_or_to_itself_is_one_line():
         Beam("b", ("a", "b"), -E, A, I, RHO)
     with pytest.raises(vibcli.ModelError, match="zero length"):
         vibcli.assemble("z", [Node("a", (0, 0)), Node("b", (0, 0)), Beam("b", ("a", "b"), E, A, I, RHO)])
+
+
+def test_the_float_support_row_is_the_exact_one_in_floats():
+    """support_vector (a mesh's thousands of nodes) against support_row (exact Fractions), every
+    coordinate, at a point of floats and one of Fractions."""
+    from fractions import Fraction
+
+    from vibcli.model.elements import support_row, support_vector
+
+    for point in ((0.3, -1.7, 2.5), (Fraction(1, 3), Fraction(-7, 5), Fraction(0))):
+        for c in ("x", "y", "z", "rx", "ry", "rz"):
+            assert support_vector(point, c).tolist() == [float(v) for v in support_row(point, c)], (point, c)
