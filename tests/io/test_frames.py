@@ -12,6 +12,7 @@ import pytest
 import vibcli
 from vibcli.io import frames
 from vibcli.model import finite_elements as fe
+from vibcli.model import sections
 from vibcli.model.members import Bar, Beam, Node, NodeBody, ShaftMember, SpaceBeam
 
 STEEL = "steel: {E: 200 GPa, density: 7850 kg/m^3, poisson: 0.3}"
@@ -93,7 +94,7 @@ def _rectangle_torsion_series(a: float, c: float, terms: int = 200) -> float:
 @pytest.mark.parametrize("ratio", [1.0, 2.0, 5.0, 10.0])
 def test_the_rectangles_torsion_constant_is_roarks_within_its_stated_accuracy(ratio):
     c = 0.01
-    _, iy, iz, j, _ = frames.section_properties("rectangle", b=c, h=ratio * c)
+    _, iy, iz, j, _ = sections.section_properties("rectangle", b=c, h=ratio * c)
     assert iz == pytest.approx(c * (ratio * c) ** 3 / 12, rel=1e-15) and iy == pytest.approx(
         ratio * c * c**3 / 12, rel=1e-15)
     assert j == pytest.approx(_rectangle_torsion_series(ratio * c, c), rel=4e-3)
@@ -101,18 +102,18 @@ def test_the_rectangles_torsion_constant_is_roarks_within_its_stated_accuracy(ra
 
 def test_cowpers_shear_coefficients():
     nu = 0.3
-    assert frames.cowper("rectangle", nu) == pytest.approx(10 * 1.3 / (12 + 3.3), rel=1e-15)
-    assert frames.cowper("circle", nu) == pytest.approx(6 * 1.3 / (7 + 1.8), rel=1e-15)
+    assert sections.cowper("rectangle", nu) == pytest.approx(10 * 1.3 / (12 + 3.3), rel=1e-15)
+    assert sections.cowper("circle", nu) == pytest.approx(6 * 1.3 / (7 + 1.8), rel=1e-15)
     # the tube's formula is the circle's at m = 0 and the thin-walled tube's 2(1 + ν)/(4 + 3ν) at m = 1
-    assert frames.cowper("tube", nu, 0.0) == pytest.approx(frames.cowper("circle", nu), rel=1e-15)
-    assert frames.cowper("tube", nu, 1.0) == pytest.approx(2 * 1.3 / (4 + 0.9), rel=1e-15)
+    assert sections.cowper("tube", nu, 0.0) == pytest.approx(sections.cowper("circle", nu), rel=1e-15)
+    assert sections.cowper("tube", nu, 1.0) == pytest.approx(2 * 1.3 / (4 + 0.9), rel=1e-15)
 
 
 def test_timoshenko_at_the_top_level_takes_cowpers_coefficient_and_g_from_poisson():
     s = vibcli.loads("theory: timoshenko\n" + CANTILEVER)
     beam = elements(s, Beam)[0]
     assert beam.theory == "timoshenko"
-    assert beam.kappa == pytest.approx(frames.cowper("rectangle", 0.3), rel=1e-15)
+    assert beam.kappa == pytest.approx(sections.cowper("rectangle", 0.3), rel=1e-15)
     assert beam.G == pytest.approx(200e9 / 2.6, rel=1e-15)
     given = vibcli.loads(CANTILEVER.replace("elements: 4}", "elements: 4, theory: timoshenko}").replace(
         "h: 10 mm}", "h: 10 mm, shear_coefficient: 0.8}"))

@@ -12,7 +12,7 @@ import pytest
 
 import vibcli
 from vibcli.analysis.continuous import continuous_modes, timoshenko_simply_supported
-from vibcli.io import frames
+from vibcli.model import sections
 from vibcli.model.continuous import End, EulerBernoulliBeam, TimoshenkoBeam, TorsionShaft
 
 E, RHO, NU, LENGTH = 200e9, 7850.0, 0.3, 1.2
@@ -113,7 +113,7 @@ def test_a_timoshenko_beam_converges_to_the_exact_simply_supported_timoshenko_fr
     depth, length = 0.1, 1.0                            # L/h = 10: shear and rotary inertia matter
     exact = timoshenko_simply_supported(TimoshenkoBeam(
         E=E, G=E / (2 * (1 + NU)), I=B * depth**3 / 12, A=B * depth, rho=RHO,
-        kappa=frames.cowper("rectangle", NU), L=length), count=3)
+        kappa=sections.cowper("rectangle", NU), L=length), count=3)
     assert list(exact.spectrum) == [1, 1, 1]
     errors = []
     for n in (40, 80):

@@ -50,6 +50,7 @@ from ..model.members import (
     SpaceBeam,
     mechanism,
 )
+from ..model.sections import Material, SectionProperties, cowper, section_properties
 from ..model.structure import DENSE_MAX
 from ..model.system import GROUND, System
 from ..text import shown
@@ -71,8 +72,7 @@ from .values import Reading, SchemaError, Values, check_keys, name, not_a_mappin
 
 __all__ = ["MATERIAL_KEYS", "SECTION_KEYS", "SHAPES", "MEMBER_KEYS", "BAR_KEYS", "SUPPORT_KINDS",
            "FRAME_BODY_KEYS", "FRAME_SPRING_KEYS", "FRAME_DAMPER_KEYS", "TOP_KEYS", "DEFAULT_ELEMENTS",
-           "MAX_ELEMENTS", "STRUCTURE_ONLY", "frames_form", "SectionProperties",
-           "section_properties", "cowper"]
+           "MAX_ELEMENTS", "STRUCTURE_ONLY", "frames_form"]
 
 Doc = dict[str, Any]
 Path = tuple[Any, ...]
@@ -105,16 +105,6 @@ def _positive(spec: Doc, key: str, path: Path, values: Values, what: str) -> flo
     return v
 
 
-class Material(NamedTuple):
-    """E (Pa), ρ (kg/m³), ν or None, G (Pa) or None: a material as the file gives it."""
-
-    name: str
-    E: float
-    rho: float
-    nu: float | None
-    G: float | None
-
-
 def _materials(doc: Doc, values: Values) -> dict[str, Material]:
     out = {}
     for key, spec in _table(doc, "materials", "{E: 200 GPa, density: 7850 kg/m^3, poisson: 0.3}").items():
@@ -140,47 +130,6 @@ def _materials(doc: Doc, values: Values) -> dict[str, Material]:
             G = E / (2 * (1 + nu))
         out[mname] = Material(mname, E, rho, nu, G)
     return out
-
-
-class SectionProperties(NamedTuple):
-    """A cross-section: ``A`` (m²), ``Iy``, ``Iz`` (m⁴, about the local y and z axes), ``J`` (m⁴,
-    torsion constant), ``polar`` (m⁴, Iy + Iz: the torsional inertia per length is ρ·polar), its
-    ``shape`` (rectangle, circle, tube or "" when given by its properties) and ``m`` (a tube's inner
-    to outer diameter), ``kappa`` (the shear coefficient given, or None: Cowper's from the shape).
-    A property the file leaves out is None."""
-
-    name: str
-    shape: str
-    A: float | None
-    Iy: float | None
-    Iz: float | None
-    J: float | None
-    polar: float | None
-    m: float = 0.0
-    kappa: float | None = None
-
-
-def section_properties(shape: str, b: float = 0.0, h: float = 0.0, d: float = 0.0, t: float = 0.0
-                       ) -> tuple[float, float, float, float, float]:
-    """(A, Iy, Iz, J, m) of a rectangle (b along local z, h along local y), a circle (d) or a tube
-    (d, t); m is a tube's ratio of inner to outer diameter (0 otherwise).  SI units."""
-    if shape == "rectangle":
-        a, c = max(b, h), min(b, h)
-        r = c / a  # (c/a)⁴ rather than c⁴/a⁴: no overflow of either power
-        J = a * c ** 3 * (1 / 3 - 0.21 * r * (1 - r ** 4 / 12))
-        return b * h, h * b ** 3 / 12, b * h ** 3 / 12, J, 0.0
-    inner = d - 2 * t if shape == "tube" else 0.0
-    area = math.pi * (d ** 2 - inner ** 2) / 4
-    second = math.pi * (d ** 4 - inner ** 4) / 64
-    return area, second, second, 2 * second, inner / d
-
-
-def cowper(shape: str, nu: float, m: float = 0.0) -> float:
-    """Cowper's shear coefficient of a rectangle, a circle or a tube (inner/outer diameter m)."""
-    if shape == "rectangle":
-        return 10 * (1 + nu) / (12 + 11 * nu)
-    q = (1 + m * m) ** 2
-    return 6 * (1 + nu) * q / ((7 + 6 * nu) * q + (20 + 12 * nu) * m * m)
 
 
 def _section(key: Any, spec: Any, values: Values) -> SectionProperties:
