@@ -78,3 +78,30 @@ def test_drawing_bodies_of_a_network_is_refused_in_one_line(tmp_path):
     with pytest.raises(vibcli.VibError, match="draws a model of bodies"):
         body_modes_figure(r)
     assert not (tmp_path / "network.png").exists()
+
+
+def test_a_beam_is_drawn_as_its_deflected_curve(examples):
+    """Each beam element of a structure is its Hermite curve through the moved nodes: 21 points per
+    element, the ends at the nodes' drawn positions, no slope at the clamped end; the mesh's own nodes
+    are not named (they were: 'arm.1arm.2…' overlapped)."""
+    from vibcli.output.drawing import BodyDrawing
+    from vibcli.output.plot_bodies import body_modes_figure
+
+    result = vibcli.modes(vibcli.load(str(examples / "cantilever_tip_mass.yaml")), count=2)
+    fig = body_modes_figure(result)
+    ax = fig.axes[0]
+    curves = [line for line in ax.lines if len(line.get_xdata()) == 21]
+    assert len(curves) == 10  # the ten elements of the arm
+    drawing = BodyDrawing(result.system)
+    phi = result.mode_shapes[:, 0]
+    factor = drawing.scale(phi)
+    tip = next(b for b in drawing.bodies if b.name == "B")
+    moved = np.array(tip.position, float) + factor * drawing.move("B", np.array(tip.position, float), phi)
+    ends = {(round(float(c.get_xdata()[-1]), 9), round(float(c.get_ydata()[-1]), 9)) for c in curves}
+    assert (round(float(moved[0]), 9), round(float(moved[1]), 9)) in ends
+    root = next(c for c in curves if abs(float(c.get_xdata()[0])) < 1e-12)
+    y = np.asarray(root.get_ydata())
+    chord = abs(y[-1] - y[0]) / 20  # the straight line's rise over the first 20th
+    assert abs(y[1] - y[0]) < 0.2 * chord  # clamped: the curve leaves A flat (a cubic: 3ξ² of it)
+    names = [t.get_text() for t in ax.texts]
+    assert "A" in names and "B" in names and not any("." in n for n in names)

@@ -55,6 +55,9 @@ class BodyDrawing:
         geometry = system.geometry
         self.system = system
         self.bodies = geometry.bodies
+        #: The members drawn between their nodes (beams, bars, shafts: elements with ``nodes``).
+        self.members = [e for e in system.elements if getattr(e, "nodes", None) is not None
+                        and getattr(e, "drawing", "") in ("beam", "bar", "shaft")]
         self.index = {b.name: {c: system.dofs.index(f"{b.name}.{c}") for c in b.dofs} for b in self.bodies}
         self.points: dict[str, list[np.ndarray]] = {b.name: [] for b in self.bodies}
         # each link: (body, point) of both ends and the element's drawing kind

@@ -41,6 +41,44 @@ __all__ = ["SCALE", "body_modes_figure"]
 _GHOST = {"color": "0.6", "linestyle": "--", "linewidth": 0.9}
 
 
+#: Points along each beam element's drawn deflected curve.
+_CURVE_POINTS = 21
+
+
+def _mesh_node(body, drawing: BodyDrawing) -> bool:
+    """A node the mesh made inside a member (``arm.3``): drawn small and not named."""
+    return getattr(body, "what", "") == "node" and "." in body.name and bool(drawing.members)
+
+
+def _draw_members(ax, drawing: BodyDrawing, phi: np.ndarray, factor: float, planar: bool, color: str) -> None:
+    """Each beam element as its deflected curve: the Hermite cubics of its end displacements and
+    rotations (the element's own shape functions) across it, the axial motion linear; a bar or
+    shaft, and a member in space, as the straight line between its moved ends."""
+    dims = 2 if planar else 3
+    index = {d: i for i, d in enumerate(drawing.system.dofs)}
+    positions = {b.name: np.array(b.position, float) for b in drawing.bodies}
+    xi = np.linspace(0.0, 1.0, _CURVE_POINTS)[:, None]
+    for element in drawing.members:
+        a, b = element.nodes
+        pa, pb = positions[a], positions[b]
+        d = pb - pa
+        length = float(np.linalg.norm(d))
+        ua, ub = drawing.move(a, pa, phi), drawing.move(b, pb, phi)
+        ax.plot(*np.array([pa, pb])[:, :dims].T, **_GHOST, zorder=2)
+        if planar and element.what == "beam" and length > 0:
+            t = d / length
+            n = np.array([-t[1], t[0], 0.0])
+            rotation = [phi[index[f"{node}.rz"]] if f"{node}.rz" in index else 0.0 for node in (a, b)]
+            h1, h2 = 1 - 3 * xi**2 + 2 * xi**3, length * (xi - 2 * xi**2 + xi**3)
+            h3, h4 = 3 * xi**2 - 2 * xi**3, length * (xi**3 - xi**2)
+            v = h1 * (ua @ n) + h2 * rotation[0] + h3 * (ub @ n) + h4 * rotation[1]
+            u = (1 - xi) * (ua @ t) + xi * (ub @ t)
+            curve = pa + xi * d + factor * (u * t + v * n)
+        else:
+            curve = np.array([pa + factor * ua, pb + factor * ub])
+        ax.plot(*curve[:, :dims].T, color=color, linewidth=2.2, zorder=4)
+
+
 def _draw_body(ax, drawing: BodyDrawing, body, phi: np.ndarray, factor: float, planar: bool,
                color: str) -> None:
     position = np.array(body.position, float)
@@ -59,6 +97,9 @@ def _draw_body(ax, drawing: BodyDrawing, body, phi: np.ndarray, factor: float, p
                                                                          for p in points[1:]])):
                 ax.plot(*np.array([position, p])[:, :dims].T, **_GHOST, zorder=2)
                 ax.plot(*np.array([centre, m])[:, :dims].T, color=color, linewidth=0.8, zorder=4)
+    if _mesh_node(body, drawing):  # a point of the member's curve, as the curve draws it
+        ax.plot(*centre[:dims], "o", color=color, markersize=2.5, zorder=6)
+        return
     ax.plot(*position[:dims], "o", color="0.6", markersize=4, zorder=5)
     label = {"xytext": (4, -10), "textcoords": "offset points"} if planar else {}
     (ax.annotate(escape_text(body.name), position[:2], fontsize=FONT_PT - 1, color="0.35", **label) if planar
@@ -88,6 +129,7 @@ def _panel(ax, drawing: BodyDrawing, result: ModalResult, j: int, planar: bool, 
     rigid = j < result.rigid_body_modes or result.omega_n[j] == 0.0
     color = "0.45" if rigid else "C0"
     _draw_links(ax, drawing, phi, factor, planar)
+    _draw_members(ax, drawing, phi, factor, planar, color)
     for body in drawing.bodies:
         _draw_body(ax, drawing, body, phi, factor, planar, color)
     omega = float(result.omega_n[j])
