@@ -105,3 +105,25 @@ def test_a_beam_is_drawn_as_its_deflected_curve(examples):
     assert abs(y[1] - y[0]) < 0.2 * chord  # clamped: the curve leaves A flat (a cubic: 3ξ² of it)
     names = [t.get_text() for t in ax.texts]
     assert "A" in names and "B" in names and not any("." in n for n in names)
+
+
+def test_three_panels_side_by_side_have_room_for_their_titles(tmp_path):
+    """A portal frame's three modes side by side: every two-line title inside its own third of the figure
+    (on 6.4 in the third title ran off the figure: '(48.84 H')."""
+    from vibcli.output.plot_bodies import body_modes_figure
+
+    path = tmp_path / "portal.yaml"
+    path.write_text("materials: {steel: {E: 210 GPa, density: 7850 kg/m^3, poisson: 0.3}}\n"
+                    "sections: {col: {shape: rectangle, b: 100 mm, h: 100 mm}}\n"
+                    "nodes: {A: [0, 0], B: [0, 3], C: [4, 3], D: [4, 0]}\n"
+                    "beams:\n  left: {from: A, to: B, material: steel, section: col, elements: 4}\n"
+                    "  top: {from: B, to: C, material: steel, section: col, elements: 4}\n"
+                    "  right: {from: D, to: C, material: steel, section: col, elements: 4}\n"
+                    "supports: {A: clamped, D: clamped}\n")
+    fig = body_modes_figure(vibcli.modes(vibcli.load(str(path)), count=3))
+    renderer = fig.canvas.get_renderer()
+    width = fig.bbox.width
+    boxes = sorted((ax.title.get_window_extent(renderer) for ax in fig.axes), key=lambda b: b.x0)
+    assert len(boxes) == 3
+    assert boxes[0].x0 >= 0 and boxes[-1].x1 <= width
+    assert all(a.x1 <= b.x0 for a, b in zip(boxes, boxes[1:]))  # no two titles overlap

@@ -189,6 +189,7 @@ def body_modes_figure(result: ModalResult) -> Figure:
     size = modes_figure_size(n_modes)
     if planar and shown <= 3 and drawing.aspect() < 1.6:  # a compact drawing: the panels side by side
         rows, cols = 1, shown
+        size = (max(size[0], 2.8 * cols), size[1])  # room for each panel's two-line title (26 characters)
     if not planar:
         size = (max(size[0], 3.6 * cols), max(size[1], 3.3 * rows))
     with figure(size) as fig:
