@@ -162,20 +162,8 @@ def exact_solve(a: Sequence[Sequence[Fraction]], b: Sequence[float] | np.ndarray
     ZeroDivisionError
         ``a`` is singular.
     """
-    n = len(a)
     aug = [[Fraction(v) for v in row] + [Fraction(float(bi))] for row, bi in zip(a, b)]
-    for col in range(n):
-        pivot = max(range(col, n), key=lambda r: abs(aug[r][col]))
-        if aug[pivot][col] == 0:
-            raise ZeroDivisionError("singular matrix")
-        aug[col], aug[pivot] = aug[pivot], aug[col]
-        p = aug[col][col]
-        aug[col] = [v / p for v in aug[col]]
-        for r in range(n):
-            if r != col and aug[r][col] != 0:
-                f = aug[r][col]
-                aug[r] = [v - f * w for v, w in zip(aug[r], aug[col])]
-    return [row[n] for row in aug]
+    return [row[-1] for row in _gauss_jordan(aug, len(a))]
 
 
 def exact_inverse(a: Sequence[Sequence[Fraction | float]]) -> list[list[Fraction]]:
@@ -192,6 +180,12 @@ def exact_inverse(a: Sequence[Sequence[Fraction | float]]) -> list[list[Fraction
     """
     n = len(a)
     aug = [[Fraction(v) for v in row] + [Fraction(int(i == j)) for j in range(n)] for i, row in enumerate(a)]
+    return [row[n:] for row in _gauss_jordan(aug, n)]
+
+
+def _gauss_jordan(aug: list[list[Fraction]], n: int) -> list[list[Fraction]]:
+    """Reduce the augmented rows [a | b] in place to [I | a⁻¹b] (partial pivoting by magnitude;
+    ZeroDivisionError when ``a`` (n × n) is singular)."""
     for col in range(n):
         pivot = max(range(col, n), key=lambda r: abs(aug[r][col]))
         if aug[pivot][col] == 0:
@@ -203,4 +197,4 @@ def exact_inverse(a: Sequence[Sequence[Fraction | float]]) -> list[list[Fraction
             if r != col and aug[r][col] != 0:
                 f = aug[r][col]
                 aug[r] = [v - f * w for v, w in zip(aug[r], aug[col])]
-    return [row[n:] for row in aug]
+    return aug
