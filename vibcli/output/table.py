@@ -377,16 +377,8 @@ def render_frf(console: Any, system: Any, data: dict, digits: int) -> None:
     render_title(console, system.name, f": {what}")
     console.print(f"{data['points']} frequencies from {fmt(data['f_min_hz'])} to {fmt(data['f_max_hz'])} Hz",
                   highlight=False)
-    table = _plain_table("DOF", "", "f (Hz)", "ω (rad/s)", f"|H| ({data['unit']})")
-    for e in data["extrema"][:MAX_ROWS]:
-        magnitude = "∞" if e["magnitude"] is None else fmt(e["magnitude"])
-        table.add_row(e["dof"], e["type"], fmt(e["f_hz"]), fmt(e["omega_rad_s"]), magnitude)
-    console.print(table)
-    _more(console, len(data["extrema"]), "rows")
-    if not data["extrema"]:
-        console.print("No resonances or antiresonances inside the range.", highlight=False)
-    for note in data["notes"]:
-        console.print(f"Note: {note}", highlight=False)
+    _extrema(console, data, fmt, "dof", ("DOF", f"|H| ({data['unit']})"),
+             "No resonances or antiresonances inside the range.")
 
 
 def render_transmitted(console: Any, system: Any, data: dict, digits: int) -> None:
@@ -398,14 +390,21 @@ def render_transmitted(console: Any, system: Any, data: dict, digits: int) -> No
                       for a in data["attachments"][:MAX_ROWS])
     console.print(f"{data['points']} frequencies from {fmt(data['f_min_hz'])} to {fmt(data['f_max_hz'])} Hz; "
                   f"to ground: {names}", highlight=False)
-    table = _plain_table("attachment", "", "f (Hz)", "ω (rad/s)", "|F_T/F|")
+    _extrema(console, data, fmt, "attachment", ("attachment", "|F_T/F|"),
+             "No peaks, minima or crossovers inside the range.")
+
+
+def _extrema(console: Any, data: dict, fmt: Any, key: str, columns: tuple[str, str], none: str) -> None:
+    """The table of an FRF's extrema (``data["extrema"]``, each named by ``key``), or ``none`` when
+    there are none; then the notes."""
+    table = _plain_table(columns[0], "", "f (Hz)", "ω (rad/s)", columns[1])
     for e in data["extrema"][:MAX_ROWS]:
         magnitude = "∞" if e["magnitude"] is None else fmt(e["magnitude"])
-        table.add_row(e["attachment"], e["type"], fmt(e["f_hz"]), fmt(e["omega_rad_s"]), magnitude)
+        table.add_row(e[key], e["type"], fmt(e["f_hz"]), fmt(e["omega_rad_s"]), magnitude)
     console.print(table)
     _more(console, len(data["extrema"]), "rows")
     if not data["extrema"]:
-        console.print("No peaks, minima or crossovers inside the range.", highlight=False)
+        console.print(none, highlight=False)
     for note in data["notes"]:
         console.print(f"Note: {note}", highlight=False)
 
