@@ -225,3 +225,24 @@ def test_the_float_support_row_is_the_exact_one_in_floats():
     for point in ((0.3, -1.7, 2.5), (Fraction(1, 3), Fraction(-7, 5), Fraction(0))):
         for c in ("x", "y", "z", "rx", "ry", "rz"):
             assert support_vector(point, c).tolist() == [float(v) for v in support_row(point, c)], (point, c)
+
+
+@pytest.mark.parametrize("cls", [vibcli.Beam, vibcli.model.members.SpaceBeam])
+def test_the_shared_element_matrices_are_keyed_by_every_field_they_depend_on(cls):
+    # equal elements share their global matrices (members._global_matrices): a field left out of
+    # the key would hand one element another's matrices
+    import dataclasses
+
+    naming = {"name", "nodes", "member", "length", "orientation"}
+    assert set(cls.matrix_fields) == {f.name for f in dataclasses.fields(cls)} - naming
+
+
+def test_two_beams_alike_but_for_one_property_get_their_own_matrices():
+    nodes = [Node("a", (0.0, 0.0), held=("x", "y", "rz")), Node("b", (1.0, 0.0)), Node("c", (2.0, 0.0))]
+    stiff, soft = Beam("s", ("a", "b"), E, A, I, RHO), Beam("t", ("b", "c"), E / 2, A, I, RHO)
+    system = vibcli.assemble("two", [*nodes, stiff, soft])
+    K = system.stiffness.dense()
+    k_b = fe.beam_stiffness(E, I, 1.0)[2:, 2:] + fe.beam_stiffness(E / 2, I, 1.0)[:2, :2]
+    np.testing.assert_allclose(K[np.ix_([1, 2], [1, 2])], k_b, rtol=1e-14)
+    np.testing.assert_allclose(K[np.ix_([4, 5], [4, 5])], fe.beam_stiffness(E / 2, I, 1.0)[2:, 2:],
+                               rtol=1e-14)

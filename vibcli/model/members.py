@@ -159,10 +159,10 @@ _NO_GROUND = np.zeros(6)
 
 
 def _ends(element: Any, assembly: Assembly, coordinates: Sequence[str]
-          ) -> tuple[list[int], np.ndarray, np.ndarray]:
-    """(indices, ground rows (2k, 6), the axis node 1 → node 2 (3,)) of a member over
-    ``coordinates`` at each of its nodes; ModelError for a ground end, a missing coordinate or a
-    zero length."""
+          ) -> tuple[list[int], np.ndarray | None, np.ndarray]:
+    """(indices, ground rows (2k, 6) or None when no coordinate is held, the axis node 1 → node 2
+    (3,)) of a member over ``coordinates`` at each of its nodes; ModelError for a ground end, a
+    missing coordinate or a zero length."""
     key = f"{element.section}.{element.name}"
     indices: list[int] = []
     rows = []
@@ -184,10 +184,34 @@ def _ends(element: Any, assembly: Assembly, coordinates: Sequence[str]
     d = points[1] - points[0]
     if not float(np.linalg.norm(d)) > 0:
         raise ModelError("has zero length (its nodes are at one point)", key)
-    return indices, np.array(rows), d
+    # an element whose coordinates are all free does not move with the ground: no rows to carry
+    return indices, (np.array(rows) if min(indices) < 0 else None), d
 
 
-def _add(element: Any, assembly: Assembly, indices: Sequence[int], ground: np.ndarray,
+#: Element matrices in global axes by what defines them (:func:`_global_matrices`), at most
+#: ``_CACHE_SIZE`` of them.
+_GLOBAL: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
+_CACHE_SIZE = 512
+
+
+def _global_matrices(element: Any, length: float, rotation: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(K, M) of a beam element in global axes, read-only: computed once for the equal elements of
+    a member (the same type, properties, length and rotation, compared exactly), so that a mesh of
+    thousands of elements forms a few matrices, not thousands."""
+    key = (type(element), length, rotation.tobytes(), *(getattr(element, f) for f in element.matrix_fields))
+    hit = _GLOBAL.get(key)
+    if hit is None:
+        K, M = element.local_matrices(length)
+        hit = (fe.global_matrix(K, rotation), fe.global_matrix(M, rotation))
+        for matrix in hit:
+            matrix.setflags(write=False)
+        if len(_GLOBAL) >= _CACHE_SIZE:
+            _GLOBAL.clear()
+        _GLOBAL[key] = hit
+    return hit
+
+
+def _add(element: Any, assembly: Assembly, indices: Sequence[int], ground: np.ndarray | None,
          K: np.ndarray, M: np.ndarray) -> None:
     assembly.add_block("stiffness", element, indices, K, ground)
     assembly.add_block("mass", element, indices, M, ground)
@@ -323,6 +347,8 @@ class Beam(_Statics, BaseElement):
     section = "beams"
     what = "beam"
     drawing = "beam"
+    #: The fields its element matrices depend on (with its length and rotation).
+    matrix_fields = ("E", "A", "I", "rho", "mass", "theory", "G", "kappa")
 
     def __post_init__(self) -> None:
         _positive(self, "E", "A", "I", "rho")
@@ -350,8 +376,7 @@ class Beam(_Statics, BaseElement):
             raise ModelError("a planar beam lies in the x–y plane (its nodes have z = 0)", key)
         length = self.element_length(d)
         T = fe.planar_rotation(d[0], d[1])
-        K, M = self.local_matrices(length)
-        _add(self, assembly, indices, ground, fe.global_matrix(K, T), fe.global_matrix(M, T))
+        _add(self, assembly, indices, ground, *_global_matrices(self, length, T))
 
     end_names = ("N", "V", "M")
 
@@ -440,6 +465,9 @@ class SpaceBeam(_Statics, BaseElement):
     section = "beams"
     what = "beam"
     drawing = "beam"
+    #: The fields its element matrices depend on (with its length and rotation; the orientation
+    #: is in the rotation).
+    matrix_fields = ("E", "G", "A", "Iy", "Iz", "J", "rho", "mass", "theory", "kappa", "polar")
 
     def __post_init__(self) -> None:
         _positive(self, "E", "G", "A", "Iy", "Iz", "J", "rho")
@@ -473,8 +501,7 @@ class SpaceBeam(_Statics, BaseElement):
             R = fe.space_rotation([float(c) for c in d], self.orientation)
         except ModelError as e:
             raise ModelError(str(e).partition(": ")[2] or str(e), f"{key}.orientation") from None
-        K, M = self.local_matrices(self.element_length(d))
-        _add(self, assembly, indices, ground, fe.global_matrix(K, R), fe.global_matrix(M, R))
+        _add(self, assembly, indices, ground, *_global_matrices(self, self.element_length(d), R))
 
     end_names = ("N", "Vy", "Vz", "T", "My", "Mz")
 

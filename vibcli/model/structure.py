@@ -20,7 +20,6 @@ from . import checks
 from .assembly import Assembler, initial_state, resolve_reference
 from .dampers import DamperSet
 from .dense import contributions
-from .elements import support_vector
 from .geometry import Geometry
 from .matrices import Dense, Operator, Sparse
 from .system import PLANAR, SPATIAL, Initial, Reference, System
@@ -32,34 +31,42 @@ DENSE_MAX = 600
 
 
 class _Triplets:
-    """Rows, columns and values of one matrix, summed when the matrix is formed."""
+    """Blocks of one matrix at their indices, summed when the matrix is formed: the blocks are
+    kept as they come and their rows, columns and values made at once per block size (a mesh's
+    thousands of equal-sized element blocks in a few array operations, not one each)."""
 
     def __init__(self) -> None:
-        self.rows: list[np.ndarray] = []
-        self.cols: list[np.ndarray] = []
-        self.values: list[np.ndarray] = []
+        self.indices: dict[int, list[Sequence[int]]] = {}
+        self.blocks: dict[int, list[np.ndarray]] = {}
 
     def add(self, indices: Sequence[int], block: np.ndarray) -> None:
-        index = np.asarray(indices, dtype=np.intp)
-        keep = index >= 0
-        if not keep.any():
-            return
-        block = np.asarray(block, dtype=float)
-        if not keep.all():
-            index = index[keep]
-            block = block[keep][:, keep]
-        self.rows.append(np.repeat(index, len(index)))
-        self.cols.append(np.tile(index, len(index)))
-        self.values.append(block.ravel())
+        k = len(indices)
+        self.indices.setdefault(k, []).append(indices)
+        self.blocks.setdefault(k, []).append(block)
 
     @property
     def empty(self) -> bool:
-        return not self.values or not any(np.any(v) for v in self.values)
+        return not any(np.any(b) for blocks in self.blocks.values() for b in blocks)
+
+    def triplets(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(rows, columns, values) of every block's entries at DOFs (a held coordinate, index < 0,
+        dropped)."""
+        rows, cols, values = [], [], []
+        for k, indices in self.indices.items():
+            index = np.asarray(indices, dtype=np.intp).reshape(len(indices), k)   # (B, k)
+            block = np.asarray(self.blocks[k], dtype=float).reshape(len(indices), k, k)
+            r = np.broadcast_to(index[:, :, None], block.shape)
+            c = np.broadcast_to(index[:, None, :], block.shape)
+            keep = (r >= 0) & (c >= 0)
+            rows.append(r[keep])
+            cols.append(c[keep])
+            values.append(block[keep])
+        if not rows:
+            return np.zeros(0, dtype=np.intp), np.zeros(0, dtype=np.intp), np.zeros(0)
+        return np.concatenate(rows), np.concatenate(cols), np.concatenate(values)
 
     def operator(self, n: int, sparse: bool) -> Operator:
-        rows = np.concatenate(self.rows) if self.rows else np.zeros(0, dtype=np.intp)
-        cols = np.concatenate(self.cols) if self.cols else np.zeros(0, dtype=np.intp)
-        values = np.concatenate(self.values) if self.values else np.zeros(0)
+        rows, cols, values = self.triplets()
         if sparse:
             import scipy.sparse as sp
 
@@ -182,11 +189,26 @@ def _check_masses(M: Operator, K: Operator, dofs: Sequence[str]) -> None:
 def rigid_motions(assembly: Assembler) -> np.ndarray:
     """The six rigid motions of every body and node (x, y, z, rx, ry, rz of all of them together
     about the origin) at the DOFs, shape (n, 6): row i is how DOF i moves per unit rigid motion."""
-    R = np.zeros((len(assembly.dofs), 6))
+    rows, points, axes = [], [], []
     for body, index in assembly.bodies.values():
+        point = None
         for c, i in index.items():
             if i >= 0:
-                R[i] = support_vector(body.position, c)
+                if point is None:
+                    point = [float(v) for v in body.position]
+                rows.append(i)
+                points.append(point)
+                axes.append("xyz".index(c[-1]) + (3 if c.startswith("r") else 0))
+    R = np.zeros((len(assembly.dofs), 6))
+    if not rows:
+        return R
+    # a rotation moves by e·θ; a translation along e by e·t + θ·(p × e) (support_vector's rows, at once)
+    at, p, a = np.asarray(rows), np.asarray(points, dtype=float).reshape(-1, 3), np.asarray(axes)
+    R[at, a] = 1.0
+    e = np.zeros((len(at), 3))
+    moved = a < 3
+    e[np.flatnonzero(moved), a[moved]] = 1.0
+    R[at[moved], 3:] = np.cross(p[moved], e[moved])
     return R
 
 
