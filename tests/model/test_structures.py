@@ -292,6 +292,16 @@ def test_a_frame_in_space_on_the_sparse_path_has_the_dense_eigenvalues_of_its_ma
     K, M = s.stiffness.dense(), s.mass.dense()
     dense = np.sqrt(scipy.linalg.eigh(K, M, eigvals_only=True, subset_by_index=[0, 9]))
     np.testing.assert_allclose(np.sort(result.omega_n), dense, rtol=1e-9)
+    # the printed estimate of ω²'s error bounds the error against a tighter dense reference: the
+    # Rayleigh quotients of LAPACK's eigenvectors in long double (its eigenvalues themselves are
+    # 2.4e-10 from them here: eps·‖K‖/ω²; vib's are within 2e-16, its estimate 2e-15 to 6e-15)
+    if np.finfo(np.longdouble).eps < np.finfo(float).eps:
+        _, vectors = scipy.linalg.eigh(K, M, subset_by_index=[0, 9])
+        wide = vectors.astype(np.longdouble)
+        quotients = (np.einsum("ij,ij->j", wide, K.astype(np.longdouble) @ wide)
+                     / np.einsum("ij,ij->j", wide, M.astype(np.longdouble) @ wide)).astype(float)
+        seen = np.abs(np.sort(result.omega_n) ** 2 / quotients - 1)
+        assert np.all(seen <= result.accuracy), (seen, result.accuracy)
 
 
 def test_a_fine_mesh_is_of_equal_elements_not_of_its_nodes_rounded_distances():
@@ -299,13 +309,14 @@ def test_a_fine_mesh_is_of_equal_elements_not_of_its_nodes_rounded_distances():
     not the distance between its nodes' rounded coordinates (which differ by some 1e-13 relative;
     ω₁ was 5.1e-4 from the exact beam's then). With the Rayleigh quotients and residuals in long
     double (x86-64), ω₁² is within 1e-6 of the exact (2e-8 measured; 3.4e-5 in double), and the
-    printed accuracy estimate bounds that error (1e-3 measured, with the gap to mode 2 known;
-    2e-1 from double residuals)."""
+    printed accuracy estimate bounds that error without a warning: 5.9e-7 (its residual in the
+    K⁻¹-norm and the Rayleigh quotient's rounding as it adds at random; 1e-3 from Kato–Temple's
+    M⁻¹-norm bound, which warned, and 2e-1 from double residuals)."""
     result = vibcli.modes(vibcli.loads(beam_file(2000, "  A: clamped")), count=3)
     exact = (CANTILEVER[0] / LENGTH) ** 2 * math.sqrt(E * IZ / (RHO * AREA))
     error = abs((result.omega_n[0] / exact) ** 2 - 1)
     assert error <= result.accuracy[0]
     if np.finfo(np.longdouble).eps < np.finfo(float).eps:
-        assert error < 1e-6 and result.accuracy[0] < 1e-2
+        assert error < 1e-6 and result.accuracy[0] < 1e-6 and not result.warnings
     else:  # long double is double here
         assert error < 1e-4

@@ -288,7 +288,8 @@ def _inverse_mass_norms(system: System):
 
 
 def _checks(system: System, omega_sq: np.ndarray, phi: np.ndarray, k_phi: np.ndarray,
-            m_phi: np.ndarray, extended=None) -> tuple[np.ndarray, np.ndarray]:
+            m_phi: np.ndarray, extended=None, following: float | None = None
+            ) -> tuple[np.ndarray, np.ndarray]:
     """Normwise residuals and estimated relative errors of ω², per mode (see ModalResult).
 
     ``k_phi`` and ``m_phi`` are K·phi and M·phi.  The error estimate adds the
@@ -326,7 +327,7 @@ def _checks(system: System, omega_sq: np.ndarray, phi: np.ndarray, k_phi: np.nda
         gap[:-1] = d
         gap[1:] = np.minimum(gap[1:], d)
     if len(omega_sq) < system.n:
-        gap[-1] = 0.0
+        gap[-1] = 0.0 if following is None else min(gap[-1], abs(following - float(omega_sq[-1])))
     # Relative terms, each divided by ω² analytically so that extreme scales do not overflow:
     # ‖S + ω²|M||φ|‖/ω² ≤ ‖S‖/ω² + ‖|M||φ|‖.
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -334,12 +335,70 @@ def _checks(system: System, omega_sq: np.ndarray, phi: np.ndarray, k_phi: np.nda
         rounding = mass_norms(system.stiffness_rounding_scale(unit))
         error = (residual * shrink + rounding_eps * rounding) / omega_sq \
             + _ROUNDING * (mass_norms(m_abs) + cancel_m)
+        if extended is not None and np.any(error > ACCURACY_TOL):  # (a factorization: only when needed)
+            sharper = _shifted_estimate(system, omega_sq, unit, r, rounding_eps * rounding, following)
+            if sharper is not None:
+                error = np.minimum(error, sharper + _ROUNDING * (mass_norms(m_abs) + cancel_m))
         accuracy = np.where(omega_sq > 0, error, np.where(residual + rounding > 0, np.inf, 0.0))
     return residuals, accuracy
 
 
+def _shifted_estimate(system: System, omega_sq: np.ndarray, unit: np.ndarray, r: np.ndarray,
+                      r_rounding: np.ndarray, following: float | None = None) -> np.ndarray | None:
+    """A large assembled model's relative error of ω² from its residuals in the (K − σM)⁻¹-norm, and
+    the Rayleigh quotient's own rounding estimated as rounding errors add (at random), per mode;
+    None where it cannot be formed.
+
+    The M⁻¹-norm of Kato–Temple's bound weighs the residual's high-frequency part (the rounding of
+    the shape, amplified by a fine mesh's stiff elements) as if it were a neighbouring mode's: it
+    overstates ω₁²'s error of a 2000-element cantilever 5·10⁴ times.  With φ = φᵢ + Σ cⱼφⱼ
+    (M-normalised) and θ its Rayleigh quotient, r = Kφ − θMφ = Σ cⱼ(λⱼ − θ)Mφⱼ, so that
+    rᵀ(K − σM)⁻¹r = Σ cⱼ²(λⱼ − θ)²/(λⱼ − σ) for any shift σ below the spectrum, while
+    θ − λᵢ = Σ cⱼ²(λⱼ − θ): hence |θ − λᵢ| ≤ rᵀ(K − σM)⁻¹r / minⱼ(|λⱼ − θ|/(λⱼ − σ)), the minimum
+    at the computed neighbours (the gap of Kato–Temple's bound; above the last mode of a partial set
+    the next ω², ``following``, computed for it).  The residual's own rounding ``r_rounding`` (its
+    M⁻¹-norm, per mode) is added to √(rᵀ(K − σM)⁻¹r) through λ_min(K − σM, M) ≥ (θ₁ − σ)/2.  The
+    rounding of θ = φᵀKφ (in long double) is estimated by probabilistic rounding-error analysis
+    (Higham & Mary 2019: errors of independent roundings add as a root sum of squares) as
+    4u·√(Σᵢⱼ (Kᵢⱼφᵢφⱼ)²)/θ, not the worst case u·|φ|ᵀ|K||φ|/θ, which on a fine mesh is 10³ times
+    larger than the errors seen (tests/model/test_structures.py).  Formed only where the cheaper
+    estimate exceeds ``ACCURACY_TOL`` (its factorization of K − σM doubles the time of a 20,000-DOF
+    space frame's modes, whose estimates are 3e-12 without it).
+    """
+    from scipy.sparse.linalg import splu  # a large model's: scipy is loaded already
+
+    m = len(omega_sq)
+    if m < 2 or not np.all(omega_sq[1:] > 0):
+        return None
+    stiffness, mass = system.stiffness, system.mass
+    if not (isinstance(stiffness, Sparse) and isinstance(mass, Sparse)):
+        return None
+    K, M = stiffness.matrix, mass.matrix
+    sigma = -1e-9 * float((K.diagonal() / M.diagonal()).max()) if system.rigid_modes else 0.0
+    try:
+        lu = splu((K - sigma * M).tocsc())
+    except RuntimeError:  # singular: no bound from it
+        return None
+    q = np.maximum(np.einsum("ij,ij->j", r, lu.solve(r)), 0.0)
+    low = 0.5 * (float(omega_sq[min(system.rigid_modes, m - 1)]) - sigma)
+    spread = (np.sqrt(q) + r_rounding / np.sqrt(low)) ** 2
+    theta = omega_sq
+    near = np.full(m, np.inf)
+    step = np.abs(np.diff(theta))
+    near[:-1] = np.minimum(near[:-1], step / (theta[1:] - sigma))
+    near[1:] = np.minimum(near[1:], step / (theta[:-1] - sigma))
+    if m < system.n:
+        near[-1] = 0.0 if following is None else min(near[-1],
+                                                      abs(following - theta[-1]) / (following - sigma))
+    squares = unit * unit
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rounding = _ROUNDING_EXTENDED * np.sqrt(np.einsum("ij,ij->j", squares, K.multiply(K) @ squares))
+        return np.where(near > 0, spread / near, np.inf) / theta + rounding / theta
+
+
 _EPS = float(np.finfo(float).eps)
 _ROUNDING = 4 * _EPS  # a few roundings per product
+_ROUNDING_EXTENDED = 4 * _EPS_EXTENDED
 #: Largest matrix-form system whose ill-resolved modes are refined in exact arithmetic.
 EXACT_REFINE_MAX = 200
 
@@ -414,7 +473,12 @@ def modal_analysis(system: System, normalization: str = "last", count: int | Non
         raise VibError(f"unknown normalization '{normalization}' (valid: {', '.join(NORMALIZATIONS)})")
     notes: list[str] = []
     count, sparse = _plan(system, count, notes)
-    lam, phi = _eigen_sparse(system, count) if sparse and count is not None else _eigen_dense(system)
+    following = None  # the next ω² above a partial set: the gap its last mode's error bound needs
+    if sparse and count is not None:
+        lam, phi = _eigen_sparse(system, count + 1)
+        following = float(lam[count])
+    else:
+        lam, phi = _eigen_dense(system)
     if count is not None:
         lam, phi = lam[:count], phi[:, :count]
     r = min(system.rigid_modes, len(lam))
@@ -433,7 +497,7 @@ def modal_analysis(system: System, normalization: str = "last", count: int | Non
                                                                           noise, r)
     with np.errstate(all="ignore"):  # extreme scales: the estimate may overflow; it is then inf
         residuals, accuracy = _checks(system, lam, shapes, k_shapes, m_shapes,
-                                      _extended_products(system, shapes) if sparse else None)
+                                      _extended_products(system, shapes) if sparse else None, following)
     accuracy[:r] = 0.0  # rigid shapes from the topology or the exact null space
     unresolved = (np.arange(len(lam)) >= r) & (accuracy > ACCURACY_TOL) & ~noise
     if unresolved.any() and isinstance(system.stiffness, Dense) and system.n <= EXACT_REFINE_MAX:
