@@ -50,6 +50,8 @@ _API = {
     "mode_frames": "output.animation", "response_frames": "output.animation", "Frames": "output.animation",
     "sweep": "studies", "SweepResult": "analysis.sweep", "family": "io.vary", "Family": "io.vary",
     "tune": "studies", "TuneResult": "analysis.tune",
+    "update_model": "analysis.updating", "UpdateResult": "analysis.updating",
+    "MeasuredModes": "model.measured",
     "participation": "analysis.participation", "Participation": "analysis.participation",
     "srs": "analysis.srs", "SrsResult": "analysis.srs", "floor_srs": "analysis.srs",
     "random_response": "analysis.random_vibration", "RandomResult": "analysis.random_vibration",
