@@ -57,7 +57,7 @@ def test_bad_requests_are_one_line(run, tmp_path, assert_one_line_error):
     assert_one_line_error(run("tune", str(system), *both, "--match", fitted, "--points", "a=m1,b"), 2,
                           "'b' is not NAME=DOF")
     line = assert_one_line_error(run("tune", str(system), *both, "--match", fitted, "--points", "a=m1,c=m2"),
-                                 1, "no channel 'c'")
+                                 1, f"{fitted}: channels: no channel 'c'")
     assert "chain.yaml" not in line  # the error is the fitted file's, not the system's
     assert_one_line_error(run("tune", str(system), *both, "--match", fitted, "--points", "a=m1,b=m7"), 2,
                           "m7")

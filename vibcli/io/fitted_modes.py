@@ -17,7 +17,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..model.measured import MeasuredModes
-from ..text import shown
+from ..text import one_line
 
 __all__ = ["read_fitted_modes", "MAX_FITTED_BYTES"]
 
@@ -26,7 +26,7 @@ MAX_FITTED_BYTES = 16 * 2**20
 
 
 def _fail(path: str, message: str) -> InputError:
-    return InputError(f"{shown(path)}: {message}")
+    return InputError(f"{one_line(path)}: {message}")  # the whole path: its tail names the file
 
 
 def _number(value: object) -> bool:
