@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import ModelError, ParameterError, VibError
-from ..model.gravity import gravity_text
+from ..model.gravity import gravity_text, turned_weights
 from ..model.gravity import weights as weights_of_gravity
 from ..model.matrices import Diagonal, Links
 from ..model.system import System
@@ -122,7 +122,10 @@ def dunkerley(system: System) -> Estimate:
 def weights(system: System) -> tuple[np.ndarray, str]:
     """The load of Rayleigh's static deflection, shape (n,), and what the deflection is (a phrase).
 
-    The file's ``gravity`` when it gives one (:func:`vibcli.model.gravity.weights`); else g acts along
+    Bodies on pivots under gravity (pendulums): the weights turned by +90° in the plane
+    (:func:`vibcli.model.gravity.turned_weights`; at rest the weights do not deflect them, and
+    their restoring stiffness m·g·l is gravity's, in K).  Else the file's ``gravity`` when it gives
+    one (:func:`vibcli.model.gravity.weights`); else g acts along
     one direction, on the translations only (the direction is the convention):
 
     * rigid bodies: along −y, −g·M·r with r the rigid translation along y (1 on each body's y, 0
@@ -135,6 +138,11 @@ def weights(system: System) -> tuple[np.ndarray, str]:
     """
     n = system.n
     M = system.mass_matrix
+    turned = turned_weights(system)
+    if turned is not None:  # pendulums: gravity is their stiffness, and their weights at rest load nothing
+        return turned, (f"the static deflection under the weights turned horizontal, ẑ × g⃗ "
+                        f"({gravity_text(system)}; at rest a pendulum's weights do not deflect it, and "
+                        "gravity's stiffness is in K), x = K⁻¹·Σ m·Jᵀ(ẑ × g⃗)")
     if system.gravity is not None:  # the file's own gravity
         return weights_of_gravity(system), (f"the static deflection under the weights, "
                                             f"{gravity_text(system)} (the file's gravity), x = K⁻¹·M·r_g")

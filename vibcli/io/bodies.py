@@ -19,20 +19,22 @@ from collections.abc import Sequence
 from fractions import Fraction
 from typing import Any
 
-from ..model.elements import COORDINATES, Line, PointDamper, PointSpring, RigidBody, unit_vector
+from ..model.elements import COORDINATES, Line, Pivot, PointDamper, PointSpring, RigidBody, unit_vector
 from ..model.forms import assemble
 from ..model.loads import PointForce, PointSignalForce
-from ..model.system import EXACT_MAX_DOF, System
+from ..model.system import EXACT_MAX_DOF, GROUND, System
 from ..text import shown
 from . import sections
 from .values import Reading, SchemaError, Values, check_keys, name, not_a_mapping, type_name
 
-__all__ = ["BODY_KEYS", "SPRING_KEYS", "DAMPER_KEYS", "POINT_FORCE_KEYS", "bodies_form", "point_force"]
+__all__ = ["BODY_KEYS", "PIVOT_KEYS", "SPRING_KEYS", "DAMPER_KEYS", "POINT_FORCE_KEYS", "bodies_form",
+           "point_force"]
 
 Doc = dict[str, Any]
 Path = tuple[Any, ...]
 
-BODY_KEYS = ("mass", "inertia", "position", "dofs")
+BODY_KEYS = ("mass", "inertia", "position", "dofs", "pivot")
+PIVOT_KEYS = ("on", "at")
 _PLACE = ("at", "from", "to", "direction", "angle_deg", "axis")
 SPRING_KEYS = ("between", "k", "kr", *_PLACE)
 DAMPER_KEYS = ("between", "c", "cr", *_PLACE)
@@ -150,23 +152,54 @@ def _body(key: Any, spec: Any, values: Values, planar: bool) -> RigidBody:
             inertia = values.get(raw, (*path, "inertia"), None)
     position = _vector(spec["position"], (*path, "position"), values, "position") if "position" in spec \
         else (0, 0, 0)
-    if "dofs" in spec:
-        dofs = spec["dofs"]
-        if not isinstance(dofs, list) or not dofs:
-            raise SchemaError((*path, "dofs"), f"must be a list of coordinates ({', '.join(COORDINATES)}), "
-                              f"got {type_name(dofs)}")
-        for i, d in enumerate(dofs):
-            if not isinstance(d, str):
-                raise SchemaError((*path, "dofs", i), f"must be one of {', '.join(COORDINATES)}, got "
-                                  f"{type_name(d)}")
-    else:
-        dofs = ["x", "y"] if planar else ["x", "y", "z"]
-        if inertia is not None:
-            dofs += ["rz"] if planar else ["rx", "ry", "rz"]
+    pivot = _pivot(spec["pivot"], (*path, "pivot"), values, planar) if "pivot" in spec else None
+    dofs = _dofs(spec, path, pivot is not None, inertia is not None, planar)
     if not isinstance(inertia, list) and inertia is not None and any(d in ("rx", "ry") for d in dofs):
         raise SchemaError((*path, "inertia"), "a number is the moment of inertia about z; a body rotating "
                           "about x or y needs [Ixx, Iyy, Izz] or a 3×3 list")
-    return RigidBody(body, mass, inertia, position, tuple(dofs))
+    return RigidBody(body, mass, inertia, position, tuple(dofs), pivot)
+
+
+def _dofs(spec: Doc, path: Path, pivoted: bool, inertia: bool, planar: bool) -> list[str]:
+    """A body's coordinates: ``dofs`` as given, [rz] on a pivot, else by default x, y (z) and with
+    an inertia the rotations."""
+    if pivoted:
+        if "dofs" in spec and spec["dofs"] != ["rz"]:
+            raise SchemaError((*path, "dofs"), "a body on a pivot turns about it: its one coordinate is rz "
+                              "(drop 'dofs' or give [rz])")
+        return ["rz"]
+    if "dofs" not in spec:
+        dofs = ["x", "y"] if planar else ["x", "y", "z"]
+        return dofs + ((["rz"] if planar else ["rx", "ry", "rz"]) if inertia else [])
+    dofs = spec["dofs"]
+    if not isinstance(dofs, list) or not dofs:
+        raise SchemaError((*path, "dofs"), f"must be a list of coordinates ({', '.join(COORDINATES)}), "
+                          f"got {type_name(dofs)}")
+    for i, d in enumerate(dofs):
+        if not isinstance(d, str):
+            raise SchemaError((*path, "dofs", i), f"must be one of {', '.join(COORDINATES)}, got "
+                              f"{type_name(d)}")
+    return dofs
+
+
+def _pivot(raw: Any, path: Path, values: Values, planar: bool) -> Pivot:
+    """``pivot``: a point [x, y] (a pin to ground there) or ``{on: body, at: [x, y]}``."""
+    if not planar:
+        raise SchemaError(path, "a pivot is a pin about z in the x–y plane; this model is in space (a point "
+                          "or direction with z, an inertia list or a coordinate z, rx, ry): pins are planar "
+                          "only")
+    if isinstance(raw, dict):
+        spec = check_keys(raw, path, PIVOT_KEYS, "pivot")
+        if "at" not in spec:
+            raise SchemaError(path, "a pivot needs 'at' (the pin's point [x, y])")
+        on = spec.get("on", GROUND)
+        if not isinstance(on, str):
+            raise SchemaError((*path, "on"), f"must be a body name or ground, got {type_name(on)}")
+        return Pivot(on, _vector(spec["at"], (*path, "at"), values, "at"))
+    if isinstance(raw, list):
+        return Pivot(GROUND, _vector(raw, path, values, "pivot"))
+    raise SchemaError(path, f"must be a point [x, y] (a pin to ground) or {{on: body, at: [x, y]}}, got "
+                      f"{type_name(raw)}")
 
 
 def _bodies(doc: Doc, values: Values, planar: bool) -> list[RigidBody]:
@@ -279,15 +312,20 @@ def bodies_form(doc: Doc, title: str, reading: Reading) -> System:
         if wrong in doc:
             hint = " (a point mass is a body without inertia)" if wrong == "masses" else ""
             raise SchemaError((wrong,), f"'{wrong}' cannot be combined with 'bodies'{hint}")
-    if doc.get("springs") is None:
+    pendulums = isinstance(doc["bodies"], dict) and any(isinstance(b, dict) and "pivot" in b
+                                                        for b in doc["bodies"].values())
+    if doc.get("springs") is None and not pendulums:
         raise SchemaError(("springs",) if "springs" in doc else (), "the system has no springs")
     planar = _planar(doc)
     ref, has_ref = sections.reference(doc, "m", reading)
     values = Values(isinstance(doc["bodies"], dict) and len(doc["bodies"]) <= EXACT_MAX_DOF, ref, reading)
-    elements = [*_bodies(doc, values, planar), *_point_elements(doc, "springs", values, planar),
-                *_point_elements(doc, "dampers", values, planar)]
+    elements = [*_bodies(doc, values, planar)]
+    if doc.get("springs") is not None:
+        elements += _point_elements(doc, "springs", values, planar)
+    elements += _point_elements(doc, "dampers", values, planar)
+    gravity = sections.gravity(doc["gravity"], True, planar, reading) if "gravity" in doc else None
     return assemble(title, elements, reference=sections.references(ref, has_ref, values, "m"),
-                    initial=sections.initial(doc, reading))
+                    initial=sections.initial(doc, reading), gravity=gravity)
 
 
 def _xyz(v: Sequence[Any]) -> tuple[float, float, float]:

@@ -549,43 +549,14 @@ def _with_extras(system: System, doc: Doc, description: str, output_units: str, 
     return dataclasses.replace(system, **changes)
 
 
-#: Standard gravity (m/s²), the value of ``gravity: true``.
-_G = 9.80665
-
-
 def _gravity(value: Any, system: System, reading: Reading) -> tuple[float, ...]:
-    """``gravity``: ``true`` (standard gravity: along −y for a model of bodies or a structure, along
-    the DOFs for a network), a number (its size, the same way; a network's may be negative), or
-    for a model of bodies or a structure a vector [gx, gy] or [gx, gy, gz] (m/s², or g)."""
+    """``gravity`` (:func:`vibcli.io.sections.gravity`), refused where nothing carries weight."""
     path = ("gravity",)
     if system.units.kind in ("torsional", "matrix"):
         why = "a torsional system carries no weight" if system.units.kind == "torsional" else \
             "the matrix form does not say which coordinates translate"
         raise SchemaError(path, f"{why}: gravity has nothing to load; give its weights as forces")
+    if system.gravity is not None:  # read by the form (bodies on pivots: gravity's stiffness)
+        return system.gravity
     geometry = system.geometry
-    spatial = geometry is not None
-    if value is True:
-        return (0.0, -_G, 0.0) if spatial else (_G,)
-    if isinstance(value, list):
-        if not spatial:
-            raise SchemaError(path, "a network's DOFs lie along one axis: give gravity as a number along "
-                              "them (9.81 m/s^2, or true)")
-        planar = geometry is not None and geometry.planar
-        if len(value) not in ((2, 3) if planar else (3,)):
-            raise SchemaError(path, f"expected [gx, gy{']' if planar else ', gz]'} (m/s²), got {len(value)} "
-                              "numbers")
-        g = [number(v, (*path, i), reading) for i, v in enumerate(value)]
-        if planar and len(g) == 3 and g[2] != 0:
-            raise SchemaError((*path, 2), "a planar model lies in the x–y plane: gravity has no z component")
-        g += [0.0] * (3 - len(g))
-    elif isinstance(value, bool) or value is None:
-        raise SchemaError(path, "expected true, a number (m/s²) or a vector [gx, gy(, gz)]")
-    else:
-        size = number(value, path, reading)
-        if spatial and size < 0:
-            raise SchemaError(path, "a number is gravity's size, along −y; give a vector for another "
-                              "direction")
-        g = [0.0, -size, 0.0] if spatial else [size]
-    if not all(math.isfinite(c) for c in g):
-        raise SchemaError(path, "gravity must be finite")
-    return tuple(g)
+    return sections.gravity(value, geometry is not None, geometry is not None and geometry.planar, reading)

@@ -15,7 +15,8 @@ from ..text import shown
 from .signal_schema import omega as omega_of
 from .values import Reading, SchemaError, Values, check_keys, name, not_a_mapping, number, quantity, type_name
 
-__all__ = ["Doc", "INITIAL_KEYS", "reference", "initial", "references", "between", "entries", "harmonic"]
+__all__ = ["Doc", "INITIAL_KEYS", "reference", "initial", "references", "between", "entries", "harmonic",
+           "gravity", "STANDARD_GRAVITY"]
 
 Doc = dict[str, Any]
 INITIAL_KEYS = ("displacement", "velocity")
@@ -103,3 +104,39 @@ def harmonic(spec: Doc, path: tuple[Any, ...], reading: Reading) -> tuple[float,
     phase = math.radians(number(spec["phase_deg"], (*path, "phase_deg"), reading)) if "phase_deg" in spec \
         else 0.0
     return number(spec["amplitude"], (*path, "amplitude"), reading), omega, phase
+
+
+#: Standard gravity (m/s²), the value of ``gravity: true``.
+STANDARD_GRAVITY = 9.80665
+
+
+def gravity(value: Any, spatial: bool, planar: bool, reading: Reading) -> tuple[float, ...]:
+    """``gravity``: ``true`` (standard gravity: along −y for a model of bodies or a structure
+    (``spatial``), along the DOFs for a network), a number (its size, the same way; a network's may
+    be negative), or for a model of bodies or a structure a vector [gx, gy] (``planar``) or
+    [gx, gy, gz] (m/s², or g)."""
+    path = ("gravity",)
+    if value is True:
+        return (0.0, -STANDARD_GRAVITY, 0.0) if spatial else (STANDARD_GRAVITY,)
+    if isinstance(value, list):
+        if not spatial:
+            raise SchemaError(path, "a network's DOFs lie along one axis: give gravity as a number along "
+                              "them (9.81 m/s^2, or true)")
+        if len(value) not in ((2, 3) if planar else (3,)):
+            raise SchemaError(path, f"expected [gx, gy{']' if planar else ', gz]'} (m/s²), got {len(value)} "
+                              "numbers")
+        g = [number(v, (*path, i), reading) for i, v in enumerate(value)]
+        if planar and len(g) == 3 and g[2] != 0:
+            raise SchemaError((*path, 2), "a planar model lies in the x–y plane: gravity has no z component")
+        g += [0.0] * (3 - len(g))
+    elif isinstance(value, bool) or value is None:
+        raise SchemaError(path, "expected true, a number (m/s²) or a vector [gx, gy(, gz)]")
+    else:
+        size = number(value, path, reading)
+        if spatial and size < 0:
+            raise SchemaError(path, "a number is gravity's size, along −y; give a vector for another "
+                              "direction")
+        g = [0.0, -size, 0.0] if spatial else [size]
+    if not all(math.isfinite(c) for c in g):
+        raise SchemaError(path, "gravity must be finite")
+    return tuple(g)

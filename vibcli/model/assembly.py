@@ -20,6 +20,8 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 import numpy as np
 
 from ..errors import ModelError
+from .joints import Kinematics, pose_rows
+from .joints import kinematics as joint_kinematics
 from .system import GROUND, Initial, Reference
 
 if TYPE_CHECKING:
@@ -107,6 +109,7 @@ class Assembler:
         self.gyroscopic: list[Block] = []
         self.nonlinear: list[NonlinearForce] = []
         self.warnings: list[str] = []
+        self._kinematics: dict[str, Kinematics] | None = None
 
     # -- the protocol -----------------------------------------------------------------------
 
@@ -140,6 +143,24 @@ class Assembler:
         if body not in self.bodies:
             raise ModelError(f"unknown body '{body}' (valid: {valid_names([GROUND, *self.bodies])})", key)
         return self.bodies[body]
+
+    @property
+    def pivoted(self) -> list:
+        """The bodies on pivots (pin joints), in file order."""
+        return [b for b, _ in self.bodies.values() if getattr(b, "pivot", None) is not None]
+
+    def kinematics(self) -> dict[str, Kinematics]:
+        """Every body's kinematics through the pins (:func:`vibcli.model.joints.kinematics`), once
+        every body is added."""
+        if self._kinematics is None:
+            self._kinematics = joint_kinematics(self.bodies)
+        return self._kinematics
+
+    def motion(self, body: str, key: str) -> tuple[Any, Mapping[str, Mapping[int, Number]]]:
+        """The body named ``body`` and the motion of its reference point: coordinate (x, y, rz) →
+        {DOF index: ∂coordinate/∂q} (a body on a pivot moves with the bodies above it)."""
+        element, _ = self.coordinates(body, key)
+        return element, pose_rows(self.kinematics()[body])
 
     def add_rank_one(self, matrix: str, element: Link, indices: Sequence[int], g: Sequence[Number],
                      value: Number, ground: Sequence[Number] | None = None, line: Any = None) -> None:

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, cast
 import numpy as np
 
 from ..errors import ModelError
-from . import checks
+from . import checks, joints
 from .assembly import Assembler, initial_state, resolve_reference
 from .dampers import DamperSet
 from .elements import Number, length_scale, unit_vector
@@ -204,6 +204,7 @@ def _matrices(assembly, n: int) -> tuple[dict[str, Exact], dict[str, Exact], boo
         for i, row in enumerate(block):
             for j, v in enumerate(row):
                 square["mass"][start + i][start + j] = _exact(v)
+    _add_pinned_mass(assembly, square["mass"])
     for term in assembly.terms:
         matrix, indices, ground_row = term.matrix, term.indices, term.ground
         value = _exact(term.value)
@@ -222,11 +223,20 @@ def _matrices(assembly, n: int) -> tuple[dict[str, Exact], dict[str, Exact], boo
     return square, ground, _exact_inputs(assembly)
 
 
+def _add_pinned_mass(assembly, mass: Exact) -> None:
+    """Bodies on pins: Σ J_bᵀ M_b J_b over their poses (:mod:`vibcli.model.joints`), exactly."""
+    kin = assembly.kinematics() if assembly.pivoted else {}
+    for body in assembly.pivoted:
+        for (i, j), v in joints.mass_entries(body, kin[body.name]).items():
+            mass[i][j] += v
+
+
 def _exact_inputs(assembly) -> bool:
     """Whether every number the bodies and the terms were given is exact (no float)."""
     for body, _ in assembly.bodies.values():
         inertia = [v for row in body.inertia or () for v in row]
-        if not all(_is_exact(v) for v in (body.mass, *inertia, *body.position)):
+        pin = () if getattr(body, "pivot", None) is None else tuple(body.pivot.at)
+        if not all(_is_exact(v) for v in (body.mass, *inertia, *body.position, *pin)):
             return False
     for term in assembly.terms:
         line = term.line
@@ -270,20 +280,58 @@ def contributions(assembly: Assembler, n: int) -> tuple[Contribution, ...]:
     return tuple(out)
 
 
-def _check_attached(assembly) -> None:
+def _check_attached(assembly, gravity: Sequence[float] | None) -> None:
     for e, _, _ in (*assembly.links["stiffness"], *assembly.links["damping"]):
         raise ModelError(f"a {e.what} between bodies needs its geometry: 'at' (a mount), or 'from' and 'to'",
                          f"{e.section}.{e.name}")
     attached = {b for t in assembly.terms for b in t.element.bodies}
+    attached |= {b.name for b in assembly.pivoted} | {b.pivot.on for b in assembly.pivoted}
     for name in assembly.bodies:
         if name not in attached:
             raise ModelError(f"'{name}' is attached to no spring or damper", f"bodies.{name}")
-    if not any(t.matrix == "stiffness" for t in assembly.terms):
+    if any(t.matrix == "stiffness" for t in assembly.terms):
+        return
+    if assembly.pivoted and gravity is None:
+        body = assembly.pivoted[0]
+        raise ModelError(f"'{body.name}' turns freely on its pivot: no spring and no gravity holds it (a "
+                         "mechanism); give 'gravity' or a spring", f"bodies.{body.name}.pivot")
+    if not assembly.pivoted:
         raise ModelError("the system has no springs", "springs")
 
 
+def _add_gravity_stiffness(assembly, square: dict[str, Exact], gravity: Sequence[float] | None
+                           ) -> np.ndarray | None:
+    """K_g of the pins (:func:`vibcli.model.joints.gravity_stiffness`) added to K exactly; its
+    diagonal (n,) in doubles, or None without pins or gravity."""
+    if gravity is None or not assembly.pivoted:
+        return None
+    bodies = [b for b, _ in assembly.bodies.values()]
+    added = joints.gravity_stiffness(bodies, assembly.kinematics(), gravity)
+    diagonal = np.zeros(len(assembly.dofs))
+    for j, v in added.items():
+        square["stiffness"][j][j] += v
+        diagonal[j] = float(v)
+    return diagonal
+
+
+def _check_stable(assembly, K: np.ndarray, M: np.ndarray, added: np.ndarray | None) -> None:
+    """An indefinite K that gravity made so: an inverted pendulum, unstable (one line)."""
+    if added is None or not (added < 0).any():
+        return
+    d = 1.0 / np.sqrt(np.diag(M))
+    lowest = float(np.linalg.eigvalsh(K * np.outer(d, d))[0])
+    if lowest >= -1e-10 * float(np.abs(K * np.outer(d, d)).max()):
+        return
+    j = int(np.argmin(added))
+    name = assembly.dofs[j].rsplit(".", 1)[0]
+    raise ModelError(f"gravity's stiffness of {assembly.dofs[j]} is {added[j]:.6g} N·m/rad (< 0: the weight "
+                     f"stands above its pivot, an inverted pendulum) and the springs do not hold it: the "
+                     f"system is unstable (K is indefinite)", f"bodies.{name}.pivot")
+
+
 def body_system(name: str, assembly: Assembler, elements: Sequence, *, reference: Reference | None = None,
-                initial: Initial | None = None, description: str = "") -> System:
+                initial: Initial | None = None, description: str = "",
+                gravity: Sequence[float] | None = None) -> System:
     """The system of rigid bodies an :class:`~vibcli.model.build.Assembler` collected.
 
     Parameters
@@ -301,26 +349,39 @@ def body_system(name: str, assembly: Assembler, elements: Sequence, *, reference
         Per-DOF initial conditions (m and m/s, rad and rad/s), by DOF name (``car.y``).
     description : str
         Free text about the system.
+    gravity : (gx, gy, gz), optional
+        m/s²: the system's gravity; on bodies on pivots it adds its stiffness K_g
+        (:mod:`vibcli.model.joints`) to K.
 
     Raises
     ------
     ModelError
-        A 1-D spring between bodies, a body attached to nothing, no springs.
+        A 1-D spring between bodies, a body attached to nothing, no springs (and no pendulum
+        under gravity), an inverted pendulum the springs do not hold.
     """
-    _check_attached(assembly)
+    _check_attached(assembly, gravity)
     dofs = tuple(assembly.dofs)
     n = len(dofs)
     square, ground, exact = _matrices(assembly, n)
+    added = _add_gravity_stiffness(assembly, square, gravity)
     M, K, C = (_floats(assembly, square[m], m) for m in ("mass", "stiffness", "damping"))
     checks.positive_definite(M, key="bodies")
     checks.scale(M, K, dofs, "bodies")  # before any eigen-solve: an ω² beyond double range is the input's
+    _check_stable(assembly, K, M, added)
     null = dense_rigid_shapes(square["mass"], square["stiffness"], M, K, key="springs")
     body = next(iter(assembly.bodies.values()))[0]
-    spring = next(t.element for t in assembly.terms if t.matrix == "stiffness")
-    lines = [line for line in spring.lines if not line.rotation] or list(spring.lines)
-    rate = max((line.value for line in lines), key=float)  # a mount's largest rate, not a tiny one
-    m_ref, k_ref, resolved = resolve_reference(reference, body.mass, rate,
-                                               f"first body {body.name} and first spring {spring.name}")
+    spring = next((t.element for t in assembly.terms if t.matrix == "stiffness"), None)
+    if spring is None:  # pendulums held by gravity alone: the first one's J about its pivot and m·g·d
+        body = assembly.pivoted[0]
+        theta = assembly.bodies[body.name][1]["rz"]
+        mass, rate = square["mass"][theta][theta], square["stiffness"][theta][theta]
+        source = f"first pendulum {body.name}: its inertia about the pivot and gravity's stiffness"
+    else:
+        lines = [line for line in spring.lines if not line.rotation] or list(spring.lines)
+        mass = body.mass
+        rate = max((line.value for line in lines), key=float)  # a mount's largest rate, not a tiny one
+        source = f"first body {body.name} and first spring {spring.name}"
+    m_ref, k_ref, resolved = resolve_reference(reference, mass, rate, source)
     key = "reference" if reference is not None and reference.mass is not None else "bodies"
     checks.ratio(resolved.stiffness, resolved.mass, key, "ω₀² = k/m")
     exact_m = exact_k = None
@@ -334,10 +395,24 @@ def body_system(name: str, assembly: Assembler, elements: Sequence, *, reference
     bodies = tuple(b for b, _ in assembly.bodies.values())
     planar = all(c in ("x", "y", "rz") for b in bodies for c in b.dofs)
     to_ground = {m: _floats(assembly, ground[m], m) for m in ground}
+    poses = None
+    if assembly.pivoted:
+        poses = {b: _pose_matrix(rows, n) for b, rows in
+                 ((b, joints.pose_rows(k)) for b, k in assembly.kinematics().items())}
     geometry = Geometry(bodies, planar, contributions(assembly, n), to_ground["stiffness"],
-                        to_ground["damping"])
+                        to_ground["damping"], poses=poses, gravity_stiffness=added)
     return System(name=name, units=PLANAR if planar else SPATIAL, dofs=dofs, mass=Dense(M),
                   stiffness=Dense(K), reference=resolved, rigid_body_shapes=null, damping=damping,
                   initial=initial_state(initial, dofs),
                   exact_mass_ratio=exact_m, exact_stiffness_ratio=exact_k, elements=tuple(elements),
-                  description=description, geometry=geometry, warnings=tuple(assembly.warnings))
+                  description=description, geometry=geometry, warnings=tuple(assembly.warnings),
+                  gravity=None if gravity is None else tuple(float(c) for c in gravity))
+
+
+def _pose_matrix(rows: dict[str, dict[int, Fraction]], n: int) -> np.ndarray:
+    """∂(x, y, z, rx, ry, rz)/∂q of a body's reference point (6, n), from its rows x, y, rz."""
+    out = np.zeros((6, n))
+    for c, row in rows.items():
+        for i, v in row.items():
+            out[("x", "y", "z", "rx", "ry", "rz").index(c), i] = float(v)
+    return out

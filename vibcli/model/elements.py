@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import math
 import numbers
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any
@@ -32,6 +32,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..errors import ModelError
+from .joints import Pivot
 from .network_elements import BaseElement, Damper, Disc, Mass, Number, Parameter, Shaft, Spring
 from .system import COORDINATES
 
@@ -39,8 +40,9 @@ if TYPE_CHECKING:
     from .protocols import Assembly
 
 __all__ = ["Number", "Vector", "vector", "ORIGIN", "Parameter", "BaseElement", "Mass", "Disc", "Spring",
-           "Shaft", "Damper", "COORDINATES", "RigidBody", "Line", "PointSpring", "PointDamper", "body_row",
-           "rotation_row", "support_row", "support_vector", "exact", "length_scale", "unit_vector"]
+           "Shaft", "Damper", "COORDINATES", "Pivot", "RigidBody", "Line", "PointSpring", "PointDamper",
+           "body_row", "rotation_row", "support_row", "support_vector", "exact", "length_scale",
+           "unit_vector"]
 
 Vector = tuple[Number, Number, Number]
 
@@ -162,7 +164,10 @@ class RigidBody(BaseElement):
         The reference point (m, global; z = 0 when 2 are given).  Default the origin.
     dofs : sequence of str
         A subset of ``x, y, z, rx, ry, rz``, in the order the DOFs are numbered; the others are
-        held at zero.
+        held at zero.  With a ``pivot``: ``("rz",)``, the absolute rotation about the pivot.
+    pivot : Pivot, optional
+        A pin about z in the x–y plane to ground or to another body (:mod:`vibcli.model.joints`):
+        the body turns about it (a pendulum); a point mass (no inertia) may hang on one.
     """
 
     name: str
@@ -170,6 +175,7 @@ class RigidBody(BaseElement):
     inertia: Any = None  # a number, 3 numbers or 3×3 as given; the 3×3 tensor (or None) after __post_init__
     position: Sequence[Number] = ORIGIN
     dofs: Sequence[str] = ("x", "y", "z")
+    pivot: Pivot | None = None
     section = "bodies"
     what = "body"
     drawing = "body"
@@ -179,8 +185,11 @@ class RigidBody(BaseElement):
         values: dict[str, Any] = {"m": float(self.mass)}
         if self.inertia is not None:
             values["inertia"] = [[float(v) for v in row] for row in self.inertia]
-        return [{"name": self.name, "kind": self.what, "section": self.section, "bodies": [self.name],
-                 "position": [float(c) for c in self.position], "dofs": list(self.dofs), "values": values}]
+        out = {"name": self.name, "kind": self.what, "section": self.section, "bodies": [self.name],
+               "position": [float(c) for c in self.position], "dofs": list(self.dofs), "values": values}
+        if self.pivot is not None:
+            out["pivot"] = {"on": self.pivot.on, "at": [float(c) for c in self.pivot.at]}
+        return [out]
 
     def __post_init__(self) -> None:
         key = f"{self.section}.{self.name}"
@@ -195,13 +204,34 @@ class RigidBody(BaseElement):
                 raise ModelError(f"coordinate '{c}' is listed twice", f"{key}.dofs.{i}")
         if not self.dofs:
             raise ModelError("a body needs at least one coordinate", f"{key}.dofs")
+        if self.pivot is not None:
+            self._check_pivot(key)
         rotations = [c for c in self.dofs if c in ROTATIONS]
-        if rotations and self.inertia is None:
+        if rotations and self.inertia is None and self.pivot is None:
             raise ModelError(f"'{rotations[0]}' is a rotation; a point mass (no inertia) moves only along "
                              "x, y, z: give 'inertia' or drop the rotation", f"{key}.dofs")
         m = float(self.mass)
         if not (math.isfinite(m) and m > 0):
             raise ModelError(f"mass must be positive and finite, got {m:g}", f"{key}.mass")
+
+    def _check_pivot(self, key: str) -> None:
+        """A pivot is a pin about z in the x–y plane, and the body's one coordinate is rz."""
+        assert self.pivot is not None
+        at = vector(self.pivot.at, f"{key}.pivot.at", "the pivot")
+        object.__setattr__(self, "pivot", Pivot(self.pivot.on, at))
+        if self.dofs != ("rz",):
+            raise ModelError(f"a body on a pivot turns about it: its one coordinate is rz, got dofs "
+                             f"[{', '.join(self.dofs)}]", f"{key}.dofs")
+        if at[2] != 0 or self.position[2] != 0:
+            raise ModelError("a pivot is a pin about z in the x–y plane: its point and the body's position "
+                             "have z = 0", f"{key}.pivot.at")
+        if self.inertia is not None and any(v for i, r in enumerate(self.inertia) for j, v in enumerate(r)
+                                            if (i, j) != (2, 2)):
+            raise ModelError("a body on a pivot turns about z: its inertia is a number (Izz)",
+                             f"{key}.inertia")
+        if self.inertia is None and all(exact(a) == exact(b) for a, b in zip(at, self.position)):
+            raise ModelError("a point mass at its own pivot does not turn: place it off the pivot or give "
+                             "'inertia'", f"{key}.pivot.at")
 
     @property
     def labels(self) -> tuple[str, ...]:
@@ -223,6 +253,9 @@ class RigidBody(BaseElement):
         return tuple(out)
 
     def contribute(self, assembly: Assembly) -> None:
+        if self.pivot is not None:  # its mass is J_bᵀ M_b J_b over its pose (model/joints.py)
+            assembly.add_body(self, self.dofs, ((Fraction(0),),))
+            return
         block = self.mass_block()
         rot = [i for i, c in enumerate(self.dofs) if c in ROTATIONS]
         if rot:
@@ -374,16 +407,10 @@ class PointSpring(BaseElement):
                 if body is None:
                     ground = _added(ground, [sign * r for r in row])
                     continue
-                for c, r in zip(COORDINATES, row):
-                    i = index.get(c)
-                    if i is None:
-                        continue
-                    if i < 0:  # a coordinate the support holds moves with the ground
-                        if r:
-                            ground = _added(ground, [sign * r * v for v in support_row(body.position, c)])
-                        continue
-                    indices.append(i)
-                    g.append(sign * r)
+                if getattr(body, "pivot", None) is not None:  # its point moves with the pins above it
+                    _pinned(assembly.motion(body.name, f"{key}.between")[1], row, sign, indices, g)
+                else:
+                    ground = _own(body, index, row, sign, indices, g, ground)
             rate = exact(line.value) / line.length_squared
             assembly.add_rank_one(self.matrix, self, indices, g, rate, ground, line)
 
@@ -402,6 +429,33 @@ class PointSpring(BaseElement):
                                  "(only between point masses is a 'direction' alone enough)", key)
         a, b = (body.position if body is not None else None for body, _ in ends)
         return dataclasses.replace(line, start=a if a is not None else b, end=b if b is not None else a)
+
+
+def _own(body: Any, index: dict[str, int], row: Sequence[Number], sign: int, indices: list[int],
+         g: list[Number], ground: list[Number] | None) -> list[Number] | None:
+    """The terms of a row over (x, y, z, rx, ry, rz) of a body on its own coordinates (``index``:
+    coordinate → DOF, −1 held by the support, whose motion goes to the ``ground`` row, returned)."""
+    for c, r in zip(COORDINATES, row):
+        i = index.get(c)
+        if i is None:
+            continue
+        if i < 0:  # a coordinate the support holds moves with the ground
+            if r:
+                ground = _added(ground, [sign * r * v for v in support_row(body.position, c)])
+            continue
+        indices.append(i)
+        g.append(sign * r)
+    return ground
+
+
+def _pinned(rows: Mapping[str, Mapping[int, Number]], row: Sequence[Number], sign: int, indices: list[int],
+            g: list[Number]) -> None:
+    """The terms of a row over (x, y, z, rx, ry, rz) of a body on a pin, through its motion ``rows``
+    (coordinate → {DOF index: coefficient}), appended to ``indices`` and ``g``."""
+    for c, r in zip(COORDINATES, row):
+        for i, v in rows.get(c, {}).items() if r else ():
+            indices.append(i)
+            g.append(sign * r * v)
 
 
 def _check_line(line: Line, key: str, field: str) -> None:

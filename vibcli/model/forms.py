@@ -21,7 +21,7 @@ __all__ = ["assemble"]
 
 def assemble(name: str, elements: Sequence, *, units: Units = TRANSLATIONAL,
              reference: Reference | None = None, initial: Initial | None = None,
-             description: str = "") -> System:
+             description: str = "", gravity: Sequence[float] | None = None) -> System:
     """A system from its elements: point masses or discs on springs, shafts and dampers (a
     network), rigid bodies on springs and dampers at points, nodes and finite elements.
 
@@ -42,6 +42,9 @@ def assemble(name: str, elements: Sequence, *, units: Units = TRANSLATIONAL,
         Per-DOF initial conditions (m and m/s, or rad and rad/s), by DOF name.
     description : str
         Free text about the system.
+    gravity : (gx, gy, gz), optional
+        m/s², for rigid bodies: on bodies on pivots (pendulums) it adds its stiffness to K
+        (:mod:`vibcli.model.joints`); the system's ``gravity``.
 
     Raises
     ------
@@ -56,5 +59,5 @@ def assemble(name: str, elements: Sequence, *, units: Units = TRANSLATIONAL,
                                 description=description)
     if not assembly.is_network:
         return body_system(name, assembly, elements, reference=reference, initial=initial,
-                           description=description)
+                           description=description, gravity=gravity)
     return network_from(name, assembly, elements, units, reference, initial, description)

@@ -69,6 +69,13 @@ class Geometry:
     ground_mass : ndarray, shape (n, 6), or None
         M_qg, the consistent mass of finite elements coupling the DOFs to held coordinates (the
         load −M_qg ẅ of an accelerating support); None where no element couples them.
+    poses : dict of str to ndarray (6, n), or None
+        With bodies on pivots (:mod:`vibcli.model.joints`): each body's ∂(x, y, z, rx, ry, rz)/∂q,
+        the motion of its reference point over the DOFs; None when every body's coordinates are
+        its own.
+    gravity_stiffness : ndarray, shape (n,), or None
+        What gravity adds to K's diagonal through the pins (N·m/rad on the angles, 0 elsewhere:
+        K_g of :mod:`vibcli.model.joints`); None without pins or gravity.
     """
 
     bodies: tuple
@@ -77,6 +84,8 @@ class Geometry:
     ground_stiffness: np.ndarray
     ground_damping: np.ndarray
     ground_mass: np.ndarray | None = None
+    poses: dict[str, np.ndarray] | None = None
+    gravity_stiffness: np.ndarray | None = None
 
     def base_vectors(self, axis: str) -> tuple[np.ndarray, np.ndarray]:
         """(k_g, c_g), each (n,): the loads −K_qg w and −C_qg w of a unit rigid translation of the

@@ -11,6 +11,10 @@ q = ρA·g, so that its end forces take q's fixed-end forces (:func:`member_weig
 static preload: the deflection under it is :func:`vibcli.static`'s; the free and forced vibration
 is the motion about it, in which the weights do not appear (the springs' forces at equilibrium
 balance them).
+
+Bodies on pivots (pendulums, :mod:`vibcli.model.joints`) are the exception: there gravity is also
+a *stiffness*, the Hessian K_g of the weights' potential through the pins, which the system's K
+holds (:func:`gravity_stiffness`), and the weights' load is −∂V/∂q through the pins.
 """
 
 from __future__ import annotations
@@ -20,7 +24,8 @@ import numpy as np
 from ..errors import ModelError
 from .support import rigid_inertia
 
-__all__ = ["STANDARD_GRAVITY", "weights", "member_weight", "gravity_text"]
+__all__ = ["STANDARD_GRAVITY", "weights", "turned_weights", "member_weight", "gravity_text",
+           "gravity_stiffness", "gravity_stiffness_text"]
 
 #: Standard gravity (m/s², exact by definition).
 STANDARD_GRAVITY = 9.80665
@@ -40,12 +45,32 @@ def weights(system) -> np.ndarray:
         return np.zeros(system.n)
     if system.units.kind == "torsional":
         raise ModelError("a torsional system carries no weight: gravity has nothing to load", "gravity")
+    geometry = system.geometry
+    if geometry is not None and geometry.poses is not None:  # pins: −∂V/∂q = Σ m_b J_bᵀ (g⃗, 0)
+        out = np.zeros(system.n)
+        for body in geometry.bodies:
+            out += float(body.mass) * (np.array([float(c) for c in g]) @ geometry.poses[body.name][:3])
+        return out
     if system.geometry is None:
         if system.units.kind == "matrix":
             raise ModelError("the matrix form does not say which coordinates translate or which way is down: "
                              "give the gravity load as forces", "gravity")
         return system.mass_times(float(g[0]) * np.ones((system.n, 1)))[:, 0]
     return rigid_inertia(system, np.array([*(float(c) for c in g), 0.0, 0.0, 0.0]))
+
+
+def turned_weights(system) -> np.ndarray | None:
+    """Σ m_b J_bᵀ (g⃗⊥, 0) (n,), g⃗⊥ = ẑ × g⃗ (gravity turned by +90° in the plane), for bodies on pivots
+    with gravity: the load whose static deflection is Rayleigh's trial shape for pendulums (their
+    weights do not deflect a pendulum hanging at rest); None otherwise."""
+    geometry, g = system.geometry, system.gravity
+    if geometry is None or geometry.poses is None or g is None:
+        return None
+    turned = np.array([-float(g[1]), float(g[0]), 0.0])
+    out = np.zeros(system.n)
+    for body in geometry.bodies:
+        out += float(body.mass) * (turned @ geometry.poses[body.name][:3])
+    return out
 
 
 def member_weight(system, element) -> np.ndarray:
@@ -69,3 +94,23 @@ def gravity_text(system) -> str:
     if system.geometry is None:
         return f"g = {float(g[0]):.6g} m/s² along the DOFs"
     return "g = (" + ", ".join(f"{float(c):.6g}" for c in g) + ") m/s²"
+
+
+def gravity_stiffness(system) -> dict[str, float]:
+    """What gravity adds to K through the pins, by DOF (N·m/rad; K_g of
+    :mod:`vibcli.model.joints`, the angles only); {} without pins or gravity."""
+    geometry = system.geometry
+    added = None if geometry is None else geometry.gravity_stiffness
+    if added is None:
+        return {}
+    return {d: float(v) for d, v in zip(system.dofs, added) if v}
+
+
+def gravity_stiffness_text(system) -> str | None:
+    """A line of what gravity's stiffness adds to K (``bob.rz +9.807 N·m/rad``), or None."""
+    added = gravity_stiffness(system)
+    if not added:
+        return None
+    terms = ", ".join(f"{d} {v:+.6g}" for d, v in added.items())
+    return (f"Gravity's stiffness through the pins, in K: K_g = ∂²V/∂q², V = −Σ m·g⃗·r "
+            f"({gravity_text(system)}): {terms} N·m/rad")

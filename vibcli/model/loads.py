@@ -301,6 +301,9 @@ class _AtPoint:
     def vector(self, system) -> np.ndarray:
         body = next(b for b in system.geometry.bodies if b.name == self.dof)
         row = body_row(body.position, body.position if self.at is None else self.at, self.direction)
+        poses = system.geometry.poses
+        if poses is not None:  # bodies on pins: the point moves with the pins above it
+            return np.array([float(r) for r in row]) @ poses[body.name]
         vec = np.zeros(system.n)
         for c, r in zip(COORDINATES, row):
             if c in body.dofs:

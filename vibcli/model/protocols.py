@@ -15,7 +15,7 @@ analyses accept it (``linear``: a nonlinear element's internal force is
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any, ClassVar, Protocol
 
 import numpy as np
@@ -77,6 +77,11 @@ class Assembly(Protocol):
     def coordinates(self, body: str, key: str) -> tuple[Any, dict[str, int]]:
         """The body (or node) named ``body`` (None for ground) and the DOF index of each
         coordinate it has (-1 for a held one); ModelError at ``key`` when there is none."""
+        ...
+
+    def motion(self, body: str, key: str) -> tuple[Any, Mapping[str, Mapping[int, Number]]]:
+        """The body named ``body`` and the motion of its reference point over the DOFs, coordinate
+        (x, y, rz) → {DOF index: coefficient}: for a body on a pivot (:mod:`vibcli.model.joints`)."""
         ...
 
     def add_rank_one(self, matrix: str, element: Link, indices: Sequence[int], g: Sequence[Number],

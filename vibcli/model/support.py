@@ -85,6 +85,9 @@ def rigid_influence(system, direction: str) -> np.ndarray:
     its rotations by w_r."""
     if direction not in _RIGID:
         raise ModelError(f"unknown direction '{direction}' (valid: {', '.join(_RIGID)})", "base.direction")
+    if system.geometry.poses is not None:
+        raise ModelError("base motion of bodies on pivots (pendulums) is not modelled: the ground's motion "
+                         "moves the pins, not the angles rigidly", "base")
     w = np.zeros(6)
     w[_RIGID.index(direction)] = 1.0
     translation, rotation = w[:3], w[3:]

@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..analysis.modal import ModalResult
+from ..model.gravity import gravity_stiffness_text
 from ..text import one_line
 from .notation import (
     ROUNDING,
@@ -73,6 +74,7 @@ def render_modes(console: Any, result: ModalResult, data: dict, *, matrices: boo
     render_title(console, s.name)
     system = "" if u.system == "SI" else f"; output in {u.system} units ({u.force}, {u.coordinate}, {u.mass})"
     console.print(f"{s.n} DOF, {s.units.kind}. {omega0_text(s, digits, u)}{system}", highlight=False)
+    _gravity_stiffness(console, s)
     poly = result.characteristic_polynomial
     if poly is not None:
         console.print(f"Characteristic equation det(K/k - (ω/ω₀)²·M/{s.units.mass_symbol}) = 0:",
@@ -337,6 +339,7 @@ def render_check(console: Any, system: Any, data: dict, units: Any = None) -> No
         _members(console, members, u)
     if system.geometry is not None and system.geometry.contributions:
         _contributions(console, system)
+    _gravity_stiffness(console, system)
     wide = bool(members) and system.n > 12  # a structure's matrices: columns no terminal holds
     _check_matrices(console, system, data, u, wide)
     line = _damping_line(data.get("damping"))
@@ -367,6 +370,13 @@ def render_check(console: Any, system: Any, data: dict, units: Any = None) -> No
             console.print(f"Base {b['motion']}: {one_line(b['text'])}", highlight=False)
     console.print("OK: the system is valid." + (" (see the warnings)" if data["warnings"] else ""),
                   highlight=False)
+
+
+def _gravity_stiffness(console: Any, system: Any) -> None:
+    """The line of what gravity's stiffness through pins adds to K (bodies on pivots), if any."""
+    pins = gravity_stiffness_text(system)
+    if pins:
+        console.print(pins, highlight=False)
 
 
 def _check_matrices(console: Any, system: Any, data: dict, u: Any, wide: bool) -> None:
