@@ -72,7 +72,7 @@ BAD = {
     "a pivot of a number": ("bodies:\n  a: {mass: 1, position: [0, -1], pivot: 3}\ngravity: true\n",
                             ["bodies.a.pivot", "must be a point"]),
     "base motion": ("bodies:\n  a: {mass: 1, position: [0, -1], pivot: [0, 0]}\ngravity: true\n"
-                    "base: {acceleration: {step: 1}, direction: x}\n", ["base", "pivots"]),
+                    "base: {acceleration: {step: 1}, direction: x}\n", ["base", "on pivots"]),
 }
 
 

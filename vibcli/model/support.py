@@ -86,8 +86,9 @@ def rigid_influence(system, direction: str) -> np.ndarray:
     if direction not in _RIGID:
         raise ModelError(f"unknown direction '{direction}' (valid: {', '.join(_RIGID)})", "base.direction")
     if system.geometry.poses is not None:
-        raise ModelError("base motion of bodies on pivots (pendulums) is not modelled: the ground's motion "
-                         "moves the pins, not the angles rigidly", "base")
+        raise ModelError("a rigid motion of the ground under bodies on pivots (pendulums: base motion, "
+                         "participation along an axis) is not modelled: it moves the pins, not the angles",
+                         "base")
     w = np.zeros(6)
     w[_RIGID.index(direction)] = 1.0
     translation, rotation = w[:3], w[3:]

@@ -295,11 +295,15 @@ def body_maps(system):
     planar = system.geometry.planar
     eye = np.eye(system.n)
 
+    poses = system.geometry.poses
+
     def linear(body, point):
-        """(3, n): only the body's own DOFs move its points."""
+        """(3, n): the body's own DOFs move its points (and on pins those of the bodies above it)."""
         out = np.zeros((3, system.n))
         if body is not None:
-            for k in drawing.index[body].values():
+            moving = drawing.index[body].values() if poses is None else \
+                np.flatnonzero(poses[body].any(axis=0))
+            for k in moving:
                 out[:, k] = drawing.move(body, point, eye[k])
         return out
 

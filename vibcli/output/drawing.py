@@ -65,6 +65,10 @@ class BodyDrawing:
         self.points: dict[str, list[np.ndarray]] = {b.name: [] for b in self.bodies}
         # each link: (body, point) of both ends and the element's drawing kind
         self.links: list[tuple[tuple[str | None, np.ndarray], tuple[str | None, np.ndarray], str]] = []
+        for b in self.bodies:  # a body on a pin is drawn through its pin (a pendulum's rod)
+            pivot = getattr(b, "pivot", None)
+            if pivot is not None:
+                self.points[b.name].append(np.array([float(c) for c in pivot.at]))
         seen = set()
         for c in geometry.contributions:
             if c.points[0] is None:  # a rotational spring: nothing to draw
@@ -102,7 +106,11 @@ class BodyDrawing:
         if body is None:
             return np.zeros(3)
         index = self.index[body]
-        q = np.array([phi[index[c]] if c in index else 0.0 for c in ("x", "y", "z", "rx", "ry", "rz")])
+        poses = self.system.geometry.poses
+        if poses is not None:  # bodies on pins: the body moves with the pins above it
+            q = poses[body] @ phi
+        else:
+            q = np.array([phi[index[c]] if c in index else 0.0 for c in ("x", "y", "z", "rx", "ry", "rz")])
         position = np.array(next(b.position for b in self.bodies if b.name == body), float)
         return q[:3] + np.cross(q[3:], point - position)
 
