@@ -234,3 +234,14 @@ def test_rayleighs_estimate_of_the_double_pendulum_bounds_its_lower_frequency():
     # the shape under the turned weights: θ = K⁻¹·m g (2l, l) = (1, 1); ω² = xᵀKx/xᵀMx = 3 m g l/(5 m l²)
     assert estimate.estimate_rad_s[0] == pytest.approx(math.sqrt(3 * G / 5), rel=1e-12)
     assert estimate.estimate_rad_s[0] >= exact
+
+
+def test_rayleighs_estimate_without_gravity_takes_the_weights_through_the_pins():
+    """A bob off the vertical on a torsion spring, no gravity in the file: the weights along −y
+    (standard g) load its angle by −m g·0.3 (its moment about the pin), and one coordinate makes the
+    quotient exact: ω² = kr/(m d²)."""
+    s = vibcli.loads("bodies:\n  bob: {mass: 2, position: [0.3, -0.4], pivot: [0, 0]}\n"
+                     "springs:\n  s: {between: [ground, bob], kr: 50}\n")
+    estimate = rayleigh(s)
+    assert estimate.estimate_rad_s[0] == pytest.approx(math.sqrt(50 / (2 * 0.25)), rel=1e-12)
+    assert "through the pins" in estimate.notes[0]

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import ModelError, ParameterError, VibError
-from ..model.gravity import gravity_text, turned_weights
+from ..model.gravity import gravity_text, pin_weights, turned_weights
 from ..model.gravity import weights as weights_of_gravity
 from ..model.matrices import Diagonal, Links
 from ..model.system import System
@@ -146,6 +146,13 @@ def weights(system: System) -> tuple[np.ndarray, str]:
     if system.gravity is not None:  # the file's own gravity
         return weights_of_gravity(system), (f"the static deflection under the weights, "
                                             f"{gravity_text(system)} (the file's gravity), x = K⁻¹·M·r_g")
+    if system.geometry is not None and system.geometry.poses is not None:  # bodies on pins, no gravity
+        load = pin_weights(system, (0.0, -G, 0.0))
+        if not load.any():
+            raise VibError("the weights along −y do not deflect these bodies on their pins: give a trial "
+                           "shape (--shape)")
+        return load, ("the static deflection under the weights along −y through the pins, "
+                      "x = K⁻¹·Σ m·Jᵀ(−g·ŷ)")
     if system.geometry is not None:
         r = influence_vector(system, "y")
         if not r.any():

@@ -24,7 +24,7 @@ import numpy as np
 from ..errors import ModelError
 from .support import rigid_inertia
 
-__all__ = ["STANDARD_GRAVITY", "weights", "turned_weights", "member_weight", "gravity_text",
+__all__ = ["STANDARD_GRAVITY", "weights", "turned_weights", "pin_weights", "member_weight", "gravity_text",
            "gravity_stiffness", "gravity_stiffness_text"]
 
 #: Standard gravity (m/s², exact by definition).
@@ -45,12 +45,8 @@ def weights(system) -> np.ndarray:
         return np.zeros(system.n)
     if system.units.kind == "torsional":
         raise ModelError("a torsional system carries no weight: gravity has nothing to load", "gravity")
-    geometry = system.geometry
-    if geometry is not None and geometry.poses is not None:  # pins: −∂V/∂q = Σ m_b J_bᵀ (g⃗, 0)
-        out = np.zeros(system.n)
-        for body in geometry.bodies:
-            out += float(body.mass) * (np.array([float(c) for c in g]) @ geometry.poses[body.name][:3])
-        return out
+    if system.geometry is not None and system.geometry.poses is not None:  # pins: −∂V/∂q
+        return pin_weights(system, g)
     if system.geometry is None:
         if system.units.kind == "matrix":
             raise ModelError("the matrix form does not say which coordinates translate or which way is down: "
@@ -66,10 +62,16 @@ def turned_weights(system) -> np.ndarray | None:
     geometry, g = system.geometry, system.gravity
     if geometry is None or geometry.poses is None or g is None:
         return None
-    turned = np.array([-float(g[1]), float(g[0]), 0.0])
+    return pin_weights(system, (-float(g[1]), float(g[0]), 0.0))
+
+
+def pin_weights(system, g) -> np.ndarray:
+    """−∂V/∂q = Σ m_b J_bᵀ (g⃗, 0) (n,) of bodies on pivots (``system.geometry.poses``) under the
+    acceleration ``g`` (3,), m/s²: N on translations, N·m on the angles."""
+    geometry = system.geometry
     out = np.zeros(system.n)
     for body in geometry.bodies:
-        out += float(body.mass) * (turned @ geometry.poses[body.name][:3])
+        out += float(body.mass) * (np.array([float(c) for c in g]) @ geometry.poses[body.name][:3])
     return out
 
 
