@@ -118,7 +118,8 @@ def test_the_yaml_reference_names_every_key_the_reader_accepts():
     named = set(re.findall(r"`([\w]+)`", table))
     accepted = {*schema.TOP_KEYS, *schema.CHAIN_KEYS, *schema.SPRING_KEYS, *schema.DAMPER_KEYS,
                 *schema.DAMPING_KEYS, *sections.INITIAL_KEYS, *schema.LOAD_KEYS, *schema.SUPPORT_KEYS,
-                *bodies.BODY_KEYS, *bodies.PIVOT_KEYS, *bodies.SPRING_KEYS, *bodies.DAMPER_KEYS, *bodies.POINT_FORCE_KEYS,
+                *bodies.BODY_KEYS, *bodies.PIVOT_KEYS,
+                *bodies.SPRING_KEYS, *bodies.DAMPER_KEYS, *bodies.POINT_FORCE_KEYS,
                 *frames.TOP_KEYS, *frames.MATERIAL_KEYS, *frames.SECTION_KEYS, *frames.MEMBER_KEYS,
                 *frames.FRAME_BODY_KEYS, *frames.FRAME_SPRING_KEYS, *frames.FRAME_DAMPER_KEYS}
     assert not accepted - named, f"docs/yaml.md's table of keys lacks {sorted(accepted - named)}"

@@ -33,7 +33,7 @@ __all__ = ["BODY_KEYS", "PIVOT_KEYS", "SPRING_KEYS", "DAMPER_KEYS", "POINT_FORCE
 Doc = dict[str, Any]
 Path = tuple[Any, ...]
 
-BODY_KEYS = ("mass", "inertia", "position", "dofs", "pivot")
+BODY_KEYS = ("mass", "inertia", "position", "dofs", "pivot", "large_angle")
 PIVOT_KEYS = ("on", "at")
 _PLACE = ("at", "from", "to", "direction", "angle_deg", "axis")
 SPRING_KEYS = ("between", "k", "kr", *_PLACE)
@@ -157,7 +157,10 @@ def _body(key: Any, spec: Any, values: Values, planar: bool) -> RigidBody:
     if not isinstance(inertia, list) and inertia is not None and any(d in ("rx", "ry") for d in dofs):
         raise SchemaError((*path, "inertia"), "a number is the moment of inertia about z; a body rotating "
                           "about x or y needs [Ixx, Iyy, Izz] or a 3×3 list")
-    return RigidBody(body, mass, inertia, position, tuple(dofs), pivot)
+    large = spec.get("large_angle", False)
+    if not isinstance(large, bool):
+        raise SchemaError((*path, "large_angle"), f"must be true or false, got {type_name(large)}")
+    return RigidBody(body, mass, inertia, position, tuple(dofs), pivot, large)
 
 
 def _dofs(spec: Doc, path: Path, pivoted: bool, inertia: bool, planar: bool) -> list[str]:

@@ -24,6 +24,7 @@ from .elements import Number, length_scale, unit_vector
 from .exact import EXACT_RANK_MAX, exact_inverse, exact_nullity, rayleigh_ritz_exact
 from .geometry import Contribution, Geometry
 from .matrices import Dense
+from .pendulum import large_angle_forces
 from .system import EXACT_MAX_DOF, MATRIX, PLANAR, SPATIAL, Initial, Reference, System
 
 if TYPE_CHECKING:
@@ -406,7 +407,8 @@ def body_system(name: str, assembly: Assembler, elements: Sequence, *, reference
                   initial=initial_state(initial, dofs),
                   exact_mass_ratio=exact_m, exact_stiffness_ratio=exact_k, elements=tuple(elements),
                   description=description, geometry=geometry, warnings=tuple(assembly.warnings),
-                  gravity=None if gravity is None else tuple(float(c) for c in gravity))
+                  gravity=None if gravity is None else tuple(float(c) for c in gravity),
+                  nonlinear=large_angle_forces(assembly, gravity))
 
 
 def _pose_matrix(rows: dict[str, dict[int, Fraction]], n: int) -> np.ndarray:

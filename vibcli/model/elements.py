@@ -168,6 +168,9 @@ class RigidBody(BaseElement):
     pivot : Pivot, optional
         A pin about z in the x–y plane to ground or to another body (:mod:`vibcli.model.joints`):
         the body turns about it (a pendulum); a point mass (no inertia) may hang on one.
+    large_angle : bool
+        On a ground pivot, under gravity: its weight's exact moment m g d sin θ, a nonlinear force
+        (:mod:`vibcli.model.pendulum`); its time response is integrated.
     """
 
     name: str
@@ -176,6 +179,7 @@ class RigidBody(BaseElement):
     position: Sequence[Number] = ORIGIN
     dofs: Sequence[str] = ("x", "y", "z")
     pivot: Pivot | None = None
+    large_angle: bool = False
     section = "bodies"
     what = "body"
     drawing = "body"
@@ -206,6 +210,8 @@ class RigidBody(BaseElement):
             raise ModelError("a body needs at least one coordinate", f"{key}.dofs")
         if self.pivot is not None:
             self._check_pivot(key)
+        elif self.large_angle:
+            raise ModelError("large_angle is a pendulum's: the body needs a 'pivot'", f"{key}.large_angle")
         rotations = [c for c in self.dofs if c in ROTATIONS]
         if rotations and self.inertia is None and self.pivot is None:
             raise ModelError(f"'{rotations[0]}' is a rotation; a point mass (no inertia) moves only along "

@@ -315,6 +315,9 @@ class _AtPoint:
         if self.dof not in bodies:
             valid = ", ".join(bodies) if bodies else "a force at a point needs 'bodies'"
             raise ModelError(f"unknown body '{self.dof}' ({valid})", f"{key}.on")
+        if getattr(bodies[self.dof], "large_angle", False):
+            raise ModelError(f"a force at a point of '{self.dof}' turns with it at large angles: give a "
+                             f"torque on {self.dof}.rz (on: {self.dof}.rz) or drop large_angle", f"{key}.on")
         if not self.vector(system).any():
             raise ModelError(f"acts on no DOF of '{self.dof}' (it has {', '.join(bodies[self.dof].dofs)})",
                              f"{key}.direction")
