@@ -14,7 +14,8 @@ import sympy as sp
 
 import vibcli
 from vibcli.analysis.hand import rayleigh
-from vibcli.model.gravity import gravity_stiffness, weights
+from vibcli.model.gravity import weights
+from vibcli.model.joints import gravity_stiffness_of
 
 G = 9.80665
 
@@ -55,7 +56,7 @@ def test_a_pendulum_above_its_pivot_held_by_a_spring_has_gravity_softening_it():
     text = (f"bodies:\n  stick: {{mass: {m}, position: [0, {l}], pivot: [0, 0]}}\n"
             f"springs:\n  pin: {{between: [ground, stick], kr: {kr}}}\ngravity: true\n")
     s = vibcli.loads(text)
-    assert gravity_stiffness(s) == {"stick.rz": pytest.approx(-m * G * l, rel=1e-15)}
+    assert gravity_stiffness_of(s) == {"stick.rz": pytest.approx(-m * G * l, rel=1e-15)}
     assert vibcli.modes(s).omega_n[0] == pytest.approx(math.sqrt((kr - m * G * l) / (m * l * l)), rel=1e-12)
 
 

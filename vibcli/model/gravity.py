@@ -14,7 +14,7 @@ balance them).
 
 Bodies on pivots (pendulums, :mod:`vibcli.model.joints`) are the exception: there gravity is also
 a *stiffness*, the Hessian K_g of the weights' potential through the pins, which the system's K
-holds (:func:`gravity_stiffness`), and the weights' load is −∂V/∂q through the pins.
+holds (:func:`vibcli.model.joints.gravity_stiffness_of`), and the weights' load is −∂V/∂q through the pins.
 """
 
 from __future__ import annotations
@@ -24,8 +24,7 @@ import numpy as np
 from ..errors import ModelError
 from .support import rigid_inertia
 
-__all__ = ["STANDARD_GRAVITY", "weights", "turned_weights", "pin_weights", "member_weight", "gravity_text",
-           "gravity_stiffness", "gravity_stiffness_text"]
+__all__ = ["STANDARD_GRAVITY", "weights", "turned_weights", "pin_weights", "member_weight", "gravity_text"]
 
 #: Standard gravity (m/s², exact by definition).
 STANDARD_GRAVITY = 9.80665
@@ -97,22 +96,3 @@ def gravity_text(system) -> str:
         return f"g = {float(g[0]):.6g} m/s² along the DOFs"
     return "g = (" + ", ".join(f"{float(c):.6g}" for c in g) + ") m/s²"
 
-
-def gravity_stiffness(system) -> dict[str, float]:
-    """What gravity adds to K through the pins, by DOF (N·m/rad; K_g of
-    :mod:`vibcli.model.joints`, the angles only); {} without pins or gravity."""
-    geometry = system.geometry
-    added = None if geometry is None else geometry.gravity_stiffness
-    if added is None:
-        return {}
-    return {d: float(v) for d, v in zip(system.dofs, added) if v}
-
-
-def gravity_stiffness_text(system) -> str | None:
-    """A line of what gravity's stiffness adds to K (``bob.rz +9.807 N·m/rad``), or None."""
-    added = gravity_stiffness(system)
-    if not added:
-        return None
-    terms = ", ".join(f"{d} {v:+.6g}" for d, v in added.items())
-    return (f"Gravity's stiffness through the pins, in K: K_g = ∂²V/∂q², V = −Σ m·g⃗·r "
-            f"({gravity_text(system)}): {terms} N·m/rad")

@@ -71,7 +71,7 @@ from ..errors import ModelError
 from .system import GROUND
 
 __all__ = ["Pivot", "Kinematics", "kinematics", "pose_rows", "mass_entries", "gravity_stiffness",
-           "weights"]
+           "weights", "gravity_stiffness_of", "gravity_stiffness_text"]
 
 Number = Any  # float | Fraction
 
@@ -233,3 +233,24 @@ def weights(bodies: Sequence[Any], kin: Mapping[str, Kinematics], g: Sequence[fl
             for i, v in rows[c].items():
                 out[i] += m * gc * v
     return out
+
+
+def gravity_stiffness_of(system) -> dict[str, float]:
+    """What gravity adds to K through the pins, by DOF (N·m/rad; K_g of
+    :mod:`vibcli.model.joints`, the angles only); {} without pins or gravity."""
+    geometry = system.geometry
+    added = None if geometry is None else geometry.gravity_stiffness
+    if added is None:
+        return {}
+    return {d: float(v) for d, v in zip(system.dofs, added) if v}
+
+
+def gravity_stiffness_text(system) -> str | None:
+    """A line of what gravity's stiffness adds to K (``bob.rz +9.807 N·m/rad``), or None."""
+    added = gravity_stiffness_of(system)
+    if not added:
+        return None
+    terms = ", ".join(f"{d} {v:+.6g}" for d, v in added.items())
+    g = ", ".join(f"{float(c):.6g}" for c in system.gravity)
+    return (f"Gravity's stiffness through the pins, in K: K_g = ∂²V/∂q², V = −Σ m·g⃗·r (g = ({g}) m/s²): "
+            f"{terms} N·m/rad")

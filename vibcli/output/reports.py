@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from ..analysis.modal import ModalResult
-from ..model.gravity import gravity_stiffness
+from ..model.joints import gravity_stiffness_of
 from ..model.system import System, Units
 from .notation import format_coefficient, format_number, format_polynomial, omega0_text
 from .table import render_frf, render_isolation, render_modes, render_peaks, render_static, render_transmitted
@@ -109,7 +109,7 @@ def system_fields(system: System, source: str, units: Units | None = None) -> di
     }
     if u.system != "SI":
         fields["units"]["system"] = u.system
-    pins = gravity_stiffness(system)
+    pins = gravity_stiffness_of(system)
     if pins:
         fields["gravity_stiffness"] = pins
     return fields

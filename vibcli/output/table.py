@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..analysis.modal import ModalResult
-from ..model.gravity import gravity_stiffness_text
+from ..model.joints import gravity_stiffness_text
 from ..text import one_line
 from .notation import (
     ROUNDING,
