@@ -203,8 +203,9 @@ def test_a_pendulums_static_deflection_under_gravity_balances_its_weights_moment
     (kr + m g·0.4)θ = −m g·0.3 (the weight's moment about the pin)."""
     text = ("bodies:\n  bob: {mass: 2, position: [0.3, -0.4], pivot: [0, 0]}\n"
             "springs:\n  s: {between: [ground, bob], kr: 50}\ngravity: true\n")
-    x = vibcli.static(vibcli.loads(text)).displacement
-    assert x[0] == pytest.approx(-2 * G * 0.3 / (50 + 2 * G * 0.4), rel=1e-12)
+    r = vibcli.static(vibcli.loads(text))
+    assert r.displacement[0] == pytest.approx(-2 * G * 0.3 / (50 + 2 * G * 0.4), rel=1e-12)
+    assert any("through the pins" in note for note in r.notes)
 
 
 def test_a_force_at_a_point_of_a_pendulum_pushes_it_about_the_pivot():

@@ -159,8 +159,10 @@ def static(system: System, at: float | None = None) -> StaticResult:
     force = weights(system)
     if not np.isfinite(force).all():
         raise ModelError("the weights M·g are beyond double range: give gravity in m/s² (or g)", "gravity")
-    notes = [] if system.gravity is None else [f"gravity {gravity_text(system)}: the weights M·r_g, the "
-                                               "deflection from the unloaded, weightless shape"]
+    pins = system.geometry is not None and system.geometry.poses is not None
+    load = "the weights' load through the pins, −∂V/∂q" if pins else "the weights M·r_g"
+    notes = [] if system.gravity is None else [f"gravity {gravity_text(system)}: {load}, the deflection "
+                                               "from the unloaded, weightless shape"]
     for load in system.loads:
         where = f"forces.{load.name}" if load.section == "forces" else "base"
         if at is not None:
