@@ -107,7 +107,9 @@ def check_report(system: System, *, source: str = "", units: Units | None = None
     also ``alpha_per_s`` and ``beta_s``, and ``from_modes`` and ``ratios`` when two modes fixed them;
     hysteretic damping ``loss_factor`` (null when given per spring) and ``spring_loss_factors``
     (spring name → η), its ``damping_matrix`` null: it has no C),
-    ``warnings``; for a structure ``members`` (:func:`member_data`); for a model of rigid bodies
+    ``warnings``; for bodies on pivots under gravity ``gravity_stiffness`` (DOF → what gravity adds
+    to K through the pins, N·m/rad; in ``vib modes`` JSON too); for a structure ``members``
+    (:func:`member_data`); for a model of rigid bodies
     also ``contributions`` (each term of K and C:
     ``element``, ``section``, ``term``, ``matrix``, ``rate`` k or c, ``g`` the elongation per unit
     of each DOF, ``bodies``, ``points``, ``direction``) and ``equations_of_motion`` (one line per
