@@ -301,6 +301,9 @@ class _AtPoint:
     def vector(self, system) -> np.ndarray:
         body = next(b for b in system.geometry.bodies if b.name == self.dof)
         row = body_row(body.position, body.position if self.at is None else self.at, self.direction)
+        poses = system.geometry.poses
+        if poses is not None:  # bodies on pins: the point moves with the pins above it
+            return np.array([float(r) for r in row]) @ poses[body.name]
         vec = np.zeros(system.n)
         for c, r in zip(COORDINATES, row):
             if c in body.dofs:
@@ -312,6 +315,9 @@ class _AtPoint:
         if self.dof not in bodies:
             valid = ", ".join(bodies) if bodies else "a force at a point needs 'bodies'"
             raise ModelError(f"unknown body '{self.dof}' ({valid})", f"{key}.on")
+        if getattr(bodies[self.dof], "large_angle", False):
+            raise ModelError(f"a force at a point of '{self.dof}' turns with it at large angles: give a "
+                             f"torque on {self.dof}.rz (on: {self.dof}.rz) or drop large_angle", f"{key}.on")
         if not self.vector(system).any():
             raise ModelError(f"acts on no DOF of '{self.dof}' (it has {', '.join(bodies[self.dof].dofs)})",
                              f"{key}.direction")
