@@ -26,7 +26,7 @@ import numpy as np
 
 from ..errors import ParameterError
 
-__all__ = ["FittedModes", "peak_pick", "KINDS"]
+__all__ = ["FittedModes", "peak_pick", "KINDS", "frequency_band", "reconstruct", "normalised_shapes"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -44,7 +44,14 @@ class FittedModes:
     peak_magnitude : ndarray, shape (c, K)
         |H| of each channel at the peak's sample.
     method : str
-        ``"peak"``.
+        ``"peak"``, ``"lscf"`` or ``"circle"``.
+    modal_constants : ndarray of complex, shape (c, K), or None
+        The curve fits' C_r per channel: the receptance of mode r is C_r/(ωₙ² − ω² + 2iζωₙω) for a
+        real mode (units of the receptance times (rad/s)²; None for peak picking).
+    upper_residual, lower_residual : ndarray of complex, shape (c,), or None
+        LSFD's residuals (receptance U − L/ω²): the modes above and below the band.
+    poles : ndarray of complex, shape (K,), or None
+        s_r = −ζωₙ + iωₙ√(1 − ζ²) (rad/s).
     """
 
     f_hz: np.ndarray
@@ -52,6 +59,10 @@ class FittedModes:
     mode_shapes: np.ndarray
     peak_magnitude: np.ndarray
     method: str = "peak"
+    modal_constants: np.ndarray | None = None
+    upper_residual: np.ndarray | None = None
+    lower_residual: np.ndarray | None = None
+    poles: np.ndarray | None = None
 
 
 def _half_power(w2: np.ndarray, p: np.ndarray, i: int, half: float) -> tuple[float, float] | None:
@@ -90,8 +101,9 @@ def _crossing(w2: np.ndarray, p: np.ndarray, j: int, half: float, first: int, la
     return float(w2[j] + (half - intercept) / slope)
 
 
-def _band(f: np.ndarray, H: np.ndarray, f_min: float | None, f_max: float | None
-          ) -> tuple[np.ndarray, np.ndarray]:
+def frequency_band(f: np.ndarray, H: np.ndarray, f_min: float | None, f_max: float | None
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """The frequencies f_min ≤ f ≤ f_max and their rows of H (ParameterError: fewer than 3)."""
     keep = np.ones(len(f), dtype=bool)
     if f_min is not None:
         keep &= f >= f_min
@@ -161,7 +173,7 @@ def peak_pick(f_hz, frf, f_min: float | None = None, f_max: float | None = None,
         raise ParameterError("kind", f"must be one of {', '.join(KINDS)}, got {kind!r}")
     if count is not None and count < 1:
         raise ParameterError("count", f"must be at least 1, got {count}")
-    f, H = _band(f, H, f_min, f_max)
+    f, H = frequency_band(f, H, f_min, f_max)
     w2 = (2 * np.pi * f) ** 2
     p = np.sum(np.abs(H) ** 2, axis=1)
     peaks = [i for i in range(1, len(p) - 1) if p[i] > p[i - 1] and p[i] >= p[i + 1]]
@@ -176,11 +188,41 @@ def peak_pick(f_hz, frf, f_min: float | None = None, f_max: float | None = None,
     f_r = np.sqrt([item[1] for item in found]) / (2 * np.pi)
     zeta = np.array([item[2] for item in found])
     at = [item[3] for item in found]
-    shapes = H[at].imag.T if at else np.zeros((H.shape[1], 0))
-    largest = np.abs(shapes).max(axis=0) if at else np.zeros(0)
-    shapes = shapes / np.where(largest > 0, largest, 1.0)
-    for k in range(shapes.shape[1]):  # the largest component positive
-        j = int(np.argmax(np.abs(shapes[:, k])))
-        if shapes[j, k] < 0:
-            shapes[:, k] = -shapes[:, k]
+    shapes = normalised_shapes(H[at].imag.T if at else np.zeros((H.shape[1], 0)))
     return FittedModes(np.asarray(f_r, dtype=float), zeta, shapes, np.abs(H[at]).T if at else shapes.copy())
+
+
+def normalised_shapes(vectors) -> np.ndarray:
+    """Each column divided by its largest component (by modulus): real, the largest +1 (the real
+    part of a complex mode so scaled); a zero column stays zero.  Shape (c, K) in, (c, K) out."""
+    V = np.asarray(vectors)
+    out = np.zeros(V.shape)
+    for k in range(V.shape[1]):
+        j = int(np.argmax(np.abs(V[:, k])))
+        if V[j, k] != 0:
+            out[:, k] = (V[:, k] / V[j, k]).real
+    return out
+
+
+def reconstruct(fit: FittedModes, f_hz, kind: str = "receptance") -> np.ndarray:
+    """The FRF of a curve fit's modes and residuals at ``f_hz`` (shape (N,) in, (N, c) out):
+    (iω)^p [Σ_r A_r/(iω − s_r) + Ā_r/(iω − s̄_r) + U − L/ω²], A_r = C_r/(2iω_d).
+
+    Raises
+    ------
+    ParameterError
+        For a fit without modal constants (peak picking).
+    """
+    if fit.modal_constants is None or fit.poles is None:
+        raise ParameterError("method", "peak picking finds no modal constants to rebuild the FRF from: "
+                             "a curve fit (lscf, circle) does")
+    f = np.asarray(f_hz, dtype=float)
+    jw = 2j * np.pi * f
+    s = fit.poles
+    A = fit.modal_constants / (2j * s.imag)[None, :]  # (c, K)
+    H = (1 / (jw[:, None] - s[None, :])) @ A.T + (1 / (jw[:, None] - s.conj()[None, :])) @ A.conj().T
+    if fit.upper_residual is not None:
+        H = H + fit.upper_residual[None, :]
+    if fit.lower_residual is not None:
+        H = H - fit.lower_residual[None, :] / (2 * np.pi * f[:, None]) ** 2
+    return H * (jw ** KINDS.index(kind))[:, None]

@@ -1,9 +1,11 @@
-"""``vib fit``: modal parameters from a measured (or computed) FRF by peak picking."""
+"""``vib fit``: modal parameters from a measured (or computed) FRF: peak picking, or the LSCF curve
+fit with its stability chart."""
 
 from __future__ import annotations
 
 import click
 
+from ..analysis.lscf import DEFAULT_ORDER, lscf_fit
 from ..analysis.modal_fit import KINDS, peak_pick
 from ..io.frf_files import read_frf
 from ..output.fit import fit_report
@@ -12,37 +14,86 @@ from .app import CONTEXT, INPUT_FILE, VibCommand
 from .options import digits_option, format_option, outputs, source
 
 
-@click.command(cls=VibCommand, context_settings=CONTEXT,
-               short_help="Modal parameters from an FRF, by peak picking.")
+class _FitCommand(VibCommand):
+    output_params = {"plot": "--plot", "stability": "--stability"}
+
+
+def _frequencies(ctx: click.Context, param: click.Parameter, value: str | None) -> list[float] | None:
+    if value is None:
+        return None
+    try:
+        numbers = [float(part) for part in value.split(",")]
+    except ValueError:
+        raise click.BadParameter(f"'{value}' is not a list of frequencies in Hz, e.g. --near 314,864"
+                                 ) from None
+    if not numbers or not all(x > 0 and x < float("inf") for x in numbers):
+        raise click.BadParameter(f"'{value}': each frequency must be a positive number of Hz")
+    return numbers
+
+
+@click.command(cls=_FitCommand, context_settings=CONTEXT,
+               short_help="Modal parameters from an FRF: peak picking or LSCF.")
 @click.argument("frf_file", metavar="FRF.csv", type=INPUT_FILE)
-@click.option("--method", type=click.Choice(["peak"]), default="peak", show_default=True,
-              help="peak: peak picking with each mode's half-power points (one mode per peak).")
+@click.option("--method", type=click.Choice(["peak", "lscf"]), default="peak", show_default=True,
+              help="peak: peak picking with each mode's half-power points (one mode per peak); lscf: the "
+                   "least-squares complex-frequency poles of every order up to --order, the stable ones "
+                   "chosen, their modal constants by LSFD, e.g. --method lscf --order 40.")
 @click.option("--type", "kind", type=click.Choice(KINDS), default="receptance", show_default=True,
               help="What the FRF is (its half-power points give ωₙ and ζ exactly for one mode of this "
-                   "type), e.g. --type accelerance for an accelerometer over a force.")
+                   "type; LSFD fits the modes of this type), e.g. --type accelerance for an "
+                   "accelerometer over a force.")
 @click.option("--f-min", type=click.FloatRange(min=0), default=None, help="The band's low end (Hz).")
 @click.option("--f-max", type=click.FloatRange(min=0), default=None, help="The band's high end (Hz).")
+@click.option("--order", type=click.IntRange(min=2), default=None, metavar="N",
+              help=f"LSCF: the highest model order (pole pairs; the denominator's degree is 2N), every "
+                   f"order from 1 up computed for the stability chart. Default: {DEFAULT_ORDER}. "
+                   "E.g. --order 60.")
 @click.option("--modes", "count", type=click.IntRange(min=1), default=None, metavar="K",
-              help="The K highest peaks only, e.g. --modes 3.")
+              help="peak: the K highest peaks only; lscf: the K poles stable through the most orders, "
+                   "e.g. --modes 3.")
+@click.option("--near", callback=_frequencies, default=None, metavar="F1,F2,…",
+              help="lscf: the stable pole nearest to each frequency (Hz), e.g. --near 314,864.")
 @format_option
 @digits_option
-def command(frf_file, method, kind, f_min, f_max, count, fmt, digits) -> None:
-    """Natural frequencies, damping ratios and mode shapes from an FRF file, by peak picking.
+def command(frf_file, method, kind, f_min, f_max, order, count, near, fmt, digits) -> None:
+    """Natural frequencies, damping ratios and mode shapes from an FRF file.
 
     The file is a CSV as vib frf -o writes it (f_hz, NAME_mag, NAME_phase_deg) or vib frf --measured
-    -o (f_hz, re_NAME, im_NAME, coherence_NAME): each peak of Σ|H|² in the band is a mode, its
-    half-power points give ωₙ and ζ (exact for one mode of the --type), each channel's imaginary
-    part at the peak its shape component. Closely spaced or heavily damped modes need a curve fit.
+    -o (f_hz, re_NAME, im_NAME, coherence_NAME). peak: each peak of Σ|H|² in the band is a mode, its
+    half-power points give ωₙ and ζ (exact for one mode of the --type), each channel's imaginary part
+    at the peak its shape component; closely spaced or heavily damped modes need a curve fit. lscf:
+    a common-denominator polynomial in the z-domain fitted to every channel at each order 1 … N, the
+    poles stable in frequency (1 %), damping (5 %) and shape (MAC ≥ 0.98) through the last 5 orders
+    chosen (or --modes K, --near F1,F2), their modal constants fitted by LSFD with upper and lower
+    residuals; each mode's shape its constants, the largest 1.
 
     \b
     Example:
       vib frf examples/two_dof.yaml --input m1 --points 4000 -o frf.csv
       vib fit frf.csv
-      vib fit measured.csv --type accelerance --f-min 1 --f-max 10 --format json
+      vib fit frf.csv --method lscf --order 20 --format json
+      vib fit measured.csv --type accelerance --f-min 1 --f-max 10 --method lscf --near 2.2,4.5
     """
     name = source(frf_file)
+    if method != "lscf":
+        for option, value in (("--order", order), ("--near", near)):
+            if value is not None:
+                raise click.UsageError(f"{option} is LSCF's: give --method lscf")
+    if count is not None and near is not None:
+        raise click.UsageError("give either --modes K or --near F1,F2, not both")
     measured = read_frf(frf_file)
-    fit = peak_pick(measured.f_hz, measured.frf, f_min, f_max, count, kind)
-    if not len(fit.f_hz):
-        outputs().warn("no peak in the band has both its half-power points: widen --f-min/--f-max")
-    emit(fit_report(fit, measured.channels, source=name, kind=kind, digits=digits), fmt or "table", outputs())
+    if method == "lscf":
+        order = order or DEFAULT_ORDER
+        result = lscf_fit(measured.f_hz, measured.frf, order, f_min, f_max, count, near, kind)
+        fit = result.modes
+        if not len(fit.f_hz):
+            outputs().warn(f"no pole is stable through the last orders up to {order}: raise "
+                           "--order, or pick poles with --modes K or --near F1,F2")
+        report = fit_report(fit, measured.channels, source=name, kind=kind, digits=digits,
+                            order=order)
+    else:
+        fit = peak_pick(measured.f_hz, measured.frf, f_min, f_max, count, kind)
+        if not len(fit.f_hz):
+            outputs().warn("no peak in the band has both its half-power points: widen --f-min/--f-max")
+        report = fit_report(fit, measured.channels, source=name, kind=kind, digits=digits)
+    emit(report, fmt or "table", outputs())

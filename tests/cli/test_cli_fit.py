@@ -1,0 +1,72 @@
+"""vib fit's curve fits on the command line: --method lscf on a synthesised three-mode FRF file (1 % noise,
+the closed-form sum of modes), its choices of poles, and bad options one line each."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+FN = np.array([5.0, 12.0, 27.0])
+ZETA = np.array([0.01, 0.02, 0.015])
+SHAPES = np.array([[1.0, 0.8, 0.3], [0.6, -1.0, 0.9], [0.2, 0.5, -1.0], [0.9, 0.1, 0.6]])
+
+
+def frf_file(path, lines=4001, noise=0.01, kind_power=0):
+    """A CSV (f_hz, re_NAME, im_NAME for channels a … d) of H = (iω)^p Σ_r C_r/(ω_r² − ω² + 2iζ_rω_rω),
+    C_r = φ_r ω_r², each value times (1 + noise·n), n complex Gaussian (seeded)."""
+    f = np.linspace(0.5, 40.0, lines)
+    w = 2 * np.pi * f
+    wn = 2 * np.pi * FN
+    H = sum(np.outer(1 / (wn[r] ** 2 - w**2 + 2j * ZETA[r] * wn[r] * w), SHAPES[:, r] * wn[r] ** 2)
+            for r in range(3)) * ((1j * w) ** kind_power)[:, None]
+    rng = np.random.default_rng(7)
+    H = H * (1 + noise * (rng.standard_normal(H.shape) + 1j * rng.standard_normal(H.shape)) / np.sqrt(2))
+    columns = [f] + [part for j in range(4) for part in (H[:, j].real, H[:, j].imag)]
+    header = "f_hz," + ",".join(f"re_{c},im_{c}" for c in "abcd")
+    np.savetxt(path, np.column_stack(columns), delimiter=",", header=header, comments="", fmt="%.17g")
+    return str(path)
+
+
+@pytest.mark.parametrize(("kind", "power"), [("receptance", 0), ("accelerance", 2)])
+def test_lscf_finds_the_three_modes(run, tmp_path, kind, power):
+    path = frf_file(tmp_path / "frf.csv", kind_power=power)
+    r = run("fit", path, "--method", "lscf", "--type", kind, "--format", "json")
+    assert r.exit_code == 0, r.stderr
+    data = json.loads(r.stdout)
+    assert data["method"] == "lscf" and data["order"] == 30 and data["frf_type"] == kind
+    assert [m["f_hz"] for m in data["modes"]] == pytest.approx(FN, rel=1e-3)
+    assert [m["damping_ratio"] for m in data["modes"]] == pytest.approx(ZETA, rel=0.05)
+    for m, r_ in zip(data["modes"], range(3)):
+        expected = SHAPES[:, r_] / SHAPES[np.argmax(np.abs(SHAPES[:, r_])), r_]
+        np.testing.assert_allclose(m["shape"], expected, atol=0.05)
+        constant = np.array(m["modal_constant_re"]) + 1j * np.array(m["modal_constant_im"])
+        C = SHAPES[:, r_] * (2 * np.pi * FN[r_]) ** 2
+        assert np.max(np.abs(constant - C)) / np.max(np.abs(C)) < 0.05
+
+
+def test_lscf_table_and_choices(run, tmp_path):
+    path = frf_file(tmp_path / "frf.csv")
+    r = run("fit", path, "--method", "lscf", "--order", "20")
+    assert r.exit_code == 0, r.stderr
+    assert "3 modes by LSCF poles and LSFD constants, order 20 (receptance)" in r.stdout
+    assert "Modal constants C (re, im):" in r.stdout
+    near = json.loads(run("fit", path, "--method", "lscf", "--near", "27.5,4.9", "--format", "json").stdout)
+    assert [m["f_hz"] for m in near["modes"]] == pytest.approx([5.0, 27.0], rel=1e-3)
+    two = json.loads(run("fit", path, "--method", "lscf", "--modes", "2", "--format", "json").stdout)
+    assert len(two["modes"]) == 2
+
+
+@pytest.mark.parametrize(("args", "code", "message"), [
+    (["--method", "lscf", "--order", "1"], 2, "'--order': 1 is not in the range x>=2"),
+    (["--method", "lscf", "--near", "50"], 2, "50 Hz is outside the band fitted, 0.5 to 40 Hz"),
+    (["--method", "lscf", "--near", "5,x"], 2, "is not a list of frequencies"),
+    (["--method", "lscf", "--near", "5,5.02"], 1, "two --near frequencies pick the same pole"),
+    (["--method", "lscf", "--f-max", "1"], 1, "51 frequencies in the band: LSCF of order 30"),
+    (["--method", "lscf", "--modes", "2", "--near", "5"], 2, "either --modes K or --near"),
+    (["--order", "20"], 2, "--order is LSCF's: give --method lscf"),
+])
+def test_bad_options_are_one_line(run, tmp_path, assert_one_line_error, args, code, message):
+    path = frf_file(tmp_path / "frf.csv")
+    assert_one_line_error(run("fit", path, *args), code, message)
