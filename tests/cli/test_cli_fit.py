@@ -70,3 +70,27 @@ def test_lscf_table_and_choices(run, tmp_path):
 def test_bad_options_are_one_line(run, tmp_path, assert_one_line_error, args, code, message):
     path = frf_file(tmp_path / "frf.csv")
     assert_one_line_error(run("fit", path, *args), code, message)
+
+
+def test_stability_chart_and_fitted_frf_are_written(run, tmp_path):
+    pytest.importorskip("matplotlib")
+    path = frf_file(tmp_path / "frf.csv")
+    chart, fitted = tmp_path / "chart.png", tmp_path / "fitted.svg"
+    r = run("fit", path, "--method", "lscf", "--order", "12", "--stability", str(chart),
+            "--plot", str(fitted))
+    assert r.exit_code == 0, r.stderr
+    assert chart.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert b"<svg" in fitted.read_bytes()[:400]
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["--stability", "c.png"], "--stability is LSCF's: give --method lscf"),
+    (["--plot", "c.png"], "--plot draws the FRF a curve fit rebuilds"),
+    (["--method", "lscf", "--stability", "c.txt"], "cannot tell the figure format"),
+])
+def test_figure_options_refused_in_one_line(run, tmp_path, assert_one_line_error, args, message):
+    pytest.importorskip("matplotlib")
+    path = frf_file(tmp_path / "frf.csv", lines=401)
+    args = [str(tmp_path / a) if a.startswith("c.") else a for a in args]
+    assert_one_line_error(run("fit", path, *args), 2, message)
+    assert not (tmp_path / "c.png").exists()

@@ -38,7 +38,7 @@ RECIPES: dict[str, tuple[list[str], dict[str, str]]] = {
     "rsa": (["{system}", "--spectrum", "{spectrum}"], {"system": "system", "spectrum": "spectrum"}),
     "init": ([], {}),
     "continuous": (["{member}"], {"member_file": "member"}),
-    "fit": (["{frf}"], {"frf_file": "frf"}),
+    "fit": (["{frf}", "--method", "lscf", "--order", "2"], {"frf_file": "frf"}),
 }
 
 SYSTEM = """masses: {m1: 1, m2: 1}
@@ -59,7 +59,7 @@ CONTENTS = {"table": "t,F\n0,0\n0.1,1\n0.2,0\n", "record": "t,a\n0,0\n0.01,1\n0.
             "psd": "f_hz,psd\n0.1,1\n100,1\n", "spectrum": "period_s,acceleration\n0.01,1\n10,1\n",
             "member": "member: {kind: bar, length: 1, E: 1, density: 1, A: 1}\n"
                       "ends: {left: fixed, right: free}\n",
-            "frf": "f_hz,re_a,im_a\n1,1,0\n2,0,-5\n3,-1,0\n"}
+            "frf": "f_hz,re_a,im_a\n1,1,0\n2,0,-5\n3,-1,0\n4,-0.5,-0.1\n5,-0.3,0\n6,-0.2,0\n"}
 NAMES = {"system": "sys", "table": "load", "record": "rec", "psd": "psd", "spectrum": "spec",
          "member": "member", "frf": "frf"}
 
@@ -68,7 +68,7 @@ def _command(name: str) -> click.Command:
     return main.get_command(click.Context(main), name)
 
 
-FLAGS = {"output": "-o", "plot": "--plot"}
+FLAGS = {"output": "-o", "plot": "--plot", "stability": "--stability"}
 
 
 def _outputs(name: str) -> dict[str, str]:
@@ -79,7 +79,7 @@ def _outputs(name: str) -> dict[str, str]:
 
 def _suffix(name: str, param: str) -> str:
     """A file name ending the option accepts (the files read are named so: the check is the input's)."""
-    if param == "plot":
+    if param in ("plot", "stability"):
         return ".png"
     # vib spectrum reads a .csv file as a measured record, not a system: its -o here is the JSON kind
     return {"animate": ".svg", "report": ".html", "spectrum": ".json"}.get(name, ".csv")
@@ -127,7 +127,7 @@ def test_every_command_has_a_recipe_and_types_its_input_files():
 @pytest.mark.parametrize("name, param", RUNS)
 def test_each_recipe_runs_when_the_output_is_a_new_file(run, tmp_path, name, param):
     """The control: the recipe itself is valid, so a refusal below is the input check's."""
-    if param == "plot" and not _has_matplotlib():
+    if param in ("plot", "stability") and not _has_matplotlib():
         pytest.skip("--plot needs matplotlib")
     suffix = _suffix(name, param)
     files = _project(tmp_path, suffix, (name, param))
@@ -140,7 +140,7 @@ def test_each_recipe_runs_when_the_output_is_a_new_file(run, tmp_path, name, par
 @pytest.mark.parametrize("name, param, role", CASES)
 def test_an_output_onto_a_file_the_command_reads_is_refused(run, assert_one_line_error, tmp_path, name, param,
                                                             role):
-    if param == "plot" and not _has_matplotlib():
+    if param in ("plot", "stability") and not _has_matplotlib():
         pytest.skip("--plot needs matplotlib")
     files = _project(tmp_path, _suffix(name, param), (name, param))
     before = {r: p.read_bytes() for r, p in files.items()}

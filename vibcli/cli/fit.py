@@ -6,12 +6,16 @@ from __future__ import annotations
 import click
 
 from ..analysis.lscf import DEFAULT_ORDER, lscf_fit
-from ..analysis.modal_fit import KINDS, peak_pick
+from ..analysis.modal_fit import KINDS, frequency_band, peak_pick, reconstruct
+from ..errors import VibError
 from ..io.frf_files import read_frf
+from ..output.artifacts import KINDS as ARTIFACT_KINDS
+from ..output.artifacts import draw, write
+from ..output.figures import require_matplotlib
 from ..output.fit import fit_report
 from ..output.formats import emit
 from .app import CONTEXT, INPUT_FILE, VibCommand
-from .options import digits_option, format_option, outputs, source
+from .options import digits_option, format_option, library_logs_off, outputs, plot_option, source
 
 
 class _FitCommand(VibCommand):
@@ -29,6 +33,22 @@ def _frequencies(ctx: click.Context, param: click.Parameter, value: str | None) 
     if not numbers or not all(x > 0 and x < float("inf") for x in numbers):
         raise click.BadParameter(f"'{value}': each frequency must be a positive number of Hz")
     return numbers
+
+
+def _figure_path(ctx: click.Context, param: click.Parameter, value: str | None) -> str | None:
+    """--stability FILE: a figure's extension, and matplotlib there, before anything is computed."""
+    if value is None:
+        return None
+    try:
+        ARTIFACT_KINDS["figure"].extension(value)
+    except VibError as e:
+        raise click.BadParameter(str(e), ctx=ctx, param=param) from None
+    try:
+        library_logs_off()
+        require_matplotlib()
+    except VibError as e:
+        raise click.ClickException(str(e)) from None
+    return value
 
 
 @click.command(cls=_FitCommand, context_settings=CONTEXT,
@@ -53,9 +73,13 @@ def _frequencies(ctx: click.Context, param: click.Parameter, value: str | None) 
                    "e.g. --modes 3.")
 @click.option("--near", callback=_frequencies, default=None, metavar="F1,F2,…",
               help="lscf: the stable pole nearest to each frequency (Hz), e.g. --near 314,864.")
+@click.option("--stability", default=None, metavar="FILE", callback=_figure_path,
+              help="lscf: draw the stability chart (each order's poles against f, marked stable in f, ζ "
+                   "and shape; Σ|H| behind) to FILE (.png, .svg or .pdf), e.g. --stability chart.png.")
+@plot_option
 @format_option
 @digits_option
-def command(frf_file, method, kind, f_min, f_max, order, count, near, fmt, digits) -> None:
+def command(frf_file, method, kind, f_min, f_max, order, count, near, stability, plot, fmt, digits) -> None:
     """Natural frequencies, damping ratios and mode shapes from an FRF file.
 
     The file is a CSV as vib frf -o writes it (f_hz, NAME_mag, NAME_phase_deg) or vib frf --measured
@@ -72,11 +96,12 @@ def command(frf_file, method, kind, f_min, f_max, order, count, near, fmt, digit
       vib frf examples/two_dof.yaml --input m1 --points 4000 -o frf.csv
       vib fit frf.csv
       vib fit frf.csv --method lscf --order 20 --format json
+      vib fit frf.csv --method lscf --stability chart.png --plot fitted.png
       vib fit measured.csv --type accelerance --f-min 1 --f-max 10 --method lscf --near 2.2,4.5
     """
     name = source(frf_file)
     if method != "lscf":
-        for option, value in (("--order", order), ("--near", near)):
+        for option, value in (("--order", order), ("--near", near), ("--stability", stability)):
             if value is not None:
                 raise click.UsageError(f"{option} is LSCF's: give --method lscf")
     if count is not None and near is not None:
@@ -91,9 +116,20 @@ def command(frf_file, method, kind, f_min, f_max, order, count, near, fmt, digit
                            "--order, or pick poles with --modes K or --near F1,F2")
         report = fit_report(fit, measured.channels, source=name, kind=kind, digits=digits,
                             order=order)
+        if stability:
+            write(outputs(), "figure", stability,
+                  draw("stability", result.chart, result.f_hz, result.frf, fit.f_hz.tolist(),
+                       title=f"{name}: stability chart, LSCF orders 1 to {order}"))
     else:
+        if plot:
+            raise click.UsageError("--plot draws the FRF a curve fit rebuilds: give --method lscf")
         fit = peak_pick(measured.f_hz, measured.frf, f_min, f_max, count, kind)
         if not len(fit.f_hz):
             outputs().warn("no peak in the band has both its half-power points: widen --f-min/--f-max")
         report = fit_report(fit, measured.channels, source=name, kind=kind, digits=digits)
     emit(report, fmt or "table", outputs())
+    if plot:
+        f, H = frequency_band(measured.f_hz, measured.frf, f_min, f_max)
+        write(outputs(), "figure", plot,
+              draw("fitted_frf", f, H, reconstruct(fit, f, kind), measured.channels,
+                   title=f"{name}: measured and fitted ({fit.method}, {kind})"))
