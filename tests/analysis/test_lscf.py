@@ -9,48 +9,21 @@ import dataclasses
 
 import numpy as np
 import pytest
+from modal_synthesis import FN, ZETA, noisy, synthesised, true_poles, unit_shapes
 
 from vibcli.analysis.lscf import lscf_fit, lscf_poles, lsfd, stability
 from vibcli.analysis.modal_fit import reconstruct
 from vibcli.errors import InputError, ParameterError
 
-FN = np.array([5.0, 12.0, 27.0])
-ZETA = np.array([0.01, 0.02, 0.015])
-# (channels, modes): each channel's modal constant C_r = φ_ir φ_jr of mode r, times ω_r² (a receptance
-# of order 1/ω_r² at each mode's static limit)
-SHAPES = np.array([[1.0, 0.8, 0.3], [0.6, -1.0, 0.9], [0.2, 0.5, -1.0], [0.9, 0.1, 0.6]])
-POWER = {"receptance": 0, "mobility": 1, "accelerance": 2}
-
-
-def _synthesised(f, fn=FN, zeta=ZETA, shapes=SHAPES, kind="receptance"):
-    """H(ω) = (iω)^p Σ_r C_r/(ω_r² − ω² + 2iζ_rω_rω), shape (N, c); and the constants C (c, K)."""
-    w = 2 * np.pi * np.asarray(f)[:, None]
-    wn = 2 * np.pi * np.asarray(fn)
-    C = shapes * wn**2
-    H = sum(np.outer(1 / (wn[r] ** 2 - w[:, 0] ** 2 + 2j * zeta[r] * wn[r] * w[:, 0]), C[:, r])
-            for r in range(len(fn)))
-    return H * (1j * w) ** POWER[kind], C
-
-
-def _true_poles(fn=FN, zeta=ZETA):
-    wn = 2 * np.pi * np.asarray(fn)
-    return wn * (-np.asarray(zeta) + 1j * np.sqrt(1 - np.asarray(zeta) ** 2))
-
-
-def _noisy(H, level=0.01, seed=7):
-    rng = np.random.default_rng(seed)
-    noise = rng.standard_normal(H.shape) + 1j * rng.standard_normal(H.shape)
-    return H * (1 + level * noise / np.sqrt(2))
-
 
 def test_noise_free_poles_are_exact():
     """Three modes, 4 channels, 4001 lines: at orders 10 and 20 the three physical poles to 1e-6 relative."""
     f = np.linspace(0.5, 40.0, 4001)
-    H, _ = _synthesised(f)
+    H, _ = synthesised(f)
     result = lscf_poles(f, H, 20)
     for n in (10, 20):
         s = result.poles[n - 1]
-        for true in _true_poles():
+        for true in true_poles():
             assert np.min(np.abs(s - true)) / abs(true) < 1e-6
 
 
@@ -60,16 +33,16 @@ def test_noise_free_modal_constants_by_lsfd(kind):
     C_r = φ_ir φ_jr ω_r² to 1e-5 (relative to each mode's largest), for an FRF of each type; the shapes are
     C's columns over their largest."""
     f = np.linspace(0.5, 40.0, 4001)
-    H, C = _synthesised(f, kind=kind)
+    H, C = synthesised(f, kind=kind)
     fit = lscf_fit(f, H, order=20, kind=kind).modes
     assert len(fit.f_hz) == 3
     assert fit.poles is not None
-    assert np.max(np.abs(fit.poles - _true_poles()) / np.abs(_true_poles())) < 1e-7
+    assert np.max(np.abs(fit.poles - true_poles()) / np.abs(true_poles())) < 1e-7
     np.testing.assert_allclose(fit.f_hz, FN, rtol=1e-7)
     np.testing.assert_allclose(fit.damping_ratio, ZETA, rtol=1e-5)  # −Re s/|s|: the pole's error over ζ
     assert fit.modal_constants is not None
     assert np.max(np.abs(fit.modal_constants - C) / np.abs(C).max(axis=0)) < 1e-5  # 1.7e-6 accelerance
-    expected = SHAPES / SHAPES[np.argmax(np.abs(SHAPES), axis=0), range(3)]
+    expected = unit_shapes()
     np.testing.assert_allclose(fit.mode_shapes, expected, atol=1e-6)
     # and the FRF rebuilt from them is the one fitted
     rebuilt = reconstruct(fit, f, kind)
@@ -80,12 +53,12 @@ def test_three_modes_with_one_percent_noise():
     """The issue's check: 1 % complex Gaussian noise (seeded) on every value: frequencies within 1e-3, ζ
     within 5 %, shapes within 0.05, at the default order (30) with the default choice (stable through 5)."""
     f = np.linspace(0.5, 40.0, 4001)
-    H, C = _synthesised(f)
-    fit = lscf_fit(f, _noisy(H)).modes
+    H, C = synthesised(f)
+    fit = lscf_fit(f, noisy(H)).modes
     assert len(fit.f_hz) == 3
     np.testing.assert_allclose(fit.f_hz, FN, rtol=1e-3)
     np.testing.assert_allclose(fit.damping_ratio, ZETA, rtol=0.05)
-    expected = SHAPES / SHAPES[np.argmax(np.abs(SHAPES), axis=0), range(3)]
+    expected = unit_shapes()
     np.testing.assert_allclose(fit.mode_shapes, expected, atol=0.05)
     assert fit.modal_constants is not None
     assert np.max(np.abs(fit.modal_constants - C) / np.abs(C).max(axis=0)) < 0.05
@@ -100,7 +73,7 @@ def test_modes_outside_the_band_go_to_the_residuals():
     zeta = np.array([0.02, 0.01, 0.02, 0.015, 0.01])
     shapes = np.array([[0.5, 1.0, 0.8, 0.3, 1.0], [1.0, 0.6, -1.0, 0.9, -0.5], [0.7, 0.2, 0.5, -1.0, 0.3]])
     f = np.linspace(0.1, 80.0, 8000)
-    H, C = _synthesised(f, fn, zeta, shapes)
+    H, C = synthesised(f, fn, zeta, shapes)
     band = (f >= 3.5) & (f <= 35)
     fit = lscf_fit(f, H, order=20, f_min=3.5, f_max=35).modes
     np.testing.assert_allclose(fit.f_hz, fn[1:4], rtol=1e-6)
@@ -115,8 +88,8 @@ def test_modes_outside_the_band_go_to_the_residuals():
 def test_lsfd_alone_recovers_the_constants_at_the_exact_poles():
     """LSFD at the true poles: the constants to 1e-9 (the model is exact, the residuals zero)."""
     f = np.linspace(0.5, 40.0, 2001)
-    H, C = _synthesised(f)
-    constants, upper, lower = lsfd(f, H, _true_poles())
+    H, C = synthesised(f)
+    constants, upper, lower = lsfd(f, H, true_poles())
     assert np.max(np.abs(constants - C) / np.abs(C).max(axis=0)) < 1e-9
     assert np.max(np.abs(upper)) < 1e-9 * np.max(np.abs(H))
 
@@ -125,8 +98,8 @@ def test_the_stability_chart_marks_the_physical_poles():
     """With 1 % noise at order 30: the three modes are stable in f, ζ and shape through at least 20 orders,
     and no other pole of order 30 through 5."""
     f = np.linspace(0.5, 40.0, 4001)
-    H, _ = _synthesised(f)
-    chart = stability(lscf_poles(f, _noisy(H), 30))
+    H, _ = synthesised(f)
+    chart = stability(lscf_poles(f, noisy(H), 30))
     top = chart.order == 30
     stable = chart.run[top] >= 5
     np.testing.assert_allclose(chart.f_hz[top][stable], FN, rtol=1e-3)
@@ -137,17 +110,17 @@ def test_the_stability_chart_marks_the_physical_poles():
 
 def test_modes_and_near_choose_the_poles():
     f = np.linspace(0.5, 40.0, 4001)
-    H, _ = _synthesised(f)
-    noisy = _noisy(H)
-    two = lscf_fit(f, noisy, count=2).modes
+    H, _ = synthesised(f)
+    measured = noisy(H)
+    two = lscf_fit(f, measured, count=2).modes
     assert len(two.f_hz) == 2
-    near = lscf_fit(f, noisy, near=[26.0, 5.2]).modes
+    near = lscf_fit(f, measured, near=[26.0, 5.2]).modes
     np.testing.assert_allclose(near.f_hz, [5.0, 27.0], rtol=1e-3)
 
 
 def test_bad_choices_are_errors():
     f = np.linspace(0.5, 40.0, 4001)
-    H, _ = _synthesised(f)
+    H, _ = synthesised(f)
     with pytest.raises(ParameterError, match="order"):
         lscf_poles(f, H, 1)
     with pytest.raises(ParameterError, match="outside the band"):
@@ -167,13 +140,13 @@ def test_the_same_poles_as_sdypy_ema():
     sdypy returns −s (Re > 0, Im < 0) for a physical pole s."""
     EMA = pytest.importorskip("sdypy.EMA")
     f = np.linspace(0.0, 400.0, 5001)[1:]
-    H, _ = _synthesised(f, FN * 10, ZETA)
-    H = _noisy(H)
+    H, _ = synthesised(f, FN * 10, ZETA)
+    H = noisy(H)
     model = EMA.Model(frf=H.T, freq=f, lower=0, upper=400, pol_order_high=60, frf_form="receptance")
     model.get_poles(show_progress=False)
     theirs = -np.asarray(model.all_poles[-1])
     ours = lscf_poles(f, H, 60).poles[-1]
-    for true in _true_poles(FN * 10, ZETA):
+    for true in true_poles(FN * 10, ZETA):
         a = theirs[np.argmin(np.abs(theirs - true))]
         b = ours[np.argmin(np.abs(ours - true))]
         assert abs(abs(a) / abs(b) - 1) < 1e-3

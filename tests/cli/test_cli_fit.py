@@ -1,5 +1,6 @@
-"""vib fit's curve fits on the command line: --method lscf on a synthesised three-mode FRF file (1 % noise,
-the closed-form sum of modes), its choices of poles, and bad options one line each."""
+"""vib fit's curve fits on the command line: --method lscf and circle on a synthesised three-mode FRF file
+(1 % noise, the closed-form sum of modes), LSCF's choices of poles, its figures, and bad options one line
+each."""
 
 from __future__ import annotations
 
@@ -7,35 +8,32 @@ import json
 
 import numpy as np
 import pytest
-
-FN = np.array([5.0, 12.0, 27.0])
-ZETA = np.array([0.01, 0.02, 0.015])
-SHAPES = np.array([[1.0, 0.8, 0.3], [0.6, -1.0, 0.9], [0.2, 0.5, -1.0], [0.9, 0.1, 0.6]])
+from modal_synthesis import FN, SHAPES, ZETA, noisy, synthesised
 
 
-def frf_file(path, lines=4001, noise=0.01, kind_power=0):
-    """A CSV (f_hz, re_NAME, im_NAME for channels a … d) of H = (iω)^p Σ_r C_r/(ω_r² − ω² + 2iζ_rω_rω),
-    C_r = φ_r ω_r², each value times (1 + noise·n), n complex Gaussian (seeded)."""
+def frf_file(path, lines=4001, noise=0.01, kind="receptance"):
+    """A CSV (f_hz, re_NAME, im_NAME for channels a … d) of the three-mode FRF of the given type
+    (tests/modal_synthesis.py), each value times (1 + noise·n), n complex Gaussian (seeded)."""
     f = np.linspace(0.5, 40.0, lines)
-    w = 2 * np.pi * f
-    wn = 2 * np.pi * FN
-    H = sum(np.outer(1 / (wn[r] ** 2 - w**2 + 2j * ZETA[r] * wn[r] * w), SHAPES[:, r] * wn[r] ** 2)
-            for r in range(3)) * ((1j * w) ** kind_power)[:, None]
-    rng = np.random.default_rng(7)
-    H = H * (1 + noise * (rng.standard_normal(H.shape) + 1j * rng.standard_normal(H.shape)) / np.sqrt(2))
+    H, _ = synthesised(f, kind=kind)
+    H = noisy(H, noise)
     columns = [f] + [part for j in range(4) for part in (H[:, j].real, H[:, j].imag)]
     header = "f_hz," + ",".join(f"re_{c},im_{c}" for c in "abcd")
     np.savetxt(path, np.column_stack(columns), delimiter=",", header=header, comments="", fmt="%.17g")
     return str(path)
 
 
-@pytest.mark.parametrize(("kind", "power"), [("receptance", 0), ("accelerance", 2)])
-def test_lscf_finds_the_three_modes(run, tmp_path, kind, power):
-    path = frf_file(tmp_path / "frf.csv", kind_power=power)
-    r = run("fit", path, "--method", "lscf", "--type", kind, "--format", "json")
+@pytest.mark.parametrize("method", ["lscf", "circle"])
+@pytest.mark.parametrize("kind", ["receptance", "accelerance"])
+def test_the_curve_fits_find_the_three_modes(run, tmp_path, kind, method):
+    """The issue's check through the command: frequencies within 1e-3, ζ within 5 %, shapes within 0.05,
+    modal constants within 5 % of the synthesised ones."""
+    path = frf_file(tmp_path / "frf.csv", kind=kind)
+    r = run("fit", path, "--method", method, "--type", kind, "--format", "json")
     assert r.exit_code == 0, r.stderr
     data = json.loads(r.stdout)
-    assert data["method"] == "lscf" and data["order"] == 30 and data["frf_type"] == kind
+    assert data["method"] == method and data["frf_type"] == kind
+    assert data.get("order") == (30 if method == "lscf" else None)
     assert [m["f_hz"] for m in data["modes"]] == pytest.approx(FN, rel=1e-3)
     assert [m["damping_ratio"] for m in data["modes"]] == pytest.approx(ZETA, rel=0.05)
     for m, r_ in zip(data["modes"], range(3)):
@@ -86,6 +84,7 @@ def test_stability_chart_and_fitted_frf_are_written(run, tmp_path):
 @pytest.mark.parametrize(("args", "message"), [
     (["--stability", "c.png"], "--stability is LSCF's: give --method lscf"),
     (["--plot", "c.png"], "--plot draws the FRF a curve fit rebuilds"),
+    (["--method", "circle", "--order", "5"], "--order is LSCF's"),
     (["--method", "lscf", "--stability", "c.txt"], "cannot tell the figure format"),
 ])
 def test_figure_options_refused_in_one_line(run, tmp_path, assert_one_line_error, args, message):

@@ -1,10 +1,11 @@
-"""``vib fit``: modal parameters from a measured (or computed) FRF: peak picking, or the LSCF curve
-fit with its stability chart."""
+"""``vib fit``: modal parameters from a measured (or computed) FRF: peak picking, circle fits, or the
+LSCF curve fit with its stability chart."""
 
 from __future__ import annotations
 
 import click
 
+from ..analysis.circle_fit import circle_fit
 from ..analysis.lscf import DEFAULT_ORDER, lscf_fit
 from ..analysis.modal_fit import KINDS, frequency_band, peak_pick, reconstruct
 from ..errors import VibError
@@ -52,12 +53,13 @@ def _figure_path(ctx: click.Context, param: click.Parameter, value: str | None) 
 
 
 @click.command(cls=_FitCommand, context_settings=CONTEXT,
-               short_help="Modal parameters from an FRF: peak picking or LSCF.")
+               short_help="Modal parameters from an FRF: peak, circle or LSCF.")
 @click.argument("frf_file", metavar="FRF.csv", type=INPUT_FILE)
-@click.option("--method", type=click.Choice(["peak", "lscf"]), default="peak", show_default=True,
-              help="peak: peak picking with each mode's half-power points (one mode per peak); lscf: the "
-                   "least-squares complex-frequency poles of every order up to --order, the stable ones "
-                   "chosen, their modal constants by LSFD, e.g. --method lscf --order 40.")
+@click.option("--method", type=click.Choice(["peak", "circle", "lscf"]), default="peak", show_default=True,
+              help="peak: peak picking with each mode's half-power points (one mode per peak); circle: a "
+                   "circle fit of each peak's mobility (Ewins); lscf: the least-squares complex-frequency "
+                   "poles of every order up to --order, the stable ones chosen, their modal constants by "
+                   "LSFD, e.g. --method lscf --order 40.")
 @click.option("--type", "kind", type=click.Choice(KINDS), default="receptance", show_default=True,
               help="What the FRF is (its half-power points give ωₙ and ζ exactly for one mode of this "
                    "type; LSFD fits the modes of this type), e.g. --type accelerance for an "
@@ -85,7 +87,9 @@ def command(frf_file, method, kind, f_min, f_max, order, count, near, stability,
     The file is a CSV as vib frf -o writes it (f_hz, NAME_mag, NAME_phase_deg) or vib frf --measured
     -o (f_hz, re_NAME, im_NAME, coherence_NAME). peak: each peak of Σ|H|² in the band is a mode, its
     half-power points give ωₙ and ζ (exact for one mode of the --type), each channel's imaginary part
-    at the peak its shape component; closely spaced or heavily damped modes need a curve fit. lscf:
+    at the peak its shape component; closely spaced or heavily damped modes need a curve fit. circle:
+    the points near each peak's resonance fitted by a circle in the mobility's Nyquist plane, ωₙ where
+    the angle sweeps fastest, ζ from the angle spacing, the modal constant from the diameter. lscf:
     a common-denominator polynomial in the z-domain fitted to every channel at each order 1 … N, the
     poles stable in frequency (1 %), damping (5 %) and shape (MAC ≥ 0.98) through the last 5 orders
     chosen (or --modes K, --near F1,F2), their modal constants fitted by LSFD with upper and lower
@@ -97,6 +101,7 @@ def command(frf_file, method, kind, f_min, f_max, order, count, near, stability,
       vib fit frf.csv
       vib fit frf.csv --method lscf --order 20 --format json
       vib fit frf.csv --method lscf --stability chart.png --plot fitted.png
+      vib fit frf.csv --method circle --plot fitted.png
       vib fit measured.csv --type accelerance --f-min 1 --f-max 10 --method lscf --near 2.2,4.5
     """
     name = source(frf_file)
@@ -121,9 +126,10 @@ def command(frf_file, method, kind, f_min, f_max, order, count, near, stability,
                   draw("stability", result.chart, result.f_hz, result.frf, fit.f_hz.tolist(),
                        title=f"{name}: stability chart, LSCF orders 1 to {order}"))
     else:
-        if plot:
-            raise click.UsageError("--plot draws the FRF a curve fit rebuilds: give --method lscf")
-        fit = peak_pick(measured.f_hz, measured.frf, f_min, f_max, count, kind)
+        if plot and method == "peak":
+            raise click.UsageError("--plot draws the FRF a curve fit rebuilds: give --method lscf or circle")
+        fit = (circle_fit if method == "circle" else peak_pick)(measured.f_hz, measured.frf, f_min, f_max,
+                                                                 count, kind)
         if not len(fit.f_hz):
             outputs().warn("no peak in the band has both its half-power points: widen --f-min/--f-max")
         report = fit_report(fit, measured.channels, source=name, kind=kind, digits=digits)
