@@ -93,3 +93,70 @@ def test_figure_options_refused_in_one_line(run, tmp_path, assert_one_line_error
     args = [str(tmp_path / a) if a.startswith("c.") else a for a in args]
     assert_one_line_error(run("fit", path, *args), 2, message)
     assert not (tmp_path / "c.png").exists()
+
+
+TWO_DOF = """masses: {m1: 1, m2: 1}
+springs: {k1: {between: [ground, m1], k: 1000}, k2: {between: [m1, m2], k: 1000}}
+"""
+
+
+def two_dof_frf(path):
+    """The 2-DOF network's receptance for a force on m1, from its modes by hand (ω² = (3 ∓ √5)·1000/2,
+    shapes (1, φ) and (1, 1 − φ), each mode's constant φ_j φ_1/(φᵀφ)), ζ 2 %, 1 % noise; channels a (m1)
+    and b (m2)."""
+    phi = (1 + 5**0.5) / 2
+    w2 = np.array([(3 - 5**0.5) / 2, (3 + 5**0.5) / 2]) * 1000
+    modes = np.array([[1.0, 1.0], [phi, 1 - phi]])
+    f = np.linspace(0.5, 12.0, 2301)
+    H, _ = synthesised(f, np.sqrt(w2) / (2 * np.pi), np.array([0.02, 0.02]),
+                       modes * modes[0] / np.sum(modes**2, axis=0) / w2)
+    H = noisy(H)
+    columns = [f, H[:, 0].real, H[:, 0].imag, H[:, 1].real, H[:, 1].imag]
+    np.savetxt(path, np.column_stack(columns), delimiter=",", header="f_hz,re_a,im_a,re_b,im_b",
+               comments="", fmt="%.17g")
+    return str(path), np.sqrt(w2) / (2 * np.pi), modes
+
+
+@pytest.mark.parametrize("method", ["lscf", "circle"])
+def test_the_mac_against_the_model(run, tmp_path, method):
+    """The fitted modes of the network's FRF against vib's modes of the same network at a=m1, b=m2: paired
+    in order, MAC ≥ 0.999 on the diagonal and ≤ 1e-3 off it (the shapes are orthogonal), the frequencies
+    within 1e-3; the MAC matrix against the hand shapes' MAC with the fitted shapes (independent of vib
+    modes) to 1e-3."""
+    path, fn, modes = two_dof_frf(tmp_path / "frf.csv")
+    model = tmp_path / "two.yaml"
+    model.write_text(TWO_DOF)
+    r = run("fit", path, "--method", method, "--model", str(model), "--points", "a=m1,b=m2",
+            "--format", "json")
+    assert r.exit_code == 0, r.stderr
+    data = json.loads(r.stdout)
+    M = np.array(data["mac"])
+    assert np.all(np.diag(M) >= 0.999) and M[0, 1] <= 1e-3 and M[1, 0] <= 1e-3
+    shapes = np.array([m["shape"] for m in data["modes"]]).T
+    by_hand = (shapes.T @ modes) ** 2 / np.outer(np.sum(shapes**2, axis=0), np.sum(modes**2, axis=0))
+    np.testing.assert_allclose(M, by_hand, atol=1e-3)
+    assert [(p["mode"], p["model_mode"]) for p in data["pairs"]] == [(1, 1), (2, 2)]
+    assert [p["model_f_hz"] for p in data["pairs"]] == pytest.approx(fn, rel=1e-12)
+    assert [abs(p["frequency_difference"]) for p in data["pairs"]] == pytest.approx([0, 0], abs=1e-3)
+    table = run("fit", path, "--method", method, "--model", str(model), "--points", "a=m1,b=m2")
+    assert "MAC against the model at a, b" in table.stdout and "model mode" in table.stdout
+
+
+@pytest.mark.parametrize(("points", "message"), [
+    ("a=m1,b=m9", "unknown DOF 'm9'"),
+    ("a=m1,c=m2", "the FRF file has no channel 'c'"),
+    ("a=m1", "at 2 points at least"),
+    ("a=m1,a=m2", "channel 'a' is given twice"),
+    ("a,b=m2", "'a' is not NAME=DOF"),
+])
+def test_bad_points_are_one_line(run, tmp_path, assert_one_line_error, points, message):
+    path, _, _ = two_dof_frf(tmp_path / "frf.csv")
+    model = tmp_path / "two.yaml"
+    model.write_text(TWO_DOF)
+    assert_one_line_error(run("fit", path, "--method", "lscf", "--model", str(model), "--points", points), 2,
+                          message)
+
+
+def test_model_and_points_go_together(run, tmp_path, assert_one_line_error):
+    path, _, _ = two_dof_frf(tmp_path / "frf.csv")
+    assert_one_line_error(run("fit", path, "--points", "a=m1,b=m2"), 2, "go together")

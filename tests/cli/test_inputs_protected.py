@@ -38,7 +38,8 @@ RECIPES: dict[str, tuple[list[str], dict[str, str]]] = {
     "rsa": (["{system}", "--spectrum", "{spectrum}"], {"system": "system", "spectrum": "spectrum"}),
     "init": ([], {}),
     "continuous": (["{member}"], {"member_file": "member"}),
-    "fit": (["{frf}", "--method", "lscf", "--order", "2"], {"frf_file": "frf"}),
+    "fit": (["{frf}", "--method", "lscf", "--order", "2", "--model", "{system}", "--points", "a=m1,b=m2"],
+            {"frf_file": "frf", "model_file": "system"}),
 }
 
 SYSTEM = """masses: {m1: 1, m2: 1}
@@ -59,7 +60,8 @@ CONTENTS = {"table": "t,F\n0,0\n0.1,1\n0.2,0\n", "record": "t,a\n0,0\n0.01,1\n0.
             "psd": "f_hz,psd\n0.1,1\n100,1\n", "spectrum": "period_s,acceleration\n0.01,1\n10,1\n",
             "member": "member: {kind: bar, length: 1, E: 1, density: 1, A: 1}\n"
                       "ends: {left: fixed, right: free}\n",
-            "frf": "f_hz,re_a,im_a\n1,1,0\n2,0,-5\n3,-1,0\n4,-0.5,-0.1\n5,-0.3,0\n6,-0.2,0\n"}
+            "frf": "f_hz,re_a,im_a,re_b,im_b\n1,1,0,2,0\n2,0,-5,0,-9\n3,-1,0,-2,0\n4,-0.5,-0.1,-1,-0.1\n"
+                   "5,-0.3,0,-0.5,0\n6,-0.2,0,-0.3,0\n"}
 NAMES = {"system": "sys", "table": "load", "record": "rec", "psd": "psd", "spectrum": "spec",
          "member": "member", "frf": "frf"}
 

@@ -4,9 +4,13 @@ LSCF curve fit with its stability chart."""
 from __future__ import annotations
 
 import click
+import numpy as np
+
+import vibcli
 
 from ..analysis.circle_fit import circle_fit
 from ..analysis.lscf import DEFAULT_ORDER, lscf_fit
+from ..analysis.mac import ModePairs, pair_modes
 from ..analysis.modal_fit import KINDS, frequency_band, peak_pick, reconstruct
 from ..errors import VibError
 from ..io.frf_files import read_frf
@@ -16,7 +20,16 @@ from ..output.figures import require_matplotlib
 from ..output.fit import fit_report
 from ..output.formats import emit
 from .app import CONTEXT, INPUT_FILE, VibCommand
-from .options import digits_option, format_option, library_logs_off, outputs, plot_option, source
+from .options import (
+    digits_option,
+    dof_name,
+    format_option,
+    library_logs_off,
+    load_system,
+    outputs,
+    plot_option,
+    source,
+)
 
 
 class _FitCommand(VibCommand):
@@ -78,10 +91,18 @@ def _figure_path(ctx: click.Context, param: click.Parameter, value: str | None) 
 @click.option("--stability", default=None, metavar="FILE", callback=_figure_path,
               help="lscf: draw the stability chart (each order's poles against f, marked stable in f, ζ "
                    "and shape; Σ|H| behind) to FILE (.png, .svg or .pdf), e.g. --stability chart.png.")
+@click.option("--model", "model_file", type=INPUT_FILE, default=None, metavar="SYSTEM.yaml",
+              help="Compare the fitted modes with this model's (vib modes): the MAC matrix at --points, "
+                   "the modes it pairs and their frequency differences, e.g. --model rig.yaml --points "
+                   "a=m1,b=m2.")
+@click.option("--points", default=None, metavar="NAME=DOF,…",
+              help="With --model: which model DOF each FRF channel measures, e.g. --points "
+                   "table=table,top=top.")
 @plot_option
 @format_option
 @digits_option
-def command(frf_file, method, kind, f_min, f_max, order, count, near, stability, plot, fmt, digits) -> None:
+def command(frf_file, method, kind, f_min, f_max, order, count, near, stability, model_file, points, plot,
+            fmt, digits) -> None:
     """Natural frequencies, damping ratios and mode shapes from an FRF file.
 
     The file is a CSV as vib frf -o writes it (f_hz, NAME_mag, NAME_phase_deg) or vib frf --measured
@@ -111,6 +132,9 @@ def command(frf_file, method, kind, f_min, f_max, order, count, near, stability,
                 raise click.UsageError(f"{option} is LSCF's: give --method lscf")
     if count is not None and near is not None:
         raise click.UsageError("give either --modes K or --near F1,F2, not both")
+    if (model_file is None) != (points is None):
+        raise click.UsageError("--model SYSTEM.yaml and --points NAME=DOF,… go together: the MAC compares "
+                               "the channels with the model's DOFs")
     measured = read_frf(frf_file)
     if method == "lscf":
         order = order or DEFAULT_ORDER
@@ -119,8 +143,6 @@ def command(frf_file, method, kind, f_min, f_max, order, count, near, stability,
         if not len(fit.f_hz):
             outputs().warn(f"no pole is stable through the last orders up to {order}: raise "
                            "--order, or pick poles with --modes K or --near F1,F2")
-        report = fit_report(fit, measured.channels, source=name, kind=kind, digits=digits,
-                            order=order)
         if stability:
             write(outputs(), "figure", stability,
                   draw("stability", result.chart, result.f_hz, result.frf, fit.f_hz.tolist(),
@@ -132,10 +154,47 @@ def command(frf_file, method, kind, f_min, f_max, order, count, near, stability,
                                                                  count, kind)
         if not len(fit.f_hz):
             outputs().warn("no peak in the band has both its half-power points: widen --f-min/--f-max")
-        report = fit_report(fit, measured.channels, source=name, kind=kind, digits=digits)
+    pairs, compared = (None, ()) if model_file is None else _against_model(fit, measured.channels, model_file,
+                                                                            points)
+    source(frf_file)  # errors from here on are the FRF file's again
+    report = fit_report(fit, measured.channels, source=name, kind=kind, digits=digits,
+                        order=order if method == "lscf" else None, pairs=pairs, model_channels=compared)
     emit(report, fmt or "table", outputs())
     if plot:
         f, H = frequency_band(measured.f_hz, measured.frf, f_min, f_max)
         write(outputs(), "figure", plot,
               draw("fitted_frf", f, H, reconstruct(fit, f, kind), measured.channels,
                    title=f"{name}: measured and fitted ({fit.method}, {kind})"))
+
+
+def _points(text: str, channels: tuple[str, ...], dofs: tuple[str, ...]) -> dict[str, int]:
+    """--points NAME=DOF,…: each FRF channel named and the index of the model DOF it measures."""
+    chosen: dict[str, int] = {}
+    for part in text.split(","):
+        name, equals, dof = (p.strip() for p in part.partition("="))
+        if not equals or not name or not dof:
+            raise click.BadParameter(f"'{part}' is not NAME=DOF (a channel of the FRF file and a DOF of the "
+                                     "model), e.g. --points a=m1,b=m2", param_hint="'--points'")
+        if name not in channels:
+            raise click.BadParameter(f"the FRF file has no channel '{name}' (its channels: "
+                                     f"{', '.join(channels)})", param_hint="'--points'")
+        if name in chosen:
+            raise click.BadParameter(f"channel '{name}' is given twice", param_hint="'--points'")
+        chosen[name] = dofs.index(dof_name(dof, dofs, "--points"))
+    if len(chosen) < 2:
+        raise click.BadParameter("the MAC compares shapes at 2 points at least (at one, every MAC is 1)",
+                                 param_hint="'--points'")
+    return chosen
+
+
+def _against_model(fit, channels: tuple[str, ...], model_file: str, points: str
+                   ) -> tuple[ModePairs, tuple[str, ...]]:
+    """The MAC of the fitted modes against the model's elastic modes at --points, and the pairs."""
+    system = load_system(model_file)
+    at = _points(points, channels, system.dofs)
+    result = vibcli.modes(system)
+    elastic = np.flatnonzero(result.omega_n > 0)
+    test = fit.mode_shapes[[channels.index(n) for n in at], :]
+    rows = np.array(list(at.values()), dtype=int)
+    model = result.mode_shapes[np.ix_(rows, elastic)]
+    return pair_modes(test, fit.f_hz, model, result.f_hz[elastic]), tuple(at)
