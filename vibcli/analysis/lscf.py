@@ -143,7 +143,7 @@ def lscf_poles(f_hz, frf, order: int) -> LscfPoles:
         Rn = R[:d + 1, :d + 1]
         Sn = np.stack([s[:d + 1, :d + 1] for s in S])  # (c, d+1, d+1)
         RinvS = np.linalg.solve(Rn, Sn)  # (c, d+1, d+1)
-        M = T[:d + 1, :d + 1] - np.einsum("oji,ojk->ik", Sn, RinvS)
+        M = T[:d + 1, :d + 1] - np.tensordot(Sn, RinvS, axes=([0, 1], [0, 1]))  # Σ_o S_oᵀ R⁻¹ S_o
         alpha = np.append(np.linalg.solve(M[:d, :d], -M[:d, d]), 1.0)
         beta = -RinvS @ alpha  # (c, d+1): numerator coefficients
         roots = np.roots(alpha[::-1])
