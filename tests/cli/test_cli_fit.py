@@ -11,10 +11,11 @@ import pytest
 from modal_synthesis import FN, SHAPES, ZETA, noisy, synthesised
 
 
-def frf_file(path, lines=4001, noise=0.01, kind="receptance"):
+def frf_file(path, lines=4001, noise=0.01, kind="receptance", f_low=0.5):
     """A CSV (f_hz, re_NAME, im_NAME for channels a … d) of the three-mode FRF of the given type
-    (tests/modal_synthesis.py), each value times (1 + noise·n), n complex Gaussian (seeded)."""
-    f = np.linspace(0.5, 40.0, lines)
+    (tests/modal_synthesis.py) from f_low to 40 Hz, each value times (1 + noise·n), n complex Gaussian
+    (seeded)."""
+    f = np.linspace(f_low, 40.0, lines)
     H, _ = synthesised(f, kind=kind)
     H = noisy(H, noise)
     columns = [f] + [part for j in range(4) for part in (H[:, j].real, H[:, j].imag)]
@@ -42,6 +43,18 @@ def test_the_curve_fits_find_the_three_modes(run, tmp_path, kind, method):
         constant = np.array(m["modal_constant_re"]) + 1j * np.array(m["modal_constant_im"])
         C = SHAPES[:, r_] * (2 * np.pi * FN[r_]) ** 2
         assert np.max(np.abs(constant - C)) / np.max(np.abs(C)) < 0.05
+
+
+@pytest.mark.parametrize("method", ["lscf", "circle"])
+@pytest.mark.parametrize("kind", ["receptance", "mobility", "accelerance"])
+def test_a_first_line_at_0_hz(run, tmp_path, kind, method):
+    """vib frf --measured writes its first line at 0 Hz, where LSFD's lower residual −L/ω² is infinite (its
+    least squares failed: exit 70), as is the mobility H/(iω) of an accelerance the circle fit draws: the
+    curve fits leave 0 Hz out and find the three modes."""
+    path = frf_file(tmp_path / "frf.csv", kind=kind, f_low=0.0)
+    r = run("fit", path, "--method", method, "--type", kind, "--format", "json")
+    assert r.exit_code == 0, r.stderr
+    assert [m["f_hz"] for m in json.loads(r.stdout)["modes"]] == pytest.approx(FN, rel=1e-3)
 
 
 def test_lscf_table_and_choices(run, tmp_path):

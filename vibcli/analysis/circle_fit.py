@@ -28,7 +28,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import InputError
-from .modal_fit import FittedModes, frequency_band, normalised_shapes, peak_pick
+from .modal_fit import FittedModes, curve_fit_band, normalised_shapes, peak_pick
 
 __all__ = ["circle_fit", "fit_circle", "pair_damping", "MIN_POINTS", "BAND"]
 
@@ -128,7 +128,7 @@ def circle_fit(f_hz, frf, f_min: float | None = None, f_max: float | None = None
     if H.ndim == 1:
         H = H[:, None]
     peaks = peak_pick(f, H, f_min, f_max, count, kind)
-    f, H = frequency_band(f, H, f_min, f_max)
+    f, H = curve_fit_band(f, H, f_min, f_max)
     w = 2 * np.pi * f
     Y = H * (1j * w[:, None]) ** (1 - ("receptance", "mobility", "accelerance").index(kind))
     wns, zetas, constants = [], [], []

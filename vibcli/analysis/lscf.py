@@ -40,7 +40,7 @@ import numpy as np
 
 from ..errors import InputError, ParameterError
 from .mac import mac
-from .modal_fit import KINDS, FittedModes, frequency_band, normalised_shapes
+from .modal_fit import KINDS, FittedModes, curve_fit_band, normalised_shapes
 
 __all__ = ["LscfPoles", "lscf_poles", "stability", "lsfd", "StabilityChart", "lscf_fit", "LscfFit",
            "FREQUENCY_TOL", "DAMPING_TOL", "MAC_TOL", "STABLE_RUN", "DEFAULT_ORDER", "kind_power"]
@@ -354,7 +354,7 @@ def lscf_fit(f_hz, frf, order: int = DEFAULT_ORDER, f_min: float | None = None, 
         raise ParameterError("count", f"must be at least 1, got {count}")
     if count is not None and near is not None:
         raise ParameterError("near", "give either {count} or {near}, not both")
-    f, H = frequency_band(f, H, f_min, f_max)
+    f, H = curve_fit_band(f, H, f_min, f_max)
     wanted = None if near is None else np.asarray(near, dtype=float)
     if wanted is not None:
         outside = [x for x in wanted if not f[0] <= x <= f[-1]]

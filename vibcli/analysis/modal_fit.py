@@ -26,7 +26,8 @@ import numpy as np
 
 from ..errors import ParameterError
 
-__all__ = ["FittedModes", "peak_pick", "KINDS", "frequency_band", "reconstruct", "normalised_shapes"]
+__all__ = ["FittedModes", "peak_pick", "KINDS", "frequency_band", "curve_fit_band", "reconstruct",
+           "normalised_shapes"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -126,6 +127,18 @@ def _natural(points: tuple[float, float], kind: str) -> tuple[float, float]:
     zeta_sq = (1 - 1 / np.sqrt(1 + s * s)) / 2
     omega_sq = (x1 + x2) / (2 * (1 - 2 * zeta_sq))
     return (float(1 / omega_sq) if kind == "accelerance" else float(omega_sq)), float(np.sqrt(zeta_sq))
+
+
+def curve_fit_band(f: np.ndarray, H: np.ndarray, f_min: float | None, f_max: float | None
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """The band a curve fit uses: :func:`frequency_band` without f = 0, where a receptance's lower
+    residual −L/ω² and a mobility's from an accelerance, H/(iω), are infinite (a measured FRF's first
+    line is often 0 Hz)."""
+    f, H = frequency_band(f, H, f_min, f_max)
+    keep = f > 0
+    if keep.sum() < 3:
+        raise ParameterError("f_min", "fewer than 3 frequencies above 0 Hz between --f-min and --f-max")
+    return f[keep], H[keep]
 
 
 #: The FRF types whose half-power points peak_pick reads exactly.

@@ -11,7 +11,7 @@ import vibcli
 from ..analysis.circle_fit import circle_fit
 from ..analysis.lscf import DEFAULT_ORDER, lscf_fit
 from ..analysis.mac import ModePairs, pair_modes
-from ..analysis.modal_fit import KINDS, frequency_band, peak_pick, reconstruct
+from ..analysis.modal_fit import KINDS, curve_fit_band, peak_pick, reconstruct
 from ..errors import VibError
 from ..io.frf_files import read_frf
 from ..output.artifacts import KINDS as ARTIFACT_KINDS
@@ -161,7 +161,7 @@ def command(frf_file, method, kind, f_min, f_max, order, count, near, stability,
                         order=order if method == "lscf" else None, pairs=pairs, model_channels=compared)
     emit(report, fmt or "table", outputs())
     if plot:
-        f, H = frequency_band(measured.f_hz, measured.frf, f_min, f_max)
+        f, H = curve_fit_band(measured.f_hz, measured.frf, f_min, f_max)
         write(outputs(), "figure", plot,
               draw("fitted_frf", f, H, reconstruct(fit, f, kind), measured.channels,
                    title=f"{name}: measured and fitted ({fit.method}, {kind})"))

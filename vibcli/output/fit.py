@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from ..analysis.lscf import STABLE_RUN
 from ..analysis.mac import ModePairs
 from ..analysis.modal_fit import FittedModes
 from .notation import format_number
@@ -27,9 +28,10 @@ def _notes(method: str, kind: str, order: int | None) -> list[str]:
     constant = (f"modal constant C ({unit}): the receptance of a mode is C/(ωₙ² − ω² + 2iζωₙω); shape: the "
                 "constants, the largest 1")
     if method == "lscf":
-        return [f"LSCF (z-domain common denominator) poles of every order 1 to {order}, a mode a pole of "
-                f"order {order} stable in frequency (1 %), damping (5 %) and shape (MAC ≥ 0.98) through the "
-                "orders below; modal constants by LSFD with upper and lower residuals", constant]
+        return [f"LSCF poles (z-domain common denominator) of orders 1 to {order}; a mode: a pole of "
+                f"order {order} stable in f (1 %), ζ (5 %) and shape (MAC ≥ 0.98) through {STABLE_RUN} "
+                "orders below",
+                "modal constants by LSFD with upper and lower residuals", constant]
     return ["circle fit of each mode's mobility near its peak (Ewins): ωₙ where the angle sweeps fastest, "
             "ζ from the angles of the points either side, the modal constant from the diameter", constant]
 
