@@ -64,7 +64,7 @@ nav:
       - vib response: response.md
       - Step-by-step integration: integrators.md
       - vib spectrum: spectrum.md
-      - Measured signals (spectra, PSDs, FRFs of records): signals.md
+      - Measured signals (spectra, PSDs, FRFs of records, modal fits): signals.md
       - Damping, forcing and vib frf: damping.md
       - Rigid bodies: bodies.md
       - Structures: structures.md

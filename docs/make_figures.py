@@ -28,6 +28,8 @@ Runs, from the repository root:
     vib spectrum examples/accelerometer.csv --g --plot docs/signals_psd.png
     vib frf --measured --input examples/shaker_force.csv --output examples/shaker_accel.csv --nperseg 1024 \
         --f-max 10 --type accelerance --plot docs/signals_frf.png
+    vib fit examples/hammer_frf.csv --type accelerance --method lscf --order 20 \
+        --stability docs/fit_stability.png --plot docs/fit_frf.png
 """
 
 from __future__ import annotations
@@ -70,6 +72,8 @@ COMMANDS = [
     "vib spectrum examples/accelerometer.csv --g --plot docs/signals_psd.png",
     "vib frf --measured --input examples/shaker_force.csv --output examples/shaker_accel.csv --nperseg 1024 "
     "--f-max 10 --type accelerance --plot docs/signals_frf.png",
+    "vib fit examples/hammer_frf.csv --type accelerance --method lscf --order 20 "
+    "--stability docs/fit_stability.png --plot docs/fit_frf.png",
 ]
 
 

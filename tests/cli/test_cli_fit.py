@@ -173,3 +173,34 @@ def test_bad_points_are_one_line(run, tmp_path, assert_one_line_error, points, m
 def test_model_and_points_go_together(run, tmp_path, assert_one_line_error):
     path, _, _ = two_dof_frf(tmp_path / "frf.csv")
     assert_one_line_error(run("fit", path, "--points", "a=m1,b=m2"), 2, "go together")
+
+
+def test_from_a_hammer_test_to_the_rigs_modes(run, tmp_path, examples):
+    """docs/signals.md's hammer test: examples/hammer_frf.csv is what vib frf --measured writes from the
+    hammer records (byte for byte), and LSCF to order 20 against the rig's model (examples/test_pair.yaml:
+    2.251 and 4.502 Hz, ζ 5 %, shapes (0.5, 1) and (−1, 1)) finds both modes within 0.2 % in frequency, ζ
+    less the exponential window's 1/(2πfτ) (τ = T/ln 100 = 2.224 s, as vib frf reports it) within 1 % of
+    0.05, the shapes within 0.01, MAC ≥ 0.9999 with the paired mode and the hand value 0.5²/(1.25·2) = 0.1
+    off it (to 0.005)."""
+    written = tmp_path / "hammer_frf.csv"
+    r = run("frf", "--measured", "--input", str(examples / "hammer_force.csv"), "--output",
+            str(examples / "hammer_accel.csv"), "--segments", "1", "--window", "exponential", "--f-max", "10",
+            "--type", "accelerance", "-o", str(written))
+    assert r.exit_code == 0, r.stderr
+    shipped = (examples / "hammer_frf.csv").read_bytes()
+    assert written.read_bytes() == shipped
+    fitted = run("fit", str(examples / "hammer_frf.csv"), "--type", "accelerance", "--method", "lscf",
+                 "--order", "20", "--model", str(examples / "test_pair.yaml"),
+                 "--points", "table=table,top=top", "--format", "json")
+    assert fitted.exit_code == 0, fitted.stderr
+    data = json.loads(fitted.stdout)
+    f = np.array([m["f_hz"] for m in data["modes"]])
+    assert f == pytest.approx([2.2507907903927653, 4.501581580785531], rel=2e-3)
+    tau = 2048 / 200 / np.log(100)  # the window ends at 1 % of its start
+    zeta = np.array([m["damping_ratio"] for m in data["modes"]]) - 1 / (2 * np.pi * f * tau)
+    assert zeta == pytest.approx([0.05, 0.05], rel=1e-2)
+    np.testing.assert_allclose(data["modes"][0]["shape"], [0.5, 1.0], atol=0.01)
+    np.testing.assert_allclose(data["modes"][1]["shape"], [1.0, -1.0], atol=0.01)
+    M = np.array(data["mac"])
+    assert M[0, 0] >= 0.9999 and M[1, 1] >= 0.9999
+    assert M[0, 1] == pytest.approx(0.1, abs=5e-3) and M[1, 0] == pytest.approx(0.1, abs=5e-3)

@@ -61,8 +61,11 @@ def stability_figure(chart: StabilityChart, f_hz: np.ndarray, frf: np.ndarray, c
         for f in chosen_f_hz:
             ax.axvline(float(f), color="tab:green", linewidth=0.8, linestyle="--", zorder=0)
         ax.set_xlim(float(f_hz[0]), float(f_hz[-1]))
+        from matplotlib.ticker import MaxNLocator
+
         top = int(chart.order.max()) if len(chart.order) else 1
         ax.set_ylim(0, top + 1)
+        ax.yaxis.set_major_locator(MaxNLocator(integer=True))
         ax.set_xlabel("f (Hz)")
         ax.set_ylabel("model order (pole pairs)")
         ax.grid(True, which="major", alpha=0.25)
