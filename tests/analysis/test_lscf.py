@@ -124,6 +124,8 @@ def test_bad_choices_are_errors():
     H, _ = synthesised(f)
     with pytest.raises(ParameterError, match="order"):
         lscf_poles(f, H, 1)
+    with pytest.raises(ParameterError, match="from 2 to 200"):
+        lscf_poles(f, H, 201)
     with pytest.raises(ParameterError, match="outside the band"):
         lscf_fit(f, H, near=[50.0])
     with pytest.raises(InputError, match="needs more than 60"):
@@ -153,3 +155,21 @@ def test_the_same_poles_as_sdypy_ema():
         assert abs(abs(a) / abs(b) - 1) < 1e-3
         assert abs((a.real / abs(a)) / (b.real / abs(b)) - 1) < 0.05
         assert abs(abs(b) / abs(true) - 1) < 1e-3
+
+
+def test_the_sums_by_chunks_are_the_whole_sums(monkeypatch):
+    """The Toeplitz generators and LSFD's QR are accumulated CHUNK frequencies at a time (memory O(CHUNK ×
+    order) for a file of any length): with chunks of 97 lines the poles and constants are those of one
+    chunk of all 4001 to 1e-9."""
+    import vibcli.analysis.lscf as lscf
+
+    f = np.linspace(0.5, 40.0, 4001)
+    H, _ = synthesised(f)
+    H = noisy(H)
+    whole = lscf_fit(f, H, order=12).modes
+    monkeypatch.setattr(lscf, "CHUNK", 97)
+    chunked = lscf_fit(f, H, order=12).modes
+    assert whole.poles is not None and chunked.poles is not None
+    np.testing.assert_allclose(chunked.poles, whole.poles, rtol=1e-9)
+    assert whole.modal_constants is not None and chunked.modal_constants is not None
+    np.testing.assert_allclose(chunked.modal_constants, whole.modal_constants, rtol=1e-9)

@@ -70,7 +70,8 @@ def test_lscf_table_and_choices(run, tmp_path):
 
 
 @pytest.mark.parametrize(("args", "code", "message"), [
-    (["--method", "lscf", "--order", "1"], 2, "'--order': 1 is not in the range x>=2"),
+    (["--method", "lscf", "--order", "1"], 2, "'--order': 1 is not in the range 2<=x<=200"),
+    (["--method", "lscf", "--order", "100000"], 2, "'--order': 100000 is not in the range 2<=x<=200"),
     (["--method", "lscf", "--near", "50"], 2, "50 Hz is outside the band fitted, 0.5 to 40 Hz"),
     (["--method", "lscf", "--near", "5,x"], 2, "is not a list of frequencies"),
     (["--method", "lscf", "--near", "5,5.02"], 1, "two --near frequencies pick the same pole"),

@@ -35,6 +35,7 @@ its constants across the channels, divided by the largest (so real for a real mo
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import cast
 
 import numpy as np
 
@@ -43,7 +44,8 @@ from .mac import mac
 from .modal_fit import KINDS, FittedModes, curve_fit_band, normalised_shapes
 
 __all__ = ["LscfPoles", "lscf_poles", "stability", "lsfd", "StabilityChart", "lscf_fit", "LscfFit",
-           "FREQUENCY_TOL", "DAMPING_TOL", "MAC_TOL", "STABLE_RUN", "DEFAULT_ORDER", "kind_power"]
+           "FREQUENCY_TOL", "DAMPING_TOL", "MAC_TOL", "STABLE_RUN", "DEFAULT_ORDER", "MAX_ORDER", "CHUNK",
+           "kind_power"]
 
 #: Stable in frequency: within this fraction of the frequency of the nearest pole of the order below.
 FREQUENCY_TOL = 0.01
@@ -55,6 +57,8 @@ MAC_TOL = 0.98
 STABLE_RUN = 5
 #: The highest model order by default (pole pairs).
 DEFAULT_ORDER = 30
+#: The highest model order accepted (a denominator of degree 400: sdypy-EMA's examples stop at 100-odd).
+MAX_ORDER = 200
 
 
 def kind_power(kind: str) -> int:
@@ -84,16 +88,27 @@ class LscfPoles:
     dt: float
 
 
+#: Frequencies handled at once (the exponentials of the lags, LSFD's rows): memory is O(CHUNK × order),
+#: never O(lines × order).
+CHUNK = 8192
+
+
 def _lags(omega: np.ndarray, H: np.ndarray, dt: float, degree: int) -> tuple[np.ndarray, ...]:
     """The Toeplitz generators: r[k] = Re Σ e^{iωkΔt}, s_o[k] = −Re Σ H_o e^{iωkΔt} (k = −d … d) and
-    t[k] = Re Σ_o Σ |H_o|² e^{iωkΔt} (k = 0 … d)."""
+    t[k] = Re Σ_o Σ |H_o|² e^{iωkΔt} (k = 0 … d), summed CHUNK frequencies at a time."""
     k = np.arange(degree + 1)
-    E = np.exp(1j * np.outer(omega * dt, k))  # (nf, d + 1)
-    r = E.sum(axis=0).real
-    t = (np.sum(np.abs(H) ** 2, axis=1) @ E).real
-    sp = H.T @ E  # (c, d + 1): Σ H e^{iωkΔt}
-    sm = H.T @ E.conj()  # Σ H e^{−iωkΔt}
-    return r, -sp.real, -sm.real, t
+    r = np.zeros(degree + 1, complex)
+    t = np.zeros(degree + 1, complex)
+    sp = np.zeros((H.shape[1], degree + 1), complex)
+    sm = np.zeros((H.shape[1], degree + 1), complex)
+    for a in range(0, len(omega), CHUNK):
+        E = np.exp(1j * np.outer(omega[a:a + CHUNK] * dt, k))  # (chunk, d + 1)
+        h = H[a:a + CHUNK]
+        r += E.sum(axis=0)
+        t += np.sum(np.abs(h) ** 2, axis=1) @ E
+        sp += h.T @ E  # Σ H e^{iωkΔt}
+        sm += h.T @ E.conj()  # Σ H e^{−iωkΔt}
+    return r.real, -sp.real, -sm.real, t.real
 
 
 def _toeplitz(first_col: np.ndarray, first_row: np.ndarray) -> np.ndarray:
@@ -122,8 +137,8 @@ def lscf_poles(f_hz, frf, order: int) -> LscfPoles:
     H = np.asarray(frf, dtype=complex)
     if H.ndim == 1:
         H = H[:, None]
-    if order < 2:
-        raise ParameterError("order", f"must be at least 2, got {order}")
+    if not 2 <= order <= MAX_ORDER:
+        raise ParameterError("order", f"must be from 2 to {MAX_ORDER}, got {order}")
     degree = 2 * order
     if len(f) <= degree:
         raise InputError(f"{len(f)} frequencies in the band: LSCF of order {order} (a denominator of degree "
@@ -236,19 +251,30 @@ def lsfd(f_hz, frf, poles, kind: str = "receptance") -> tuple[np.ndarray, np.nda
     if H.ndim == 1:
         H = H[:, None]
     s = np.asarray(poles, dtype=complex)
-    jw = 2j * np.pi * f
-    factor = jw ** kind_power(kind)
-    # real unknowns per channel: Re A_r, Im A_r, Re U, Im U, Re L, Im L (U, L complex: a little phase)
-    a = 1 / (jw[:, None] - s[None, :]) + 1 / (jw[:, None] - s.conj()[None, :])   # multiplies Re A
-    b = 1j / (jw[:, None] - s[None, :]) - 1j / (jw[:, None] - s.conj()[None, :])  # multiplies Im A
-    ones = np.ones_like(jw)
-    basis = np.column_stack([a, b, ones, 1j * ones, -1 / jw.imag**2, -1j / jw.imag**2]) * factor[:, None]
     K = len(s)
-    X = np.vstack([basis.real, basis.imag])
-    scale = np.linalg.norm(X, axis=0)
+    power = kind_power(kind)
+
+    def rows(a: int) -> tuple[np.ndarray, np.ndarray]:
+        """LSFD's real rows (real parts, then imaginary) for frequencies a … a + CHUNK: (X, Y)."""
+        jw = 2j * np.pi * f[a:a + CHUNK]
+        # real unknowns per channel: Re A_r, Im A_r, Re U, Im U, Re L, Im L
+        below, above = 1 / (jw[:, None] - s[None, :]), 1 / (jw[:, None] - s.conj()[None, :])
+        ones = np.ones_like(jw)
+        basis = np.column_stack([below + above, 1j * (below - above), ones, 1j * ones, -1 / jw.imag**2,
+                                 -1j / jw.imag**2]) * (jw**power)[:, None]
+        h = H[a:a + CHUNK]
+        return np.vstack([basis.real, basis.imag]), np.vstack([h.real, h.imag])
+
+    # column scales (their norms), then the QR of [X/scale | Y] a chunk at a time (R stacked on each new
+    # block: the triangle of the whole matrix, whose least squares are the whole matrix's)
+    scale = np.sqrt(sum(np.sum(rows(a)[0] ** 2, axis=0) for a in range(0, len(f), CHUNK)))
     scale[scale == 0] = 1.0
-    Y = np.vstack([H.real, H.imag])
-    coef = np.linalg.lstsq(X / scale, Y, rcond=None)[0] / scale[:, None]  # (2K + 4, c)
+    R = np.zeros((0, 2 * K + 4 + H.shape[1]))
+    for a in range(0, len(f), CHUNK):
+        X, Y = rows(a)
+        R = cast(np.ndarray, np.linalg.qr(np.vstack([R, np.column_stack([X / scale, Y])]), mode="r"))
+    n = 2 * K + 4
+    coef = np.linalg.lstsq(R[:n, :n], R[:n, n:], rcond=None)[0] / scale[:, None]  # (2K + 4, c)
     A = coef[:K] + 1j * coef[K:2 * K]
     upper = coef[2 * K] + 1j * coef[2 * K + 1]
     lower = coef[2 * K + 2] + 1j * coef[2 * K + 3]

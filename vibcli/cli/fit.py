@@ -9,7 +9,7 @@ import numpy as np
 import vibcli
 
 from ..analysis.circle_fit import circle_fit
-from ..analysis.lscf import DEFAULT_ORDER, lscf_fit
+from ..analysis.lscf import DEFAULT_ORDER, MAX_ORDER, lscf_fit
 from ..analysis.mac import ModePairs, pair_modes
 from ..analysis.modal_fit import KINDS, curve_fit_band, peak_pick, reconstruct
 from ..errors import VibError
@@ -79,7 +79,7 @@ def _figure_path(ctx: click.Context, param: click.Parameter, value: str | None) 
                    "accelerometer over a force.")
 @click.option("--f-min", type=click.FloatRange(min=0), default=None, help="The band's low end (Hz).")
 @click.option("--f-max", type=click.FloatRange(min=0), default=None, help="The band's high end (Hz).")
-@click.option("--order", type=click.IntRange(min=2), default=None, metavar="N",
+@click.option("--order", type=click.IntRange(min=2, max=MAX_ORDER), default=None, metavar="N",
               help=f"LSCF: the highest model order (pole pairs; the denominator's degree is 2N), every "
                    f"order from 1 up computed for the stability chart. Default: {DEFAULT_ORDER}. "
                    "E.g. --order 60.")
