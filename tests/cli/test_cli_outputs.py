@@ -30,6 +30,7 @@ _SWEEP = ["sweep", str(EXAMPLES / "three_mass_fixed_fixed.yaml"), "--vary", "spr
           "--points", "3"]
 _RSA = ["rsa", str(EXAMPLES / "shear_frame.yaml"), "--spectrum", str(EXAMPLES / "design_spectrum.csv")]
 _RSA_CODE = ["rsa", "--code", "asce7", "--sds", "1", "--sd1", "0.6", "--tl", "8", "--spectrum-only"]
+_FIT = ["fit", str(EXAMPLES / "hammer_frf.csv"), "--type", "accelerance", "--method", "lscf", "--order", "10"]
 _CONTINUOUS = ["continuous", str(EXAMPLES / "continuous" / "cantilever_tip_mass.yaml"), "--count",
                "2"]
 
@@ -56,6 +57,8 @@ CASES = {
     ("continuous", "output"): (_CONTINUOUS, "-o", "csv"),
     ("continuous", "plot"): (_CONTINUOUS, "--plot", "png"),
     ("static", "plot"): (["static", str(EXAMPLES / "portal_frame_static.yaml")], "--plot", "png"),
+    ("fit", "plot"): (_FIT, "--plot", "png"),
+    ("fit", "stability"): (_FIT, "--stability", "png"),
 }
 #: Other formats of vib animate's -o, each its own writer.
 ANIMATIONS = ["gif", "html"]
@@ -77,7 +80,7 @@ def _filled(args, folder):
 
 
 def _needs(option, ext):
-    if option == "--plot":
+    if option in ("--plot", "--stability"):
         pytest.importorskip("matplotlib")
     if ext == "gif":
         pytest.importorskip("PIL")
