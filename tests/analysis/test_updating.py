@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import vibcli
-from vibcli.analysis.updating import mac_matrix, update_model
+from vibcli.analysis.updating import update_model
 from vibcli.errors import ParameterError
 from vibcli.model.measured import MeasuredModes
 
@@ -76,11 +76,6 @@ def test_a_value_the_frequencies_do_not_depend_on_is_named():
     r = update_model(vibcli.family(doc), [("springs.k1.k", "100..5000"), ("springs.k3.k", "1e5..1e7")],
                      MeasuredModes(np.sqrt(lam) / (2 * math.pi)))
     assert any("do not depend on springs.k3.k" in n for n in r.notes), r.notes
-
-
-def test_mac_matrix_is_one_on_parallel_shapes_and_zero_on_orthogonal_ones():
-    a = np.array([[1.0, 1.0], [1.0, -1.0]])
-    np.testing.assert_allclose(mac_matrix(a, -3 * a), np.eye(2), atol=1e-15)
 
 
 @pytest.mark.parametrize("vary, measured, fragment", [

@@ -32,9 +32,10 @@ from ..errors import ParameterError
 from ..model.measured import MeasuredModes
 from ..text import key_text
 from .batched import mass_scaled
+from .mac import mac
 from .sweep import Evaluator, sweep_values
 
-__all__ = ["MeasuredModes", "UpdateResult", "update_model", "mac_matrix"]
+__all__ = ["MeasuredModes", "UpdateResult", "update_model"]
 
 #: Up to this many values, the search also starts from a grid of 3 points per value (the best
 #: solution kept, and the others that fit as well named: inverse eigenproblems have several) …
@@ -89,19 +90,6 @@ class UpdateResult:
     sensitivity: np.ndarray
     evaluations: int
     notes: tuple[str, ...] = ()
-
-
-def mac_matrix(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """MAC between the columns of ``a`` (c, m) and ``b`` (c, k): |aᵢᵀbⱼ|²/((aᵢᵀaᵢ)(bⱼᵀbⱼ)), (m, k).
-
-    >>> import numpy as np
-    >>> mac_matrix(np.array([[1.0], [2.0]]), np.array([[2.0, 1.0], [4.0, -0.5]])).round(6).tolist()
-    [[1.0, 0.0]]
-    """
-    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-    num = np.abs(a.T @ b) ** 2
-    den = np.outer(np.einsum("ij,ij->j", a, a), np.einsum("ij,ij->j", b, b))
-    return np.where(den > 0, num / np.where(den > 0, den, 1.0), 0.0)
 
 
 def _file_value(fam: Any, key: tuple) -> float | None:
@@ -199,14 +187,14 @@ def update_model(fam: Any, vary: Sequence[tuple[Any, Any]], measured: MeasuredMo
         return np.sqrt(np.clip(lam[0], 0.0, None)) / (2 * np.pi), phi
 
     def macs(phi: np.ndarray, pairs: np.ndarray) -> np.ndarray:
-        return mac_matrix(np.asarray(measured.shapes), phi[rows][:, pairs]).diagonal()
+        return mac(np.asarray(measured.shapes), phi[rows][:, pairs]).diagonal()
 
     def paired(phi: np.ndarray) -> np.ndarray:
         if rows is None:
             return np.arange(len(f_meas))
         from scipy.optimize import linear_sum_assignment
 
-        return linear_sum_assignment(-mac_matrix(np.asarray(measured.shapes), phi[rows]))[1]
+        return linear_sum_assignment(-mac(np.asarray(measured.shapes), phi[rows]))[1]
 
     initial = np.array([v if v is not None and a <= v <= b else 0.5 * (a + b)
                         for v, a, b in ((_file_value(fam, k), a, b) for k, a, b in zip(keys, lo, hi))])

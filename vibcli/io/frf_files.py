@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError
-from ..text import shown
+from ..text import one_line, shown
 
 __all__ = ["MeasuredFrf", "read_frf", "MAX_FRF_BYTES"]
 
@@ -47,7 +47,7 @@ class MeasuredFrf:
 
 
 def _fail(path: str, line: int | None, message: str) -> InputError:
-    where = f"{shown(path)}:{line}" if line else shown(path)
+    where = f"{one_line(path)}:{line}" if line else one_line(path)  # whole: its tail names the file
     return InputError(f"{where}: {message}")
 
 
