@@ -132,3 +132,15 @@ def test_equivalent_at_needs_hysteretic_damping_and_a_positive_frequency(run, as
     assert_one_line_error(run("response", "-", "--equivalent-at", "0", input=SDOF), 2, "'--equivalent-at'",
                           "positive")
     assert_one_line_error(run("response", "-", "--equivalent-at", "nan", input=SDOF), 2, "'--equivalent-at'")
+
+
+def test_a_loss_stiffness_beyond_double_range_is_one_line_naming_its_spring(run, tmp_path,
+                                                                          assert_one_line_error):
+    # found by the fuzz: η·k of 1e200 · 1.34e154 made vib modes --format json exit 70 (LinAlgError)
+    path = tmp_path / "huge.yaml"
+    path.write_text("masses: {base: 20000, roof: 10000}\n"
+                    "springs:\n"
+                    "  storey: {between: [base, roof], k: 4e7, eta: 0.02}\n"
+                    "  bearings: {between: [ground, base], k: 1.34e154, eta: 1e200}\n")
+    for command in (["modes", str(path), "--format", "json"], ["frf", str(path), "--input", "base"]):
+        assert_one_line_error(run(*command), 1, "springs.bearings.eta", "beyond double range")

@@ -208,12 +208,24 @@ class HystereticDamping:
     def structural_matrix(self, system) -> np.ndarray:
         """D, shape (n, n), N/m (N·m/rad): the imaginary part of the complex stiffness K + iD."""
         K = system.stiffness_matrix
-        if self.loss_factor is not None:
-            return float(self.loss_factor) * K
-        eta = dict(self.spring_loss_factors or ())
-        links = system.stiffness
-        factors = np.array([eta.get(name, 0.0) for name in links.names], dtype=float)
-        return Links(links.n, links.nodes, links.values * factors).dense()
+        with np.errstate(over="ignore", invalid="ignore"):
+            if self.loss_factor is not None:
+                D = float(self.loss_factor) * K
+            else:
+                eta = dict(self.spring_loss_factors or ())
+                links = system.stiffness
+                factors = np.array([eta.get(name, 0.0) for name in links.names], dtype=float)
+                D = Links(links.n, links.nodes, links.values * factors).dense()
+        if not np.isfinite(D).all():  # η·k beyond double range: no complex mode or FRF can be formed
+            key = self.key
+            if self.spring_loss_factors:
+                with np.errstate(over="ignore", invalid="ignore"):
+                    bad = ~np.isfinite(system.stiffness.values * factors)
+                if bad.any():
+                    key = f"{self.springs_section}.{system.stiffness.names[int(np.argmax(bad))]}.eta"
+            raise ModelError("the loss stiffness η·k is beyond double range (a loss factor is a fraction "
+                             "of the stiffness: rescale)", key)
+        return D
 
     def equivalent_viscous(self, system, omega: float):
         """The viscous damping c = ηk/ω that dissipates per cycle at ``omega`` (rad/s, > 0) what this
