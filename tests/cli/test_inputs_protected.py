@@ -31,7 +31,8 @@ RECIPES: dict[str, tuple[list[str], dict[str, str]]] = {
     "animate": (["{system}"], {"system": "system"}),
     "report": (["{system}"], {"system": "system"}),
     "sweep": (["{system}", "--vary", "springs.k1.k=50..100", "--points", "3"], {"system": "system"}),
-    "tune": (["{system}", "--vary", "springs.k2.k=50..150", "--minimize", "peak:m1"], {"system": "system"}),
+    "tune": (["{system}", "--vary", "springs.k1.k=50..150", "--vary", "springs.k2.k=50..150", "--match",
+              "{fitted}", "--points", "a=m1,b=m2"], {"system": "system", "match": "fitted"}),
     "srs": (["{record}", "--system", "{system}", "--dof", "m1", "--f-min", "1", "--f-max", "10",
              "--points", "5"], {"record": "record", "model": "system"}),
     "random": (["{system}", "--psd", "{psd}", "--input", "m2"], {"system": "system", "psd": "psd"}),
@@ -61,9 +62,11 @@ CONTENTS = {"table": "t,F\n0,0\n0.1,1\n0.2,0\n", "record": "t,a\n0,0\n0.01,1\n0.
             "member": "member: {kind: bar, length: 1, E: 1, density: 1, A: 1}\n"
                       "ends: {left: fixed, right: free}\n",
             "frf": "f_hz,re_a,im_a,re_b,im_b\n1,1,0,2,0\n2,0,-5,0,-9\n3,-1,0,-2,0\n4,-0.5,-0.1,-1,-0.1\n"
-                   "5,-0.3,0,-0.5,0\n6,-0.2,0,-0.3,0\n"}
+                   "5,-0.3,0,-0.5,0\n6,-0.2,0,-0.3,0\n",
+            "fitted": '{"channels": ["a", "b"], "modes": [{"f_hz": 0.98, "shape": [0.62, 1]}, '
+                      '{"f_hz": 2.57, "shape": [-1.62, 1]}]}'}
 NAMES = {"system": "sys", "table": "load", "record": "rec", "psd": "psd", "spectrum": "spec",
-         "member": "member", "frf": "frf"}
+         "member": "member", "frf": "frf", "fitted": "fitted"}
 
 
 def _command(name: str) -> click.Command:

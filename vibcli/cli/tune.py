@@ -22,7 +22,7 @@ _TARGET = re.compile(r"omega_(\d+)=(.+)")
 
 
 @click.command(cls=VibCommand, context_settings=CONTEXT,
-               short_help="Tune values: minimise an FRF peak, reach a frequency, or match measured modes.")
+               short_help="Tune values to an FRF peak, a frequency or measured modes.")
 @click.argument("system", metavar="SYSTEM.yaml", type=INPUT_FILE)
 @click.option("--vary", "vary", required=True, multiple=True, metavar="PATH=A..B",
               help="The value to tune, by its key path in the file, and the range to search "
