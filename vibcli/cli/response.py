@@ -231,9 +231,10 @@ def _integrate(model, solution, grid, system: str | None, exact_only: bool, velo
     t = grid.times()
     r = nonlinear_response(model, t, x0=solution.initial_displacement, v0=solution.initial_velocity,
                            rtol=rtol, atol=atol)
-    drift = "" if r.energy_drift is None else f"; the energy drifts by {r.energy_drift:.1e} of E(0)"
+    switches = f", {r.switches:,} switch{'es' if r.switches != 1 else ''}" if r.switches else ""
     outputs().warn(f"the model is nonlinear: its response is integrated (scipy's DOP853, rtol {rtol:g}, "
-                   f"atol {atol:g}; {r.evaluations:,} evaluations){drift}")
+                   f"atol {atol:g}; {r.evaluations:,} evaluations{switches})")
+    outputs().warn(energy_balance(r))
     u = output_units(model, units)
     length = u.scale.get("coordinate", 1.0)
     columns = [r.displacement, *([r.velocity] if velocity else []),
@@ -245,6 +246,16 @@ def _integrate(model, solution, grid, system: str | None, exact_only: bool, velo
         shown = TimeResponse(t, r.displacement / length, None, None)
         write(outputs(), "figure", plot, draw("response", shown, model.dofs, u.coordinate,
                                               title=f"{model.name}: integrated", reduced=True))
+
+
+def energy_balance(r) -> str:
+    """The energy balance of an integrated response, one line: E at the end against E(0) + the loads'
+    work − the dampers' dissipation, and the balance's largest relative drift over the window."""
+    e0, e1 = r.initial_energy, float(r.energy[-1])
+    work, lost = float(r.work_in[-1]), float(r.dissipated[-1])
+    return (f"energy balance: E(end) = {e1:.6g} J against E(0) + work in − dissipated = {e0:.6g} + "
+            f"{work:.6g} − {lost:.6g} = {e0 + work - lost:.6g} J; its largest drift {r.balance_drift:.1e} of "
+            "the energies")
 
 
 def _check_options(closed_form: bool, summary: bool, output: str | None, fmt: str | None) -> None:

@@ -17,12 +17,15 @@ from collections.abc import Callable
 from fractions import Fraction
 from typing import Any
 
+from ..errors import ModelError
 from ..model import damping as damping_kinds
 from ..model import loads as load_kinds
 from ..model import support
 from ..model.build import chain_system, network_system, with_loads_and_damping
+from ..model.contacts import PiecewiseSpring, gap_law, table_law
 from ..model.dense import matrix_system, stiffness_of_flexibility
 from ..model.elements import Damper, Shaft, Spring
+from ..model.friction import NonlinearDamper
 from ..model.nonlinear_elements import CubicSpring
 from ..model.system import EXACT_MAX_DOF, GROUND, TORSIONAL, TRANSLATIONAL, System, Units
 from ..text import shown
@@ -48,8 +51,11 @@ __all__ = ["TOP_KEYS", "FORMS", "EXTRAS", "build"]
 Doc = dict[str, Any]
 
 CHAIN_KEYS = ("n", "m", "J", "k", "ends", "prefix", "kind")
-SPRING_KEYS = ("between", "k", "eta", "cubic")
-DAMPER_KEYS = ("between", "c")
+SPRING_KEYS = ("between", "k", "eta", "cubic", "gap", "law")
+DAMPER_KEYS = ("between", "c", "friction", "mu", "normal", "quadratic")
+GAP_KEYS = ("clearance", "sides")
+#: The keys that make a spring or damper nonlinear (refused outside the network form).
+NONLINEAR_KEYS = ("cubic", "gap", "law", "friction", "mu", "normal", "quadratic")
 DAMPING_KEYS = ("ratio", "ratios", "alpha", "beta", "rayleigh", "loss_factor")
 FORCE_KEYS = ("on", "amplitude", "frequency_hz", "omega_rad_s", "phase_deg", "at", "direction", "angle_deg",
               "frequency")
@@ -70,9 +76,9 @@ def _network(doc: Doc, title: str, reading: Reading) -> System:
     values = Values(isinstance(doc[msec], dict) and len(doc[msec]) <= EXACT_MAX_DOF, ref, reading)
     masses = _masses(doc, msec, values, units, "inertia" if torsional else "mass")
     springs, loss_factors = _springs(doc, ssec, values, Shaft if torsional else Spring, reading)
-    dampers = [Damper(dname, sections.between(spec, path), number(spec["c"], (*path, "c"), reading))
-               for dname, spec, path in sections.entries(doc, "dampers", DAMPER_KEYS, ("between", "c"),
-                                                 "{between: [body, body], c: value}")]
+    dampers = [_damper(dname, spec, path, torsional, reading)
+               for dname, spec, path in sections.entries(doc, "dampers", DAMPER_KEYS, ("between",),
+                                                         "{between: [body, body], c: value}")]
     system = network_system(title, masses, [*springs, *dampers], units=units,
                             reference=sections.references(ref, has_ref, values, units.mass_symbol),
                             initial=sections.initial(doc, reading))
@@ -123,17 +129,10 @@ def _springs(doc: Doc, ssec: str, values: Values, kind: type,
         sname = name(key, path, "spring")
         if not (type(spec) is dict and len(spec) == 2 and "between" in spec and "k" in spec):
             spec = check_keys(spec, path, SPRING_KEYS, f"spring '{sname}'")
-            for required in SPRING_KEYS[:2]:
+            for required in ("between", "law" if "law" in spec else "k"):
                 if required not in spec:
                     raise SchemaError(path, f"spring '{sname}' needs '{required}'")
-        bodies = sections.between(spec, path)
-        k = values.get(spec["k"], (*path, "k"), "k")
-        if k <= 0:
-            raise SchemaError((*path, "k"), f"stiffness must be positive, got {shown(spec['k'])}")
-        if "cubic" in spec:
-            springs.append(_cubic(spec, path, sname, bodies, k, kind, reading))
-        else:
-            springs.append(kind(sname, bodies, k))
+        springs.append(_spring(spec, path, sname, values, kind, reading))
         if "eta" in spec:
             eta = number(spec["eta"], (*path, "eta"), reading)
             if not (math.isfinite(eta) and eta >= 0):
@@ -145,20 +144,126 @@ def _springs(doc: Doc, ssec: str, values: Values, kind: type,
     return springs, loss_factors
 
 
+def _spring(spec: Doc, path: tuple, sname: str, values: Values, kind: type, reading: Reading) -> Any:
+    """One spring: linear, or with a ``cubic`` term, a ``gap`` or a ``law``."""
+    bodies = sections.between(spec, path)
+    if "law" in spec:
+        return _law(spec, path, bodies, kind, reading)
+    k = values.get(spec["k"], (*path, "k"), "k")
+    if k <= 0:
+        raise SchemaError((*path, "k"), f"stiffness must be positive, got {shown(spec['k'])}")
+    if "cubic" in spec:
+        return _cubic(spec, path, sname, bodies, k, kind, reading)
+    if "gap" in spec:
+        return _gap(spec, path, bodies, k, kind, reading)
+    return kind(sname, bodies, k)
+
+
 def _cubic(spec: Doc, path: tuple, sname: str, bodies: tuple[str, str], k: Any, kind: type,
            reading: Reading) -> Any:
     """A Duffing spring: ``cubic: k3`` (N/m³; > 0 hardening, < 0 softening) beside its ``k``."""
-    if kind is not Spring:
-        raise SchemaError((*path, "cubic"), "a cubic (Duffing) term is a translational spring's; this is a "
-                          "shaft")
-    if "eta" in spec:
-        raise SchemaError((*path, "cubic"), "a nonlinear spring cannot also have a loss factor (hysteretic "
-                          "damping is for linear frequency-domain analyses)")
+    _translational(spec, path, "cubic", kind)
     k3 = number(spec["cubic"], (*path, "cubic"), reading)
     if not (math.isfinite(k3) and k3 != 0):
         raise SchemaError((*path, "cubic"), f"the cubic stiffness must be finite and not 0, got "
                           f"{shown(spec['cubic'])}")
     return CubicSpring(sname, bodies, k, k3)
+
+
+def _translational(spec: Doc, path: tuple, key: str, kind: type) -> None:
+    """A nonlinear key on a shaft, or beside a loss factor or another nonlinear law, refused."""
+    if kind is not Spring:
+        what = "a cubic (Duffing) term" if key == "cubic" else f"'{key}'"
+        raise SchemaError((*path, key), f"{what} is a translational spring's; this is a shaft")
+    if "eta" in spec:
+        raise SchemaError((*path, key), "a nonlinear spring cannot also have a loss factor (hysteretic "
+                          "damping is for linear frequency-domain analyses)")
+    others = [other for other in ("cubic", "gap", "law") if other in spec and other != key]
+    if others:
+        raise SchemaError((*path, key), f"a spring has one nonlinear law: '{key}' or '{others[0]}', not both")
+
+
+def _gap(spec: Doc, path: tuple, bodies: tuple[str, str], k: Any, kind: type, reading: Reading) -> Any:
+    """``gap: {clearance: c, sides: 1|2}`` beside the contact stiffness ``k``."""
+    _translational(spec, path, "gap", kind)
+    block = check_keys(spec["gap"], (*path, "gap"), GAP_KEYS, "gap")
+    if "clearance" not in block:
+        raise SchemaError((*path, "gap"), "a gap needs 'clearance' (m: no force while |stretch| ≤ clearance)")
+    clearance = number(block["clearance"], (*path, "gap", "clearance"), reading)
+    if not (math.isfinite(clearance) and clearance >= 0):
+        raise SchemaError((*path, "gap", "clearance"), f"the clearance must be ≥ 0 and finite, got "
+                          f"{shown(block['clearance'])}")
+    sides = block.get("sides", 2)
+    if type(sides) is not int or sides not in (1, 2):
+        raise SchemaError((*path, "gap", "sides"), f"must be 1 (a stop in compression) or 2 (both ways), got "
+                          f"{shown(sides)}")
+    if sides == 2 and clearance == 0:
+        raise SchemaError((*path, "gap", "clearance"), "a two-sided gap of clearance 0 is a linear spring: "
+                          "give a clearance > 0, or drop 'gap'")
+    return PiecewiseSpring(path[-1], bodies, gap_law(float(k), clearance, sides))
+
+
+def _law(spec: Doc, path: tuple, bodies: tuple[str, str], kind: type, reading: Reading) -> Any:
+    """``law: [[δ, F], ...]`` (m, N): a piecewise-linear force–deflection table, the whole force."""
+    _translational(spec, path, "law", kind)
+    if "k" in spec:
+        raise SchemaError((*path, "k"), "a spring with a law takes its stiffness from the law: drop 'k'")
+    raw = spec["law"]
+    key = (*path, "law")
+    if not isinstance(raw, list):
+        raise SchemaError(key, f"must be a list of rows [deflection (m), force (N)], got {type_name(raw)}")
+    if len(raw) > 100_000:
+        raise SchemaError(key, f"{len(raw):,} rows are more than the 100,000 a law may have")
+    rows = []
+    for i, row in enumerate(raw):
+        if not (isinstance(row, list) and len(row) == 2):
+            raise SchemaError((*key, i), "must be a row [deflection (m), force (N)]")
+        rows.append((number(row[0], (*key, i, 0), reading), number(row[1], (*key, i, 1), reading)))
+    try:
+        law = table_law(rows, dotted(key))
+    except ModelError as error:
+        raise SchemaError(key, error.message) from None
+    return PiecewiseSpring(path[-1], bodies, law)
+
+
+def _damper(dname: str, spec: Doc, path: tuple, torsional: bool, reading: Reading) -> Any:
+    """A damper: viscous ``c``, and/or Coulomb ``friction`` F (or ``mu`` with ``normal``) and/or
+    ``quadratic`` c₂ (those two in masses and springs only)."""
+    bodies = sections.between(spec, path)
+    nonlinear = [key for key in ("friction", "mu", "normal", "quadratic") if key in spec]
+    if not nonlinear:
+        if "c" not in spec:
+            raise SchemaError(path, f"damper '{dname}' needs 'c' (or 'friction', 'mu' with 'normal', "
+                              "'quadratic')")
+        return Damper(dname, bodies, number(spec["c"], (*path, "c"), reading))
+    if torsional:
+        raise SchemaError((*path, nonlinear[0]), f"'{nonlinear[0]}' is a translational damper's (masses and "
+                          "springs); this system has inertias and shafts")
+    c = number(spec["c"], (*path, "c"), reading) if "c" in spec else 0.0
+    if "c" in spec and not (math.isfinite(c) and c > 0):
+        raise SchemaError((*path, "c"), f"damping coefficient must be positive, got {shown(spec['c'])}")
+    friction = 0.0
+    if "friction" in spec:
+        if "mu" in spec or "normal" in spec:
+            raise SchemaError((*path, "friction"), "give the friction force, or 'mu' with 'normal', not both")
+        friction = _positive(spec, path, "friction", "the friction force", reading)
+    elif "mu" in spec or "normal" in spec:
+        for needed, other in (("normal", "mu"), ("mu", "normal")):
+            if needed not in spec:
+                raise SchemaError((*path, other), f"'{other}' needs '{needed}' (the friction force is "
+                                  "mu × normal)")
+        friction = _positive(spec, path, "mu", "the friction coefficient", reading) * \
+            _positive(spec, path, "normal", "the normal force", reading)
+    quadratic = _positive(spec, path, "quadratic", "the quadratic damping coefficient", reading) \
+        if "quadratic" in spec else 0.0
+    return NonlinearDamper(dname, bodies, c, friction, quadratic)
+
+
+def _positive(spec: Doc, path: tuple, key: str, what: str, reading: Reading) -> float:
+    value = number(spec[key], (*path, key), reading)
+    if not (math.isfinite(value) and value > 0):
+        raise SchemaError((*path, key), f"{what} must be positive and finite, got {shown(spec[key])}")
+    return value
 
 
 def _chain(doc: Doc, title: str, reading: Reading) -> System:

@@ -39,6 +39,7 @@ DIMENSIONS: dict[str, tuple[str, str]] = {
     "inertia": ("kg*m^2", "kg·m²"),
     "stiffness": ("N/m", "N/m"),
     "cubic stiffness": ("N/m^3", "N/m³"),
+    "quadratic damping": ("N*s^2/m^2", "N·s²/m²"),
     "rotational stiffness": ("N*m/rad", "N·m/rad"),
     "damping": ("N*s/m", "N·s/m"),
     "rotational damping": ("N*m*s/rad", "N·m·s/rad"),
@@ -113,6 +114,10 @@ KEY_DIMENSIONS: dict[tuple[str, ...], str] = {
     **{("sections", "*", key): "second moment of area" for key in ("Iy", "Iz", "J")},
     ("nodes", "*", "#"): "length",
     ("springs", "*", "cubic"): "cubic stiffness",
+    ("springs", "*", "gap", "clearance"): "length",
+    ("dampers", "*", "friction"): "force",
+    ("dampers", "*", "normal"): "force",
+    ("dampers", "*", "quadratic"): "quadratic damping",
     ("gravity",): "acceleration",
     ("gravity", "#"): "acceleration",
 }

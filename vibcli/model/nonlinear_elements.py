@@ -19,7 +19,25 @@ from ..errors import ModelError
 from .network_elements import BaseElement, Number
 from .protocols import Assembly
 
-__all__ = ["CubicSpring", "CubicForce"]
+__all__ = ["CubicSpring", "CubicForce", "moving_ends", "stretch"]
+
+
+def moving_ends(assembly: Assembly, bodies: tuple[str, str]) -> tuple[tuple[int, ...], tuple[float, ...]]:
+    """The DOF indices of the ends of a network element that move, in (a, b) order, and ∂δ/∂x of each
+    (−1 for a, +1 for b; δ = x_b − x_a, a ground end has none).  An unknown body is skipped: the
+    element's link (or the reader) names it."""
+    dofs = list(cast(Any, assembly).dofs)  # (a network's Assembler: its DOFs in order)
+    indices, signs = [], []
+    for body, sign in zip(bodies, (-1.0, 1.0)):
+        if body != "ground" and body in dofs:
+            indices.append(dofs.index(body))
+            signs.append(sign)
+    return tuple(indices), tuple(signs)
+
+
+def stretch(signs: tuple[float, ...], x: np.ndarray) -> np.ndarray:
+    """δ = Σ signs·x over the ends' DOFs: x of shape (k,) gives (), (k, m) gives (m,)."""
+    return np.tensordot(np.asarray(signs, dtype=float), np.asarray(x, dtype=float), axes=1)
 
 
 @dataclass(eq=False)
@@ -70,10 +88,5 @@ class CubicSpring(BaseElement):
 
     def contribute(self, assembly: Assembly) -> None:
         assembly.add_link("stiffness", self, self.bodies, self.k)
-        dofs = list(cast(Any, assembly).dofs)  # (a network's Assembler: its DOFs in order)
-        indices, signs = [], []
-        for body, sign in zip(self.bodies, (-1.0, 1.0)):
-            if body != "ground" and body in dofs:  # (an unknown body: the link's own check names it)
-                indices.append(dofs.index(body))
-                signs.append(sign)
-        assembly.add_nonlinear(CubicForce(self, tuple(indices), tuple(signs), float(self.k3)))
+        indices, signs = moving_ends(assembly, self.bodies)
+        assembly.add_nonlinear(CubicForce(self, indices, signs, float(self.k3)))
