@@ -110,8 +110,10 @@ def _checked(system: System, t: object, rtol: float, atol: float) -> np.ndarray:
 
 
 class _Equations:
-    """The first-order equations z = [x, ẋ, W, D] (2n + 2) of a model in given modes: ``modes[i]`` the
-    piece (or friction state: +1, −1 sliding, 0 stuck) of ``pieces[i]``."""
+    """The first-order equations z = [x, ẋ, W, D, Λ] (2n + 3) of a model in given modes: ``modes[i]`` the
+    piece (or friction state: +1, −1 sliding, 0 stuck) of ``pieces[i]``.  W is the loads' work, D the
+    energy dissipated, Λ = ∫Σλ dt the stuck dampers' impulse: a state only so that the step control
+    follows λ(t), on which the stick → slip event depends while x and ẋ stand still."""
 
     def __init__(self, system: System) -> None:
         n = self.n = system.n
@@ -154,6 +156,34 @@ class _Equations:
             f[idx] += nl.force(x[idx], v[idx])[0]
         return f
 
+    def accelerations(self, times: np.ndarray, z: np.ndarray, modes: list[int]) -> np.ndarray:
+        """ẍ (m, n) at the samples z (m, 2n + 3) of one phase in ``modes``, all at once."""
+        n = self.n
+        u, du = z[:, :n], z[:, n:2 * n]
+        f = -u @ self.K.T
+        if self.C is not None:
+            f -= du @ self.C.T
+        if self.loads:
+            f += np.array([self.external(float(ti)) for ti in times]).reshape(-1, n)
+        if len(self.k3):
+            up = np.concatenate([u, np.zeros((len(u), 1))], axis=1)
+            delta = np.einsum("mij,ij->mi", up[:, self.ends], self.signs)
+            w = -self.signs[None, :, :] * (self.k3 * delta**3)[:, :, None]
+            fp = np.zeros((len(u), n + 1))
+            np.add.at(fp, (slice(None), self.ends.ravel()), w.reshape(len(u), -1))
+            f += fp[:, :n]
+        for nl in self.others:
+            idx = list(nl.indices)
+            f[:, idx] += nl.force(u[:, idx].T, du[:, idx].T)[0].T
+        for nl, m in zip(self.pieces, modes):
+            idx = list(nl.indices)
+            f[:, idx] += nl.force_in(m, u[:, idx].T, du[:, idx].T).T
+        _, G, S_inv = self.stuck(modes)
+        if G is not None:
+            lam = -(f @ self.minv.T @ G) @ S_inv.T
+            f += lam @ G.T
+        return f @ self.minv.T
+
     def stuck(self, modes: list[int]) -> tuple[list[int], np.ndarray | None, np.ndarray | None]:
         """The stuck friction dampers (their positions in ``pieces``), G (n, s) and (GᵀM⁻¹G)⁻¹."""
         which = [i for i, (nl, m) in enumerate(zip(self.pieces, modes))
@@ -193,11 +223,11 @@ class _Equations:
 
         def rhs(time: float, z: np.ndarray) -> np.ndarray:
             u, du = z[:n], z[n:2 * n]
-            f, fe, _ = forces(time, z)
+            f, fe, lam = forces(time, z)
             loss = 0.0 if C is None else float(du @ C @ du)
             for nl, idx, m in dissipative:
                 loss -= float(nl.force_in(m, u[idx], du[idx]) @ du[idx])
-            return np.concatenate([du, minv @ f, [float(fe @ du), loss]])
+            return np.concatenate([du, minv @ f, [float(fe @ du), loss, float(lam.sum())]])
 
         return forces, rhs, which, G, S_inv
 
@@ -289,11 +319,11 @@ def nonlinear_response(system: System, t: object, x0: InitialValues = None, v0: 
     n = system.n
     x, v = initial_state(system, x0, v0)
     eq = _Equations(system)
-    z = np.concatenate([x, v, [0.0, 0.0]])
+    z = np.concatenate([x, v, [0.0, 0.0, 0.0]])
     modes = [nl.mode_at(x[list(nl.indices)], v[list(nl.indices)]) for nl in eq.pieces]
     modes, z = eq.settle(modes, 0.0, z)
     start = z[:2 * n].copy()
-    out = np.empty((len(times), 2 * n + 2))
+    out = np.empty((len(times), 2 * n + 3))
     acc = np.empty((len(times), n))
     filled, now, evaluations, switches, idle = 0, 0.0, 0, 0, 0
     end = float(times[-1])
@@ -311,16 +341,15 @@ def nonlinear_response(system: System, t: object, x0: InitialValues = None, v0: 
             ahead = times[filled:] <= now
             out[filled:filled + int(ahead.sum())] = z
             filled += int(ahead.sum())
-        for i in range(first, filled):
-            acc[i] = eq.minv @ forces(float(times[i]), out[i])[0]
+        acc[first:filled] = eq.accelerations(times[first:filled], out[first:filled], modes)
         if sol is None or sol.status != 1:
             break
         hit = min((float(e[0]), k) for k, e in enumerate(sol.t_events) if len(e))
         k = hit[1]
         piece, mode = events[k].leads_to
         idle = idle + 1 if hit[0] <= now else 0
+        switches += hit[0] > now  # (a mode corrected where the phase began is no switch)
         now, z = hit[0], np.asarray(sol.y_events[k][0], dtype=float)
-        switches += 1
         if switches > MAX_SWITCHES or idle > 50:
             many = f"{MAX_SWITCHES:,} switches" if idle <= 50 else "50 switches at one time"
             raise VibError(f"the integration stopped at t = {now:.6g} s: more than {many} (contacts or "

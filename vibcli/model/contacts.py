@@ -154,10 +154,11 @@ class PiecewiseLinearForce:
         return j
 
     def force_in(self, mode: int, x: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """f on the DOFs (k,) by piece ``mode``'s law, extended beyond its ends."""
-        delta = float(stretch(self.signs, x))
+        """f on the DOFs by piece ``mode``'s law, extended beyond its ends: x of shape (k,) gives (k,),
+        (k, m) gives (k, m)."""
+        delta = stretch(self.signs, x)
         law = self.law.intercepts[mode] + (self.law.slopes[mode] - self.k_link) * delta
-        return -np.asarray(self.signs) * law
+        return np.multiply.outer(-np.asarray(self.signs), law)
 
     def switches(self, mode: int) -> tuple[Switch, ...]:
         """Leaving piece ``mode``: down through its lower breakpoint, up through its upper one."""

@@ -58,9 +58,9 @@ class FrictionForce:
         return int(np.sign(float(stretch(self.signs, v))))
 
     def force_in(self, mode: int, x: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """f on the DOFs (k,) while sliding in direction ``mode`` (0: none; the stuck force is the
-        integrator's)."""
-        return -np.asarray(self.signs) * (self.limit * mode)
+        """f on the DOFs while sliding in direction ``mode`` (0: none; the stuck force is the
+        integrator's), shaped like v ((k,) or (k, m))."""
+        return np.multiply.outer(-np.asarray(self.signs), np.full(np.shape(v)[1:], self.limit * mode))
 
 
 @dataclass(eq=False)
@@ -86,9 +86,9 @@ class QuadraticForce:
         return -1 if float(stretch(self.signs, v)) < 0 else 1
 
     def force_in(self, mode: int, x: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """f (k,) by the law −c₂·mode·v_rel², smooth across v_rel = 0."""
-        w = float(stretch(self.signs, v))
-        return -np.asarray(self.signs) * (self.c2 * mode * w * w)
+        """f by the law −c₂·mode·v_rel², smooth across v_rel = 0, shaped like v ((k,) or (k, m))."""
+        w = stretch(self.signs, v)
+        return np.multiply.outer(-np.asarray(self.signs), self.c2 * mode * w * w)
 
     def switches(self, mode: int) -> tuple[Switch, ...]:
         """v_rel through 0 against the mode's sign."""
