@@ -89,7 +89,8 @@ def forced_reference(t_end: float) -> tuple[list[tuple[float, float]], object]:
     while time < t_end:
         if v == 0.0 and not loose and abs(net(time, x)) <= F_:
             # stuck until |net| reaches F: scan for the first crossing, then brentq
-            g = lambda tt: abs(net(tt, x)) - F_  # noqa: E731
+            def g(tt: float, x=x) -> float:
+                return abs(net(tt, x)) - F_
             grid = np.linspace(time, t_end, 20001)
             values = np.array([g(tt) for tt in grid])
             above = np.flatnonzero(values[1:] > 0)
@@ -140,7 +141,8 @@ def test_two_masses_stuck_by_friction_move_as_one():
     ω² = (k1 + k2)/(m1 + m2) and the friction carries m2 with λ = (k2 − m2ω²)x, at most 22.5 N at
     0.1 m, below F = 40 N: they never slide."""
     s = vibcli.loads("masses: {m1: 1, m2: 3}\nsprings: {s: {between: [ground, m1], k: 400}, "
-                     "s2: {between: [ground, m2], k: 300}}\ndampers: {f: {between: [m1, m2], friction: 40}}\n")
+                     "s2: {between: [ground, m2], k: 300}}\n"
+                     "dampers: {f: {between: [m1, m2], friction: 40}}\n")
     w = math.sqrt(700 / 4)
     t = np.linspace(0.0, 2 * math.pi / w, 101)
     r = nonlinear_response(s, t, x0=[0.1, 0.1], v0=[0.0, 0.0], rtol=1e-12, atol=1e-15)
@@ -202,7 +204,8 @@ def test_quadratic_damping_is_the_tight_smooth_integration():
 ])
 def test_a_bad_friction_or_quadratic_damper_is_one_line(damper, message):
     with pytest.raises(vibcli.VibError, match=message):
-        vibcli.loads(f"masses: {{m: 1}}\nsprings: {{s: {{between: [ground, m], k: 1}}}}\ndampers: {{f: {damper}}}\n")
+        vibcli.loads(f"masses: {{m: 1}}\nsprings: {{s: {{between: [ground, m], k: 1}}}}\n"
+                     f"dampers: {{f: {damper}}}\n")
 
 
 def test_friction_on_a_torsional_damper_is_refused(tmp_path, run, assert_one_line_error):
