@@ -114,3 +114,39 @@ def test_an_integration_that_cannot_go_on_is_one_line():
     before: the message read the last time reached, of which there was none)."""
     with pytest.raises(vibcli.VibError, match="the integration stopped"):
         nonlinear_response(duffing(1e308), np.linspace(0, 0.2, 21), x0=[0.1], v0=[0.0])
+
+
+def test_the_energy_balance_is_the_loads_work_less_the_dampers_loss():
+    """A step load P from t = 0 does the work W = P·(x(t) − x0); the damper dissipates D = ∫c ẋ² dt,
+    here by Simpson's rule on the exact linear response (k₃ = 1e-10 leaves it linear to 1e-12)."""
+    from scipy.integrate import simpson
+
+    extra = "forces: {f: {on: m, step: 5}}\ndampers: {c: {between: [ground, m], c: 0.4}}\n"
+    s = duffing(1e-10, extra)
+    linear = vibcli.loads(f"masses: {{m: {M_}}}\nsprings: {{k: {{between: [ground, m], k: {K_}}}}}\n" + extra)
+    t = np.linspace(0.0, 3.0, 30001)
+    r = nonlinear_response(s, t, x0=[0.1], v0=[0.0], rtol=1e-12, atol=1e-15)
+    exact = vibcli.response(linear, t, x0=[0.1], v0=[0.0])
+    np.testing.assert_allclose(r.work_in, 5.0 * (exact.displacement[:, 0] - 0.1), rtol=0, atol=1e-10)
+    assert r.dissipated[-1] == pytest.approx(simpson(0.4 * exact.velocity[:, 0] ** 2, x=t), rel=1e-9)
+    assert r.initial_energy == pytest.approx(0.5 * K_ * 0.1**2, rel=1e-12)
+    assert r.energy[-1] == pytest.approx(r.initial_energy + r.work_in[-1] - r.dissipated[-1], rel=1e-9)
+    assert r.balance_drift < 1e-9
+    assert r.energy_drift is None  # (driven and damped: E(t) − E(0) is not an error)
+
+
+def test_vib_response_prints_the_energy_balance_of_a_nonlinear_model(run, tmp_path):
+    import re
+
+    path = tmp_path / "duffing.yaml"
+    path.write_text("masses: {m: 1}\nsprings: {k: {between: [ground, m], k: 100, cubic: 1e4}}\n"
+                    "dampers: {c: {between: [ground, m], c: 0.5}}\nforces: {f: {on: m, step: 2}}\n")
+    result = run("response", str(path), "--x", "m=0.1", "--t-end", "5", "--dt", "0.01", "--rtol", "1e-11")
+    assert result.exit_code == 0, result.stderr
+    line = next(x for x in result.stderr.splitlines() if "energy balance" in x)
+    e1, e0, work, lost, total, drift = (float(v) for v in re.findall(
+        r"E\(end\) = (\S+) J against E\(0\) \+ work in − dissipated = (\S+) \+ (\S+) − (\S+) = (\S+) J; "
+        r"its largest drift (\S+) of the energies", line)[0])
+    assert e0 == pytest.approx(0.5 * 100 * 0.01 + 0.25 * 1e4 * 1e-4, rel=1e-5)  # (6 digits printed)
+    assert e1 == pytest.approx(total, rel=1e-5) and total == pytest.approx(e0 + work - lost, rel=1e-5)
+    assert lost > 0 and drift < 1e-8

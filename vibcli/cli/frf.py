@@ -27,6 +27,8 @@ from .options import (
     dof_name,
     finite,
     format_option,
+    linearize_option,
+    linearized_model,
     load_system,
     output_units,
     outputs,
@@ -125,10 +127,11 @@ CURVE_POINTS = 40_000
               help="The figure of --plot: bode (|H| and phase against f, the default), nyquist (Im H "
                    "against Re H) or real-imag (Re H and Im H against f), e.g. --plot n.png "
                    "--plot-type nyquist.")
+@linearize_option
 def command(system, input_dof, response_dof, base, along, f_min, f_max, points, log_spacing, frf_type,
             transmitted, isolate, unbalance, measured, output_record, columns, input_column, rate, estimator,
             measured_as, window, tau, segments, nperseg, overlap, fmt, output, digits, units, plot,
-            plot_type) -> None:
+            plot_type, linearize) -> None:
     """Steady-state frequency response: receptance (m/N), mobility or accelerance of every DOF.
 
     The table (to -o FILE, or stdout with --format csv): f_hz, omega_rad_s, then for each DOF
@@ -147,6 +150,7 @@ def command(system, input_dof, response_dof, base, along, f_min, f_max, points, 
       vib frf examples/isolated_box.yaml --transmitted --isolate 100
       vib frf examples/unbalanced_machine.yaml --unbalance --f-min 1 --f-max 60   # X·M/(m·e) against r
       vib frf --measured --input examples/shaker_force.csv --output examples/shaker_accel.csv -o frf.csv
+      vib frf examples/duffing.yaml --linearize --f-max 5   # the tangent about the static equilibrium
 
     With --measured, --input and --output are a test's records (CSV with a time column t, or
     --rate; WAV; UFF type-58 time records): the FRF of each output channel over the input, H1
@@ -167,7 +171,7 @@ def command(system, input_dof, response_dof, base, along, f_min, f_max, points, 
         return
     _model_only(ctx, output_record, output, plot)
     output = output if output is not None else output_record
-    model = load_system(system)
+    model = linearized_model(load_system(system), linearize, "the frequency response")
     dense_size(model, "the frequency response")  # before the modes that set the default grid
     dofs = model.dofs
     transmitted = transmitted or isolate is not None

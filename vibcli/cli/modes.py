@@ -15,6 +15,8 @@ from .app import CONTEXT, VibCommand
 from .options import (
     digits_option,
     format_option,
+    linearize_option,
+    linearized_model,
     load_system,
     output_units,
     outputs,
@@ -56,9 +58,10 @@ def _check_direction(ctx: click.Context, param: click.Parameter, value: str | No
               help="One frequency column in the table, in this unit (default: ω in rad/s and f in Hz; "
                    "CSV and JSON always have omega_rad_s and f_hz).")
 @plot_option
+@linearize_option
 def command(system: str | None, fmt: str, normalize: str, matrices: bool, count: int | None,
             participation: str | None, digits: int, units: str | None, freq_unit: str | None,
-            plot: str | None) -> None:
+            plot: str | None, linearize: bool) -> None:
     """Natural frequencies (rad/s, Hz), ω/ω₀, mode shapes and the characteristic equation.
 
     \b
@@ -74,8 +77,9 @@ def command(system: str | None, fmt: str, normalize: str, matrices: bool, count:
       vib modes examples/shear_frame.yaml --participation --plot mass.png
       vib modes examples/engine_mounts.yaml --participation rz
       vib modes hysteretic.yaml        # damping: {loss_factor: 0.02}: η and ω_r per complex mode
+      vib modes examples/duffing.yaml --linearize   # the tangent about the static equilibrium
     """
-    model = load_system(system)
+    model = linearized_model(load_system(system), linearize, "the modal analysis")
     if matrices and model.n > 200:
         raise click.BadParameter(f"prints {model.n}×{model.n} matrices; limited to 200 DOF",
                                  param_hint="'--matrices'")

@@ -15,7 +15,7 @@ import click
 
 import vibcli
 
-from ..errors import ParameterError, VibError
+from ..errors import ModelError, ParameterError, VibError
 from ..output.artifacts import KINDS
 from ..output.figures import require_matplotlib
 from ..output.formats import FORMATS
@@ -59,6 +59,45 @@ def equivalent_damping(model: Any, equivalent_at: float | None) -> Any:
     """The model, its hysteretic damping replaced by the viscous c = ηk/ω at ``equivalent_at`` (Hz)
     when given (:func:`vibcli.with_equivalent_viscous`; a usage error when it has none)."""
     return model if equivalent_at is None else vibcli.with_equivalent_viscous(model, equivalent_at)
+
+
+def linearize_option(f: Callable) -> Callable:
+    """``--linearize``: a nonlinear model's tangent about its static equilibrium, for a linear analysis."""
+    return click.option("--linearize", is_flag=True,
+                        help="A nonlinear model (cubic, gap, law, quadratic damping): analyse its tangent "
+                             "linear model about the static equilibrium under gravity and the held loads "
+                             "(printed on stderr); friction is refused. Example: vib modes duffing.yaml "
+                             "--linearize")(f)
+
+
+def linearized_model(model: Any, linearize: bool, what: str) -> Any:
+    """The model as a linear analysis ``what`` takes it: a linear one as it is (``--linearize`` refused
+    on it), a nonlinear one refused in one line unless ``linearize``, then its tangent about the static
+    equilibrium with the equilibrium and each nonlinear element's tangent on stderr."""
+    from ..analysis.nonlinear import linearized
+
+    if model.is_linear:
+        if linearize:
+            raise click.BadParameter("the model is linear: there is nothing to linearize",
+                                     param_hint="'--linearize'")
+        return model
+    if not linearize:
+        first = model.nonlinear[0].element
+        raise ModelError(f"{what} needs a linear system; the {first.what} '{first.name}' is nonlinear "
+                                "(give --linearize for its tangent about the static equilibrium)",
+                                f"{first.section}.{first.name}")
+    lin = linearized(model)
+    where = ", ".join(f"{d} = {x:.6g}" for d, x in zip(model.dofs[:8], lin.equilibrium))
+    more = f", … ({model.n} DOFs)" if model.n > 8 else ""
+    outputs().warn(f"linearized about the static equilibrium ({where}{more} {model.units.coordinate}):")
+    for key, delta, slope in lin.elements:
+        if key.startswith("dampers."):
+            outputs().warn(f"  {key}: quadratic damping adds no damping at rest (∂f/∂v = 0)")
+        else:
+            outputs().warn(f"  {key}: tangent stiffness {slope:.6g} N/m at stretch {delta:.6g} m")
+    for note in lin.notes:
+        outputs().warn(f"  {note}")
+    return lin.system
 
 
 def units_option(f: Callable) -> Callable:
