@@ -136,3 +136,23 @@ def test_vib_response_integrates_a_gap_and_reports_its_energy_balance(tmp_path, 
     assert "2 switches" in result.stderr
     rows = np.array([[float(v) for v in row] for row in list(csv.reader(io.StringIO(result.stdout)))[1:]])
     assert first_zero(rows[:, 0], rows[:, 1]) == pytest.approx(quarter, rel=1e-8)
+
+
+@pytest.mark.parametrize(("example", "old", "new", "message"), [
+    ("cantilever_tip_mass.yaml", "k: 5 kN/m,", "k: 5 kN/m, gap: {clearance: 1 mm},",
+     "springs.k1.gap: 'gap' (a nonlinear spring) is for masses and springs (the network form); a structure"),
+    ("bounce_pitch.yaml", "k: 18000,", "k: 18000, cubic: 1e6,",
+     "springs.front.cubic: 'cubic' (a nonlinear spring) is for masses and springs (the network form); a "
+     "model of bodies"),
+    ("den_hartog.yaml", None, None, None),
+])
+def test_a_nonlinear_key_outside_the_network_form_is_one_line(examples, tmp_path, run, assert_one_line_error,
+                                                              example, old, new, message):
+    if old is None:  # a network file keeps its dampers linear: vib modes still reads it
+        assert run("modes", str(examples / example)).exit_code == 0
+        return
+    text = (examples / example).read_text()
+    assert old in text
+    path = tmp_path / example
+    path.write_text(text.replace(old, new, 1))
+    assert_one_line_error(run("modes", str(path)), 1, message)

@@ -251,6 +251,7 @@ def _rotation_lines(spec: Doc, path: Path, values: Values, field: str, planar: b
 
 
 def _point_elements(doc: Doc, section: str, values: Values, planar: bool) -> list:
+    sections.refuse_nonlinear(doc, section, "a model of bodies")
     kind, keys, field = (PointSpring, SPRING_KEYS, "k") if section == "springs" else \
         (PointDamper, DAMPER_KEYS, "c")
     out = []

@@ -517,6 +517,7 @@ def _inertia(raw: Any, path: Path, values: Values) -> tuple[tuple[float, ...], .
 
 def _point_elements(doc: Doc, section: str, nodes: dict[str, tuple[float, float, float]], planar: bool,
                     values: Values) -> list:
+    common.refuse_nonlinear(doc, section, "a structure")
     kind, keys, field = (PointSpring, FRAME_SPRING_KEYS, "k") if section == "springs" else \
         (PointDamper, FRAME_DAMPER_KEYS, "c")
     out = []

@@ -54,8 +54,6 @@ CHAIN_KEYS = ("n", "m", "J", "k", "ends", "prefix", "kind")
 SPRING_KEYS = ("between", "k", "eta", "cubic", "gap", "law")
 DAMPER_KEYS = ("between", "c", "friction", "mu", "normal", "quadratic")
 GAP_KEYS = ("clearance", "sides")
-#: The keys that make a spring or damper nonlinear (refused outside the network form).
-NONLINEAR_KEYS = ("cubic", "gap", "law", "friction", "mu", "normal", "quadratic")
 DAMPING_KEYS = ("ratio", "ratios", "alpha", "beta", "rayleigh", "loss_factor")
 FORCE_KEYS = ("on", "amplitude", "frequency_hz", "omega_rad_s", "phase_deg", "at", "direction", "angle_deg",
               "frequency")

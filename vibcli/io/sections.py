@@ -77,6 +77,24 @@ def between(spec: Doc, path: tuple[Any, ...]) -> tuple[str, str]:
     return between[0], between[1]  # pragma: no cover
 
 
+#: The keys that make a spring or damper nonlinear: the network form's (masses and springs) only.
+NONLINEAR_KEYS = ("cubic", "gap", "law", "friction", "mu", "normal", "quadratic")
+
+
+def refuse_nonlinear(doc: Doc, section: str, form: str) -> None:
+    """A nonlinear key on a spring or damper of ``form`` (bodies, a structure) refused in one line."""
+    raw = doc.get(section)
+    if not isinstance(raw, dict):
+        return
+    for key, spec in raw.items():
+        if isinstance(spec, dict):
+            for nonlinear in NONLINEAR_KEYS:
+                if nonlinear in spec:
+                    raise SchemaError((section, key, nonlinear), f"'{nonlinear}' (a nonlinear {section[:-1]}) "
+                                      f"is for masses and springs (the network form); {form} takes linear "
+                                      f"{section} only")
+
+
 def entries(doc: Doc, section: str, allowed: tuple[str, ...], required: tuple[str, ...], shape: str):
     """(name, spec, path) of each entry of a ``section: {name: {...}}`` block, keys checked."""
     raw = doc.get(section)
