@@ -133,8 +133,8 @@ def test_invalid_file_is_exit_1_with_file_line_key(run, tmp_path):
                         "(valid: ground, m1)\n")
 
 
-#: The examples of nonlinear models (a Duffing spring): vib modes refuses them.
-NONLINEAR = ("duffing.yaml",)
+#: The examples of nonlinear models (a Duffing spring, a friction damper): vib modes refuses them.
+NONLINEAR = ("duffing.yaml", "friction_damper.yaml")
 
 
 @pytest.mark.parametrize("example", sorted(p.name for p in EXAMPLES.glob("*.yaml")))

@@ -164,8 +164,10 @@ def command(system, displacements, velocities, t_end, dt, samples, velocity, acc
     With --method the response is integrated step by step (Newmark β–γ, central difference, Wilson θ,
     RK4) with the step --dt on the same grid, from the same initial state and loads; a step beyond a
     conditionally stable method's limit is refused unless --allow-unstable.  A nonlinear model (a
-    spring with cubic: k3) has no exact response: it is integrated by scipy's DOP853 to --rtol and
-    --atol, on the grid its linear part sets (vib response duffing.yaml --x m=0.1 --t-end 2 --dt 0.001).
+    spring with cubic, gap or law; a damper with friction or quadratic) has no exact response: it is
+    integrated by scipy's DOP853 to --rtol and --atol, on the grid its linear part sets, stopping at
+    every contact and stick–slip switch; stderr gets the energy balance (vib response duffing.yaml
+    --x m=0.1 --t-end 2 --dt 0.001; vib response examples/friction_damper.yaml --x m=0.2 --t-end 1.2).
     """
     steps = _StepOptions(method, beta, gamma, theta, compare, table_rows, allow_unstable)
     steps.check(closed_form, summary, fmt)
