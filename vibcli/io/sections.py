@@ -90,9 +90,9 @@ def refuse_nonlinear(doc: Doc, section: str, form: str) -> None:
         if isinstance(spec, dict):
             for nonlinear in NONLINEAR_KEYS:
                 if nonlinear in spec:
-                    raise SchemaError((section, key, nonlinear), f"'{nonlinear}' (a nonlinear {section[:-1]}) "
-                                      f"is for masses and springs (the network form); {form} takes linear "
-                                      f"{section} only")
+                    what = f"'{nonlinear}' (a nonlinear {section[:-1]})"
+                    raise SchemaError((section, key, nonlinear), f"{what} is for masses and springs (the "
+                                      f"network form); {form} takes linear {section} only")
 
 
 def entries(doc: Doc, section: str, allowed: tuple[str, ...], required: tuple[str, ...], shape: str):
