@@ -173,7 +173,8 @@ class _Equations:
             delta = np.einsum("mij,ij->mi", up[:, self.ends], self.signs)
             w = -self.signs[None, :, :] * (self.k3 * delta**3)[:, :, None]
             fp = np.zeros((len(u), n + 1))
-            np.add.at(fp, (slice(None), self.ends.ravel()), w.reshape(len(u), -1))
+            for (i, j), end in np.ndenumerate(self.ends):
+                fp[:, end] += w[:, i, j]
             f += fp[:, :n]
         for nl in self.others:
             idx = list(nl.indices)
@@ -182,7 +183,7 @@ class _Equations:
             idx = list(nl.indices)
             f[:, idx] += nl.force_in(m, u[:, idx].T, du[:, idx].T).T
         _, G, S_inv = self.stuck(modes)
-        if G is not None:
+        if G is not None and S_inv is not None:
             lam = -(f @ self.minv.T @ G) @ S_inv.T
             f += lam @ G.T
         return f @ self.minv.T
@@ -219,7 +220,7 @@ class _Equations:
             for nl, idx, m in active:
                 f[idx] += nl.force_in(m, u[idx], du[idx])
             lam = np.zeros(0)
-            if G is not None:
+            if G is not None and S_inv is not None:
                 lam = -S_inv @ (G.T @ (minv @ f))
                 f = f + G @ lam
             return f, fe, lam

@@ -24,6 +24,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -121,7 +122,7 @@ class PiecewiseLinearForce:
     """The nonlinear part F(δ) − k_link·δ of a piecewise spring: −(F − k_link δ) on body b, + on a
     (``indices``: the moving ends, ``signs``: ∂δ/∂x of each)."""
 
-    element: PiecewiseSpring
+    element: Any  # its PiecewiseSpring
     indices: tuple[int, ...]
     signs: tuple[float, ...]
     law: PiecewiseLaw
@@ -163,11 +164,18 @@ class PiecewiseLinearForce:
     def switches(self, mode: int) -> tuple[Switch, ...]:
         """Leaving piece ``mode``: down through its lower breakpoint, up through its upper one."""
         b = self.law.breakpoints
+        signs = self.signs
+
+        def past(at: float) -> Callable[[np.ndarray, np.ndarray], float]:
+            def g(x: np.ndarray, v: np.ndarray) -> float:
+                return float(stretch(signs, x)) - at
+            return g
+
         out: list[Switch] = []
         if mode > 0:
-            out.append((lambda x, v, at=b[mode - 1]: float(stretch(self.signs, x)) - at, -1, mode - 1))
+            out.append((past(b[mode - 1]), -1, mode - 1))
         if mode < len(b):
-            out.append((lambda x, v, at=b[mode]: float(stretch(self.signs, x)) - at, 1, mode + 1))
+            out.append((past(b[mode]), 1, mode + 1))
         return tuple(out)
 
     def tangent(self, x: np.ndarray) -> np.ndarray:

@@ -39,7 +39,7 @@ class FrictionForce:
     of each).  Mode +1 / −1: sliding with v_rel > 0 / < 0 (force −F·mode along the signs); mode 0:
     stuck (the integrator's constraint force)."""
 
-    element: NonlinearDamper
+    element: Any  # its NonlinearDamper
     indices: tuple[int, ...]
     signs: tuple[float, ...]
     limit: float
@@ -67,7 +67,7 @@ class FrictionForce:
 class QuadraticForce:
     """−c₂·v_rel·|v_rel| on b (+ on a); ``c2`` N·s²/m²."""
 
-    element: NonlinearDamper
+    element: Any  # its NonlinearDamper
     indices: tuple[int, ...]
     signs: tuple[float, ...]
     c2: float
