@@ -220,7 +220,8 @@ def _law(spec: Doc, path: tuple, bodies: tuple[str, str], kind: type, reading: R
     try:
         law = table_law(rows, dotted(key))
     except ModelError as error:
-        raise SchemaError(key, error.message) from None
+        row = (error.key or "")[len(dotted(key)) + 1:]
+        raise SchemaError((*key, int(row)) if row else key, error.message) from None
     return PiecewiseSpring(path[-1], bodies, law)
 
 

@@ -91,18 +91,19 @@ def gap_law(k: float, clearance: float, sides: int) -> PiecewiseLaw:
 
 def table_law(rows: list[tuple[float, float]], key: str) -> PiecewiseLaw:
     """The law of a table [[δ, F], ...] (m, N), checked: at least two rows, finite, δ strictly increasing,
-    F non-decreasing, F(0) = 0 (to 1e-12 of the largest |F|); ModelError at ``key`` naming the row."""
+    F non-decreasing, F(0) = 0 (to 1e-12 of the largest |F|); ModelError at ``key`` (``key.i`` for row
+    i, from 0)."""
     if len(rows) < 2:
         raise ModelError(f"a law needs at least two rows [deflection, force], got {len(rows)}", key)
     for i, (d, f) in enumerate(rows):
         if not (math.isfinite(d) and math.isfinite(f)):
-            raise ModelError(f"row {i}: the deflection and force must be finite, got [{d:g}, {f:g}]", key)
+            raise ModelError(f"the deflection and force must be finite, got [{d:g}, {f:g}]", f"{key}.{i}")
         if i and d <= rows[i - 1][0]:
-            raise ModelError(f"row {i}: the deflections must increase strictly, got {d:g} after "
-                             f"{rows[i - 1][0]:g}", key)
+            raise ModelError(f"the deflections must increase strictly, got {d:g} after {rows[i - 1][0]:g}",
+                             f"{key}.{i}")
         if i and f < rows[i - 1][1]:
-            raise ModelError(f"row {i}: the law must be monotone (a force that never decreases with the "
-                             f"deflection), got {f:g} N after {rows[i - 1][1]:g} N", key)
+            raise ModelError(f"the law must be monotone (a force that never decreases with the deflection), "
+                             f"got {f:g} N after {rows[i - 1][1]:g} N", f"{key}.{i}")
     slopes = tuple((f1 - f0) / (d1 - d0) for (d0, f0), (d1, f1) in zip(rows, rows[1:]))
     if not all(math.isfinite(s) for s in slopes):
         raise ModelError("a slope of the law is beyond double range", key)
