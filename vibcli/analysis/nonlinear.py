@@ -138,6 +138,13 @@ class _Equations:
             self.signs[i, :len(nl.signs)] = nl.signs
         self.k3 = np.array([nl.k3 for nl in cubic])
         self.cubic = cubic
+        # δ = D x: a dense (p, n) D while small, else the ends' indices
+        self.D = None
+        if len(cubic) * n <= 1_000_000:
+            D = np.zeros((len(cubic), n + 1))
+            np.put_along_axis(D, self.ends, self.signs, axis=1)
+            self.D = D[:, :n].copy()
+            self.DT = self.D.T.copy()
 
     def external(self, time: float) -> np.ndarray:
         f = np.zeros(self.n)
@@ -148,12 +155,16 @@ class _Equations:
     def smooth(self, x: np.ndarray, v: np.ndarray) -> np.ndarray:
         """The smooth nonlinear forces (Duffing springs, any other without pieces) on the DOFs."""
         n = self.n
-        f = np.zeros(n)
-        if len(self.k3):
+        if self.D is not None:
+            delta = self.D @ x
+            f = self.DT @ (-self.k3 * delta**3)
+        elif len(self.k3):
             xp = np.append(x, 0.0)
-            delta = np.einsum("ij,ij->i", xp[self.ends], self.signs)
-            f += np.bincount(self.ends.ravel(), weights=(-self.signs * (self.k3 * delta**3)[:, None]).ravel(),
-                             minlength=n + 1)[:n]
+            delta = xp[self.ends[:, 0]] * self.signs[:, 0] + xp[self.ends[:, 1]] * self.signs[:, 1]
+            f = np.bincount(self.ends.ravel(), weights=(-self.signs * (self.k3 * delta**3)[:, None]).ravel(),
+                            minlength=n + 1)[:n]
+        else:
+            f = np.zeros(n)
         for nl in self.others:
             idx = list(nl.indices)
             f[idx] += nl.force(x[idx], v[idx])[0]
@@ -211,10 +222,15 @@ class _Equations:
         active = [(nl, list(nl.indices), m) for nl, m in zip(self.pieces, modes)]
         dissipative = [(nl, idx, m) for nl, idx, m in active if nl.dissipative]
 
+        unloaded = np.zeros(n)
+        loads = self.loads
+
         def forces(time: float, z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             u, du = z[:n], z[n:2 * n]
-            fe = self.external(time)
-            f = fe - K @ u + self.smooth(u, du)
+            fe = self.external(time) if loads else unloaded
+            f = self.smooth(u, du) - K @ u
+            if loads:
+                f += fe
             if C is not None:
                 f = f - C @ du
             for nl, idx, m in active:
@@ -231,7 +247,11 @@ class _Equations:
             loss = 0.0 if C is None else float(du @ C @ du)
             for nl, idx, m in dissipative:
                 loss -= float(nl.force_in(m, u[idx], du[idx]) @ du[idx])
-            return np.concatenate([du, minv @ f, [float(fe @ du), loss, float(lam.sum())]])
+            out = np.empty(2 * n + 3)
+            out[:n] = du
+            out[n:2 * n] = minv @ f
+            out[2 * n:] = (float(fe @ du) if loads else 0.0, loss, float(lam.sum()))
+            return out
 
         return forces, rhs, which, G, S_inv
 
@@ -284,7 +304,7 @@ class _Equations:
 
 def _energy(eq: _Equations, u: np.ndarray, du: np.ndarray) -> np.ndarray:
     """E(t) (N,), J: kinetic plus the springs' potential energy (linear and nonlinear parts)."""
-    energy = 0.5 * np.einsum("ij,jk,ik->i", du, eq.M, du) + 0.5 * np.einsum("ij,jk,ik->i", u, eq.K, u)
+    energy = 0.5 * ((du @ eq.M) * du).sum(axis=1) + 0.5 * ((u @ eq.K) * u).sum(axis=1)  # (BLAS, not einsum)
     for nl in eq.system.nonlinear:
         if hasattr(nl, "energy"):
             energy = energy + nl.energy(u[:, list(nl.indices)].T)
