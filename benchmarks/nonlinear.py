@@ -9,6 +9,7 @@ their samples agree to the tolerances, not bit for bit).
 
 from __future__ import annotations
 
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -78,11 +79,14 @@ def main(argv: list[str] | None = None) -> list[tuple]:
         theirs = np.loadtxt(subprocess.run(ivp, capture_output=True, text=True, check=True, env=env).stdout
                             .splitlines()[1:], delimiter=",")
         difference = float(np.max(np.abs(ours - theirs)))
-        times = wall_times({"vib": vib, "ivp": ivp}, runs=5)
-    spread = ratio_spread(times, "vib", "ivp")
+        cpu: dict[str, list[float]] = {}
+        times = wall_times({"vib": vib, "ivp": ivp}, 5, cpu)
     print(f"largest difference between the two outputs: {difference:.2e} m")
-    return [(f"vib response {N_MASSES} masses, 10 Duffing, {SAMPLES} samples", min(times["vib"]),
-             "solve_ivp script, vectorised rhs", min(times["ivp"]), "s", 1.2, spread)]
+    what = f"vib response {N_MASSES} masses, 10 Duffing, {SAMPLES} samples"
+    return [(what, statistics.median(times["vib"]), "solve_ivp script, vectorised rhs",
+             statistics.median(times["ivp"]), "s", 1.2, ratio_spread(times, "vib", "ivp")),
+            ("  the same, CPU time (user + system)", statistics.median(cpu["vib"]), "the same, CPU time",
+             statistics.median(cpu["ivp"]), "s", 1.2, ratio_spread(cpu, "vib", "ivp"))]
 
 
 if __name__ == "__main__":

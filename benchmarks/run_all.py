@@ -8,6 +8,7 @@ from __future__ import annotations
 import csv_writer
 import large
 import loads
+import nonlinear
 import response
 import startup
 import structural
@@ -26,6 +27,7 @@ def main() -> None:
     rows += loads.main()
     rows += sweep.main()
     rows += structural.main()
+    rows += nonlinear.main([])
     print_table(rows)
 
 
