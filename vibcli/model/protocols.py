@@ -54,6 +54,24 @@ class NonlinearForce(Protocol):
     def force(self, x: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]: ...
 
 
+class PiecewiseForce(NonlinearForce, Protocol):
+    """A NonlinearForce with kinks (a gap, a law, friction, quadratic damping): what the time integration
+    (:mod:`vibcli.analysis.nonlinear`) needs beyond ``force`` to never step across one.
+
+    ``mode_at(x, v)`` the piece (an int) at a state; ``force_in(mode, x, v)`` the force by that piece's
+    law, extended beyond its ends (shape like x); ``switches(mode)`` the events that leave it, each
+    (g(x, v), direction, next mode) with g crossing 0 at the kink (friction's are the integrator's own);
+    ``dissipative`` whether its work is dissipated (no potential energy).  ``energy(x)``, where there
+    is one, is its potential energy (J), shape () or (m,).
+    """
+
+    dissipative: bool
+
+    def mode_at(self, x: np.ndarray, v: np.ndarray) -> int: ...
+
+    def force_in(self, mode: int, x: np.ndarray, v: np.ndarray) -> np.ndarray: ...
+
+
 class Assembly(Protocol):
     """What elements contribute to.
 
