@@ -1,4 +1,4 @@
-"""A nonlinear model linearized about its static equilibrium (analysis/nonlinear.linearized, vib modes and
+"""A nonlinear model linearized about its static equilibrium (analysis/linearize.linearized, vib modes and
 vib frf --linearize) against closed forms: a Duffing spring under a step load (the cubic's root and
 k + 3k₃x²), a gap closed by gravity (x = (mg + kc)/(k0 + k), tangent k0 + k), an open gap (0); refused
 in one line: without --linearize, friction, an equilibrium on a kink, a linear model."""
@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import vibcli
-from vibcli.analysis.nonlinear import linearized
+from vibcli.analysis.linearize import linearized
 
 DUFFING = ("masses: {m: 2}\nsprings: {k: {between: [ground, m], k: 100, cubic: 1e4}}\n"
            "forces: {f: {on: m, step: 10}}\n")

@@ -15,6 +15,7 @@ import click
 
 import vibcli
 
+from ..analysis.linearize import linearized
 from ..errors import ModelError, ParameterError, VibError
 from ..output.artifacts import KINDS
 from ..output.figures import require_matplotlib
@@ -74,8 +75,6 @@ def linearized_model(model: Any, linearize: bool, what: str) -> Any:
     """The model as a linear analysis ``what`` takes it: a linear one as it is (``--linearize`` refused
     on it), a nonlinear one refused in one line unless ``linearize``, then its tangent about the static
     equilibrium with the equilibrium and each nonlinear element's tangent on stderr."""
-    from ..analysis.nonlinear import linearized
-
     if model.is_linear:
         if linearize:
             raise click.BadParameter("the model is linear: there is nothing to linearize",

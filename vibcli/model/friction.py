@@ -44,6 +44,7 @@ class FrictionForce:
     signs: tuple[float, ...]
     limit: float
     dissipative = True
+    sticks = True  # (no tangent at rest: a linear analysis refuses it)
 
     def force(self, x: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The sliding law −F·sign(v_rel) on the DOFs (0 at v_rel = 0), shape like v; its Jacobians 0
