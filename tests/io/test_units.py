@@ -258,11 +258,11 @@ def test_every_example_with_units_gives_the_same_numbers(examples, run, tmp_path
     path.write_text(yaml.safe_dump(rewritten, allow_unicode=True, sort_keys=False))
     # the matrix form (dofs) takes plain numbers; us_press.yaml has units already
     assert count or "dofs" in doc or example == "us_press.yaml"
-    nonlinear = example in ("duffing.yaml", "large_pendulum.yaml")  # no modes (vib modes refuses them):
+    nonlinear = example in ("duffing.yaml", "friction_damper.yaml", "large_pendulum.yaml")  # no modes:
     for command in ("check",) if nonlinear else ("check", "modes"):  # their check and their response
         assert _json(run, command, str(path)) == _json(run, command, str(examples / example)), command
-    if nonlinear:  # the cubic stiffness (the pendulum's values) with units integrates to the same samples
-        x0 = "m=0.1" if example == "duffing.yaml" else "bob.rz=2"
+    if nonlinear:  # the cubic stiffness, the friction force, the pendulum with units: the same samples
+        x0 = "bob.rz=2" if example == "large_pendulum.yaml" else "m=0.1"
         grid = ("--x", x0, "--t-end", "0.1", "--dt", "0.01", "--format", "json")
         given = run("response", str(examples / example), *grid).stdout
         assert run("response", str(path), *grid).stdout == given
