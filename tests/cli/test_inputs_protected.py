@@ -39,6 +39,7 @@ RECIPES: dict[str, tuple[list[str], dict[str, str]]] = {
     "init": ([], {}),
     "continuous": (["{member}"], {"member_file": "member"}),
     "fit": (["{frf}"], {"frf_file": "frf"}),
+    "nfrf": (["{system}", "--amplitude", "1", "--f-min", "1", "--f-max", "2"], {"system": "system"}),
 }
 
 SYSTEM = """masses: {m1: 1, m2: 1}
@@ -55,6 +56,9 @@ beams: {arm: {from: A, to: B, material: steel, section: flat, elements: 2}}
 supports: {A: clamped}
 forces: {f: {on: B.y, table: load%s}, w: {on: arm, direction: y, step: -10 N/m}}
 """}
+#: vib nfrf takes a nonlinear model: the same with a Duffing spring.
+SYSTEMS.update({("nfrf", output): SYSTEM.replace("k: 100}, k2", "k: 100, cubic: 1e3}, k2")
+                for output in ("output", "plot")})
 CONTENTS = {"table": "t,F\n0,0\n0.1,1\n0.2,0\n", "record": "t,a\n0,0\n0.01,1\n0.02,0\n0.03,0\n",
             "psd": "f_hz,psd\n0.1,1\n100,1\n", "spectrum": "period_s,acceleration\n0.01,1\n10,1\n",
             "member": "member: {kind: bar, length: 1, E: 1, density: 1, A: 1}\n"

@@ -92,6 +92,8 @@ FIGURES: dict[str, str] = {
     "static": "vibcli.output.plot_static:static_figure",
     "record_spectrum": "vibcli.output.plot_signals:record_spectrum_figure",
     "measured_frf": "vibcli.output.plot_signals:measured_frf_figure",
+    "nfrf": "vibcli.output.plot_nonlinear:nfrf_figure",
+    "phase": "vibcli.output.plot_nonlinear:phase_figure",
 }
 
 
