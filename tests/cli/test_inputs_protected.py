@@ -59,6 +59,9 @@ forces: {f: {on: B.y, table: load%s}, w: {on: arm, direction: y, step: -10 N/m}}
 #: vib nfrf takes a nonlinear model: the same with a Duffing spring.
 SYSTEMS.update({("nfrf", output): SYSTEM.replace("k: 100}, k2", "k: 100, cubic: 1e3}, k2")
                 for output in ("output", "plot")})
+#: vib response --poincare samples at a harmonic load's period: the same with one more force.
+SYSTEMS[("response", "poincare")] = SYSTEM.replace("forces: {f:", "forces: {h: {on: m1, amplitude: 1, "
+                                                   "frequency_hz: 2}, f:")
 CONTENTS = {"table": "t,F\n0,0\n0.1,1\n0.2,0\n", "record": "t,a\n0,0\n0.01,1\n0.02,0\n0.03,0\n",
             "psd": "f_hz,psd\n0.1,1\n100,1\n", "spectrum": "period_s,acceleration\n0.01,1\n10,1\n",
             "member": "member: {kind: bar, length: 1, E: 1, density: 1, A: 1}\n"
@@ -72,7 +75,9 @@ def _command(name: str) -> click.Command:
     return main.get_command(click.Context(main), name)
 
 
-FLAGS = {"output": "-o", "plot": "--plot"}
+FLAGS = {"output": "-o", "plot": "--plot", "phase_plot": "--phase-plot", "poincare": "--poincare"}
+#: The figure outputs (they need matplotlib, and are named .png here).
+FIGURE_FLAGS = ("plot", "phase_plot", "poincare")
 
 
 def _outputs(name: str) -> dict[str, str]:
@@ -83,7 +88,7 @@ def _outputs(name: str) -> dict[str, str]:
 
 def _suffix(name: str, param: str) -> str:
     """A file name ending the option accepts (the files read are named so: the check is the input's)."""
-    if param == "plot":
+    if param in FIGURE_FLAGS:
         return ".png"
     # vib spectrum reads a .csv file as a measured record, not a system: its -o here is the JSON kind
     return {"animate": ".svg", "report": ".html", "spectrum": ".json"}.get(name, ".csv")
@@ -131,7 +136,7 @@ def test_every_command_has_a_recipe_and_types_its_input_files():
 @pytest.mark.parametrize("name, param", RUNS)
 def test_each_recipe_runs_when_the_output_is_a_new_file(run, tmp_path, name, param):
     """The control: the recipe itself is valid, so a refusal below is the input check's."""
-    if param == "plot" and not _has_matplotlib():
+    if param in FIGURE_FLAGS and not _has_matplotlib():
         pytest.skip("--plot needs matplotlib")
     suffix = _suffix(name, param)
     files = _project(tmp_path, suffix, (name, param))
@@ -144,7 +149,7 @@ def test_each_recipe_runs_when_the_output_is_a_new_file(run, tmp_path, name, par
 @pytest.mark.parametrize("name, param, role", CASES)
 def test_an_output_onto_a_file_the_command_reads_is_refused(run, assert_one_line_error, tmp_path, name, param,
                                                             role):
-    if param == "plot" and not _has_matplotlib():
+    if param in FIGURE_FLAGS and not _has_matplotlib():
         pytest.skip("--plot needs matplotlib")
     files = _project(tmp_path, _suffix(name, param), (name, param))
     before = {r: p.read_bytes() for r, p in files.items()}

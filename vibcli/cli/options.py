@@ -25,7 +25,8 @@ from .app import INPUT_FILE, Run, VibCommand, protect_inputs, run_of
 __all__ = ["system_argument", "format_option", "digits_option", "plot_option", "output_option",
            "initial_condition_options", "time_grid_options", "InitialConditionCommand", "dof_name",
            "initial_values", "outputs", "source", "load_system", "protect_system", "progress_bar", "finite",
-           "units_option", "output_units", "library_logs_off", "equivalent_at_option", "equivalent_damping"]
+           "units_option", "output_units", "library_logs_off", "equivalent_at_option", "equivalent_damping",
+           "check_figure_path"]
 
 
 def system_argument(f: Callable) -> Callable:
@@ -84,7 +85,9 @@ def finite(ctx: click.Context, param: click.Parameter, value: float | None) -> f
     return value
 
 
-def _check_plot(ctx: click.Context, param: click.Parameter, value: str | None) -> str | None:
+def check_figure_path(ctx: click.Context, param: click.Parameter, value: str | None) -> str | None:
+    """The callback of an option naming a figure file: its extension (.png, .svg, .pdf) and matplotlib
+    checked before anything is computed."""
     if value is None:
         return None
     try:
@@ -113,7 +116,7 @@ def library_logs_off() -> None:
 
 def plot_option(f: Callable) -> Callable:
     """``--plot FILE``: a figure (.png, .svg or .pdf) beside the normal output."""
-    return click.option("--plot", type=str, default=None, metavar="FILE", callback=_check_plot,
+    return click.option("--plot", type=str, default=None, metavar="FILE", callback=check_figure_path,
                         help="Also draw the result to FILE (.png, .svg or .pdf; needs matplotlib: "
                              'pip install "vibcli[plot]").')(f)
 

@@ -16,6 +16,7 @@ from ..analysis.integrators import METHODS, WILSON_STABLE, compare, integrate, s
 from ..analysis.nonlinear import ATOL, RTOL, nonlinear_response
 from ..analysis.summary import response_summary
 from ..errors import VibError
+from ..model.loads import forcing_frequencies
 from ..output.artifacts import Table, deliver, draw, write
 from ..output.figures import streamed_envelope
 from ..output.formats import FORMATS, emit
@@ -25,7 +26,9 @@ from ..output.solutions import solution_report
 from .app import CONTEXT
 from .options import (
     InitialConditionCommand,
+    check_figure_path,
     digits_option,
+    dof_name,
     equivalent_at_option,
     equivalent_damping,
     initial_condition_options,
@@ -135,9 +138,16 @@ TITLES = {"free": "free vibration", "damped": "damped free vibration", "forced":
                    "DOF the load p, the effective load p̂ and k̂).")
 @click.option("--allow-unstable", is_flag=True,
               help="With --method: integrate with a step beyond the method's stability limit.")
+@click.option("--phase-plot", default=None, metavar="FILE", callback=check_figure_path,
+              help="Also draw the phase plane (x, ẋ) of --dof over the window to FILE (.png, .svg, .pdf).")
+@click.option("--poincare", default=None, metavar="FILE", callback=check_figure_path,
+              help="Also draw the Poincaré section of --dof to FILE: (x, ẋ) at every period of the harmonic "
+                   "loads' forcing (stroboscopic, from t = 0: a period-1 response converges to one point).")
+@click.option("--dof", "phase_dof", default=None, metavar="DOF",
+              help="The DOF of --phase-plot and --poincare (name or 1-based index; default the first).")
 def command(system, displacements, velocities, t_end, dt, samples, velocity, acceleration, relative,
             closed_form, summary, fmt, output, digits, units, plot, quiet, equivalent_at, method, beta, gamma,
-            theta, compare, table_rows, allow_unstable, rtol, atol) -> None:
+            theta, compare, table_rows, allow_unstable, rtol, atol, phase_plot, poincare, phase_dof) -> None:
     """Exact time response: modal superposition, or the damped/forced closed form.
 
     Writes CSV: a header, then one row per sample: t (s), one displacement column per DOF
@@ -160,6 +170,7 @@ def command(system, displacements, velocities, t_end, dt, samples, velocity, acc
       vib response hysteretic.yaml --equivalent-at 5   # loss factor η as c = ηk/ω at 5 Hz
       vib response examples/two_dof.yaml --method newmark --dt 0.1 --t-end 10 --compare
       vib response sdof.yaml --method central-difference --dt 0.1 --table 10   # Chopra's table
+      vib response forced_duffing.yaml --t-end 60 --dt 0.01 --phase-plot phase.png --poincare p.png
 
     With --method the response is integrated step by step (Newmark β–γ, central difference, Wilson θ,
     RK4) with the step --dt on the same grid, from the same initial state and loads; a step beyond a
@@ -170,6 +181,9 @@ def command(system, displacements, velocities, t_end, dt, samples, velocity, acc
     steps = _StepOptions(method, beta, gamma, theta, compare, table_rows, allow_unstable)
     steps.check(closed_form, summary, fmt)
     _check_options(closed_form, summary or steps.report, output, fmt)
+    if method != "exact" and (phase_plot or poincare):
+        raise click.UsageError("--phase-plot and --poincare draw the exact or integrated response: not with "
+                               "--method")
     if method != "exact":
         one_blas_thread()
         _step_by_step(steps, system, displacements, velocities, t_end, dt, samples, velocity, acceleration,
@@ -178,10 +192,12 @@ def command(system, displacements, velocities, t_end, dt, samples, velocity, acc
     if not closed_form:
         one_blas_thread()  # a product per block: a second BLAS thread would spin beside the formatting
     model, solution, grid = prepare(system, displacements, velocities, t_end, dt, samples,
-                                    closed_form and not plot, equivalent_at, nonlinear=True)
+                                    closed_form and not (plot or phase_plot or poincare), equivalent_at,
+                                    nonlinear=True)
     if not model.is_linear:
         _integrate(model, solution, grid, system, summary or closed_form or relative, velocity, acceleration,
                    fmt, output, units, plot, rtol, atol)
+        _phase_plots(model, solution, grid, phase_dof, phase_plot, poincare, units, relative, rtol, atol)
         return
     if relative and solution.ground is None:
         raise click.BadParameter("needs support motion (a 'base' block in the file)",
@@ -212,6 +228,58 @@ def command(system, displacements, velocities, t_end, dt, samples, velocity, acc
         title = f"{model.name}: {TITLES[solution.kind]}" + (", relative to the ground" if relative else "")
         write(outputs(), "figure", plot, draw("response", TimeResponse(t, x, None, None), model.dofs,
                                               u.coordinate, title=title, reduced=True))
+    _phase_plots(model, solution, grid, phase_dof, phase_plot, poincare, units, relative, rtol, atol)
+
+
+def _phase_plots(model, solution, grid, dof: str | None, phase_plot: str | None, poincare: str | None,
+                 units: str | None, relative: bool, rtol: float, atol: float) -> None:
+    """``--phase-plot`` and ``--poincare``: (x, ẋ) of one DOF on the grid, and at every forcing period
+    (the exact response's, or the integrated one's for a nonlinear model)."""
+    if not (phase_plot or poincare):
+        return
+    i = model.dofs.index(dof_name(dof, model.dofs, "--dof")) if dof is not None else 0
+    if grid.samples > MAX_STEP_VALUES:
+        raise click.UsageError(f"--phase-plot and --poincare draw at most {MAX_STEP_VALUES:,} samples: give "
+                               "a larger --dt or a shorter --t-end")
+    period = None
+    if poincare:
+        period = _forcing_period(model)
+        strobe = np.arange(0.0, grid.t_end * (1 + 1e-12), period)
+    t = grid.times()
+    times = np.union1d(t, strobe) if poincare else t
+    if model.is_linear:
+        r = solution.evaluate(times, derivatives=1, relative=relative)
+        x, v = r.displacement[:, i], r.velocity[:, i]
+    else:
+        r = nonlinear_response(model, times, x0=solution.initial_displacement, v0=solution.initial_velocity,
+                               rtol=rtol, atol=atol)
+        x, v = r.displacement[:, i], r.velocity[:, i]
+    u = output_units(model, units)
+    length = u.scale.get("coordinate", 1.0)
+    name = model.dofs[i]
+    on_grid = np.searchsorted(times, t)
+    xg, vg = x[on_grid] / length, v[on_grid] / length
+    if phase_plot:
+        write(outputs(), "figure", phase_plot, draw("phase", xg, vg, name, u.coordinate,
+                                                    title=f"{model.name}: phase plane of {name}"))
+    if poincare:
+        at = np.searchsorted(times, strobe)
+        title = f"{model.name}: Poincaré section of {name}, every {period:.4g} s ({len(strobe)} points)"
+        write(outputs(), "figure", poincare, draw("phase", xg, vg, name, u.coordinate, title=title,
+                                                  section=(x[at] / length, v[at] / length)))
+
+
+def _forcing_period(model) -> float:
+    """The period of the loads' forcing: 2π over the lowest forcing frequency, every other one a whole
+    multiple of it (UsageError when there is no harmonic load, or two incommensurate ones)."""
+    omegas = sorted({float(w) for w in forcing_frequencies(model) if w > 0})
+    if not omegas:
+        raise click.UsageError("--poincare samples at the forcing period: the model has no harmonic load")
+    base = omegas[0]
+    if any(abs(w / base - round(w / base)) > 1e-9 for w in omegas[1:]):
+        raise click.UsageError("--poincare needs one forcing period: the loads' frequencies "
+                               f"({', '.join(f'{w:g}' for w in omegas)} rad/s) are not multiples of one")
+    return 2 * math.pi / base
 
 
 def _integrate(model, solution, grid, system: str | None, exact_only: bool, velocity: bool,
@@ -245,6 +313,9 @@ def _integrate(model, solution, grid, system: str | None, exact_only: bool, velo
         shown = TimeResponse(t, r.displacement / length, None, None)
         write(outputs(), "figure", plot, draw("response", shown, model.dofs, u.coordinate,
                                               title=f"{model.name}: integrated", reduced=True))
+
+
+command.output_params = {**command.output_params, "phase_plot": "--phase-plot", "poincare": "--poincare"}
 
 
 def _check_options(closed_form: bool, summary: bool, output: str | None, fmt: str | None) -> None:
