@@ -180,11 +180,13 @@ def monodromy_growth(omega: float, coefficients: np.ndarray) -> float:
 
 @pytest.mark.parametrize(("harmonics", "tolerance"), [(5, 2e-3), (9, 1e-7)])
 def test_hills_exponents_are_the_monodromys(curve, harmonics, tolerance):
-    """Hill's physical exponents' largest real part against the time-domain Floquet multipliers of the
-    same periodic solution, on the three branches (Hill's truncation: 2e-3 at H = 5 near the folds,
-    1e-7 at H = 9); and the verdicts agree."""
-    from vibcli.analysis.harmonic_balance import hill_exponents
+    """The largest Floquet exponent's real part of the same periodic solution by solve_ivp's monodromy
+    (rtol 1e-12), by the module's Magnus monodromy (which gives the curve's verdicts: to 1e-6) and by
+    Hill's method (its truncation: 2e-3 at H = 5 near the folds, 1e-7 at H = 9), on the three
+    branches; and the curve's verdicts agree."""
+    from vibcli.analysis.harmonic_balance import _Balance, hill_exponents
 
+    balance = _Balance(duffing(), harmonics, samples_for(harmonics))
     r = curve if harmonics == HARMONICS else nonlinear_frf(duffing(), 0, F_, 0.5, 3.0, points=300,
                                                            harmonics=harmonics, backbone=False)
     P = 2 * harmonics + 1
@@ -206,6 +208,9 @@ def test_hills_exponents_are_the_monodromys(curve, harmonics, tolerance):
         hill = float(np.max(hill_exponents(J, np.zeros((P, P)), w, np.eye(1), np.full((1, 1), C_), D).real))
         floquet = monodromy_growth(w, c)
         assert hill == pytest.approx(floquet, abs=tolerance), (i, w)
+        # the curve's own verdicts come from its Magnus monodromy: against solve_ivp's to 1e-6
+        magnus = float(np.max(balance.floquet(r.coefficients[i], w).real))
+        assert magnus == pytest.approx(floquet, abs=1e-6), (i, w)
         if abs(floquet) > 1e-2:
             assert r.stable[i] == (floquet < 0)
             checked += 1

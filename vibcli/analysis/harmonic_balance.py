@@ -16,15 +16,20 @@ normal to it, so the curve is traced through its folds; the arclength is measure
 corrector's iterations.  Each fold of ω along the curve is refined (the tangent's ω-component brought to
 zero by the secant method): those are the jump frequencies of a slow sweep.
 
-Stability is by Hill's method: a perturbation e^{λt} p(t), p periodic with the same H harmonics, gives
-the quadratic eigenproblem (Δ₂λ² + Δ₁λ + J) q = 0, J = ∂R/∂z, Δ₁ = 2ω D⊗M + I⊗C − B̃ (B̃ the
-harmonics of ∂f/∂v), Δ₂ = I⊗M.  Of its 2n(2H+1) eigenvalues, the 2n physical Floquet exponents are the
-ones whose eigenvectors q weigh most on the constant (h = 0) block (the "central" ones, Lazarus & Thomas
-2010: each exponent appears with copies λ + ikω whose eigenvectors shift to harmonic k).  A point is
-stable when every physical exponent has Re λ ≤ 1e-9·(|λ| + ω).  Hill's eigenproblem is solved at every
-:data:`STABILITY_STRIDE`-th point, on each side of every fold, and by bisection where two evaluated
-points disagree; the points between two that agree, with no fold between them, take their stability
-(an instability entered and left between two evaluated points would be missed).
+Stability is by Floquet theory on the time-domain monodromy: the variational equation about each
+periodic solution, ẏ = A(t) y with A = [[0, I], [M⁻¹(∂f/∂x − K), M⁻¹(∂f/∂v − C)]] (the laws' Jacobians
+at the solution), integrated over one period by the fourth-order Magnus method (two Gauss points per
+step, a matrix exponential each: exact for the linear part however stiff), the steps at least 16(2H+1)
+and h·ω_top ≤ 1/2; the point is stable when every multiplier μ (the monodromy's eigenvalues) has
+log|μ| ≤ :data:`FLOQUET_TOLERANCE`.  The monodromy is computed at every :data:`STABILITY_STRIDE`-th
+point, on each side of every fold, and by bisection where two computed points disagree; the points
+between two that agree, with no fold between them, take their verdict (an instability entered and left
+between two computed points would be missed).  Hill's method (:func:`hill_exponents`: the quadratic
+eigenproblem (Δ₂λ² + Δ₁λ + J) q = 0 of a perturbation e^{λt} p(t) with the same H harmonics, the 2n
+"central" exponents — eigenvectors weighing most on the constant block, one of each family λ + ikω:
+a copy whose real part equals a taken one's to 1e-6 and whose imaginary part is within 0.02ω of a
+multiple of ω away is skipped) is given too; its sorting fails at H = 1 (the constant block is then
+spurious), which is why the curve's verdicts are Floquet's.
 
 The backbone is the free undamped response's amplitude–frequency (C and the laws' odd-in-time
 velocity parts drop out): the even solution x(t) = Σ a_h cos hωt, by continuation in the first harmonic's
@@ -49,6 +54,8 @@ __all__ = ["HARMONICS", "STABILITY_STRIDE", "MAX_UNKNOWNS", "Fold", "Backbone", 
 HARMONICS = 5
 #: Hill's eigenproblem is solved at every STABILITY_STRIDE-th point (and where stability may change).
 STABILITY_STRIDE = 16
+#: A point is stable when every Floquet multiplier has log|μ| ≤ this (per period).
+FLOQUET_TOLERANCE = 1e-7
 #: The most unknowns n(2H+1) a balance takes (its dense Jacobian and Hill matrix are held).
 MAX_UNKNOWNS = 2000
 #: The most points of a curve.
@@ -236,6 +243,70 @@ class _Balance:
         """The 2n physical Floquet exponents (complex, rad/s) by Hill's method (see the module)."""
         return hill_exponents(J, Jv, omega, self.M, self.C, self.D)
 
+    def monodromy(self, Z: np.ndarray, omega: float) -> np.ndarray:
+        """The monodromy matrix Φ(T) (2n, 2n) of the motion about the periodic solution Z (P, n): the
+        variational equation ẏ = A(t) y, A = [[0, I], [M⁻¹(∂f/∂x − K), M⁻¹(∂f/∂v − C)]], over one period
+        by the fourth-order Magnus integrator (two Gauss points a step, one matrix exponential) in
+        :meth:`steps` steps."""
+        from scipy.linalg import expm
+
+        n = self.n
+        S = self.steps(omega)
+        T = 2 * np.pi / omega
+        h = T / S
+        nodes = (np.arange(S)[:, None] + np.array([0.5 - math.sqrt(3) / 6, 0.5 + math.sqrt(3) / 6])).ravel()
+        tau = 2 * np.pi * nodes / S                                  # (2S,)
+        basis = np.empty((2 * S, self.P))
+        dbasis = np.empty((2 * S, self.P))
+        basis[:, 0], dbasis[:, 0] = 1.0, 0.0
+        for k in range(1, self.H + 1):
+            c, s_ = np.cos(k * tau), np.sin(k * tau)
+            basis[:, 2 * k - 1], basis[:, 2 * k] = c, s_
+            dbasis[:, 2 * k - 1], dbasis[:, 2 * k] = -k * s_, k * c
+        X, V = basis @ Z, omega * (dbasis @ Z)                       # (2S, n)
+        stiff = np.broadcast_to(-self.K, (2 * S, n, n)).copy()
+        damp = np.broadcast_to(-self.C, (2 * S, n, n)).copy()
+        for law in self.forces:
+            idx = list(law.indices)
+            if not idx:
+                continue
+            _, fx, fv = law.force(X[:, idx].T, V[:, idx].T)
+            at = np.ix_(range(2 * S), idx, idx)
+            stiff[at] += np.moveaxis(np.asarray(fx, dtype=float), -1, 0)
+            damp[at] += np.moveaxis(np.asarray(fv, dtype=float), -1, 0)
+        minv = np.linalg.inv(self.M)
+        A = np.zeros((2 * S, 2 * n, 2 * n))
+        A[:, :n, n:] = np.eye(n)
+        A[:, n:, :n] = minv @ stiff
+        A[:, n:, n:] = minv @ damp
+        A1, A2 = A[0::2], A[1::2]
+        omega_steps = 0.5 * h * (A1 + A2) + (math.sqrt(3) / 12) * h**2 * (A2 @ A1 - A1 @ A2)
+        E = expm(omega_steps)
+        while len(E) > 1:                                            # Φ = E_{S−1} ⋯ E₁ E₀, pairwise
+            odd = E[-1:] if len(E) % 2 else None
+            E = E[1::2] @ E[0:len(E) - (len(E) % 2):2]
+            if odd is not None:
+                E = np.concatenate([E, odd])
+        return E[0]
+
+    def steps(self, omega: float) -> int:
+        """Magnus steps per period: at least 16(2H+1) and 64, and h·ω_top ≤ 1/2 (ω_top the linear part's
+        fastest frequency) up to 2048."""
+        if not hasattr(self, "_top"):
+            lam = np.linalg.eigvals(np.linalg.solve(self.M, self.K))
+            self._top = float(np.sqrt(np.max(np.abs(lam)))) + float(np.max(np.abs(np.linalg.eigvals(
+                np.linalg.solve(self.M, self.C)))) if self.n else 0.0)
+        T = 2 * np.pi / omega
+        return int(min(2048, max(64, 16 * self.P, math.ceil(2 * T * self._top))))
+
+    def floquet(self, Z: np.ndarray, omega: float) -> np.ndarray:
+        """The 2n Floquet exponents log(μ)/T (complex, principal logarithm; rad/s) of the monodromy's
+        multipliers μ, sorted by real part descending."""
+        mu = np.linalg.eigvals(self.monodromy(Z, omega))
+        with np.errstate(divide="ignore"):
+            exponents = np.log(mu.astype(complex)) * omega / (2 * np.pi)
+        return exponents[np.argsort(-exponents.real, kind="stable")]
+
 
 def hill_exponents(J: np.ndarray, Jv: np.ndarray, omega: float, M: np.ndarray, C: np.ndarray,
                    D: np.ndarray) -> np.ndarray:
@@ -277,17 +348,13 @@ def hill_exponents(J: np.ndarray, Jv: np.ndarray, omega: float, M: np.ndarray, C
         lam = complex(values[j])
         tol = 1e-6 * (abs(lam) + omega)
         if not any(abs(lam.real - mu.real) <= tol and round((lam.imag - mu.imag) / omega) != 0
-                   and abs((lam.imag - mu.imag) / omega - round((lam.imag - mu.imag) / omega)) <= 1e-3
+                   and abs((lam.imag - mu.imag) / omega - round((lam.imag - mu.imag) / omega)) <= 0.02
                    for mu in chosen):
             chosen.append(lam)
         if len(chosen) == 2 * n:
             break
     exponents = np.array(chosen)
     return exponents[np.argsort(-exponents.real, kind="stable")]
-
-
-def _is_stable(exponents: np.ndarray, omega: float) -> bool:
-    return bool(np.all(exponents.real <= 1e-9 * (np.abs(exponents) + omega)))
 
 
 def periodic_peak(coefficients: np.ndarray) -> np.ndarray:
@@ -513,7 +580,7 @@ def nonlinear_frf(system: System, input: int, force: float, omega_min: float, om
     t = cont.tangent(J, Rw, None)
     y = cont.scaled(z, omega_min)
     # every point (physical z, ω), its Jacobians, and its tangent's direction in physical units
-    ys, Js, Rws, Jvs, ts = [np.append(z, omega_min)], [J], [Rw], [Jv], [cont.physical(t)]
+    ys, Js, Rws, ts = [np.append(z, omega_min)], [J], [Rw], [cont.physical(t)]
     limit = 20 * points + 1000
     while len(ys) < limit:
         step = cont.correct(y + ds * t, t)
@@ -521,11 +588,10 @@ def nonlinear_frf(system: System, input: int, force: float, omega_min: float, om
             if step is not None and ds > ds_min * 10:  # beyond the end: land on it exactly
                 end = cont.fixed(step[0][:-1] * cont.zs, omega_max)
                 if end is not None and np.linalg.norm(end[0] / cont.zs - y[:-1]) <= 2 * ds:
-                    zE, JE, RwE, JvE = end
+                    zE, JE, RwE, _ = end
                     ys.append(np.append(zE, omega_max))
                     Js.append(JE)
                     Rws.append(RwE)
-                    Jvs.append(JvE)
                     ts.append(cont.physical(cont.tangent(JE, RwE, t)))
                     break
             ds /= 2
@@ -534,7 +600,7 @@ def nonlinear_frf(system: System, input: int, force: float, omega_min: float, om
                 raise VibError(f"the continuation stops at {omega_at / (2 * math.pi):.6g} Hz (the corrector "
                                "does not converge with the smallest step): a lower force, or more harmonics")
             continue
-        y_new, J, Rw, Jv, iterations = step
+        y_new, J, Rw, _, iterations = step
         t_new = cont.tangent(J, Rw, t)
         if t_new @ t < 0.9 and ds > ds_min * 10:  # too sharp a turn for one step: a smaller one
             ds /= 2
@@ -548,7 +614,6 @@ def nonlinear_frf(system: System, input: int, force: float, omega_min: float, om
         ys.append(np.append(z_new, omega_new))
         Js.append(J)
         Rws.append(Rw)
-        Jvs.append(Jv)
         ts.append(direction)
         cont.zs = float(max(cont.zs, float(np.max(np.abs(z_new)))))  # the tangent re-expressed in it
         y, t = cont.scaled(z_new, omega_new), cont.from_physical(direction)
@@ -561,7 +626,7 @@ def nonlinear_frf(system: System, input: int, force: float, omega_min: float, om
     # the folds: sign changes of dω/ds along the curve (ts in the scale of their step; the sign is kept)
     tw = np.array([tt[-1] for tt in ts])
     folds_at = [i for i in range(len(tw) - 1) if tw[i] * tw[i + 1] < 0]
-    stable = _stability(b, Js, Jvs, omega, folds_at)
+    stable = _stability(b, coefficients, omega, folds_at)
     amplitude = np.hypot(coefficients[:, 1], coefficients[:, 2])
     peak = periodic_peak(coefficients)
     folds = tuple(_fold(cont, Y, Js, Rws, ts, i, amplitude, stable, omega) for i in folds_at)
@@ -573,15 +638,16 @@ def nonlinear_frf(system: System, input: int, force: float, omega_min: float, om
     return NonlinearFRF(omega, coefficients, amplitude, peak, stable, folds, bb, H, b.N, int(input), force)
 
 
-def _stability(b: _Balance, Js: list, Jvs: list, omega: np.ndarray, folds_at: list[int]) -> np.ndarray:
-    """Hill's verdict at every point: solved at every STABILITY_STRIDE-th, on each side of each fold,
-    and by bisection between two evaluated points that disagree; the rest take their neighbours'."""
+def _stability(b: _Balance, coefficients: np.ndarray, omega: np.ndarray, folds_at: list[int]) -> np.ndarray:
+    """The Floquet verdict at every point: computed at every STABILITY_STRIDE-th, on each side of each
+    fold, and by bisection between two evaluated points that disagree; the rest take their neighbours'."""
     count = len(omega)
     known: dict[int, bool] = {}
 
     def at(i: int) -> bool:
         if i not in known:
-            known[i] = _is_stable(b.hill(Js[i], Jvs[i], float(omega[i])), float(omega[i]))
+            exponents = b.floquet(coefficients[i], float(omega[i]))
+            known[i] = bool(np.max(exponents.real) * 2 * np.pi / omega[i] <= FLOQUET_TOLERANCE)
         return known[i]
 
     marks = set(range(0, count, STABILITY_STRIDE)) | {count - 1}
