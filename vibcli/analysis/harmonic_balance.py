@@ -19,8 +19,8 @@ zero by the secant method): those are the jump frequencies of a slow sweep.
 Stability is by Floquet theory on the time-domain monodromy: the variational equation about each
 periodic solution, ẏ = A(t) y with A = [[0, I], [M⁻¹(∂f/∂x − K), M⁻¹(∂f/∂v − C)]] (the laws' Jacobians
 at the solution), integrated over one period by the fourth-order Magnus method (two Gauss points per
-step, a matrix exponential each: exact for the linear part however stiff), the steps at least 16(2H+1)
-and h·ω_top ≤ 1/2; the point is stable when every multiplier μ (the monodromy's eigenvalues) has
+step, a matrix exponential each: exact for the linear part however stiff), the steps at least 8(2H+1)
+and h·ω_top ≤ 2; the point is stable when every multiplier μ (the monodromy's eigenvalues) has
 log|μ| ≤ :data:`FLOQUET_TOLERANCE`.  The monodromy is computed at every :data:`STABILITY_STRIDE`-th
 point, on each side of every fold, and by bisection where two computed points disagree; the points
 between two that agree, with no fold between them, take their verdict (an instability entered and left
@@ -290,14 +290,16 @@ class _Balance:
         return E[0]
 
     def steps(self, omega: float) -> int:
-        """Magnus steps per period: at least 16(2H+1) and 64, and h·ω_top ≤ 1/2 (ω_top the linear part's
-        fastest frequency) up to 2048."""
+        """Magnus steps per period: at least 8(2H+1) and 64, and h·ω_top ≤ 2 (ω_top the linear part's
+        fastest frequency; the exponential takes the linear part exactly, the steps resolve only the
+        laws' variation: on a 10-DOF chain the exponents agree with 4 times the steps to 1e-8), up to
+        2048."""
         if not hasattr(self, "_top"):
             lam = np.linalg.eigvals(np.linalg.solve(self.M, self.K))
             self._top = float(np.sqrt(np.max(np.abs(lam)))) + float(np.max(np.abs(np.linalg.eigvals(
                 np.linalg.solve(self.M, self.C)))) if self.n else 0.0)
         T = 2 * np.pi / omega
-        return int(min(2048, max(64, 16 * self.P, math.ceil(2 * T * self._top))))
+        return int(min(2048, max(64, 8 * self.P, math.ceil(T * self._top / 2))))
 
     def floquet(self, Z: np.ndarray, omega: float) -> np.ndarray:
         """The 2n Floquet exponents log(μ)/T (complex, principal logarithm; rad/s) of the monodromy's
@@ -490,9 +492,7 @@ class _Continuation:
             y = y + dy
             small = np.linalg.norm(R) <= 1e3 * _TOL * max(scale, float(np.linalg.norm(J @ z)))
             if np.linalg.norm(dy) <= _TOL * max(float(np.linalg.norm(y)), 1.0) and small:
-                z, omega = y[:size] * self.zs, y[size] * self.ws
-                R, J, Rw, Jv = self.b.residual(z, omega, self.load)
-                return y, J, Rw, Jv, iteration
+                return y, J, Rw, Jv, iteration  # the Jacobians of the last iterate, 1e-11 away
         return None
 
 
@@ -633,7 +633,7 @@ def nonlinear_frf(system: System, input: int, force: float, omega_min: float, om
     bb = None
     if backbone:
         i_max = int(np.argmax(np.linalg.norm(amplitude, axis=1)))
-        bb = backbone_curve(system, float(omega[i_max]), float(np.max(amplitude[:, :])) * 1.1,
+        bb = backbone_curve(system, float(omega[i_max]), float(np.max(amplitude)) * 1.1,
                             harmonics=H, near=float(omega[i_max]))
     return NonlinearFRF(omega, coefficients, amplitude, peak, stable, folds, bb, H, b.N, int(input), force)
 
@@ -738,7 +738,7 @@ def _jump(w: float, amp: np.ndarray, i: int, amplitude: np.ndarray, stable: np.n
 
 
 def backbone_curve(system: System, omega_hint: float, amplitude_max: float, *, harmonics: int = HARMONICS,
-                   near: float | None = None, count: int = 60) -> Backbone | None:
+                   near: float | None = None, count: int = 40) -> Backbone | None:
     """The backbone of the mode of the linear part nearest ``near`` (rad/s; default ``omega_hint``):
     the free undamped even periodic response x(t) = Σ a_h cos hωt (its conservative part: C and the
     laws' odd-in-time velocity parts drop out of the cosine balance), by natural continuation in the

@@ -76,7 +76,9 @@ def command(system, input_dof, amplitude, f_min, f_max, harmonics, points, fmt, 
         raise ModelError("the model has no nonlinear element: its frequency response is vib frf's")
     dofs = model.dofs
     i_in = dofs.index(dof_name(input_dof, dofs, "--input")) if input_dof is not None else 0
-    one_blas_thread()
+    import scipy.linalg  # noqa: F401  (its own OpenBLAS, loaded now, gets one thread too: expm, eigh)
+
+    one_blas_thread()  # thousands of small solves: a second BLAS thread only spins beside them
     result = nonlinear_frf(model, i_in, amplitude, 2 * math.pi * f_min, 2 * math.pi * f_max,
                            harmonics=harmonics, points=points)
     summary = nfrf_report(result, dofs, source=source(system), digits=digits)
