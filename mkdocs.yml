@@ -63,6 +63,7 @@ nav:
       - vib modes: modes.md
       - vib response: response.md
       - Step-by-step integration: integrators.md
+      - Nonlinear frequency response (vib nfrf): nonlinear.md
       - vib spectrum: spectrum.md
       - Measured signals (spectra, PSDs, FRFs of records): signals.md
       - Damping, forcing and vib frf: damping.md

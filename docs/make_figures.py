@@ -28,6 +28,10 @@ Runs, from the repository root:
     vib spectrum examples/accelerometer.csv --g --plot docs/signals_psd.png
     vib frf --measured --input examples/shaker_force.csv --output examples/shaker_accel.csv --nperseg 1024 \
         --f-max 10 --type accelerance --plot docs/signals_frf.png
+    vib nfrf examples/duffing_jump.yaml --input m --amplitude 2 --f-min 1 --f-max 4 \
+        --plot docs/nonlinear_jump.png
+    vib response examples/duffing_driven.yaml --t-end 30 --dt 0.005 --poincare docs/nonlinear_poincare.png \
+        -o <tmp>/driven.csv
 """
 
 from __future__ import annotations
@@ -70,6 +74,10 @@ COMMANDS = [
     "vib spectrum examples/accelerometer.csv --g --plot docs/signals_psd.png",
     "vib frf --measured --input examples/shaker_force.csv --output examples/shaker_accel.csv --nperseg 1024 "
     "--f-max 10 --type accelerance --plot docs/signals_frf.png",
+    "vib nfrf examples/duffing_jump.yaml --input m --amplitude 2 --f-min 1 --f-max 4 "
+    "--plot docs/nonlinear_jump.png",
+    "vib response examples/duffing_driven.yaml --t-end 30 --dt 0.005 --poincare docs/nonlinear_poincare.png "
+    "-o {tmp}/driven.csv",
 ]
 
 

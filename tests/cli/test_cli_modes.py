@@ -134,7 +134,7 @@ def test_invalid_file_is_exit_1_with_file_line_key(run, tmp_path):
 
 
 #: The examples of nonlinear models (a Duffing spring): vib modes refuses them.
-NONLINEAR = ("duffing.yaml", "duffing_jump.yaml")
+NONLINEAR = ("duffing.yaml", "duffing_driven.yaml", "duffing_jump.yaml")
 
 
 @pytest.mark.parametrize("example", sorted(p.name for p in EXAMPLES.glob("*.yaml")))

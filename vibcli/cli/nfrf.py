@@ -53,7 +53,8 @@ def command(system, input_dof, amplitude, f_min, f_max, harmonics, points, fmt, 
     The periodic response of a model with nonlinear springs (cubic: k3) to a harmonic force on
     --input, traced by arclength continuation from --f-min to --f-max through its folds, with
     --harmonics harmonics (the nonlinear forces by alternating frequency–time: sampled at 4H + 1 or
-    more instants of a period, then an FFT). Each point's stability is Hill's method's. The curve
+    more instants of a period, then an FFT). Each point's stability is by the Floquet multipliers of
+    its monodromy (the variational equation over one period). The curve
     (to -o FILE, or stdout with --format csv): f_hz, omega_rad_s, then per DOF <dof>_amplitude (the
     first harmonic's, m) and <dof>_max (the peak of the periodic response, m), then stable (1 or 0),
     in the curve's order (not monotone in f through a fold). Stdout gets the jumps: the folds where

@@ -52,8 +52,10 @@ def nfrf_report(result: NonlinearFRF, dofs: Sequence[str], *, source: str, digit
         "amplitude": {d: bb.amplitude[:, i].tolist() for i, d in enumerate(dofs)},
         "max": {d: bb.peak[:, i].tolist() for i, d in enumerate(dofs)}}
     unstable = int(np.count_nonzero(~result.stable))
-    notes = [f"harmonic balance with {result.harmonics} harmonics ({result.samples} samples per period for "
-             "the nonlinear forces), pseudo-arclength continuation in ω; stability by Hill's method",
+    harmonics = f"{result.harmonics} harmonic{'s' if result.harmonics != 1 else ''}"
+    notes = [f"harmonic balance with {harmonics} ({result.samples} samples per period for the nonlinear "
+             "forces), pseudo-arclength continuation in ω; stability by the Floquet multipliers of the "
+             "monodromy",
              "amplitude: the first harmonic's √(a₁² + b₁²); max: the peak of |x(t)| over a period"]
     data: dict[str, Any] = {
         "source": source, "input": dofs[result.input], "amplitude_n": result.force,
@@ -67,7 +69,7 @@ def nfrf_report(result: NonlinearFRF, dofs: Sequence[str], *, source: str, digit
 
         console.print(f"{source}: nonlinear frequency response to {format_number(result.force, digits)} N "
                       f"on {dofs[result.input]}: {len(result.omega)} points "
-                      f"({unstable} unstable), {result.harmonics} harmonics", highlight=False)
+                      f"({unstable} unstable), {harmonics}", highlight=False)
         if jumps:
             table = Table(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False)
             for title in ("sweep", "jump", "f (Hz)", "ω (rad/s)", *(f"{d} amplitude (m)" for d in dofs)):
