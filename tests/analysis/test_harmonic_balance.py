@@ -297,3 +297,16 @@ def test_bad_arguments_are_refused(args, parameter):
 def test_the_samples_alias_no_harmonic_of_a_cubic():
     for H in range(1, 30):
         assert samples_for(H) >= 4 * H + 1
+
+
+@pytest.mark.parametrize("harmonics", [3, 9])
+def test_the_middle_branch_is_unstable_with_other_harmonics(harmonics):
+    """The verdicts do not hang on H (Hill's central-exponent sorting, which the curve used first, with a
+    copy tolerance of 1e-3ω took one exponent's copies twice at H = 3 and called this branch stable)."""
+    r = nonlinear_frf(duffing(), 0, F_, 0.5, 3.0, points=300, harmonics=harmonics, backbone=False)
+    turn = [i for i in range(1, len(r.omega) - 1)
+            if (r.omega[i] - r.omega[i - 1]) * (r.omega[i + 1] - r.omega[i]) < 0]
+    assert len(turn) == 2
+    index = np.arange(len(r.omega))
+    assert not r.stable[(index > turn[0]) & (index < turn[1])].any()
+    assert r.stable[(index < turn[0]) | (index > turn[1])].all()
