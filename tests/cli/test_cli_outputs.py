@@ -30,6 +30,9 @@ _SWEEP = ["sweep", str(EXAMPLES / "three_mass_fixed_fixed.yaml"), "--vary", "spr
           "--points", "3"]
 _RSA = ["rsa", str(EXAMPLES / "shear_frame.yaml"), "--spectrum", str(EXAMPLES / "design_spectrum.csv")]
 _RSA_CODE = ["rsa", "--code", "asce7", "--sds", "1", "--sd1", "0.6", "--tl", "8", "--spectrum-only"]
+_NFRF = ["nfrf", str(EXAMPLES / "duffing_jump.yaml"), "--amplitude", "2", "--f-min", "1", "--f-max", "4",
+         "--points", "40"]
+_PHASE = ["response", str(EXAMPLES / "duffing_driven.yaml"), "--t-end", "1", "--dt", "0.01", "-o", "{out}"]
 _CONTINUOUS = ["continuous", str(EXAMPLES / "continuous" / "cantilever_tip_mass.yaml"), "--count",
                "2"]
 
@@ -56,6 +59,10 @@ CASES = {
     ("continuous", "output"): (_CONTINUOUS, "-o", "csv"),
     ("continuous", "plot"): (_CONTINUOUS, "--plot", "png"),
     ("static", "plot"): (["static", str(EXAMPLES / "portal_frame_static.yaml")], "--plot", "png"),
+    ("nfrf", "output"): (_NFRF, "-o", "csv"),
+    ("nfrf", "plot"): (_NFRF, "--plot", "png"),
+    ("response", "phase_plot"): (_PHASE, "--phase-plot", "png"),
+    ("response", "poincare"): (_PHASE, "--poincare", "png"),
 }
 #: Other formats of vib animate's -o, each its own writer.
 ANIMATIONS = ["gif", "html"]
@@ -66,7 +73,11 @@ def _command_line(args, option, path):
 
 
 def _filled(args, folder):
-    """The arguments, with "{record}" a short half-sine acceleration record written in ``folder``."""
+    """The arguments, with "{record}" a short half-sine acceleration record written in ``folder`` and
+    "{out}" a CSV there (the samples beside a figure)."""
+    if "{out}" in args:
+        (folder / "input").mkdir(exist_ok=True)
+        args = [str(folder / "input" / "out.csv") if a == "{out}" else a for a in args]
     if "{record}" not in args:
         return list(args)
     record = folder / "input" / "pulse.csv"
@@ -77,7 +88,7 @@ def _filled(args, folder):
 
 
 def _needs(option, ext):
-    if option == "--plot":
+    if option in ("--plot", "--phase-plot", "--poincare"):
         pytest.importorskip("matplotlib")
     if ext == "gif":
         pytest.importorskip("PIL")

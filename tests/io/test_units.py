@@ -258,7 +258,7 @@ def test_every_example_with_units_gives_the_same_numbers(examples, run, tmp_path
     path.write_text(yaml.safe_dump(rewritten, allow_unicode=True, sort_keys=False))
     # the matrix form (dofs) takes plain numbers; us_press.yaml has units already
     assert count or "dofs" in doc or example == "us_press.yaml"
-    nonlinear = example == "duffing.yaml"  # no modes (vib modes refuses it): its check and its response
+    nonlinear = example.startswith("duffing")  # no modes (vib modes refuses it): its check and its response
     for command in ("check",) if nonlinear else ("check", "modes"):
         assert _json(run, command, str(path)) == _json(run, command, str(examples / example)), command
     if nonlinear:  # the cubic stiffness with its unit integrates to the same samples
