@@ -30,6 +30,10 @@ Runs, from the repository root:
         --f-max 10 --type accelerance --plot docs/signals_frf.png
     vib fit examples/hammer_frf.csv --type accelerance --method lscf --order 20 \
         --stability docs/fit_stability.png --plot docs/fit_frf.png
+    vib nfrf examples/duffing_jump.yaml --input m --amplitude 2 --f-min 1 --f-max 4 \
+        --plot docs/nonlinear_jump.png
+    vib response examples/duffing_driven.yaml --t-end 30 --dt 0.005 --poincare docs/nonlinear_poincare.png \
+        -o <tmp>/driven.csv
 """
 
 from __future__ import annotations
@@ -74,6 +78,10 @@ COMMANDS = [
     "--f-max 10 --type accelerance --plot docs/signals_frf.png",
     "vib fit examples/hammer_frf.csv --type accelerance --method lscf --order 20 "
     "--stability docs/fit_stability.png --plot docs/fit_frf.png",
+    "vib nfrf examples/duffing_jump.yaml --input m --amplitude 2 --f-min 1 --f-max 4 "
+    "--plot docs/nonlinear_jump.png",
+    "vib response examples/duffing_driven.yaml --t-end 30 --dt 0.005 --poincare docs/nonlinear_poincare.png "
+    "-o {tmp}/driven.csv",
 ]
 
 

@@ -135,7 +135,8 @@ def test_invalid_file_is_exit_1_with_file_line_key(run, tmp_path):
 
 #: The examples of nonlinear models (a Duffing spring, a friction damper, a pendulum's large angle): vib
 #: modes refuses them.
-NONLINEAR = ("duffing.yaml", "friction_damper.yaml", "large_pendulum.yaml")
+NONLINEAR = ("duffing.yaml", "duffing_driven.yaml", "duffing_jump.yaml", "friction_damper.yaml",
+             "large_pendulum.yaml")
 
 
 @pytest.mark.parametrize("example", sorted(p.name for p in EXAMPLES.glob("*.yaml")))

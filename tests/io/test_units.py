@@ -258,8 +258,8 @@ def test_every_example_with_units_gives_the_same_numbers(examples, run, tmp_path
     path.write_text(yaml.safe_dump(rewritten, allow_unicode=True, sort_keys=False))
     # the matrix form (dofs) takes plain numbers; us_press.yaml has units already
     assert count or "dofs" in doc or example == "us_press.yaml"
-    nonlinear = example in ("duffing.yaml", "friction_damper.yaml", "large_pendulum.yaml")  # no modes:
-    for command in ("check",) if nonlinear else ("check", "modes"):  # their check and their response
+    nonlinear = example.startswith("duffing") or example in ("friction_damper.yaml", "large_pendulum.yaml")
+    for command in ("check",) if nonlinear else ("check", "modes"):  # no modes: their check and response
         assert _json(run, command, str(path)) == _json(run, command, str(examples / example)), command
     if nonlinear:  # the cubic stiffness, the friction force, the pendulum with units: the same samples
         x0 = "bob.rz=2" if example == "large_pendulum.yaml" else "m=0.1"

@@ -94,6 +94,8 @@ FIGURES: dict[str, str] = {
     "measured_frf": "vibcli.output.plot_signals:measured_frf_figure",
     "stability": "vibcli.output.plot_fit:stability_figure",
     "fitted_frf": "vibcli.output.plot_fit:fitted_frf_figure",
+    "nfrf": "vibcli.output.plot_nonlinear:nfrf_figure",
+    "phase": "vibcli.output.plot_nonlinear:phase_figure",
 }
 
 
