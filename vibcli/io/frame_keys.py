@@ -13,6 +13,7 @@ from .literals import SchemaError
 
 __all__ = ["MATERIAL_KEYS", "SECTION_KEYS", "SHAPES", "MEMBER_KEYS", "BAR_KEYS", "SUPPORT_KINDS",
            "FRAME_BODY_KEYS", "FRAME_SPRING_KEYS", "FRAME_DAMPER_KEYS", "TOP_KEYS", "STRUCTURE_ONLY",
+           "ROTOR_KEYS", "ROTOR_SHAFT_KEYS", "DISC_KEYS", "BEARING_KEYS", "UNBALANCE_KEYS", "ROTOR_ONLY",
            "refuse_structure_keys", "on_member"]
 
 Doc = dict[str, Any]
@@ -26,8 +27,17 @@ SUPPORT_KINDS = ("clamped", "pinned")
 FRAME_BODY_KEYS = ("mass", "inertia", "at")
 FRAME_SPRING_KEYS = ("between", "k", "kr", "direction", "axis")
 FRAME_DAMPER_KEYS = ("between", "c", "cr", "direction", "axis")
+#: A rotor (``rotor: {axis: x, speed: 3000 rpm}``) and what only a rotor has.
+ROTOR_KEYS = ("axis", "speed")
+ROTOR_SHAFT_KEYS = (*BAR_KEYS, "theory")
+DISC_KEYS = ("at", "mass", "polar_inertia", "diametral_inertia", "outer_d", "inner_d", "width", "material")
+#: A bearing's keys name the lateral axes (kyy … for axis x); :func:`bearing_keys` gives them.
+BEARING_KEYS = ("at", "k", "c")
+UNBALANCE_KEYS = ("at", "me", "phase_deg")
+ROTOR_ONLY = ("discs", "bearings", "unbalance")
 #: The top-level keys of this form (besides name, description, reference, initial, damping, forces).
-TOP_KEYS = ("materials", "sections", "nodes", "beams", "bars", "shafts", "supports", "theory", "mass")
+TOP_KEYS = ("materials", "sections", "nodes", "beams", "bars", "shafts", "supports", "theory", "mass",
+            "rotor", *ROTOR_ONLY)
 #: The top-level keys only a structure has (``shafts`` are a network's too).
 STRUCTURE_ONLY = tuple(k for k in TOP_KEYS if k not in ("nodes", "shafts"))
 

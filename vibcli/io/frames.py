@@ -51,6 +51,7 @@ from ..model.members import (
     SpaceBeam,
     mechanism,
 )
+from ..model.rotor import LATERAL, Bearing, RotorDisc, RotorShaft, Spin, Unbalance, disc_properties
 from ..model.sections import Material, SectionProperties, cowper, section_properties
 from ..model.structure import DENSE_MAX
 from ..model.system import GROUND, System
@@ -58,23 +59,29 @@ from ..text import shown
 from . import sections as common
 from .frame_keys import (
     BAR_KEYS,
+    BEARING_KEYS,
+    DISC_KEYS,
     FRAME_BODY_KEYS,
     FRAME_DAMPER_KEYS,
     FRAME_SPRING_KEYS,
     MATERIAL_KEYS,
     MEMBER_KEYS,
+    ROTOR_KEYS,
+    ROTOR_ONLY,
+    ROTOR_SHAFT_KEYS,
     SECTION_KEYS,
     SHAPES,
     STRUCTURE_ONLY,
     SUPPORT_KINDS,
     TOP_KEYS,
+    UNBALANCE_KEYS,
 )
 from .signal_schema import signal as signal_of
 from .values import Reading, SchemaError, Values, check_keys, name, not_a_mapping, type_name
 
 __all__ = ["MATERIAL_KEYS", "SECTION_KEYS", "SHAPES", "MEMBER_KEYS", "BAR_KEYS", "SUPPORT_KINDS",
            "FRAME_BODY_KEYS", "FRAME_SPRING_KEYS", "FRAME_DAMPER_KEYS", "TOP_KEYS", "DEFAULT_ELEMENTS",
-           "MAX_ELEMENTS", "STRUCTURE_ONLY", "frames_form", "member_load"]
+           "MAX_ELEMENTS", "STRUCTURE_ONLY", "frames_form", "member_load", "bearing_keys"]
 
 Doc = dict[str, Any]
 Path = tuple[Any, ...]
@@ -240,6 +247,7 @@ class _Member(NamedTuple):
     mass: str
     orientation: tuple[float, float, float] | None
     path: Path
+    axis: str | None = None   # a rotor's shaft: the spin axis
 
 
 def _choice(spec: Doc, key: str, path: Path, default: str, allowed: Sequence[str]) -> str:
@@ -251,17 +259,23 @@ def _choice(spec: Doc, key: str, path: Path, default: str, allowed: Sequence[str
 
 
 def _members(doc: Doc, nodes: dict[str, Any], materials: dict[str, Material],
-             properties: dict[str, SectionProperties], planar: bool, values: Values) -> list[_Member]:
-    defaults = (_choice(doc, "theory", (), EULER_BERNOULLI, THEORIES),
+             properties: dict[str, SectionProperties], planar: bool, values: Values,
+             axis: str | None = None) -> list[_Member]:
+    defaults = (_choice(doc, "theory", (), TIMOSHENKO if axis else EULER_BERNOULLI, THEORIES),
                 _choice(doc, "mass", (), fe.CONSISTENT, (fe.CONSISTENT, fe.LUMPED)))
     out: list[_Member] = []
     total = 0
     for section in _SECTIONS:
         keys = MEMBER_KEYS if section == "beams" else BAR_KEYS
+        if axis is not None:
+            if section != "shafts" and section in doc:
+                raise SchemaError((section,), f"a rotor's members are its 'shafts' (lateral beams about the "
+                                  f"spin axis): '{section}' cannot be combined with 'rotor'")
+            keys = ROTOR_SHAFT_KEYS
         for mname, spec, path in common.entries(doc, section, keys, ("from", "to", "material", "section"),
                                                 "{from: NODE, to: NODE, material: NAME, section: NAME}"):
             member = _member(section, mname, spec, path, nodes, materials, properties, planar, values,
-                             defaults)
+                             defaults, axis)
             total += member.elements
             if total > MAX_ELEMENTS:
                 raise SchemaError((*path, "elements"), f"the members have more than {MAX_ELEMENTS:,} "
@@ -281,7 +295,7 @@ def _known(table: dict[str, Any], what: str, value: Any, path: Path) -> None:
 
 def _member(section: str, mname: str, spec: Doc, path: Path, nodes: dict[str, Any],
             materials: dict[str, Material], properties: dict[str, SectionProperties], planar: bool,
-            values: Values, defaults: tuple[str, str]) -> _Member:
+            values: Values, defaults: tuple[str, str], axis: str | None = None) -> _Member:
     what = section[:-1]
     for end in ("from", "to"):
         _known(nodes, "node", spec[end], (*path, end))
@@ -302,9 +316,13 @@ def _member(section: str, mname: str, spec: Doc, path: Path, nodes: dict[str, An
             raise SchemaError((*path, "orientation"), "a planar beam bends in the x–y plane; "
                               "'orientation' is for a model in space")
         orientation = _vector(spec["orientation"], (*path, "orientation"), values)
-    theory = _choice(spec, "theory", path, defaults[0], THEORIES) if section == "beams" else ""
+    theory = _choice(spec, "theory", path, defaults[0], THEORIES) if section == "beams" or axis else ""
+    mass = _choice(spec, "mass", path, defaults[1], (fe.CONSISTENT, fe.LUMPED))
+    if axis is not None and mass != fe.CONSISTENT:
+        raise SchemaError((*path, "mass") if "mass" in spec else ("mass",), "a rotor's shafts have "
+                          "consistent mass (lumped is not supported on a rotor)")
     return _Member(section, mname, ends, materials[spec["material"]], properties[spec["section"]], n, theory,
-                   _choice(spec, "mass", path, defaults[1], (fe.CONSISTENT, fe.LUMPED)), orientation, path)
+                   mass, orientation, path, axis)
 
 
 def _vector(raw: Any, path: Path, values: Values) -> tuple[float, float, float]:
@@ -324,6 +342,13 @@ def _coordinates(member: _Member, nodes: dict[str, Any], planar: bool) -> tuple[
         return PLANAR_COORDINATES if planar else COORDINATES
     if member.section == "bars":
         return ("x", "y") if planar else ("x", "y", "z")
+    d = np.subtract(nodes[member.ends[1]], nodes[member.ends[0]])
+    if member.axis is not None:
+        along = "xyz".index(member.axis)
+        if not all(c == 0 for i, c in enumerate(d) if i != along):
+            raise SchemaError(member.path, f"a rotor's shaft lies along its spin axis {member.axis}: '"
+                              f"{member.ends[0]}' to '{member.ends[1]}' is not along {member.axis}")
+        return LATERAL[member.axis]
     d = np.subtract(nodes[member.ends[1]], nodes[member.ends[0]])
     coordinate = ShaftMember.axis_coordinate(d)
     if coordinate is None:
@@ -373,6 +398,8 @@ def _element(member: _Member, label: str, ends: tuple[str, str], planar: bool,
     if member.section == "bars":
         return Bar(label, ends, mat.E, _need(member, "A")["A"], mat.rho, mass, member=member.name,
                    length=length)
+    if member.axis is not None:
+        return _rotor_shaft(member, label, ends)
     if member.section == "shafts":
         p = _need(member, "J", "polar")
         return ShaftMember(label, ends, _shear_modulus(member), p["J"], mat.rho, p["polar"], mass,
@@ -577,6 +604,154 @@ def _rotation(spec: Doc, path: Path, field: str, planar: bool, values: Values) -
     return [Line(value, axis, rotation=True, label="r")]
 
 
+# -- rotors: the spin, discs, bearings, unbalance -------------------------------------------------------
+
+def _rotor(doc: Doc, values: Values, planar: bool) -> Spin | None:
+    """``rotor: {axis: x, speed: 3000 rpm}`` (speed in rad/s, default 0), or None: not a rotor."""
+    if "rotor" not in doc:
+        for key in ROTOR_ONLY:
+            if key in doc:
+                raise SchemaError((key,), f"'{key}' is a rotor's: give 'rotor: {{axis: x, speed: 3000 rpm}}'")
+        return None
+    spec = check_keys(doc["rotor"], ("rotor",), ROTOR_KEYS, "rotor")
+    if "axis" not in spec:
+        raise SchemaError(("rotor",), "a rotor needs 'axis' (x, y or z: the global axis its shafts lie "
+                          "along)")
+    axis = spec["axis"]
+    if axis not in _AXES:
+        raise SchemaError(("rotor", "axis"), f"the spin axis is a global axis along which the shafts lie: "
+                          f"x, y or z, got {shown(axis)}")
+    if planar:
+        raise SchemaError(("nodes",), "a rotor's nodes are in space, [x, y, z]: its shafts move in both "
+                          "lateral planes")
+    speed = 0.0
+    if "speed" in spec:
+        speed = float(values.get(spec["speed"], ("rotor", "speed"), None))
+        if not math.isfinite(speed):
+            raise SchemaError(("rotor", "speed"), f"must be finite, got {shown(spec['speed'])}")
+    return Spin("rotor", axis, speed)
+
+
+def _rotor_shaft(member: _Member, label: str, ends: tuple[str, str]) -> RotorShaft:
+    p = _need(member, "A", "Iy", "Iz")
+    if abs(p["Iy"] - p["Iz"]) > 1e-12 * max(p["Iy"], p["Iz"]):
+        raise SchemaError((*member.path, "section"), f"a rotor's shaft has an axisymmetric section "
+                          f"(Iy = Iz); section '{member.properties.name}' has Iy = {p['Iy']:.6g}, "
+                          f"Iz = {p['Iz']:.6g}")
+    timoshenko = member.theory == TIMOSHENKO
+    assert member.axis is not None
+    return RotorShaft(label, ends, member.material.E, _shear_modulus(member) if timoshenko else None, p["A"],
+                      p["Iz"], member.material.rho, member.axis, member.theory,
+                      _kappa(member) if timoshenko else None, member=member.name)
+
+
+def _non_negative(spec: Doc, key: str, path: Path, values: Values, what: str) -> float:
+    v = float(values.get(spec[key], (*path, key), None))
+    if not (math.isfinite(v) and v >= 0):
+        raise SchemaError((*path, key), f"{what} must be non-negative, got {shown(spec[key])}")
+    return v
+
+
+def _discs(doc: Doc, nodes: dict[str, Any], materials: dict[str, Material], spin: Spin, values: Values
+           ) -> list:
+    out = []
+    given = ("mass", "polar_inertia", "diametral_inertia")
+    shaped = ("outer_d", "inner_d", "width", "material")
+    for dname, spec, path in common.entries(doc, "discs", DISC_KEYS, ("at",),
+                                            "{at: NODE, mass: m, polar_inertia: Ip, diametral_inertia: Id}"):
+        _known(nodes, "node", spec["at"], (*path, "at"))
+        if any(k in spec for k in given):
+            for k in given:
+                if k not in spec:
+                    raise SchemaError(path, f"disc '{dname}' needs '{k}' (or, instead of the mass and "
+                                      "inertias, outer_d, inner_d, width and material)")
+            extra = [k for k in shaped if k in spec]
+            if extra:
+                raise SchemaError((*path, extra[0]), f"disc '{dname}' is given by mass and inertias: "
+                                  f"'{extra[0]}' belongs to a disc given by its dimensions")
+            mass = _positive(spec, "mass", path, values, "mass")
+            ip = _non_negative(spec, "polar_inertia", path, values, "the polar inertia")
+            i_d = _non_negative(spec, "diametral_inertia", path, values, "the diametral inertia")
+        else:
+            for k in shaped:
+                if k not in spec and k != "inner_d":
+                    raise SchemaError(path, f"disc '{dname}' needs mass, polar_inertia and "
+                                      f"diametral_inertia, or outer_d, inner_d, width and material "
+                                      f"(no '{k}')")
+            _known(materials, "material", spec["material"], (*path, "material"))
+            outer = _positive(spec, "outer_d", path, values, "outer_d")
+            inner = _non_negative(spec, "inner_d", path, values, "inner_d") if "inner_d" in spec else 0.0
+            width = _positive(spec, "width", path, values, "width")
+            if not inner < outer:
+                raise SchemaError((*path, "inner_d"), f"inner_d must be less than outer_d "
+                                  f"({shown(spec['outer_d'])}), got {shown(spec['inner_d'])}")
+            mass, ip, i_d = disc_properties(materials[spec["material"]].rho, outer, inner, width)
+            if not (math.isfinite(ip + i_d) and mass > 0):
+                raise SchemaError(path, "its mass and inertias are beyond double precision: rescale the "
+                                  "units")
+        out.append(RotorDisc(dname, spec["at"], mass, ip, i_d, spin.axis))
+    return out
+
+
+def bearing_keys(axis: str) -> tuple[str, ...]:
+    """A rotor's bearing keys for spin ``axis``: at, k, c and k/c with the lateral axes (kyy, kzz, kyz,
+    kzy, cyy … for axis x)."""
+    a, b = LATERAL[axis][:2]
+    pairs = (a + a, b + b, a + b, b + a)
+    return (*BEARING_KEYS, *(f"k{p}" for p in pairs), *(f"c{p}" for p in pairs))
+
+
+def _bearings(doc: Doc, nodes: dict[str, Any], spin: Spin, values: Values) -> list:
+    a, b = LATERAL[spin.axis][:2]
+    out = []
+    for bname, spec, path in common.entries(doc, "bearings", bearing_keys(spin.axis), ("at",),
+                                            f"{{at: NODE, k{a}{a}: k, k{b}{b}: k, c{a}{a}: c, c{b}{b}: c}} "
+                                            "or {at: NODE, k: k, c: c}"):
+        _known(nodes, "node", spec["at"], (*path, "at"))
+        blocks = []
+        for letter, what in (("k", "stiffness"), ("c", "damping coefficient")):
+            own = [k for k in spec if k.startswith(letter) and k != letter]
+            if letter in spec and own:
+                raise SchemaError((*path, own[0]), f"'{letter}' is the isotropic {what}: give it or "
+                                  f"'{own[0]}' and the other terms, not both")
+            if letter in spec:
+                v = _non_negative(spec, letter, path, values, f"a bearing's {what}")
+                blocks.append(((v, 0.0), (0.0, v)))
+                continue
+            terms = {}
+            for p in (a + a, b + b, a + b, b + a):
+                key = f"{letter}{p}"
+                if key not in spec:
+                    terms[p] = 0.0
+                elif p[0] == p[1]:
+                    terms[p] = _non_negative(spec, key, path, values, f"a bearing's direct {what}")
+                else:
+                    terms[p] = float(values.get(spec[key], (*path, key), None))
+                    if not math.isfinite(terms[p]):
+                        raise SchemaError((*path, key), f"must be finite, got {shown(spec[key])}")
+            blocks.append(((terms[a + a], terms[a + b]), (terms[b + a], terms[b + b])))
+        if not any(v for row in blocks[0] for v in row) and not any(v for row in blocks[1] for v in row):
+            raise SchemaError(path, f"bearing '{bname}' has no stiffness and no damping: give k (isotropic) "
+                              f"or k{a}{a}, k{b}{b}")
+        out.append(Bearing(bname, spec["at"], blocks[0], blocks[1], spin.axis))
+    return out
+
+
+def _unbalances(doc: Doc, nodes: dict[str, Any], values: Values) -> list:
+    out = []
+    for uname, spec, path in common.entries(doc, "unbalance", UNBALANCE_KEYS, ("at", "me"),
+                                            "{at: NODE, me: 0.001 kg*m, phase_deg: 0}"):
+        _known(nodes, "node", spec["at"], (*path, "at"))
+        me = _positive(spec, "me", path, values, "the unbalance m·e")
+        phase = 0.0
+        if "phase_deg" in spec:
+            phase = float(values.get(spec["phase_deg"], (*path, "phase_deg"), None))
+            if not math.isfinite(phase):
+                raise SchemaError((*path, "phase_deg"), f"must be finite, got {shown(spec['phase_deg'])}")
+        out.append(Unbalance(uname, spec["at"], me, math.radians(phase)))
+    return out
+
+
 # -- the form -------------------------------------------------------------------------------------------
 
 def frames_form(doc: Doc, title: str, reading: Reading) -> System:
@@ -591,7 +766,10 @@ def frames_form(doc: Doc, title: str, reading: Reading) -> System:
     ref, has_ref = common.reference(doc, "m", reading)
     values = Values(False, ref, reading)
     nodes, planar = _nodes(doc, values)
-    members = _members(doc, nodes, _materials(doc, values), _sections(doc, values), planar, values)
+    spin = _rotor(doc, values, planar)
+    materials = _materials(doc, values)
+    members = _members(doc, nodes, materials, _sections(doc, values), planar, values,
+                       spin.axis if spin is not None else None)
     on_members = {n for m in members for n in m.ends}
     for node in nodes:
         if node not in on_members:
@@ -604,6 +782,9 @@ def frames_form(doc: Doc, title: str, reading: Reading) -> System:
     everything = [*node_elements, *elements, *_bodies(doc, nodes, coordinates, values),
                   *_point_elements(doc, "springs", nodes, planar, values),
                   *_point_elements(doc, "dampers", nodes, planar, values)]
+    if spin is not None:
+        everything += [*_discs(doc, nodes, materials, spin, values), *_bearings(doc, nodes, spin, values),
+                       *_unbalances(doc, nodes, values), spin]
     if not any(n.free for n in node_elements):
         raise SchemaError(("supports",), "the supports hold every coordinate: the structure has no DOF")
     system = assemble(title, everything, reference=common.references(ref, has_ref, values, "m"),

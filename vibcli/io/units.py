@@ -115,6 +115,17 @@ KEY_DIMENSIONS: dict[tuple[str, ...], str] = {
     ("springs", "*", "cubic"): "cubic stiffness",
     ("gravity",): "acceleration",
     ("gravity", "#"): "acceleration",
+    # a rotor (io/frames.py)
+    ("rotor", "speed"): "frequency",
+    ("discs", "*", "mass"): "mass",
+    ("discs", "*", "polar_inertia"): "inertia",
+    ("discs", "*", "diametral_inertia"): "inertia",
+    **{("discs", "*", key): "length" for key in ("outer_d", "inner_d", "width")},
+    **{("bearings", "*", f"k{i}{j}"): "stiffness" for i in "xyz" for j in "xyz"},
+    **{("bearings", "*", f"c{i}{j}"): "damping" for i in "xyz" for j in "xyz"},
+    ("bearings", "*", "k"): "stiffness",
+    ("bearings", "*", "c"): "damping",
+    ("unbalance", "*", "me"): "unbalance",
 }
 
 #: The keys of a load relative to the load (``forces.NAME``, ``base``, ``base.displacement``,
@@ -153,7 +164,8 @@ def _pattern(path: Path) -> tuple[str, ...]:
         if isinstance(p, int):
             out.append("#")
         elif i == 1 and path[0] in ("masses", "inertias", "springs", "shafts", "dampers", "bodies", "forces",
-                                    "materials", "sections", "nodes"):
+                                    "materials", "sections", "nodes", "discs", "bearings",
+                                    "unbalance"):
             out.append("*")
         elif i == 2 and path[0] == "initial":
             out.append("*")

@@ -1,0 +1,374 @@
+"""Rotors: spinning shafts, discs and bearings about a global spin axis.
+
+A rotor spins at Ω (rad/s, positive: right-handed about the +axis) about a global axis (x, y or
+z) along which its shafts lie.  Its nodes move laterally: with (a, b) the two global axes after
+the spin axis in right-handed cyclic order (axis x: y, z; axis y: z, x; axis z: x, y), each node
+has the coordinates a, b, ra, rb (axis x: ``y``, ``z``, ``ry``, ``rz``; the axial translation and
+the torsion are not included).  The rotations are the small right-handed rotations of the
+section, so along the axis s: rb = da/ds and ra = −db/ds (axis x: θz = dv/dx, θy = −dw/dx, as the
+beams of :mod:`vibcli.model.finite_elements`).  The equations of motion are
+
+    M q̈ + (C + Ω G) q̇ + K q = f,
+
+G skew-symmetric per unit speed (each element's block goes to
+:meth:`~vibcli.model.protocols.Assembly.add_gyroscopic`).
+
+Sign of the gyroscopic block (derived).  A disc of polar inertia Ip and diametral inertia Id spins
+at Ω about the axis; tilted by (ra, rb), its spin axis is e ≈ (1, rb, −ra) in (axis, a, b) and
+its angular momentum H ≈ Ip Ω e + Id (ṙa e_a + ṙb e_b).  The moments are dH/dt: on ra, Id r̈a +
+Ip Ω ṙb; on rb, Id r̈b − Ip Ω ṙa.  So G = Ip·[[0, 1], [−1, 0]] on (ra, rb).  A forward circular
+whirl (ra, rb) = (cos ωt, sin ωt), ω > 0, then obeys Id ω² − Ip Ω ω − k = 0 for a rotational
+spring k: the forward frequency rises with speed, as it must.
+
+The shaft element (:class:`RotorShaft`) is the beam of :func:`~vibcli.model.finite_elements.beam_mass`
+and ``beam_stiffness`` in both lateral planes, with rotary inertia ρI, and its gyroscopic matrix
+is the rotary inertia's with the polar inertia per length ρ(Iy + Iz) = 2ρI: over the planes
+q₁ = (a₁, rb₁, a₂, rb₂) and q₂ = (b₁, ra₁, b₂, ra₂), G₁₂ = 2·Mr·S and G₂₁ = −2·S·Mr, Mr the rotary
+part of the beam's mass (ρI) and S = diag(1, −1, 1, −1) (Nelson & McVaugh 1976, *J. Eng. Ind.*
+98, 593–600; Nelson 1980, *J. Mech. Des.* 102, 793–803, for the Timoshenko element; Friswell et
+al., *Dynamics of Rotating Machines*, 2010, §5.4).  ``theory="timoshenko"`` (the default) has
+shear (Φ = 12EI/(κGAL²)); ``"euler-bernoulli"`` has Φ = 0, still with rotary inertia and the
+gyroscopic terms (a Rayleigh beam, as ROSS's shaft without shear effects).
+
+A :class:`RotorDisc` is a rigid disc at a node: m on a, b, Id on ra, rb, and G = Ip·[[0, 1], [−1, 0]]
+on (ra, rb).  A :class:`Bearing` joins a node's a, b to the ground with a 2×2 stiffness and damping
+(cross-coupled terms allowed: K and C need not be symmetric).  An :class:`Unbalance` at a node is
+m·e (kg·m) at a phase (rad) of the rotor's angle; it contributes nothing to M, C, K, G.  The
+:class:`Spin` element carries the axis and the speed and contributes nothing either: a system
+spins when one is among its elements (:func:`spin_of`).
+
+Units: m, kg, Pa, kg/m³, kg·m², N/m, N·s/m, rad/s.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ..errors import ModelError
+from . import finite_elements as fe
+from .elements import support_vector
+from .network_elements import BaseElement
+
+if TYPE_CHECKING:
+    from .protocols import Assembly
+
+__all__ = ["AXES", "LATERAL", "EULER_BERNOULLI", "TIMOSHENKO", "Spin", "RotorShaft", "RotorDisc", "Bearing",
+           "Unbalance", "spin_of", "shaft_matrices", "disc_properties"]
+
+EULER_BERNOULLI = "euler-bernoulli"
+TIMOSHENKO = "timoshenko"
+AXES = ("x", "y", "z")
+#: The spin axis → the lateral coordinates of a node (a, b, ra, rb).
+LATERAL = {"x": ("y", "z", "ry", "rz"), "y": ("z", "x", "rz", "rx"), "z": ("x", "y", "rx", "ry")}
+_S = np.array([1.0, -1.0, 1.0, -1.0])
+_SKEW = np.array([[0.0, 1.0], [-1.0, 0.0]])
+
+
+def _finite(element: Any, field: str, value: float, *, positive: bool = False) -> None:
+    v = float(value)
+    if not math.isfinite(v) or v < 0 or (positive and v == 0):
+        what = "positive" if positive else "non-negative"
+        raise ModelError(f"{field} must be {what} and finite, got {v:g}", f"{element.section}.{element.name}"
+                         f".{field}")
+
+
+@dataclass(frozen=True, eq=False)
+class Spin(BaseElement):
+    """The rotor's spin: about global ``axis`` (x, y, z) at ``speed`` rad/s (right-handed)."""
+
+    name: str
+    axis: str
+    speed: float
+    section = "rotor"
+    what = "rotor"
+
+    def __post_init__(self) -> None:
+        if self.axis not in AXES:
+            raise ModelError(f"the spin axis must be x, y or z, got {self.axis!r}", "rotor.axis")
+        if not math.isfinite(float(self.speed)):
+            raise ModelError(f"the speed must be finite, got {self.speed!r}", "rotor.speed")
+
+    @property
+    def bodies(self) -> tuple[str, ...]:
+        return ()
+
+    @property
+    def lateral(self) -> tuple[str, str, str, str]:
+        """(a, b, ra, rb): the lateral coordinates of a node."""
+        a, b, ra, rb = LATERAL[self.axis]
+        return a, b, ra, rb
+
+    def contribute(self, assembly: Assembly) -> None:
+        return None
+
+    def describe(self) -> list[dict[str, Any]]:
+        return [{"name": self.name, "kind": self.what, "section": self.section, "bodies": [],
+                 "values": {"speed": float(self.speed)}, "axis": self.axis}]
+
+
+def spin_of(system: Any) -> Spin | None:
+    """The :class:`Spin` among a system's elements, or None (it does not spin)."""
+    for element in getattr(system, "elements", ()):
+        if isinstance(element, Spin):
+            return element
+    return None
+
+
+def shaft_matrices(E: float, I: float, A: float, rho: float, L: float, phi: float = 0.0
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(M, K, G) of a rotor shaft element, each (8, 8), over (a₁, b₁, ra₁, rb₁, a₂, b₂, ra₂, rb₂).
+
+    M: translational ρA and rotary ρI inertia; K: bending EI with shear parameter Φ; G per unit
+    speed (N·m·s/rad per rad/s): the rotary inertia's gyroscopic coupling, 2ρI (see the module
+    docstring).  SI units.
+    """
+    plane_1 = [0, 3, 4, 7]   # (a, rb): rb = da/ds, the beam's (v, θ)
+    plane_2 = [1, 2, 5, 6]   # (b, ra): ra = −db/ds, the beam's (v, θ) with θ → −θ
+    k = fe.beam_stiffness(E, I, L, phi)
+    m = fe.beam_mass(rho * A, L, phi, rho * I)
+    rotary = fe.beam_mass(0.0, L, phi, rho * I)  # the rotary part alone (ρA = 0)
+    outer = np.outer(_S, _S)
+    M, K, G = np.zeros((8, 8)), np.zeros((8, 8)), np.zeros((8, 8))
+    for target, block in ((M, m), (K, k)):
+        target[np.ix_(plane_1, plane_1)] = block
+        target[np.ix_(plane_2, plane_2)] = block * outer
+    G[np.ix_(plane_1, plane_2)] = 2.0 * rotary * _S[None, :]
+    G[np.ix_(plane_2, plane_1)] = -2.0 * _S[:, None] * rotary
+    return M, K, G
+
+
+def disc_properties(rho: float, outer_d: float, inner_d: float, width: float) -> tuple[float, float, float]:
+    """(m, Ip, Id) of a uniform annular disc: m = ρπ(D² − d²)w/4, Ip = m(D² + d²)/8 about its axis,
+    Id = Ip/2 + m w²/12 about a diameter through its centre (kg, kg·m²)."""
+    m = rho * math.pi * (outer_d**2 - inner_d**2) * width / 4
+    ip = m * (outer_d**2 + inner_d**2) / 8
+    return m, ip, ip / 2 + m * width**2 / 12
+
+
+def _lateral_indices(element: Any, assembly: Assembly, node_name: str, coordinates: Sequence[str]
+                     ) -> tuple[Any, list[int]]:
+    key = f"{element.section}.{element.name}"
+    node, index = assembly.coordinates(node_name, key)
+    if node is None:
+        raise ModelError(f"a {element.what} is at a node, not at the ground", key)
+    missing = [c for c in coordinates if c not in index]
+    if missing:
+        raise ModelError(f"node '{node_name}' has no coordinate {missing[0]}: a {element.what} needs "
+                         f"{', '.join(coordinates)} (a node on the rotor's shafts)", key)
+    return node, [index[c] for c in coordinates]
+
+
+@dataclass(frozen=True, eq=False)
+class RotorShaft(BaseElement):
+    """A shaft element of a rotor between two nodes on a line along the spin axis.
+
+    Parameters
+    ----------
+    name : str
+    nodes : (str, str)
+    E, G : float
+        Young's and shear moduli (Pa); G unused for Euler–Bernoulli.
+    A, I : float
+        Area (m²) and second moment of the (axisymmetric) section (m⁴).
+    rho : float
+        Density (kg/m³), ≥ 0.
+    axis : str
+        The spin axis (x, y, z).
+    theory : str
+        ``"timoshenko"`` (needs G and ``kappa``) or ``"euler-bernoulli"``.
+    kappa : float or None
+        Shear coefficient.
+    member : str or None
+        The member it is an element of.
+    """
+
+    name: str
+    nodes: tuple[str, str]
+    E: float
+    G: float | None
+    A: float
+    I: float
+    rho: float
+    axis: str = "x"
+    theory: str = TIMOSHENKO
+    kappa: float | None = None
+    member: str | None = None
+    section = "shafts"
+    what = "shaft"
+    drawing = ""
+
+    def __post_init__(self) -> None:
+        for field in ("E", "A", "I"):
+            _finite(self, field, getattr(self, field), positive=True)
+        _finite(self, "rho", self.rho)
+        if self.theory not in (TIMOSHENKO, EULER_BERNOULLI):
+            raise ModelError(f"theory must be {TIMOSHENKO} or {EULER_BERNOULLI}, got {self.theory!r}",
+                             f"{self.section}.{self.name}.theory")
+        if self.theory == TIMOSHENKO:
+            if self.G is None or self.kappa is None:
+                raise ModelError("a Timoshenko shaft needs G and the shear coefficient",
+                                 f"{self.section}.{self.name}")
+            _finite(self, "G", self.G, positive=True)
+            _finite(self, "kappa", self.kappa, positive=True)
+        if self.nodes[0] == self.nodes[1]:
+            raise ModelError(f"a shaft cannot join '{self.nodes[0]}' to itself",
+                             f"{self.section}.{self.name}")
+
+    @property
+    def bodies(self) -> tuple[str, str]:
+        return self.nodes[0], self.nodes[1]
+
+    def phi(self, length: float) -> float:
+        """Φ = 12EI/(κGAL²) (0 for Euler–Bernoulli)."""
+        if self.theory != TIMOSHENKO:
+            return 0.0
+        return fe.shear_parameter(self.E, self.I, self.G, self.A, self.kappa, length)
+
+    def matrices(self, length: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(M, K, G) over (a₁, b₁, ra₁, rb₁, a₂, b₂, ra₂, rb₂), node 1 the one at the lower axial
+        coordinate (:func:`shaft_matrices`)."""
+        return shaft_matrices(self.E, self.I, self.A, self.rho, length, self.phi(length))
+
+    def contribute(self, assembly: Assembly) -> None:
+        key = f"{self.section}.{self.name}"
+        coordinates = LATERAL[self.axis]
+        along = AXES.index(self.axis)
+        ends = []
+        for name in self.nodes:
+            node, indices = _lateral_indices(self, assembly, name, coordinates)
+            ends.append((np.array([float(v) for v in node.position]), indices))
+        d = ends[1][0] - ends[0][0]
+        across = np.delete(d, along)
+        length = abs(float(d[along]))
+        if not length > 0 or np.abs(across).max() > 1e-9 * length:
+            raise ModelError(f"a rotor's shaft lies along its spin axis {self.axis}: nodes '{self.nodes[0]}' "
+                             f"and '{self.nodes[1]}' are not on a line along {self.axis}", key)
+        if d[along] < 0:
+            ends.reverse()
+        indices = [*ends[0][1], *ends[1][1]]
+        ground = np.array([support_vector(p, c) if i < 0 else np.zeros(6)
+                           for p, idx in ends for c, i in zip(coordinates, idx)])
+        M, K, G = self.matrices(length)
+        assembly.add_block("stiffness", self, indices, K, ground)
+        assembly.add_block("mass", self, indices, M, ground)
+        assembly.add_gyroscopic(self, indices, G)
+
+    def describe(self) -> list[dict[str, Any]]:
+        values = {"E": float(self.E), "A": float(self.A), "I": float(self.I), "rho": float(self.rho)}
+        if self.theory == TIMOSHENKO:
+            values.update(G=float(self.G or 0.0), kappa=float(self.kappa or 0.0))
+        return [{"name": self.name, "kind": self.what, "section": self.section, "bodies": list(self.nodes),
+                 "values": values, "theory": self.theory, "axis": self.axis}]
+
+
+@dataclass(frozen=True, eq=False)
+class RotorDisc(BaseElement):
+    """A rigid disc at a node: ``mass`` (kg), ``polar`` Ip and ``diametral`` Id (kg·m²)."""
+
+    name: str
+    node: str
+    mass: float
+    polar: float
+    diametral: float
+    axis: str = "x"
+    section = "discs"
+    what = "disc"
+    drawing = ""
+
+    def __post_init__(self) -> None:
+        _finite(self, "mass", self.mass, positive=True)
+        _finite(self, "polar_inertia", self.polar)
+        _finite(self, "diametral_inertia", self.diametral)
+
+    @property
+    def bodies(self) -> tuple[str]:
+        return (self.node,)
+
+    def contribute(self, assembly: Assembly) -> None:
+        _, indices = _lateral_indices(self, assembly, self.node, LATERAL[self.axis])
+        m, ip, i_d = float(self.mass), float(self.polar), float(self.diametral)
+        assembly.add_block("mass", self, indices, np.diag([m, m, i_d, i_d]))
+        if ip:
+            assembly.add_gyroscopic(self, indices[2:], ip * _SKEW)
+
+    def describe(self) -> list[dict[str, Any]]:
+        return [{"name": self.name, "kind": self.what, "section": self.section, "bodies": [self.node],
+                 "values": {"m": float(self.mass), "Ip": float(self.polar), "Id": float(self.diametral)}}]
+
+
+@dataclass(frozen=True, eq=False)
+class Bearing(BaseElement):
+    """A bearing from a node's lateral translations (a, b) to the ground.
+
+    ``stiffness`` and ``damping`` are 2×2 over (a, b): [[k_aa, k_ab], [k_ba, k_bb]] (N/m, N·s/m);
+    the direct terms are non-negative, the cross-coupled ones any sign.
+    """
+
+    name: str
+    node: str
+    stiffness: tuple[tuple[float, float], tuple[float, float]]
+    damping: tuple[tuple[float, float], tuple[float, float]] = ((0.0, 0.0), (0.0, 0.0))
+    axis: str = "x"
+    section = "bearings"
+    what = "bearing"
+    drawing = ""
+
+    def __post_init__(self) -> None:
+        a, b = LATERAL[self.axis][:2]
+        for field, values, letter in (("stiffness", self.stiffness, "k"), ("damping", self.damping, "c")):
+            block = np.array(values, dtype=float)
+            if block.shape != (2, 2) or not np.isfinite(block).all():
+                raise ModelError(f"{field} must be a finite 2×2 block", f"{self.section}.{self.name}")
+            for i, c in enumerate((a, b)):
+                if block[i, i] < 0:
+                    raise ModelError(f"a bearing's direct {field} must be non-negative, got {block[i, i]:g}",
+                                     f"{self.section}.{self.name}.{letter}{c}{c}")
+
+    @property
+    def bodies(self) -> tuple[str]:
+        return (self.node,)
+
+    def contribute(self, assembly: Assembly) -> None:
+        _, indices = _lateral_indices(self, assembly, self.node, LATERAL[self.axis][:2])
+        for matrix, values in (("stiffness", self.stiffness), ("damping", self.damping)):
+            block = np.array(values, dtype=float)
+            if np.any(block):
+                assembly.add_block(matrix, self, indices, block)
+
+    def describe(self) -> list[dict[str, Any]]:
+        return [{"name": self.name, "kind": self.what, "section": self.section, "bodies": [self.node],
+                 "values": {"K": [list(map(float, r)) for r in self.stiffness],
+                            "C": [list(map(float, r)) for r in self.damping]}}]
+
+
+@dataclass(frozen=True, eq=False)
+class Unbalance(BaseElement):
+    """An unbalance ``me`` (kg·m) at a node, at ``phase`` (rad) of the rotor's angle."""
+
+    name: str
+    node: str
+    me: float
+    phase: float = 0.0
+    section = "unbalance"
+    what = "unbalance"
+
+    def __post_init__(self) -> None:
+        _finite(self, "me", self.me, positive=True)
+        if not math.isfinite(float(self.phase)):
+            raise ModelError("phase_deg must be finite", f"{self.section}.{self.name}.phase_deg")
+
+    @property
+    def bodies(self) -> tuple[str]:
+        return (self.node,)
+
+    def contribute(self, assembly: Assembly) -> None:
+        _lateral_indices(self, assembly, self.node, ())
+
+    def describe(self) -> list[dict[str, Any]]:
+        return [{"name": self.name, "kind": self.what, "section": self.section, "bodies": [self.node],
+                 "values": {"me": float(self.me), "phase": float(self.phase)}}]
