@@ -28,7 +28,8 @@ CONTEXT = {"help_option_names": ["-h", "--help"], "max_content_width": 100}
 COMMANDS = {"modes": "modes", "response": "response", "spectrum": "spectrum", "frf": "frf", "init": "init",
             "check": "check", "estimate": "estimate", "derive": "derive", "static": "static",
             "animate": "animate", "report": "report", "sweep": "sweep", "tune": "tune",
-            "srs": "srs", "random": "random", "rsa": "rsa", "continuous": "continuous", "fit": "fit"}
+            "srs": "srs", "random": "random", "rsa": "rsa", "continuous": "continuous", "fit": "fit",
+            "campbell": "campbell"}
 
 
 class Run:

@@ -92,6 +92,7 @@ FIGURES: dict[str, str] = {
     "static": "vibcli.output.plot_static:static_figure",
     "record_spectrum": "vibcli.output.plot_signals:record_spectrum_figure",
     "measured_frf": "vibcli.output.plot_signals:measured_frf_figure",
+    "campbell": "vibcli.output.rotor:campbell_figure",
 }
 
 

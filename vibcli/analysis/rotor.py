@@ -1,0 +1,435 @@
+"""Whirl modes of a spinning rotor, the Campbell diagram and its critical speeds.
+
+A rotor (:mod:`vibcli.model.rotor`) spinning at Ω rad/s obeys M q̈ + (C + Ω G) q̇ + K q = 0.  Its
+first-order form, in mass-scaled coordinates z = Lᵀq (M = L Lᵀ), is ż = A z with
+A = [[0, I], [−K̂, −D̂]], K̂ = L⁻¹KL⁻ᵀ, D̂ = L⁻¹(C + ΩG)L⁻ᵀ; its eigenvalues λ come in conjugate
+pairs (A is real).  Each pair with Im λ > 0 is a **whirl mode**: ωₙ = |λ|, the whirl frequency
+ω_d = Im λ, the damping ratio ζ = −Re λ/|λ| and the logarithmic decrement δ = 2πζ/√(1 − ζ²)
+(negative: unstable).  Real roots (over-damped motions) and the rigid-body roots (λ = 0) are not
+whirl modes: they are counted in the notes.  Undamped, with K symmetric (no cross-coupling), the
+roots are imaginary in exact arithmetic: their real parts are rounding, and are set to 0.
+
+Forward or backward.  At a node, the orbit of the lateral translations (a, b) (axis x: y, z) in
+mode φ is a = Re(φₐ e^{iω_d t}), b = Re(φ_b e^{iω_d t}); its mean angular rate a ḃ − b ȧ is
+ω_d·Im(φₐ φ̄_b).  The mode whirls **forward** (in the sense of the spin, right-handed about the
++axis) when Im(φₐ φ̄_b) > 0 at the node of largest orbit (|φₐ|² + |φ_b|²), **backward** when
+< 0, and is **planar** when |Im(φₐ φ̄_b)| ≤ 10⁻⁶(|φₐ|² + |φ_b|²) (a straight-line orbit, as a
+degenerate pair at zero speed can be).  At zero speed the sense is taken about the +axis.  Where
+no node has both translations free, the rotations (ra, rb) are used the same way (the map of a
+tilt to its tip's displacement, (ra, rb) → (rb, −ra), keeps the sense).
+
+Campbell diagram (:func:`campbell`): the whirl modes over a grid of speeds, tracked from one speed
+to the next by the modal assurance criterion MAC = |φᵢᴴφⱼ|²/(|φᵢ|²|φⱼ|²) (complex shapes: a
+forward and a backward mode of one pair are orthogonal), matched by an optimal assignment; a
+crossing is two tracked branches exchanging their order in frequency, a veering a neighbouring
+pair whose best MAC drops below 0.8 between two speeds without a crossing.  A critical speed is
+a root of ω_d(Ω) − nΩ along a tracked branch, bracketed on the grid and refined by Brent's
+method (the whirl modes recomputed at each trial speed, the branch followed by MAC).
+
+No SciPy import at module load.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import ModelError, VibError
+from ..model.rotor import Spin, spin_of
+from .damped import damping_matrix
+
+__all__ = ["WhirlModes", "whirl_modes", "log_decrement", "rotor_matrices", "Campbell", "CriticalSpeed",
+           "campbell", "PLANAR_TOL", "VEERING_MAC"]
+
+#: |Im(φₐφ̄_b)| below this fraction of the orbit's size: a planar (straight-line) orbit.
+PLANAR_TOL = 1e-6
+#: A best MAC below this between neighbouring speeds (without a crossing) is noted as a veering.
+VEERING_MAC = 0.8
+FORWARD, BACKWARD, PLANAR = "forward", "backward", "planar"
+
+
+def log_decrement(zeta: np.ndarray) -> np.ndarray:
+    """δ = 2πζ/√(1 − ζ²) for ζ < 1 (NaN otherwise), shape of ``zeta``."""
+    z = np.asarray(zeta, dtype=float)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(np.abs(z) < 1, 2 * np.pi * z / np.sqrt(1 - z * z), np.nan)
+
+
+@dataclass(frozen=True, eq=False)
+class WhirlModes:
+    """The whirl modes of a rotor at one speed, in ascending ωₙ.
+
+    Attributes
+    ----------
+    speed : float
+        Ω, rad/s.
+    eigenvalues : ndarray of complex, shape (m,)
+        λ with Im λ > 0 (1/s).
+    omega_n, omega_d : ndarray, shape (m,)
+        |λ| and Im λ, rad/s.
+    damping_ratio, log_dec : ndarray, shape (m,)
+        ζ = −Re λ/|λ| and δ = 2πζ/√(1 − ζ²).
+    whirl : tuple of str, length m
+        "forward", "backward" or "planar" (see the module docstring).
+    mode_shapes : ndarray of complex, shape (n, m)
+        The displacement part of each eigenvector, its largest component 1 + 0j.
+    reference_dof : ndarray of int, shape (m,)
+        The DOF scaled to 1.
+    whirl_node : tuple of str
+        The node each mode's sense was read at.
+    residual : ndarray, shape (m,)
+        ‖(λ²M + λD + K)φ‖ / (|λ|²‖Mφ‖ + |λ|‖Dφ‖ + ‖Kφ‖).
+    unstable : ndarray of bool, shape (m,)
+        Re λ > 0.
+    notes : tuple of str
+    """
+
+    speed: float
+    eigenvalues: np.ndarray
+    omega_n: np.ndarray
+    omega_d: np.ndarray
+    damping_ratio: np.ndarray
+    log_dec: np.ndarray
+    whirl: tuple[str, ...]
+    mode_shapes: np.ndarray
+    reference_dof: np.ndarray
+    whirl_node: tuple[str, ...]
+    residual: np.ndarray
+    unstable: np.ndarray
+    notes: tuple[str, ...] = ()
+
+    @property
+    def f_hz(self) -> np.ndarray:
+        """ωₙ/2π, Hz."""
+        return self.omega_n / (2 * np.pi)
+
+    @property
+    def f_d_hz(self) -> np.ndarray:
+        """The whirl frequency ω_d/2π, Hz."""
+        return self.omega_d / (2 * np.pi)
+
+
+def _spin(system: object) -> Spin:
+    spin = spin_of(system)
+    if spin is None:
+        raise ModelError("is not a rotor: give 'rotor: {axis: x, speed: 3000 rpm}' and its shafts")
+    return spin
+
+
+def rotor_matrices(system) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(M, C, K, G) of a rotor, dense, shape (n, n) each (SI; C zeros when undamped, G per rad/s)."""
+    _spin(system)
+    system.require_linear("a rotor's whirl modes")
+    M, K = system.mass_matrix, system.stiffness_matrix
+    C = damping_matrix(system)
+    C = np.zeros_like(M) if C is None else np.asarray(C, dtype=float)
+    G = system.gyroscopic.dense() if system.gyroscopic is not None else np.zeros_like(M)
+    return M, C, K, G
+
+
+class _Pairs:
+    """Each node's DOF indices of (a, b) and of (ra, rb), where both are free."""
+
+    def __init__(self, dofs: Sequence[str], spin: Spin) -> None:
+        a, b, ra, rb = spin.lateral
+        index = {d: i for i, d in enumerate(dofs)}
+        nodes = list(dict.fromkeys(d.rpartition(".")[0] for d in dofs))
+        self.nodes = nodes
+        self.translations = [(n, index[f"{n}.{a}"], index[f"{n}.{b}"]) for n in nodes
+                             if f"{n}.{a}" in index and f"{n}.{b}" in index]
+        self.rotations = [(n, index[f"{n}.{ra}"], index[f"{n}.{rb}"]) for n in nodes
+                          if f"{n}.{ra}" in index and f"{n}.{rb}" in index]
+
+    def sense(self, phi: np.ndarray, speed: float) -> tuple[list[str], list[str]]:
+        """(whirl, node) of each column of ``phi`` (n, m)."""
+        pairs = self.translations or self.rotations
+        m = phi.shape[1]
+        if not pairs:
+            return [PLANAR] * m, [""] * m
+        ia = np.array([p[1] for p in pairs])
+        ib = np.array([p[2] for p in pairs])
+        pa, pb = phi[ia], phi[ib]
+        size = np.abs(pa) ** 2 + np.abs(pb) ** 2
+        at = np.argmax(size, axis=0)
+        cols = np.arange(m)
+        h = (pa[at, cols] * np.conj(pb[at, cols])).imag
+        s = size[at, cols]
+        sign = -1.0 if speed < 0 else 1.0
+        whirl = [PLANAR if abs(hj) <= PLANAR_TOL * sj else (FORWARD if sign * hj > 0 else BACKWARD)
+                 for hj, sj in zip(h, s)]
+        return whirl, [pairs[k][0] for k in at]
+
+
+def _solve(M: np.ndarray, D: np.ndarray, K: np.ndarray, rigid: int) -> tuple[np.ndarray, np.ndarray, int]:
+    """(λ with Im > 0 (m,), their shapes (n, m), how many real roots) of λ²M + λD + K."""
+    n = M.shape[0]
+    try:
+        L = np.linalg.cholesky((M + M.T) / 2)
+    except np.linalg.LinAlgError:
+        raise VibError("the mass matrix is not positive definite") from None
+    Linv = np.linalg.solve(L, np.eye(n))
+    Kh = Linv @ K @ Linv.T
+    Dh = Linv @ D @ Linv.T
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-Kh, -Dh]])
+    lam, V = np.linalg.eig(A)
+    order = np.argsort(np.abs(lam), kind="stable")
+    lam, V = lam[order], V[:, order]
+    if rigid:
+        lam, V = lam[2 * rigid:], V[:, 2 * rigid:]
+    scale = np.abs(lam)
+    oscillating = lam.imag > 1e-9 * scale
+    real = int(np.count_nonzero(np.abs(lam.imag) <= 1e-9 * scale))
+    return lam[oscillating], Linv.T @ V[:n, oscillating], real
+
+
+def whirl_modes(system, speed: float | None = None) -> WhirlModes:
+    """The whirl modes of a rotor at ``speed`` rad/s (default: its own, the file's ``rotor.speed``).
+
+    Parameters
+    ----------
+    system : System
+        A rotor (a :class:`~vibcli.model.rotor.Spin` among its elements).
+    speed : float, optional
+        Ω in rad/s.
+
+    Returns
+    -------
+    WhirlModes
+
+    Raises
+    ------
+    ModelError
+        Not a rotor, or nonlinear.
+    """
+    spin = _spin(system)
+    omega = float(spin.speed if speed is None else speed)
+    M, C, K, G = rotor_matrices(system)
+    return _modes(system, spin, M, C, K, G, omega)
+
+
+def _modes(system, spin: Spin, M: np.ndarray, C: np.ndarray, K: np.ndarray, G: np.ndarray,
+           omega: float, pairs: _Pairs | None = None) -> WhirlModes:
+    D = C + omega * G
+    lam, phi, real = _solve(M, D, K, system.rigid_modes)
+    conservative = not np.any(C) and np.array_equal(K, K.T)
+    if conservative:
+        lam = 1j * lam.imag
+    order = np.argsort(np.abs(lam), kind="stable")
+    lam, phi = lam[order], phi[:, order]
+    mags = np.abs(phi)
+    ref = np.argmax(mags >= mags.max(axis=0, initial=0.0) * (1 - 1e-9), axis=0) if phi.size else \
+        np.zeros(0, dtype=int)
+    if phi.size:
+        phi = phi / phi[ref, np.arange(phi.shape[1])]
+    omega_n = np.abs(lam)
+    zeta = np.where(omega_n > 0, -lam.real / np.where(omega_n > 0, omega_n, 1.0), 0.0) + 0.0
+    pairs = pairs or _Pairs(system.dofs, spin)
+    whirl, nodes = pairs.sense(phi, omega)
+    num = np.linalg.norm((lam**2)[None, :] * (M @ phi) + lam[None, :] * (D @ phi) + K @ phi, axis=0)
+    den = (omega_n**2 * np.linalg.norm(M @ phi, axis=0) + omega_n * np.linalg.norm(D @ phi, axis=0)
+           + np.linalg.norm(K @ phi, axis=0))
+    residual = num / np.where(den > 0, den, 1.0)
+    notes = []
+    if conservative:
+        notes.append("undamped, K symmetric: the roots are imaginary (their rounding real parts set to 0)")
+    if real:
+        notes.append(f"{real} real root{'s' if real > 1 else ''} (over-damped motion) not listed")
+    if system.rigid_modes:
+        notes.append(f"{system.rigid_modes} rigid-body motion{'s' if system.rigid_modes > 1 else ''} "
+                     "(no bearing holds it) not listed")
+    unstable = lam.real > 0
+    if unstable.any():
+        notes.append(f"{int(unstable.sum())} unstable mode{'s' if unstable.sum() > 1 else ''} (negative "
+                     "damping: the whirl grows)")
+    return WhirlModes(speed=omega, eigenvalues=lam, omega_n=omega_n, omega_d=lam.imag + 0.0,
+                      damping_ratio=zeta, log_dec=log_decrement(zeta), whirl=tuple(whirl),
+                      mode_shapes=phi, reference_dof=ref, whirl_node=tuple(nodes), residual=residual,
+                      unstable=unstable, notes=tuple(notes))
+
+
+# -- the Campbell diagram ----------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class CriticalSpeed:
+    """A speed where a tracked whirl frequency equals ``harmonic`` × the speed."""
+
+    speed: float       # rad/s
+    mode: int          # the tracked branch, 1-based
+    harmonic: int
+    whirl: str
+    omega_d: float     # rad/s, = harmonic · speed
+
+
+@dataclass(frozen=True, eq=False)
+class Campbell:
+    """The whirl modes of a rotor over speeds, tracked by MAC.
+
+    Attributes
+    ----------
+    speeds : ndarray, shape (s,)
+        rad/s, ascending.
+    omega_d, omega_n, damping_ratio, log_dec : ndarray, shape (s, m)
+        Of each tracked branch at each speed (m branches: the lowest ``count`` whirl modes at the
+        first speed).
+    whirl : ndarray of str, shape (s, m)
+    mac : ndarray, shape (s, m)
+        The MAC of each branch's match with the previous speed (1 at the first).
+    criticals : tuple of CriticalSpeed
+    events : tuple of str
+        Crossings and veerings, in words.
+    harmonics : tuple of int
+    """
+
+    speeds: np.ndarray
+    omega_d: np.ndarray
+    omega_n: np.ndarray
+    damping_ratio: np.ndarray
+    log_dec: np.ndarray
+    whirl: np.ndarray
+    mac: np.ndarray
+    criticals: tuple[CriticalSpeed, ...]
+    events: tuple[str, ...]
+    harmonics: tuple[int, ...]
+    notes: tuple[str, ...] = ()
+
+
+def _mac(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """MAC (p, q) between the columns of a (n, p) and b (n, q)."""
+    num = np.abs(a.conj().T @ b) ** 2
+    na = np.einsum("ij,ij->j", a.conj(), a).real
+    nb = np.einsum("ij,ij->j", b.conj(), b).real
+    return num / np.outer(na, nb)
+
+
+def _assign(score: np.ndarray) -> np.ndarray:
+    """For each row (a branch) the column (a mode) of an assignment maximizing the total score."""
+    from scipy.optimize import linear_sum_assignment
+
+    rows, cols = linear_sum_assignment(-score)
+    out = np.empty(score.shape[0], dtype=int)
+    out[rows] = cols
+    return out
+
+
+def campbell(system, speeds: Sequence[float], count: int = 6, harmonics: Sequence[int] = (1,)) -> Campbell:
+    """The Campbell diagram of a rotor over ``speeds`` (rad/s, ascending, ≥ 2 of them).
+
+    Parameters
+    ----------
+    system : System
+        A rotor.
+    speeds : sequence of float
+        The grid, rad/s.
+    count : int
+        The branches: the lowest ``count`` whirl modes at the first speed.
+    harmonics : sequence of int
+        The n of the lines n × speed whose crossings are the critical speeds.
+
+    Returns
+    -------
+    Campbell
+    """
+    spin = _spin(system)
+    grid = np.asarray(speeds, dtype=float)
+    if grid.ndim != 1 or len(grid) < 2 or not np.all(np.diff(grid) > 0):
+        raise VibError("the speeds of a Campbell diagram are ascending, two at least")
+    M, C, K, G = rotor_matrices(system)
+    pairs = _Pairs(system.dofs, spin)
+    first = _modes(system, spin, M, C, K, G, float(grid[0]), pairs)
+    m = min(count, len(first.omega_n))
+    if m == 0:
+        raise VibError("the rotor has no whirl mode")
+    pool = min(len(first.omega_n), 2 * m + 4)  # candidates beyond the branches, for modes entering
+    s = len(grid)
+    out = {k: np.full((s, m), np.nan) for k in ("omega_d", "omega_n", "zeta", "log_dec", "mac")}
+    whirl = np.empty((s, m), dtype=object)
+    shapes = []
+    previous = first.mode_shapes[:, :m]
+    current = first
+    pick = np.arange(m)
+    for i, speed in enumerate(grid):
+        if i:
+            current = _modes(system, spin, M, C, K, G, float(speed), pairs)
+            k = min(pool, len(current.omega_n))
+            mac = _mac(previous, current.mode_shapes[:, :k])
+            pick = _assign(mac)
+            out["mac"][i] = mac[np.arange(m), pick]
+        else:
+            out["mac"][i] = 1.0
+        out["omega_d"][i] = current.omega_d[pick]
+        out["omega_n"][i] = current.omega_n[pick]
+        out["zeta"][i] = current.damping_ratio[pick]
+        out["log_dec"][i] = current.log_dec[pick]
+        whirl[i] = [current.whirl[j] for j in pick]
+        previous = current.mode_shapes[:, pick]
+        shapes.append(previous)
+    # at zero speed a pair is degenerate (its split arbitrary): the branch's sense is its next speed's
+    for i in np.flatnonzero(grid == 0):
+        j = i + 1 if i + 1 < s else i - 1
+        whirl[i] = whirl[j]
+    events = _events(grid, out["omega_d"], out["mac"])
+    criticals = []
+    for n in harmonics:
+        for j in range(m):
+            criticals += _criticals(system, spin, (M, C, K, G), pairs, grid, out["omega_d"][:, j], shapes, j,
+                                    int(n), whirl[:, j])
+    criticals.sort(key=lambda c: c.speed)
+    notes = [f"{len(criticals)} critical speed{'s' if len(criticals) != 1 else ''} in the range"]
+    return Campbell(speeds=grid, omega_d=out["omega_d"], omega_n=out["omega_n"], damping_ratio=out["zeta"],
+                    log_dec=out["log_dec"], whirl=whirl, mac=out["mac"], criticals=tuple(criticals),
+                    events=tuple(events), harmonics=tuple(int(n) for n in harmonics), notes=tuple(notes))
+
+
+def _events(grid: np.ndarray, w: np.ndarray, mac: np.ndarray) -> list[str]:
+    out = []
+    m = w.shape[1]
+    for i in range(1, len(grid)):
+        if grid[i - 1] == 0:  # the pairs are degenerate at zero speed: no order, no shape to follow
+            continue
+        crossed = set()
+        for j in range(m):
+            for k in range(j + 1, m):
+                if (w[i - 1, j] - w[i - 1, k]) * (w[i, j] - w[i, k]) < 0:
+                    crossed.update((j, k))
+                    out.append(f"modes {j + 1} and {k + 1} cross between {_rpm(grid[i - 1])} and "
+                               f"{_rpm(grid[i])} rpm")
+        for j in np.flatnonzero(mac[i] < VEERING_MAC):
+            if j not in crossed:
+                out.append(f"mode {j + 1} changes shape (MAC {mac[i, j]:.2f}: a veering) between "
+                           f"{_rpm(grid[i - 1])} and {_rpm(grid[i])} rpm")
+    return out
+
+
+def _rpm(omega: float) -> str:
+    return f"{omega * 30 / math.pi:.6g}"
+
+
+def _criticals(system, spin: Spin, matrices: tuple, pairs: _Pairs, grid: np.ndarray, w: np.ndarray,
+               shapes: list, branch: int, n: int, whirl: np.ndarray) -> list[CriticalSpeed]:
+    from scipy.optimize import brentq
+
+    g = w - n * grid
+    out = []
+    for i in range(len(grid) - 1):
+        if not (np.isfinite(g[i]) and np.isfinite(g[i + 1])):
+            continue
+        if g[i] == 0:
+            root = float(grid[i])
+        elif g[i] * g[i + 1] < 0:
+            reference = shapes[i][:, branch:branch + 1]
+
+            def gap(speed: float, reference: np.ndarray = reference) -> float:
+                modes = _modes(system, spin, *matrices, speed, pairs)
+                j = int(np.argmax(_mac(reference, modes.mode_shapes)[0]))
+                return float(modes.omega_d[j] - n * speed)
+
+            root = float(brentq(gap, float(grid[i]), float(grid[i + 1]), xtol=1e-12 * float(grid[i + 1]),
+                                rtol=4 * np.finfo(float).eps))
+        else:
+            continue
+        sense = whirl[i + 1] if grid[i] == 0 else whirl[i]
+        out.append(CriticalSpeed(root, branch + 1, n, str(sense), n * root))
+    return out

@@ -1,0 +1,264 @@
+"""The reports of a rotor: ``vib modes`` of a spinning rotor (its whirl modes) and ``vib campbell``.
+
+No rich or matplotlib at module top (the table is drawn only for ``--format table``).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from ..analysis.rotor import Campbell, WhirlModes
+from ..model.rotor import spin_of
+from ..text import one_line
+from .reports import Report, system_fields
+
+__all__ = ["whirl_report", "campbell_report", "FREQ_UNITS", "in_freq_unit"]
+
+#: The frequency units of a table or a figure: a factor from rad/s and the name.
+FREQ_UNITS = {"hz": (1 / (2 * math.pi), "Hz"), "rpm": (30 / math.pi, "rpm"), "rad/s": (1.0, "rad/s")}
+_RPM = 30 / math.pi
+_LETTER = {"forward": "F", "backward": "B", "planar": "P"}
+
+
+def in_freq_unit(omega: Any, unit: str) -> Any:
+    """``omega`` (rad/s) in ``unit`` (hz, rpm, rad/s)."""
+    return np.asarray(omega, dtype=float) * FREQ_UNITS[unit.lower()][0]
+
+
+def _json(x: float) -> float | None:
+    return float(x) if math.isfinite(x) else None
+
+
+def _g(x: float, digits: int) -> str:
+    return "—" if not math.isfinite(x) else f"{x:.{digits}g}"
+
+
+def _rotor_fields(system: Any, speed: float) -> dict[str, Any]:
+    spin = spin_of(system)
+    assert spin is not None
+    return {"axis": spin.axis, "speed_rad_s": speed, "speed_rpm": speed * _RPM,
+            "coordinates": list(spin.lateral)}
+
+
+def whirl_report(system: Any, modes: WhirlModes, *, source: str = "", digits: int = 4,
+                 freq_unit: str | None = None) -> Report:
+    """The report of ``vib modes`` on a rotor at its speed: the whirl modes.
+
+    JSON keys: those of ``vib modes`` of a damped system (``name`` … ``modes``, ``notes``,
+    ``warnings``, ``damping``) and ``rotor`` (``axis``, ``speed_rad_s``, ``speed_rpm``,
+    ``coordinates``); each mode has ``mode``, ``omega_rad_s`` (ωₙ = |λ|), ``f_hz`` (ωₙ/2π),
+    ``period_s`` (2π/ω_d), ``ratio`` (ωₙ/ω₀), ``shape`` (the real part of the complex shape, its
+    largest component 1), ``shape_complex`` ([re, im] per DOF), ``reference_dof``, ``modal_mass``
+    (null: a complex mode has none), ``residual``, ``damping_ratio``, ``omega_d_rad_s`` (Im λ, the
+    whirl frequency), ``eigenvalue`` ([re, im]), ``damping`` ("underdamped", or "unstable" for
+    Re λ > 0) and the rotor's own: ``whirl`` (forward, backward, planar), ``whirl_node`` and
+    ``log_dec``.  CSV: ``mode, omega_rad_s, f_hz, period_s, ratio, shape_DOF…, damping_ratio,
+    omega_d_rad_s, log_dec, whirl``.
+    """
+    omega0 = system.omega0
+    shapes = modes.mode_shapes
+    out = []
+    for j in range(len(modes.omega_n)):
+        lam = complex(modes.eigenvalues[j])
+        wd = float(modes.omega_d[j])
+        out.append({
+            "mode": j + 1, "omega_rad_s": float(modes.omega_n[j]), "f_hz": float(modes.f_hz[j]),
+            "period_s": _json(2 * math.pi / wd) if wd > 0 else None, "ratio": float(modes.omega_n[j]) / omega0,
+            "shape": shapes[:, j].real.tolist(), "reference_dof": system.dofs[int(modes.reference_dof[j])],
+            "modal_mass": None, "residual": float(modes.residual[j]),
+            "damping_ratio": float(modes.damping_ratio[j]), "omega_d_rad_s": wd,
+            "eigenvalue": [lam.real, lam.imag],
+            "damping": "unstable" if modes.unstable[j] else "underdamped",
+            "shape_complex": [[v.real, v.imag] for v in shapes[:, j].tolist()],
+            "whirl": modes.whirl[j], "whirl_node": modes.whirl_node[j], "log_dec": _json(float(modes.log_dec[j])),
+        })
+    data: dict[str, Any] = {
+        **system_fields(system, source),
+        "normalization": "max",
+        "characteristic_variable": "(omega/omega0)^2",
+        "characteristic_polynomial": None,
+        "characteristic_polynomial_exact": None,
+        "modes": out,
+        "notes": list(modes.notes),
+        "warnings": list(system.warnings),
+        "damping": {"proportional": False, "notes": ["gyroscopic: complex whirl modes"]},
+        "rotor": _rotor_fields(system, modes.speed),
+    }
+    header = ["mode", "omega_rad_s", "f_hz", "period_s", "ratio", *(f"shape_{d}" for d in system.dofs),
+              "damping_ratio", "omega_d_rad_s", "log_dec", "whirl"]
+    rows = [[m["mode"], m["omega_rad_s"], m["f_hz"], m["period_s"], m["ratio"], *m["shape"], m["damping_ratio"],
+             m["omega_d_rad_s"], m["log_dec"], m["whirl"]] for m in out]
+
+    def render(console: Any) -> None:
+        _render_whirl(console, system, modes, digits, freq_unit)
+
+    return Report(data, header, rows, render, tuple(system.warnings))
+
+
+def _table(*columns: str) -> Any:
+    from rich import box
+    from rich.table import Table
+
+    table = Table(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False)
+    for title in columns:
+        table.add_column(title, justify="right")
+    return table
+
+
+def _title(console: Any, name: str, rest: str) -> None:
+    from rich.text import Text
+
+    console.print(Text.assemble((one_line(name), "bold"), rest), highlight=False)
+
+
+def _render_whirl(console: Any, system: Any, modes: WhirlModes, digits: int, freq_unit: str | None) -> None:
+    spin = spin_of(system)
+    assert spin is not None
+    _title(console, system.name, "")
+    console.print(f"{system.n} DOF rotor ({', '.join(spin.lateral)} at each node), spinning about {spin.axis} "
+                  f"at {_g(modes.speed * _RPM, digits)} rpm ({_g(modes.speed, digits)} rad/s): whirl modes of "
+                  "M q̈ + (C + ΩG) q̇ + K q = 0", highlight=False)
+    unit = (freq_unit or "hz").lower()
+    factor, name = FREQ_UNITS[unit]
+    table = _table("mode", f"ω_d ({name})", f"ωₙ ({name})", "ζ", "log dec", "whirl", "at")
+    for j in range(min(len(modes.omega_n), 200)):
+        table.add_row(str(j + 1), _g(modes.omega_d[j] * factor, digits), _g(modes.omega_n[j] * factor, digits),
+                      _g(modes.damping_ratio[j], digits), _g(modes.log_dec[j], digits), modes.whirl[j],
+                      modes.whirl_node[j])
+    console.print(table)
+    if len(modes.omega_n) > 200:
+        console.print(f"... and {len(modes.omega_n) - 200:,} more modes (--format csv or json has them all).",
+                      highlight=False)
+    console.print("ω_d = Im λ, the whirl frequency; ωₙ = |λ|; ζ = −Re λ/|λ|; log dec δ = 2πζ/√(1 − ζ²); whirl: "
+                  "the orbit's sense at the node of largest orbit (at), relative to the spin.", highlight=False)
+    for note in modes.notes:
+        console.print(f"Note: {note}.", highlight=False)
+
+
+def campbell_report(system: Any, result: Campbell, *, source: str = "", digits: int = 4,
+                    damping: str = "ratio", freq_unit: str = "hz") -> Report:
+    """The report of ``vib campbell``.
+
+    JSON keys: ``name``, ``source``, ``rotor`` (``axis``, ``coordinates``), ``speed_rpm`` (the grid),
+    ``harmonics``, ``modes`` (per tracked branch: ``mode``, ``f_hz`` (the whirl frequency ω_d/2π at
+    each speed), ``whirl``, ``damping_ratio``, ``log_dec``, ``mac``), ``critical_speeds`` (each:
+    ``speed_rpm``, ``speed_rad_s``, ``mode``, ``harmonic``, ``whirl``, ``f_hz``), ``events``
+    (crossings and veerings), ``notes``, ``warnings``.  CSV: ``speed_rpm``, then per mode ``f_hz_N``,
+    ``whirl_N`` and ``zeta_N`` (``--damping logdec``: ``log_dec_N``).
+    """
+    spin = spin_of(system)
+    assert spin is not None
+    rpm = result.speeds * _RPM
+    f = result.omega_d / (2 * math.pi)
+    m = f.shape[1]
+
+    def nums(a: np.ndarray) -> list[float | None]:
+        return [_json(float(v)) for v in a]
+
+    data: dict[str, Any] = {
+        "name": system.name, "source": source,
+        "rotor": {"axis": spin.axis, "coordinates": list(spin.lateral)},
+        "speed_rpm": rpm.tolist(), "harmonics": list(result.harmonics),
+        "modes": [{"mode": j + 1, "f_hz": nums(f[:, j]), "whirl": [str(w) for w in result.whirl[:, j]],
+                   "damping_ratio": nums(result.damping_ratio[:, j]), "log_dec": nums(result.log_dec[:, j]),
+                   "mac": nums(result.mac[:, j])} for j in range(m)],
+        "critical_speeds": [{"speed_rpm": c.speed * _RPM, "speed_rad_s": c.speed, "mode": c.mode,
+                             "harmonic": c.harmonic, "whirl": c.whirl, "f_hz": c.omega_d / (2 * math.pi)}
+                            for c in result.criticals],
+        "events": list(result.events), "notes": list(result.notes), "warnings": list(system.warnings),
+    }
+    logdec = damping == "logdec"
+    header = ["speed_rpm"]
+    for j in range(m):
+        header += [f"f_hz_{j + 1}", f"whirl_{j + 1}", f"log_dec_{j + 1}" if logdec else f"zeta_{j + 1}"]
+    damp = result.log_dec if logdec else result.damping_ratio
+    rows = []
+    for i in range(len(rpm)):
+        row: list[Any] = [float(rpm[i])]
+        for j in range(m):
+            row += [_json(float(f[i, j])), str(result.whirl[i, j]), _json(float(damp[i, j]))]
+        rows.append(row)
+
+    def render(console: Any) -> None:
+        _render_campbell(console, system, result, digits, logdec, freq_unit)
+
+    return Report(data, header, rows, render, tuple(system.warnings))
+
+
+def _render_campbell(console: Any, system: Any, result: Campbell, digits: int, logdec: bool,
+                     freq_unit: str) -> None:
+    spin = spin_of(system)
+    assert spin is not None
+    factor, name = FREQ_UNITS[freq_unit.lower()]
+    rpm = result.speeds * _RPM
+    m = result.omega_d.shape[1]
+    _title(console, system.name, f": Campbell diagram, {len(rpm)} speeds from {_g(rpm[0], digits)} to "
+           f"{_g(rpm[-1], digits)} rpm about {spin.axis}, {m} whirl modes tracked by MAC")
+    crit = _table("speed (rpm)", "mode", "harmonic", "whirl", f"frequency ({name})")
+    for c in result.criticals:
+        crit.add_row(_g(c.speed * _RPM, digits), str(c.mode), f"{c.harmonic}×", c.whirl,
+                     _g(c.omega_d * factor, digits))
+    if result.criticals:
+        console.print("Critical speeds (whirl frequency = harmonic × speed, refined by Brent's method):",
+                      highlight=False)
+        console.print(crit)
+    else:
+        console.print(f"No critical speed in the range (harmonics {', '.join(map(str, result.harmonics))}).",
+                      highlight=False)
+    table = _table("speed (rpm)", *(f"{j + 1} ({name})" for j in range(m)))
+    damp = result.log_dec if logdec else result.damping_ratio
+    dtable = _table("speed (rpm)", *(f"{'δ' if logdec else 'ζ'} {j + 1}" for j in range(m)))
+    rows = range(len(rpm)) if len(rpm) <= 200 else np.unique(np.linspace(0, len(rpm) - 1, 200).round())
+    for i in rows:
+        i = int(i)
+        table.add_row(_g(rpm[i], digits), *(f"{_g(result.omega_d[i, j] * factor, digits)} "
+                                             f"{_LETTER.get(str(result.whirl[i, j]), '?')}" for j in range(m)))
+        dtable.add_row(_g(rpm[i], digits), *(_g(damp[i, j], digits) for j in range(m)))
+    console.print("Whirl frequencies (F forward, B backward, P planar):", highlight=False)
+    console.print(table)
+    console.print(f"{'Log decrements δ' if logdec else 'Damping ratios ζ'}:", highlight=False)
+    console.print(dtable)
+    for event in result.events:
+        console.print(f"Note: {event}.", highlight=False)
+    console.print("At zero speed a pair of modes is degenerate: its whirl is read at the next speed.",
+                  highlight=False)
+
+
+def campbell_figure(system: Any, result: Campbell, *, freq_unit: str = "hz") -> Any:
+    """The Campbell diagram: each tracked branch's whirl frequency over speed (rpm), solid where it
+    whirls forward and dashed backward, the lines n × speed and the critical speeds marked."""
+    from .figures import FIGSIZE, escape_text, figure, suptitle
+
+    factor, name = FREQ_UNITS[freq_unit.lower()]
+    rpm = result.speeds * _RPM
+    with figure(FIGSIZE) as fig:
+        ax = fig.subplots()
+        top = float(np.nanmax(result.omega_d)) * factor * 1.05
+        for j in range(result.omega_d.shape[1]):
+            y = result.omega_d[:, j] * factor
+            whirl = result.whirl[:, j]
+            for sense, style in (("forward", "-"), ("backward", "--")):
+                yy = np.where(whirl == sense, y, np.nan)
+                # join a segment to its neighbour so that the branch is drawn without gaps
+                ax.plot(rpm, yy, linestyle=style, color=f"C{j % 10}", linewidth=1.4,
+                        label=f"mode {j + 1}" if sense == "forward" else None)
+        for n in result.harmonics:
+            ax.plot(rpm, n * result.speeds * factor, color="0.4", linewidth=0.9, linestyle=":")
+            ax.annotate(f"{n}×", (rpm[-1], min(n * result.speeds[-1] * factor, top)), fontsize=8,
+                        color="0.3", ha="right", va="bottom")
+        for c in result.criticals:
+            ax.plot([c.speed * _RPM], [c.omega_d * factor], marker="o", markersize=6, markerfacecolor="none",
+                    color="k")
+            ax.annotate(f"{c.speed * _RPM:.0f}", (c.speed * _RPM, c.omega_d * factor), fontsize=7,
+                        xytext=(3, -10), textcoords="offset points")
+        ax.set_ylim(0, top)
+        ax.set_xlim(rpm[0], rpm[-1])
+        ax.set_xlabel("speed (rpm)")
+        ax.set_ylabel(f"whirl frequency ({name})")
+        ax.legend(fontsize=8, loc="upper left", title="solid forward, dashed backward", title_fontsize=8)
+        ax.grid(True, linewidth=0.3)
+        suptitle(fig, escape_text(f"{system.name}: Campbell diagram"))
+        return fig
