@@ -185,6 +185,23 @@ def _solve(M: np.ndarray, D: np.ndarray, K: np.ndarray, rigid: int) -> tuple[np.
     return lam[oscillating], Linv.T @ V[:n, oscillating], real
 
 
+def _rayleigh(M: np.ndarray, K: np.ndarray, D: np.ndarray, w: np.ndarray, phi: np.ndarray) -> np.ndarray:
+    """The whirl frequencies of a conservative rotor (C = 0, K symmetric) refined by their shapes:
+    at λ = iω, Q = K − ω²M + iωD is Hermitian (D = ΩG skew), so φᴴQφ = 0, the real quadratic
+    −(φᴴMφ)ω² + (iφᴴDφ)ω + φᴴKφ = 0, has the root nearest ω with an error of second order in the
+    shape's (the state-space eigenvalue's error, ε‖A‖, is large for the slow modes of a stiff model)."""
+    m = np.einsum("ij,ij->j", phi.conj(), M @ phi).real
+    k = np.einsum("ij,ij->j", phi.conj(), K @ phi).real
+    g = (1j * np.einsum("ij,ij->j", phi.conj(), D @ phi)).real
+    disc = g * g + 4 * m * k
+    ok = (m > 0) & (disc >= 0)
+    root = np.sqrt(np.where(ok, disc, 0.0))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        plus, minus = (g + root) / (2 * m), (g - root) / (2 * m)
+    best = np.where(np.abs(plus - w) <= np.abs(minus - w), plus, minus)
+    return np.where(ok & np.isfinite(best) & (np.abs(best - w) <= 1e-3 * np.abs(w)), best, w)
+
+
 def whirl_modes(system, speed: float | None = None) -> WhirlModes:
     """The whirl modes of a rotor at ``speed`` rad/s (default: its own, the file's ``rotor.speed``).
 
@@ -216,7 +233,7 @@ def _modes(system, spin: Spin, M: np.ndarray, C: np.ndarray, K: np.ndarray, G: n
     lam, phi, real = _solve(M, D, K, system.rigid_modes)
     conservative = not np.any(C) and np.array_equal(K, K.T)
     if conservative:
-        lam = 1j * lam.imag
+        lam = 1j * _rayleigh(M, K, omega * G, lam.imag, phi)
     order = np.argsort(np.abs(lam), kind="stable")
     lam, phi = lam[order], phi[:, order]
     mags = np.abs(phi)

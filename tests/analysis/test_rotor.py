@@ -1,0 +1,217 @@
+"""Whirl modes and the Campbell diagram of rotors against closed forms.
+
+The models are built from the elements (massless shafts, ρ = 0, where the closed forms need them):
+an overhung disc on a cantilever, the Jeffcott rotor, a rigid rotor on isotropic bearings.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import vibcli
+from vibcli.analysis.rotor import campbell, log_decrement, whirl_modes
+from vibcli.model.forms import assemble
+from vibcli.model.members import Node
+from vibcli.model.rotor import Bearing, RotorDisc, RotorShaft, Spin
+
+LATERAL = ("y", "z", "ry", "rz")
+E, D = 2.0e11, 0.03
+A, I = math.pi * D**2 / 4, math.pi * D**4 / 64
+M_DISC, IP, ID = 10.0, 0.12, 0.07
+RPM = math.pi / 30
+
+
+def _node(name, x, held=()):
+    return Node(name, (x, 0.0, 0.0), LATERAL, held)
+
+
+def _shaft(name, a, b, rho=0.0, theory="euler-bernoulli"):
+    return RotorShaft(name, (a, b), E, E / 2.6 if theory == "timoshenko" else None, A, I, rho, "x", theory,
+                      0.886 if theory == "timoshenko" else None)
+
+
+def _cantilever(length=0.4, speed=0.0):
+    """A disc at the tip of a massless clamped shaft (one element: exact for a massless shaft)."""
+    return assemble("overhung disc", [_node("A", 0.0, LATERAL), _node("C", length),
+                                      _shaft("s", "A", "C"), RotorDisc("d", "C", M_DISC, IP, ID),
+                                      Spin("rotor", "x", speed)])
+
+
+def _quartic_roots(length, omega, sense):
+    """Positive roots ω of (a − mω²)(c − Id ω² + s Ip Ω ω) − b² = 0, s = +1 forward, −1 backward
+    (a = 12EI/L³, b = 6EI/L², c = 4EI/L): the tip disc's circular whirl, (v, θz) and (w, θy) with
+    w = −i v and θy = i θz."""
+    a, b, c = 12 * E * I / length**3, 6 * E * I / length**2, 4 * E * I / length
+    s = sense * IP * omega
+    # (a − mω²)(c + sω − Id ω²) − b²
+    coefficients = np.polymul([-M_DISC, 0.0, a], [-ID, s, c])
+    coefficients[-1] -= b * b
+    roots = np.roots(coefficients)
+    return np.sort(roots[(np.abs(roots.imag) < 1e-9 * np.abs(roots)) & (roots.real > 0)].real)
+
+
+@pytest.mark.parametrize("rpm", [0.0, 1000.0, 10000.0, 60000.0])
+def test_overhung_disc_forward_and_backward_whirl_are_the_quartics_roots(rpm):
+    omega = rpm * RPM
+    modes = whirl_modes(_cantilever(speed=omega))
+    assert len(modes.omega_d) == 4
+    forward, backward = _quartic_roots(0.4, omega, +1), _quartic_roots(0.4, omega, -1)
+    assert len(forward) == len(backward) == 2
+    got = np.sort(modes.omega_d)
+    expected = np.sort(np.concatenate([forward, backward]))
+    assert np.all(np.abs(got - expected) <= 1e-9 * expected)
+    assert np.all(modes.damping_ratio == 0)
+    if omega > 0:
+        for w, sense in zip(modes.omega_d, modes.whirl):
+            target = forward if sense == "forward" else backward
+            assert np.abs(target - w).min() <= 1e-9 * w, (w, sense)
+        assert sorted(modes.whirl) == ["backward", "backward", "forward", "forward"]
+
+
+def test_a_negative_speed_swaps_forward_and_backward():
+    """Spinning the other way: the same frequencies, each named for the new sense of the spin."""
+    ahead = whirl_modes(_cantilever(speed=500.0))
+    behind = whirl_modes(_cantilever(speed=-500.0))
+    assert np.abs(ahead.omega_d - behind.omega_d).max() <= 1e-9 * ahead.omega_d.max()
+    assert ahead.whirl == behind.whirl
+
+
+def _jeffcott(speed, length=0.6, k_b=None, c_b=0.0):
+    """A disc centred on a massless shaft clamped at both ends (or on bearings k_b, c_b)."""
+    held = LATERAL if k_b is None else ()
+    parts = [_node("A", 0.0, held), _node("C", length / 2), _node("B", length, held),
+             _shaft("s1", "A", "C"), _shaft("s2", "C", "B"), RotorDisc("d", "C", M_DISC, IP, ID),
+             Spin("rotor", "x", speed)]
+    return assemble("Jeffcott", parts)
+
+
+@pytest.mark.parametrize("rpm", [0.0, 3000.0, 30000.0])
+def test_jeffcott_rotor_whirls_at_sqrt_k_over_m_at_any_speed(rpm):
+    """The centred disc translates without tilting (by symmetry), at ω = √(k/m), k = 192EI/L³
+    of the clamped–clamped shaft; its tilting modes obey Id ω² ∓ Ip Ω ω − 2·4EI/(L/2) = 0."""
+    omega, length = rpm * RPM, 0.6
+    modes = whirl_modes(_jeffcott(omega, length))
+    k = 192 * E * I / length**3
+    w = math.sqrt(k / M_DISC)
+    translating = np.sort(modes.omega_d[np.abs(modes.omega_d - w) <= 1e-6 * w])
+    assert len(translating) == 2
+    assert np.abs(translating - w).max() <= 1e-9 * w
+    kr = 2 * 4 * E * I / (length / 2)
+    tilting = sorted(modes.omega_d[np.abs(modes.omega_d - w) > 1e-6 * w])
+    f = (IP * omega + math.sqrt((IP * omega) ** 2 + 4 * ID * kr)) / (2 * ID)
+    b = (-IP * omega + math.sqrt((IP * omega) ** 2 + 4 * ID * kr)) / (2 * ID)
+    assert np.allclose(tilting, sorted([f, b]), rtol=1e-9, atol=0)
+
+
+def _rigid_rotor(speed, k=2.0e5, c=0.0):
+    """A uniform shaft 10⁸ times stiffer than its isotropic bearings (k, c at both ends), a disc at
+    its centre: a rigid rotor (its flexibility moves the frequencies by ~10⁻⁸, and K's rounding, of
+    ε·10⁸ relative to the bearings' terms, as much).  Returns (system, m, Id, Ip, half span)."""
+    length, rho = 0.8, 7800.0
+    stiff = 1e8 * k * length**3 / (48 * I)  # E with 48EI/L³ = 10⁸ k
+    nodes = [_node("A", 0.0), _node("C", length / 2), _node("B", length)]
+    shafts = [RotorShaft(n, ends, stiff, None, A, I, rho, "x", "euler-bernoulli") for n, ends in
+              (("s1", ("A", "C")), ("s2", ("C", "B")))]
+    iso = ((k, 0.0), (0.0, k))
+    damp = ((c, 0.0), (0.0, c))
+    parts = [*nodes, *shafts, RotorDisc("d", "C", M_DISC, IP, ID), Bearing("b1", "A", iso, damp),
+             Bearing("b2", "B", iso, damp), Spin("rotor", "x", speed)]
+    shaft_mass = rho * A * length
+    m = M_DISC + shaft_mass
+    i_d = ID + shaft_mass * length**2 / 12 + rho * I * length   # the rod's diametral inertia, exactly
+    i_p = IP + 2 * rho * I * length
+    return assemble("rigid rotor", parts), m, i_d, i_p, length / 2
+
+
+@pytest.mark.parametrize("rpm", [1000.0, 20000.0])
+def test_rigid_rotor_conical_whirl_splits_by_ip_over_id_times_speed(rpm):
+    """Cylindrical whirl at √(2k/m) at any speed; conical whirl Id ω² ∓ Ip Ω ω − 2kl² = 0, so the
+    forward and backward conical frequencies differ by exactly Ip Ω/Id (to 1e-7: the shaft's
+    flexibility and the rounding of K, each ~10⁻⁸)."""
+    omega, k = rpm * RPM, 2.0e5
+    system, m, i_d, i_p, half = _rigid_rotor(omega, k)
+    modes = whirl_modes(system)
+    low = modes.omega_d[:4]
+    cylindrical = math.sqrt(2 * k / m)
+    kr = 2 * k * half**2
+    forward = (i_p * omega + math.sqrt((i_p * omega) ** 2 + 4 * i_d * kr)) / (2 * i_d)
+    backward = (-i_p * omega + math.sqrt((i_p * omega) ** 2 + 4 * i_d * kr)) / (2 * i_d)
+    assert np.allclose(np.sort(low), np.sort([cylindrical, cylindrical, forward, backward]), rtol=1e-7, atol=0)
+    conical = {s: w for w, s in zip(low, modes.whirl[:4]) if abs(w - cylindrical) > 1e-4 * cylindrical}
+    assert conical["forward"] - conical["backward"] == pytest.approx(i_p * omega / i_d, rel=1e-6)
+
+
+def test_log_dec_is_the_decay_over_one_whirl_period():
+    """δ = ln(x(t)/x(t + T_d)) = σ T_d = −Re λ · 2π/Im λ, which is 2πζ/√(1 − ζ²)."""
+    system, *_ = _rigid_rotor(3000 * RPM, c=400.0)
+    modes = whirl_modes(system)
+    lam = modes.eigenvalues[:4]
+    assert np.all(modes.damping_ratio[:4] > 1e-3)
+    assert np.allclose(modes.log_dec[:4], -lam.real * 2 * np.pi / lam.imag, rtol=1e-12, atol=0)
+    z = np.array([0.0, 0.01, 0.3, 0.9])
+    assert np.allclose(log_decrement(z), 2 * np.pi * z / np.sqrt(1 - z**2), rtol=1e-15, atol=0)
+
+
+def test_speed_zero_is_the_non_spinning_models_modes(examples):
+    """At Ω = 0 the whirl modes are the damped modes vib modes computes without the gyroscopic
+    terms (the overhung rotor, damped by its bearing), and the undamped ones without damping."""
+    system = vibcli.load(str(examples / "overhung_rotor.yaml"))
+    still = whirl_modes(system, 0.0)
+    damped = vibcli.damped_modes(system)
+    assert np.all(np.abs(still.omega_n - damped.omega_n) <= 1e-7 * damped.omega_n)
+    assert np.abs(still.damping_ratio - damped.damping_ratio).max() <= 1e-7
+    undamped = whirl_modes(_jeffcott(0.0), 0.0)
+    assert np.allclose(undamped.omega_n, vibcli.modes(_jeffcott(0.0)).omega_n, rtol=1e-7, atol=0)
+
+
+def _synchronous_criticals(system, n):
+    """The undamped critical speeds where a whirl is n × the speed, solved independently: with
+    q = Re(Q e^{iωt}) and Ω = ω/n, (K − ω²(M − iG/n)) Q = 0, a generalized eigenproblem."""
+    from scipy.linalg import eig
+
+    M, K, G = system.mass_matrix, system.stiffness_matrix, system.gyroscopic.dense()
+    w2 = eig(K, M - 1j * G / n, right=False)
+    w2 = w2[np.isfinite(w2)]
+    w2 = w2[(np.abs(w2.imag) <= 1e-9 * np.abs(w2)) & (w2.real > 0)].real
+    return np.sort(np.sqrt(w2) / n)
+
+
+@pytest.mark.parametrize("harmonic", [1, 2])
+def test_campbell_crossings_are_the_synchronous_critical_speeds(harmonic):
+    system = _cantilever()
+    expected = _synchronous_criticals(system, harmonic)
+    top = 1.05 * expected[:3].max()
+    result = campbell(system, np.linspace(0.0, top, 41), 4, (harmonic,))
+    got = np.array([c.speed for c in result.criticals])
+    inside = expected[expected < top]
+    assert len(got) == len(inside) >= 2
+    assert np.abs(np.sort(got) - inside).max() <= 1e-9 * inside.max()
+    for c in result.criticals:
+        assert c.harmonic == harmonic and c.omega_d == pytest.approx(harmonic * c.speed, rel=1e-9)
+    # the forward synchronous whirl of the tip disc, in closed form: (a − mω²)(c − (Id − Ip/n)ω²) = b²
+    length = 0.4
+    a, b, c = 12 * E * I / length**3, 6 * E * I / length**2, 4 * E * I / length
+    poly = np.polymul([-M_DISC, a], [-(ID - IP / harmonic), c])
+    poly[-1] -= b * b
+    w2 = np.roots(poly)
+    forward = np.sqrt(w2[w2 > 0].real) / harmonic
+    named = [cr.speed for cr in result.criticals if cr.whirl == "forward"]
+    assert np.abs(np.sort(named) - np.sort(forward[forward < top])).max() <= 1e-9 * max(named)
+
+
+def test_campbell_tracks_forward_and_backward_branches(examples):
+    system = vibcli.load(str(examples / "overhung_rotor.yaml"))
+    result = campbell(system, np.linspace(0.0, 10000 * RPM, 21), 4, (1,))
+    assert result.omega_d.shape == (21, 4)
+    for j in range(4):  # a branch keeps its sense and its shape from one speed to the next
+        assert len(set(result.whirl[1:, j])) == 1
+        assert np.all(result.mac[2:, j] > 0.95)
+    forward = [j for j in range(4) if result.whirl[-1, j] == "forward"]
+    backward = [j for j in range(4) if result.whirl[-1, j] == "backward"]
+    assert all(result.omega_d[-1, j] > result.omega_d[0, j] for j in forward)
+    assert all(result.omega_d[-1, j] < result.omega_d[0, j] for j in backward)
+    still = whirl_modes(system, 0.0)
+    assert np.allclose(np.sort(result.omega_n[0]), still.omega_n[:4], rtol=1e-9, atol=0)
