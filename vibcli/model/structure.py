@@ -216,6 +216,9 @@ def _rigid_shapes(M: Operator, K: Operator, R: np.ndarray) -> np.ndarray:
         null = R @ vt[sigma <= 1e3 * np.finfo(float).eps * np.sqrt(R.shape[0])].T
     if null.shape[1]:
         gram = null.T @ M.times(null)
-        _, u = np.linalg.eigh((gram + gram.T) / 2)
-        null = null @ u
+        w, u = np.linalg.eigh((gram + gram.T) / 2)
+        # a combination of the rigid motions that moves no DOF (a rotor off the origin: the turn
+        # about its axis less the translations it makes there) is no mode: its M-norm is rounding
+        scale = float(np.einsum("ij,ij->j", R, M.times(R)).max())  # the rigid motions' own M-norms
+        null = null @ u[:, w > 1e-12 * scale]
     return null
