@@ -103,6 +103,7 @@ def test_euler_bernoulli_shafts_are_stiffer_than_timoshenkos():
     ({"extra": "beams:\n  x1: {from: A, to: C, material: steel, section: shaft}"}, "cannot be combined with 'rotor'"),
     ({"extra": "unbalance:\n  u1: {at: Z, me: 0.001 kg*m}"}, "unbalance.u1.at: unknown node 'Z'"),
     ({"extra": "unbalance:\n  u1: {at: C, me: -0.001 kg*m}"}, "unbalance.u1.me"),
+    ({"nodes": "{A: [0, 0, 0], B: [1.0e-200, 0, 0], C: [0.75, 0, 0]}"}, "shafts.s1.1: an element 2.5e-201 m"),
 ])
 def test_bad_rotor_input_is_one_line(change, fragment):
     with pytest.raises(vibcli.InputError) as caught:

@@ -227,7 +227,14 @@ class RotorShaft(BaseElement):
         """Φ = 12EI/(κGAL²) (0 for Euler–Bernoulli)."""
         if self.theory != TIMOSHENKO:
             return 0.0
-        return fe.shear_parameter(self.E, self.I, self.G, self.A, self.kappa, length)
+        try:
+            phi = fe.shear_parameter(self.E, self.I, self.G, self.A, self.kappa, length)
+        except (ZeroDivisionError, OverflowError):
+            phi = math.inf
+        if not math.isfinite(phi):
+            raise ModelError(f"an element {length:.3g} m long: its shear parameter 12EI/(κGAL²) is beyond "
+                             "double range (rescale the units, or join the nodes)", f"{self.section}.{self.name}")
+        return phi
 
     def matrices(self, length: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(M, K, G) over (a₁, b₁, ra₁, rb₁, a₂, b₂, ra₂, rb₂), node 1 the one at the lower axial

@@ -1,0 +1,102 @@
+"""vib modes on a spinning rotor and vib campbell, end to end."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+import vibcli
+from vibcli.analysis.rotor import whirl_modes
+
+TODAY = ("mode", "omega_rad_s", "f_hz", "period_s", "ratio", "shape", "reference_dof", "modal_mass", "residual",
+         "damping_ratio", "omega_d_rad_s", "eigenvalue", "damping", "shape_complex")
+
+
+def test_modes_of_a_rotor_are_its_whirl_modes(run, examples):
+    path = str(examples / "overhung_rotor.yaml")
+    result = run("modes", path, "--format", "json")
+    assert result.exit_code == 0, result.stderr
+    data = json.loads(result.stdout)
+    modes = whirl_modes(vibcli.load(path))
+    assert data["rotor"]["speed_rpm"] == pytest.approx(3000, rel=1e-12)
+    assert len(data["modes"]) == len(modes.omega_n)
+    for mode, w, z, sense in zip(data["modes"], modes.omega_d, modes.damping_ratio, modes.whirl):
+        assert set(TODAY) <= set(mode) and mode["whirl"] == sense
+        assert mode["omega_d_rad_s"] == pytest.approx(w, rel=1e-12)
+        assert mode["log_dec"] == pytest.approx(2 * math.pi * z / math.sqrt(1 - z * z), rel=1e-12)
+    assert [m["whirl"] for m in data["modes"][:2]] == ["backward", "forward"]
+
+
+def test_modes_at_zero_speed_are_the_non_spinning_modes(run, examples, tmp_path):
+    text = (examples / "overhung_rotor.yaml").read_text().replace("speed: 3000 rpm", "speed: 0")
+    path = tmp_path / "still.yaml"
+    path.write_text(text)
+    data = json.loads(run("modes", str(path), "--format", "json").stdout)
+    damped = vibcli.damped_modes(vibcli.load(str(path)))
+    got = np.array([m["omega_rad_s"] for m in data["modes"]])
+    assert np.all(np.abs(got - damped.omega_n) <= 1e-7 * damped.omega_n)
+    zeta = np.array([m["damping_ratio"] for m in data["modes"]])
+    assert np.abs(zeta - damped.damping_ratio).max() <= 1e-7
+
+
+def test_modes_table_and_csv(run, examples):
+    path = str(examples / "overhung_rotor.yaml")
+    table = run("modes", path, "--count", "4")
+    assert table.exit_code == 0 and "forward" in table.stdout and "log dec" in table.stdout
+    csv = run("modes", path, "--format", "csv").stdout.splitlines()
+    header = csv[0].split(",")
+    assert header[:5] == ["mode", "omega_rad_s", "f_hz", "period_s", "ratio"]
+    assert header[-4:] == ["damping_ratio", "omega_d_rad_s", "log_dec", "whirl"]
+    assert csv[1].split(",")[-1] == "backward"
+
+
+def test_modes_of_a_rotor_refuse_what_they_cannot_show(run, examples, assert_one_line_error):
+    path = str(examples / "overhung_rotor.yaml")
+    for option in ("--participation", "--matrices"):
+        assert_one_line_error(run("modes", path, option), 2, option, "spinning rotor")
+
+
+def test_campbell_csv_json_and_figure(run, examples, tmp_path):
+    path = str(examples / "overhung_rotor.yaml")
+    csv = run("campbell", path, "--speed", "0..10000rpm", "--points", "11", "--modes", "4", "--format", "csv")
+    assert csv.exit_code == 0, csv.stderr
+    lines = csv.stdout.splitlines()
+    assert lines[0].split(",")[:7] == ["speed_rpm", "f_hz_1", "whirl_1", "zeta_1", "f_hz_2", "whirl_2", "zeta_2"]
+    assert len(lines) == 12 and float(lines[-1].split(",")[0]) == pytest.approx(10000, rel=1e-12)
+    figure = tmp_path / "campbell.png"
+    result = run("campbell", path, "--speed", "0..10000", "--points", "11", "--harmonics", "1,2",
+                 "--format", "json", "--plot", str(figure), "--damping", "logdec")
+    assert result.exit_code == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert {c["harmonic"] for c in data["critical_speeds"]} == {1, 2}
+    system = vibcli.load(path)
+    for c in data["critical_speeds"]:
+        assert set(c) >= {"speed_rpm", "mode", "harmonic", "whirl"} and c["whirl"] in ("forward", "backward")
+        # at the critical speed, a whirl mode's frequency is harmonic × speed
+        modes = whirl_modes(system, c["speed_rpm"] * math.pi / 30)
+        target = c["harmonic"] * c["speed_rpm"] * math.pi / 30
+        assert np.abs(modes.omega_d - target).min() <= 1e-9 * target
+    assert data["speed_rpm"][-1] == pytest.approx(10000, rel=1e-12)
+
+
+def test_campbell_speed_units(run, examples):
+    path = str(examples / "overhung_rotor.yaml")
+    a = json.loads(run("campbell", path, "--speed", "0..1000rad/s", "--points", "3", "--format", "json").stdout)
+    assert a["speed_rpm"][-1] == pytest.approx(1000 * 30 / math.pi, rel=1e-12)
+    b = json.loads(run("campbell", path, "--speed", "0..50 Hz", "--points", "3", "--format", "json").stdout)
+    assert b["speed_rpm"][-1] == pytest.approx(3000, rel=1e-12)
+
+
+@pytest.mark.parametrize("speed", ["10000", "0..", "a..b", "100..10rpm", "0..10000kg"])
+def test_campbell_speed_not_a_range_is_a_usage_error(run, examples, assert_one_line_error, speed):
+    result = run("campbell", str(examples / "overhung_rotor.yaml"), "--speed", speed)
+    assert_one_line_error(result, 2, "--speed")
+
+
+def test_campbell_of_a_file_that_does_not_spin(run, examples, assert_one_line_error):
+    result = run("campbell", str(examples / "two_dof.yaml"), "--speed", "0..100rpm")
+    assert_one_line_error(result, 1, "is not a rotor")
