@@ -28,6 +28,7 @@ Runs, from the repository root:
     vib spectrum examples/accelerometer.csv --g --plot docs/signals_psd.png
     vib frf --measured --input examples/shaker_force.csv --output examples/shaker_accel.csv --nperseg 1024 \
         --f-max 10 --type accelerance --plot docs/signals_frf.png
+    vib campbell examples/overhung_rotor.yaml --speed 0..10000rpm --harmonics 1,2 --plot docs/campbell.png
 """
 
 from __future__ import annotations
@@ -70,6 +71,7 @@ COMMANDS = [
     "vib spectrum examples/accelerometer.csv --g --plot docs/signals_psd.png",
     "vib frf --measured --input examples/shaker_force.csv --output examples/shaker_accel.csv --nperseg 1024 "
     "--f-max 10 --type accelerance --plot docs/signals_frf.png",
+    "vib campbell examples/overhung_rotor.yaml --speed 0..10000rpm --harmonics 1,2 --plot docs/campbell.png",
 ]
 
 

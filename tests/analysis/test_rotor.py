@@ -139,7 +139,8 @@ def test_rigid_rotor_conical_whirl_splits_by_ip_over_id_times_speed(rpm):
     kr = 2 * k * half**2
     forward = (i_p * omega + math.sqrt((i_p * omega) ** 2 + 4 * i_d * kr)) / (2 * i_d)
     backward = (-i_p * omega + math.sqrt((i_p * omega) ** 2 + 4 * i_d * kr)) / (2 * i_d)
-    assert np.allclose(np.sort(low), np.sort([cylindrical, cylindrical, forward, backward]), rtol=1e-7, atol=0)
+    expected = np.sort([cylindrical, cylindrical, forward, backward])
+    assert np.allclose(np.sort(low), expected, rtol=1e-7, atol=0)
     conical = {s: w for w, s in zip(low, modes.whirl[:4]) if abs(w - cylindrical) > 1e-4 * cylindrical}
     assert conical["forward"] - conical["backward"] == pytest.approx(i_p * omega / i_d, rel=1e-6)
 

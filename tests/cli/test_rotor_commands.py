@@ -11,8 +11,8 @@ import pytest
 import vibcli
 from vibcli.analysis.rotor import whirl_modes
 
-TODAY = ("mode", "omega_rad_s", "f_hz", "period_s", "ratio", "shape", "reference_dof", "modal_mass", "residual",
-         "damping_ratio", "omega_d_rad_s", "eigenvalue", "damping", "shape_complex")
+TODAY = ("mode", "omega_rad_s", "f_hz", "period_s", "ratio", "shape", "reference_dof", "modal_mass",
+         "residual", "damping_ratio", "omega_d_rad_s", "eigenvalue", "damping", "shape_complex")
 
 
 def test_modes_of_a_rotor_are_its_whirl_modes(run, examples):
@@ -64,7 +64,8 @@ def test_campbell_csv_json_and_figure(run, examples, tmp_path):
     csv = run("campbell", path, "--speed", "0..10000rpm", "--points", "11", "--modes", "4", "--format", "csv")
     assert csv.exit_code == 0, csv.stderr
     lines = csv.stdout.splitlines()
-    assert lines[0].split(",")[:7] == ["speed_rpm", "f_hz_1", "whirl_1", "zeta_1", "f_hz_2", "whirl_2", "zeta_2"]
+    assert lines[0].split(",")[:7] == ["speed_rpm", "f_hz_1", "whirl_1", "zeta_1", "f_hz_2", "whirl_2",
+                                       "zeta_2"]
     assert len(lines) == 12 and float(lines[-1].split(",")[0]) == pytest.approx(10000, rel=1e-12)
     figure = tmp_path / "campbell.png"
     result = run("campbell", path, "--speed", "0..10000", "--points", "11", "--harmonics", "1,2",
@@ -85,7 +86,8 @@ def test_campbell_csv_json_and_figure(run, examples, tmp_path):
 
 def test_campbell_speed_units(run, examples):
     path = str(examples / "overhung_rotor.yaml")
-    a = json.loads(run("campbell", path, "--speed", "0..1000rad/s", "--points", "3", "--format", "json").stdout)
+    a = json.loads(run("campbell", path, "--speed", "0..1000rad/s", "--points", "3",
+                       "--format", "json").stdout)
     assert a["speed_rpm"][-1] == pytest.approx(1000 * 30 / math.pi, rel=1e-12)
     b = json.loads(run("campbell", path, "--speed", "0..50 Hz", "--points", "3", "--format", "json").stdout)
     assert b["speed_rpm"][-1] == pytest.approx(3000, rel=1e-12)

@@ -56,7 +56,8 @@ def test_isotropic_bearing_is_kyy_and_kzz():
 
 
 def test_cross_coupled_bearing_terms_go_off_the_diagonal():
-    s = _rotor(bearings="b1: {at: A, kyy: 1.0e7, kzz: 1.0e7, kyz: 2.0e5, kzy: -2.0e5}\n  b2: {at: B, k: 1.0e7}")
+    s = _rotor(bearings="b1: {at: A, kyy: 1.0e7, kzz: 1.0e7, kyz: 2.0e5, kzy: -2.0e5}\n"
+                        "  b2: {at: B, k: 1.0e7}")
     K = s.stiffness_matrix
     y, z = s.dofs.index("A.y"), s.dofs.index("A.z")
     rest = _rotor().stiffness_matrix
@@ -100,7 +101,8 @@ def test_euler_bernoulli_shafts_are_stiffer_than_timoshenkos():
     ({"bearings": "b1: {at: A, kxx: 1.0e7}"}, "bearings.b1"),
     ({"disc": "d1: {at: C, mass: 3, polar_inertia: -1, diametral_inertia: 1}"}, "non-negative"),
     ({"disc": "d1: {at: C, mass: 3, polar_inertia: 1, diametral_inertia: 1, width: 1}"}, "belongs to a disc"),
-    ({"extra": "beams:\n  x1: {from: A, to: C, material: steel, section: shaft}"}, "cannot be combined with 'rotor'"),
+    ({"extra": "beams:\n  x1: {from: A, to: C, material: steel, section: shaft}"},
+     "cannot be combined with 'rotor'"),
     ({"extra": "unbalance:\n  u1: {at: Z, me: 0.001 kg*m}"}, "unbalance.u1.at: unknown node 'Z'"),
     ({"extra": "unbalance:\n  u1: {at: C, me: -0.001 kg*m}"}, "unbalance.u1.me"),
     ({"nodes": "{A: [0, 0, 0], B: [1.0e-200, 0, 0], C: [0.75, 0, 0]}"}, "shafts.s1.1: an element 2.5e-201 m"),

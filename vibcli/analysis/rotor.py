@@ -331,7 +331,8 @@ def _assign(score: np.ndarray) -> np.ndarray:
     return out
 
 
-def campbell(system, speeds: Sequence[float], count: int = 6, harmonics: Sequence[int] = (1,)) -> Campbell:
+def campbell(system, speeds: Sequence[float] | np.ndarray, count: int = 6,
+             harmonics: Sequence[int] = (1,)) -> Campbell:
     """The Campbell diagram of a rotor over ``speeds`` (rad/s, ascending, ≥ 2 of them).
 
     Parameters
@@ -384,9 +385,8 @@ def campbell(system, speeds: Sequence[float], count: int = 6, harmonics: Sequenc
         previous = current.mode_shapes[:, pick]
         shapes.append(previous)
     # at zero speed a pair is degenerate (its split arbitrary): the branch's sense is its next speed's
-    for i in np.flatnonzero(grid == 0):
-        j = i + 1 if i + 1 < s else i - 1
-        whirl[i] = whirl[j]
+    for i in np.flatnonzero(grid == 0).tolist():
+        whirl[i] = whirl[i + 1 if i + 1 < s else i - 1]
     events = _events(grid, out["omega_d"], out["mac"])
     criticals = []
     for n in harmonics:
@@ -406,14 +406,14 @@ def _events(grid: np.ndarray, w: np.ndarray, mac: np.ndarray) -> list[str]:
     for i in range(1, len(grid)):
         if grid[i - 1] == 0:  # the pairs are degenerate at zero speed: no order, no shape to follow
             continue
-        crossed = set()
+        crossed: set[int] = set()
         for j in range(m):
             for k in range(j + 1, m):
                 if (w[i - 1, j] - w[i - 1, k]) * (w[i, j] - w[i, k]) < 0:
                     crossed.update((j, k))
                     out.append(f"modes {j + 1} and {k + 1} cross between {_rpm(grid[i - 1])} and "
                                f"{_rpm(grid[i])} rpm")
-        for j in np.flatnonzero(mac[i] < VEERING_MAC):
+        for j in np.flatnonzero(mac[i] < VEERING_MAC).tolist():
             if j not in crossed:
                 out.append(f"mode {j + 1} changes shape (MAC {mac[i, j]:.2f}: a veering) between "
                            f"{_rpm(grid[i - 1])} and {_rpm(grid[i])} rpm")
@@ -424,7 +424,8 @@ def _rpm(omega: float) -> str:
     return f"{omega * 30 / math.pi:.6g}"
 
 
-def _criticals(system, spin: Spin, matrices: tuple, pairs: _Pairs, grid: np.ndarray, w: np.ndarray,
+def _criticals(system, spin: Spin, matrices: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray],
+               pairs: _Pairs, grid: np.ndarray, w: np.ndarray,
                shapes: list, branch: int, n: int, whirl: np.ndarray) -> list[CriticalSpeed]:
     from scipy.optimize import brentq
 
@@ -439,7 +440,8 @@ def _criticals(system, spin: Spin, matrices: tuple, pairs: _Pairs, grid: np.ndar
             reference = shapes[i][:, branch:branch + 1]
 
             def gap(speed: float, reference: np.ndarray = reference) -> float:
-                modes = _modes(system, spin, *matrices, speed, pairs)
+                M, C, K, G = matrices
+                modes = _modes(system, spin, M, C, K, G, speed, pairs)
                 j = int(np.argmax(_mac(reference, modes.mode_shapes)[0]))
                 return float(modes.omega_d[j] - n * speed)
 

@@ -120,7 +120,8 @@ def _rotor_modes(model, system: str | None, fmt: str, count: int | None, partici
     for given, option in ((participation is not None, "--participation"), (matrices, "--matrices"),
                           (plot, "--plot")):
         if given:
-            hint = "; vib campbell --plot draws the whirl frequencies over speed" if option == "--plot" else ""
+            hint = "; vib campbell --plot draws the whirl frequencies over speed" if option == "--plot" \
+                else ""
             raise click.BadParameter(f"is not available for a spinning rotor's whirl modes{hint}",
                                      param_hint=f"'{option}'")
     modes = whirl_modes(model)
@@ -131,4 +132,5 @@ def _rotor_modes(model, system: str | None, fmt: str, count: int | None, partici
         modes = dataclasses.replace(modes, **{f: getattr(modes, f)[:k] for f in (
             "eigenvalues", "omega_n", "omega_d", "damping_ratio", "log_dec", "whirl", "reference_dof",
             "whirl_node", "residual", "unstable")}, mode_shapes=modes.mode_shapes[:, :k])
-    emit(whirl_report(model, modes, source=source(system), digits=digits, freq_unit=freq_unit), fmt, outputs())
+    emit(whirl_report(model, modes, source=source(system), digits=digits, freq_unit=freq_unit), fmt,
+         outputs())

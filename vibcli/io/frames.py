@@ -266,7 +266,7 @@ def _members(doc: Doc, nodes: dict[str, Any], materials: dict[str, Material],
     out: list[_Member] = []
     total = 0
     for section in _SECTIONS:
-        keys = MEMBER_KEYS if section == "beams" else BAR_KEYS
+        keys: tuple[str, ...] = MEMBER_KEYS if section == "beams" else BAR_KEYS
         if axis is not None:
             if section != "shafts" and section in doc:
                 raise SchemaError((section,), f"a rotor's members are its 'shafts' (lateral beams about the "

@@ -233,7 +233,8 @@ class RotorShaft(BaseElement):
             phi = math.inf
         if not math.isfinite(phi):
             raise ModelError(f"an element {length:.3g} m long: its shear parameter 12EI/(κGAL²) is beyond "
-                             "double range (rescale the units, or join the nodes)", f"{self.section}.{self.name}")
+                             "double range (rescale the units, or join the nodes)",
+                             f"{self.section}.{self.name}")
         return phi
 
     def matrices(self, length: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

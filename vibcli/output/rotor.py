@@ -36,6 +36,11 @@ def _g(x: float, digits: int) -> str:
     return "—" if not math.isfinite(x) else f"{x:.{digits}g}"
 
 
+def _speed(rpm: float) -> str:
+    """A speed in rpm, to the rpm (to 6 digits above 10⁶)."""
+    return f"{rpm:.0f}" if abs(rpm) < 1e6 else f"{rpm:.6g}"
+
+
 def _rotor_fields(system: Any, speed: float) -> dict[str, Any]:
     spin = spin_of(system)
     assert spin is not None
@@ -66,14 +71,16 @@ def whirl_report(system: Any, modes: WhirlModes, *, source: str = "", digits: in
         wd = float(modes.omega_d[j])
         out.append({
             "mode": j + 1, "omega_rad_s": float(modes.omega_n[j]), "f_hz": float(modes.f_hz[j]),
-            "period_s": _json(2 * math.pi / wd) if wd > 0 else None, "ratio": float(modes.omega_n[j]) / omega0,
+            "period_s": _json(2 * math.pi / wd) if wd > 0 else None,
+            "ratio": float(modes.omega_n[j]) / omega0,
             "shape": shapes[:, j].real.tolist(), "reference_dof": system.dofs[int(modes.reference_dof[j])],
             "modal_mass": None, "residual": float(modes.residual[j]),
             "damping_ratio": float(modes.damping_ratio[j]), "omega_d_rad_s": wd,
             "eigenvalue": [lam.real, lam.imag],
             "damping": "unstable" if modes.unstable[j] else "underdamped",
             "shape_complex": [[v.real, v.imag] for v in shapes[:, j].tolist()],
-            "whirl": modes.whirl[j], "whirl_node": modes.whirl_node[j], "log_dec": _json(float(modes.log_dec[j])),
+            "whirl": modes.whirl[j], "whirl_node": modes.whirl_node[j],
+            "log_dec": _json(float(modes.log_dec[j])),
         })
     data: dict[str, Any] = {
         **system_fields(system, source),
@@ -89,8 +96,8 @@ def whirl_report(system: Any, modes: WhirlModes, *, source: str = "", digits: in
     }
     header = ["mode", "omega_rad_s", "f_hz", "period_s", "ratio", *(f"shape_{d}" for d in system.dofs),
               "damping_ratio", "omega_d_rad_s", "log_dec", "whirl"]
-    rows = [[m["mode"], m["omega_rad_s"], m["f_hz"], m["period_s"], m["ratio"], *m["shape"], m["damping_ratio"],
-             m["omega_d_rad_s"], m["log_dec"], m["whirl"]] for m in out]
+    rows = [[m["mode"], m["omega_rad_s"], m["f_hz"], m["period_s"], m["ratio"], *m["shape"],
+             m["damping_ratio"], m["omega_d_rad_s"], m["log_dec"], m["whirl"]] for m in out]
 
     def render(console: Any) -> None:
         _render_whirl(console, system, modes, digits, freq_unit)
@@ -118,22 +125,23 @@ def _render_whirl(console: Any, system: Any, modes: WhirlModes, digits: int, fre
     spin = spin_of(system)
     assert spin is not None
     _title(console, system.name, "")
-    console.print(f"{system.n} DOF rotor ({', '.join(spin.lateral)} at each node), spinning about {spin.axis} "
-                  f"at {_g(modes.speed * _RPM, digits)} rpm ({_g(modes.speed, digits)} rad/s): whirl modes of "
-                  "M q̈ + (C + ΩG) q̇ + K q = 0", highlight=False)
+    console.print(f"{system.n} DOF rotor ({', '.join(spin.lateral)} at each node), spinning about "
+                  f"{spin.axis} at {_speed(modes.speed * _RPM)} rpm ({_g(modes.speed, digits)} rad/s): "
+                  "whirl modes of M q̈ + (C + ΩG) q̇ + K q = 0", highlight=False)
     unit = (freq_unit or "hz").lower()
     factor, name = FREQ_UNITS[unit]
     table = _table("mode", f"ω_d ({name})", f"ωₙ ({name})", "ζ", "log dec", "whirl", "at")
     for j in range(min(len(modes.omega_n), 200)):
-        table.add_row(str(j + 1), _g(modes.omega_d[j] * factor, digits), _g(modes.omega_n[j] * factor, digits),
-                      _g(modes.damping_ratio[j], digits), _g(modes.log_dec[j], digits), modes.whirl[j],
-                      modes.whirl_node[j])
+        table.add_row(str(j + 1), _g(modes.omega_d[j] * factor, digits),
+                      _g(modes.omega_n[j] * factor, digits), _g(modes.damping_ratio[j], digits),
+                      _g(modes.log_dec[j], digits), modes.whirl[j], modes.whirl_node[j])
     console.print(table)
     if len(modes.omega_n) > 200:
         console.print(f"... and {len(modes.omega_n) - 200:,} more modes (--format csv or json has them all).",
                       highlight=False)
-    console.print("ω_d = Im λ, the whirl frequency; ωₙ = |λ|; ζ = −Re λ/|λ|; log dec δ = 2πζ/√(1 − ζ²); whirl: "
-                  "the orbit's sense at the node of largest orbit (at), relative to the spin.", highlight=False)
+    console.print("ω_d = Im λ, the whirl frequency; ωₙ = |λ|; ζ = −Re λ/|λ|; log dec δ = 2πζ/√(1 − ζ²); "
+                  "whirl: the orbit's sense at the node of largest orbit (at), relative to the spin.",
+                  highlight=False)
     for note in modes.notes:
         console.print(f"Note: {note}.", highlight=False)
 
@@ -151,7 +159,7 @@ def campbell_report(system: Any, result: Campbell, *, source: str = "", digits: 
     """
     spin = spin_of(system)
     assert spin is not None
-    rpm = result.speeds * _RPM
+    rpm = np.array([float(f"{v:.12g}") for v in result.speeds * _RPM])  # 3000, not 3000.0000000000005
     f = result.omega_d / (2 * math.pi)
     m = f.shape[1]
 
@@ -195,11 +203,11 @@ def _render_campbell(console: Any, system: Any, result: Campbell, digits: int, l
     factor, name = FREQ_UNITS[freq_unit.lower()]
     rpm = result.speeds * _RPM
     m = result.omega_d.shape[1]
-    _title(console, system.name, f": Campbell diagram, {len(rpm)} speeds from {_g(rpm[0], digits)} to "
-           f"{_g(rpm[-1], digits)} rpm about {spin.axis}, {m} whirl modes tracked by MAC")
+    _title(console, system.name, f": Campbell diagram, {len(rpm)} speeds from {_speed(rpm[0])} to "
+           f"{_speed(rpm[-1])} rpm about {spin.axis}, {m} whirl modes tracked by MAC")
     crit = _table("speed (rpm)", "mode", "harmonic", "whirl", f"frequency ({name})")
     for c in result.criticals:
-        crit.add_row(_g(c.speed * _RPM, digits), str(c.mode), f"{c.harmonic}×", c.whirl,
+        crit.add_row(_speed(c.speed * _RPM), str(c.mode), f"{c.harmonic}×", c.whirl,
                      _g(c.omega_d * factor, digits))
     if result.criticals:
         console.print("Critical speeds (whirl frequency = harmonic × speed, refined by Brent's method):",
@@ -214,9 +222,9 @@ def _render_campbell(console: Any, system: Any, result: Campbell, digits: int, l
     rows = range(len(rpm)) if len(rpm) <= 200 else np.unique(np.linspace(0, len(rpm) - 1, 200).round())
     for i in rows:
         i = int(i)
-        table.add_row(_g(rpm[i], digits), *(f"{_g(result.omega_d[i, j] * factor, digits)} "
-                                             f"{_LETTER.get(str(result.whirl[i, j]), '?')}" for j in range(m)))
-        dtable.add_row(_g(rpm[i], digits), *(_g(damp[i, j], digits) for j in range(m)))
+        table.add_row(_speed(rpm[i]), *(f"{_g(result.omega_d[i, j] * factor, digits)} "
+                                        f"{_LETTER.get(str(result.whirl[i, j]), '?')}" for j in range(m)))
+        dtable.add_row(_speed(rpm[i]), *(_g(damp[i, j], digits) for j in range(m)))
     console.print("Whirl frequencies (F forward, B backward, P planar):", highlight=False)
     console.print(table)
     console.print(f"{'Log decrements δ' if logdec else 'Damping ratios ζ'}:", highlight=False)
