@@ -39,6 +39,7 @@ RECIPES: dict[str, tuple[list[str], dict[str, str]]] = {
     "init": ([], {}),
     "continuous": (["{member}"], {"member_file": "member"}),
     "fit": (["{frf}"], {"frf_file": "frf"}),
+    "campbell": (["{system}", "--speed", "0..1000rpm", "--points", "3", "--modes", "2"], {"system": "system"}),
 }
 
 SYSTEM = """masses: {m1: 1, m2: 1}
@@ -54,6 +55,14 @@ sections: {flat: {shape: rectangle, b: 50 mm, h: 10 mm}}
 beams: {arm: {from: A, to: B, material: steel, section: flat, elements: 2}}
 supports: {A: clamped}
 forces: {f: {on: B.y, table: load%s}, w: {on: arm, direction: y, step: -10 N/m}}
+""", ("campbell", "plot"): """nodes: {A: [0, 0, 0], B: [1, 0, 0]}
+materials: {steel: {E: 200 GPa, density: 7850, poisson: 0.3}}
+sections: {shaft: {shape: circle, d: 50 mm}}
+rotor: {axis: x, speed: 1000 rpm}
+shafts: {s: {from: A, to: B, material: steel, section: shaft, elements: 2}}
+discs: {d: {at: B, mass: 10, polar_inertia: 0.1, diametral_inertia: 0.06}}
+bearings: {b1: {at: A, k: 1.0e7}, b2: {at: B, k: 1.0e7}}
+forces: {f: {on: B.y, table: load%s}}
 """}
 CONTENTS = {"table": "t,F\n0,0\n0.1,1\n0.2,0\n", "record": "t,a\n0,0\n0.01,1\n0.02,0\n0.03,0\n",
             "psd": "f_hz,psd\n0.1,1\n100,1\n", "spectrum": "period_s,acceleration\n0.01,1\n10,1\n",
