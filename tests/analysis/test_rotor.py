@@ -216,3 +216,33 @@ def test_campbell_tracks_forward_and_backward_branches(examples):
     assert all(result.omega_d[-1, j] < result.omega_d[0, j] for j in backward)
     still = whirl_modes(system, 0.0)
     assert np.allclose(np.sort(result.omega_n[0]), still.omega_n[:4], rtol=1e-9, atol=0)
+
+
+def test_jeffcott_unbalance_response_is_the_textbook_amplitude_and_phase():
+    """A disc centred on a massless shaft (k = 192EI/L³), damped by c at the disc, with unbalance
+    me: the disc's orbit is a circle of radius (me/m) r²/√((1 − r²)² + (2ζr)²), r = Ω/ωₙ, lagging
+    the unbalance by arctan(2ζr/(1 − r²)): 90° at resonance."""
+    from vibcli.analysis.rotor import unbalance_response
+    from vibcli.model.rotor import Unbalance
+
+    length, c, me = 0.6, 40.0, 1e-3
+    k = 192 * E * I / length**3
+    held = LATERAL
+    parts = [_node("A", 0.0, held), _node("C", length / 2), _node("B", length, held),
+             _shaft("s1", "A", "C"), _shaft("s2", "C", "B"), RotorDisc("d", "C", M_DISC, IP, ID),
+             Bearing("damper", "C", ((0.0, 0.0), (0.0, 0.0)), ((c, 0.0), (0.0, c))),
+             Unbalance("u", "C", me, 0.0), Spin("rotor", "x", 0.0)]
+    system = assemble("Jeffcott", parts)
+    wn, zeta = math.sqrt(k / M_DISC), c / (2 * math.sqrt(k * M_DISC))
+    r = np.array([0.3, 0.9, 1.0, 1.1, 3.0])
+    response = unbalance_response(system, r * wn)
+    y, z = system.dofs.index("C.y"), system.dofs.index("C.z")
+    expected = me / M_DISC * r**2 / np.sqrt((1 - r**2) ** 2 + (2 * zeta * r) ** 2)
+    assert np.allclose(np.abs(response.amplitude[:, y]), expected, rtol=1e-9, atol=0)
+    assert np.allclose(np.abs(response.amplitude[:, z]), expected, rtol=1e-9, atol=0)
+    lag = -np.angle(response.amplitude[:, y])
+    assert np.allclose(lag, np.arctan2(2 * zeta * r, 1 - r**2), rtol=1e-9, atol=0)
+    assert lag[2] == pytest.approx(math.pi / 2, rel=1e-9)
+    node = response.nodes.index("C")
+    assert np.allclose(response.major[:, node], expected, rtol=1e-9, atol=0)   # a circle: its semi-axes
+    assert np.allclose(response.minor[:, node], expected, rtol=1e-9, atol=0)   # are its radius

@@ -38,11 +38,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ModelError, VibError
-from ..model.rotor import Spin, spin_of
+from ..model.rotor import Spin, Unbalance, spin_of
 from .damped import damping_matrix
 
 __all__ = ["WhirlModes", "whirl_modes", "log_decrement", "rotor_matrices", "Campbell", "CriticalSpeed",
-           "campbell", "PLANAR_TOL", "VEERING_MAC"]
+           "campbell", "PLANAR_TOL", "VEERING_MAC", "UnbalanceResponse", "unbalance_response"]
 
 #: |Im(φₐφ̄_b)| below this fraction of the orbit's size: a planar (straight-line) orbit.
 PLANAR_TOL = 1e-6
@@ -452,3 +452,72 @@ def _criticals(system, spin: Spin, matrices: tuple[np.ndarray, np.ndarray, np.nd
         sense = whirl[i + 1] if grid[i] == 0 else whirl[i]
         out.append(CriticalSpeed(root, branch + 1, n, str(sense), n * root))
     return out
+
+
+# -- the unbalance response -------------------------------------------------------------------------
+
+@dataclass(frozen=True, eq=False)
+class UnbalanceResponse:
+    """The steady synchronous response of a rotor to its unbalance, at each speed.
+
+    Attributes
+    ----------
+    speeds : ndarray, shape (s,)
+        Ω, rad/s.
+    dofs : tuple of str, length n
+    amplitude : ndarray of complex, shape (s, n)
+        Q: q(t) = Re(Q e^{iΩt}), 0-peak (m, rad); |Q| the amplitude, arg Q the phase (rad) to the
+        rotor's angle Ωt (the unbalance at phase φ pulls along the lateral axis a at Ωt + φ = 0).
+    nodes : tuple of str, length p
+        The nodes with both lateral translations.
+    major, minor : ndarray, shape (s, p)
+        The semi-axes (0-peak) of each node's orbit: r_f + r_b and |r_f − r_b|, with the forward
+        and backward circular parts r_f = |Qa + iQb|/2, r_b = |Qa − iQb|/2.
+    """
+
+    speeds: np.ndarray
+    dofs: tuple[str, ...]
+    amplitude: np.ndarray
+    nodes: tuple[str, ...]
+    major: np.ndarray
+    minor: np.ndarray
+
+
+def unbalance_response(system, speeds: Sequence[float] | np.ndarray) -> UnbalanceResponse:
+    """The steady response to the unbalance (``unbalance`` entries) at each speed (rad/s).
+
+    An unbalance me at phase φ spinning at Ω is the rotating force meΩ²(cos(Ωt + φ), sin(Ωt + φ))
+    on its node's (a, b): complex amplitudes meΩ²e^{iφ}(1, −i).  The response solves
+    (K − Ω²M + iΩ(C + ΩG)) Q = F at each speed.
+    """
+    spin = _spin(system)
+    M, C, K, G = rotor_matrices(system)
+    a, b = spin.lateral[:2]
+    index = {d: i for i, d in enumerate(system.dofs)}
+    unit = np.zeros(system.n, dtype=complex)  # the force per Ω², N·s²
+    found = False
+    for e in system.elements:
+        if isinstance(e, Unbalance):
+            found = True
+            for c, factor in ((a, 1.0), (b, -1j)):
+                i = index.get(f"{e.node}.{c}")
+                if i is not None:
+                    unit[i] += e.me * np.exp(1j * e.phase) * factor
+    if not found:
+        raise ModelError("has no unbalance: give 'unbalance: {u1: {at: NODE, me: 0.001 kg*m}}'", "unbalance")
+    grid = np.asarray(speeds, dtype=float)
+    Q = np.zeros((len(grid), system.n), dtype=complex)
+    for k, w in enumerate(grid):
+        Z = K - w * w * M + 1j * w * (C + w * G)
+        try:
+            Q[k] = np.linalg.solve(Z, w * w * unit)
+        except np.linalg.LinAlgError:
+            raise VibError(f"the rotor has no steady response at {w * 30 / math.pi:.6g} rpm (an undamped "
+                           "critical speed): move the speed grid or add damping") from None
+    pairs = _Pairs(system.dofs, spin)
+    ia = np.array([p[1] for p in pairs.translations], dtype=int)
+    ib = np.array([p[2] for p in pairs.translations], dtype=int)
+    qa, qb = Q[:, ia], Q[:, ib]
+    rf, rb = np.abs(qa + 1j * qb) / 2, np.abs(qa - 1j * qb) / 2
+    return UnbalanceResponse(grid, tuple(system.dofs), Q, tuple(p[0] for p in pairs.translations), rf + rb,
+                             np.abs(rf - rb))
