@@ -39,7 +39,8 @@ RECIPES: dict[str, tuple[list[str], dict[str, str]]] = {
     "init": ([], {}),
     "continuous": (["{member}"], {"member_file": "member"}),
     "fit": (["{frf}"], {"frf_file": "frf"}),
-    "campbell": (["{system}", "--speed", "0..1000rpm", "--points", "3", "--modes", "2"], {"system": "system"}),
+    "campbell": (["{system}", "--speed", "0..1000rpm", "--points", "3", "--modes", "2"],
+                 {"system": "system"}),
 }
 
 SYSTEM = """masses: {m1: 1, m2: 1}

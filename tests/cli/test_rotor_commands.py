@@ -55,7 +55,7 @@ def test_modes_table_and_csv(run, examples):
 
 def test_modes_of_a_rotor_refuse_what_they_cannot_show(run, examples, assert_one_line_error):
     path = str(examples / "overhung_rotor.yaml")
-    for option in ("--participation", "--matrices"):
+    for option in ("--participation",):
         assert_one_line_error(run("modes", path, option), 2, option, "spinning rotor")
 
 

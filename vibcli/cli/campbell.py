@@ -7,6 +7,7 @@ import re
 import click
 
 from ..analysis.rotor import campbell
+from ..io.values import Reading, SchemaError, quantity
 from ..output.artifacts import draw, write
 from ..output.formats import emit
 from ..output.rotor import campbell_report
@@ -22,8 +23,6 @@ _NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s
 def speed_range(text: str, param: str = "'--speed'") -> tuple[float, float]:
     """``0..10000rpm`` → (start, stop) in rad/s; a bare number takes the other end's unit, rpm when
     neither has one (rpm, rad/s, Hz, or any frequency unit vib reads)."""
-    from ..io.values import Reading, SchemaError, quantity
-
     start, dots, stop = text.partition("..")
     if not dots or text.count("..") != 1 or "..." in text:
         raise click.BadParameter(f"'{text}' is not a range START..STOP (e.g. 0..10000rpm)", param_hint=param)

@@ -117,8 +117,7 @@ def command(system: str | None, fmt: str, normalize: str, matrices: bool, count:
 def _rotor_modes(model, system: str | None, fmt: str, count: int | None, participation: str | None,
                  matrices: bool, plot: str | None, digits: int, freq_unit: str | None) -> None:
     """The whirl modes of a rotor at its speed (``rotor.speed``)."""
-    for given, option in ((participation is not None, "--participation"), (matrices, "--matrices"),
-                          (plot, "--plot")):
+    for given, option in ((participation is not None, "--participation"), (plot, "--plot")):
         if given:
             hint = "; vib campbell --plot draws the whirl frequencies over speed" if option == "--plot" \
                 else ""
@@ -132,5 +131,5 @@ def _rotor_modes(model, system: str | None, fmt: str, count: int | None, partici
         modes = dataclasses.replace(modes, **{f: getattr(modes, f)[:k] for f in (
             "eigenvalues", "omega_n", "omega_d", "damping_ratio", "log_dec", "whirl", "reference_dof",
             "whirl_node", "residual", "unstable")}, mode_shapes=modes.mode_shapes[:, :k])
-    emit(whirl_report(model, modes, source=source(system), digits=digits, freq_unit=freq_unit), fmt,
-         outputs())
+    emit(whirl_report(model, modes, source=source(system), digits=digits, freq_unit=freq_unit,
+                      matrices=matrices), fmt, outputs())

@@ -10,10 +10,12 @@ from typing import Any
 
 import numpy as np
 
-from ..analysis.rotor import Campbell, WhirlModes
+from ..analysis.rotor import Campbell, WhirlModes, rotor_matrices
 from ..model.rotor import spin_of
 from ..text import one_line
-from .reports import Report, system_fields
+from .figures import FIGSIZE, escape_text, figure, suptitle
+from .reports import Report, matrix_data, system_fields
+from .table import render_matrix
 
 __all__ = ["whirl_report", "campbell_report", "FREQ_UNITS", "in_freq_unit"]
 
@@ -49,7 +51,7 @@ def _rotor_fields(system: Any, speed: float) -> dict[str, Any]:
 
 
 def whirl_report(system: Any, modes: WhirlModes, *, source: str = "", digits: int = 4,
-                 freq_unit: str | None = None) -> Report:
+                 freq_unit: str | None = None, matrices: bool = False) -> Report:
     """The report of ``vib modes`` on a rotor at its speed: the whirl modes.
 
     JSON keys: those of ``vib modes`` of a damped system (``name`` … ``modes``, ``notes``,
@@ -60,8 +62,9 @@ def whirl_report(system: Any, modes: WhirlModes, *, source: str = "", digits: in
     (null: a complex mode has none), ``residual``, ``damping_ratio``, ``omega_d_rad_s`` (Im λ, the
     whirl frequency), ``eigenvalue`` ([re, im]), ``damping`` ("underdamped", or "unstable" for
     Re λ > 0) and the rotor's own: ``whirl`` (forward, backward, planar), ``whirl_node`` and
-    ``log_dec``.  CSV: ``mode, omega_rad_s, f_hz, period_s, ratio, shape_DOF…, damping_ratio,
-    omega_d_rad_s, log_dec, whirl``.
+    ``log_dec``; with ``matrices``, ``mass_matrix``, ``stiffness_matrix``, ``damping_matrix`` and
+    ``gyroscopic_matrix`` (G per rad/s).  CSV: ``mode, omega_rad_s, f_hz, period_s, ratio,
+    shape_DOF…, damping_ratio, omega_d_rad_s, log_dec, whirl``.
     """
     omega0 = system.omega0
     shapes = modes.mode_shapes
@@ -94,6 +97,11 @@ def whirl_report(system: Any, modes: WhirlModes, *, source: str = "", digits: in
         "damping": {"proportional": False, "notes": ["gyroscopic: complex whirl modes"]},
         "rotor": _rotor_fields(system, modes.speed),
     }
+    shown = {}
+    if matrices:
+        M, C, K, G = rotor_matrices(system)
+        shown = {"mass_matrix": M, "stiffness_matrix": K, "damping_matrix": C, "gyroscopic_matrix": G}
+        data.update({key: matrix_data(value) for key, value in shown.items()})
     header = ["mode", "omega_rad_s", "f_hz", "period_s", "ratio", *(f"shape_{d}" for d in system.dofs),
               "damping_ratio", "omega_d_rad_s", "log_dec", "whirl"]
     rows = [[m["mode"], m["omega_rad_s"], m["f_hz"], m["period_s"], m["ratio"], *m["shape"],
@@ -101,6 +109,8 @@ def whirl_report(system: Any, modes: WhirlModes, *, source: str = "", digits: in
 
     def render(console: Any) -> None:
         _render_whirl(console, system, modes, digits, freq_unit)
+        for key, value in shown.items():
+            render_matrix(console, key.replace("_", " ").capitalize() + " (SI)", value, system.dofs)
 
     return Report(data, header, rows, render, tuple(system.warnings))
 
@@ -238,8 +248,6 @@ def _render_campbell(console: Any, system: Any, result: Campbell, digits: int, l
 def campbell_figure(system: Any, result: Campbell, *, freq_unit: str = "hz") -> Any:
     """The Campbell diagram: each tracked branch's whirl frequency over speed (rpm), solid where it
     whirls forward and dashed backward, the lines n × speed and the critical speeds marked."""
-    from .figures import FIGSIZE, escape_text, figure, suptitle
-
     factor, name = FREQ_UNITS[freq_unit.lower()]
     rpm = result.speeds * _RPM
     with figure(FIGSIZE) as fig:
