@@ -56,6 +56,8 @@ CASES = {
     ("continuous", "output"): (_CONTINUOUS, "-o", "csv"),
     ("continuous", "plot"): (_CONTINUOUS, "--plot", "png"),
     ("static", "plot"): (["static", str(EXAMPLES / "portal_frame_static.yaml")], "--plot", "png"),
+    ("campbell", "plot"): (["campbell", str(EXAMPLES / "overhung_rotor.yaml"), "--speed", "0..1000rpm",
+                            "--points", "3", "--modes", "2"], "--plot", "png"),
 }
 #: Other formats of vib animate's -o, each its own writer.
 ANIMATIONS = ["gif", "html"]

@@ -2,17 +2,16 @@
 
 from __future__ import annotations
 
+import importlib
+
 import click
 
 import vibcli
 
-from ..analysis.rotor import whirl_modes
-from ..model.rotor import spin_of
 from ..model.system import COORDINATES
 from ..output.artifacts import draw, write
 from ..output.formats import emit
 from ..output.reports import modes_report
-from ..output.rotor import whirl_report
 from ..output.structural import with_participation
 from .app import CONTEXT, VibCommand
 from .options import (
@@ -80,8 +79,10 @@ def command(system: str | None, fmt: str, normalize: str, matrices: bool, count:
       vib modes examples/overhung_rotor.yaml   # a rotor: its whirl modes at rotor.speed (forward, backward)
     """
     model = load_system(system)
-    if spin_of(model) is not None:
-        _rotor_modes(model, system, fmt, count, participation, matrices, plot, digits, freq_unit)
+    if model.gyroscopic is not None and any(getattr(e, "section", "") == "rotor" for e in model.elements):
+        # a spinning rotor: its whirl modes (the rotor's modules loaded by name, only for a rotor)
+        importlib.import_module(f"{__package__}.rotor_modes").whirl(model, system, fmt, count, participation,
+                                                                    matrices, plot, digits, freq_unit)
         return
     if matrices and model.n > 200:
         raise click.BadParameter(f"prints {model.n}×{model.n} matrices; limited to 200 DOF",
@@ -113,23 +114,3 @@ def command(system: str | None, fmt: str, normalize: str, matrices: bool, count:
         report = with_participation(report, part, digits, shown)
     emit(report, fmt, outputs())
 
-
-def _rotor_modes(model, system: str | None, fmt: str, count: int | None, participation: str | None,
-                 matrices: bool, plot: str | None, digits: int, freq_unit: str | None) -> None:
-    """The whirl modes of a rotor at its speed (``rotor.speed``)."""
-    for given, option in ((participation is not None, "--participation"), (plot, "--plot")):
-        if given:
-            hint = "; vib campbell --plot draws the whirl frequencies over speed" if option == "--plot" \
-                else ""
-            raise click.BadParameter(f"is not available for a spinning rotor's whirl modes{hint}",
-                                     param_hint=f"'{option}'")
-    modes = whirl_modes(model)
-    if count is not None:
-        import dataclasses
-
-        k = min(count, len(modes.omega_n))
-        modes = dataclasses.replace(modes, **{f: getattr(modes, f)[:k] for f in (
-            "eigenvalues", "omega_n", "omega_d", "damping_ratio", "log_dec", "whirl", "reference_dof",
-            "whirl_node", "residual", "unstable")}, mode_shapes=modes.mode_shapes[:, :k])
-    emit(whirl_report(model, modes, source=source(system), digits=digits, freq_unit=freq_unit,
-                      matrices=matrices), fmt, outputs())
