@@ -34,6 +34,7 @@ Runs, from the repository root:
         --plot docs/nonlinear_jump.png
     vib response examples/duffing_driven.yaml --t-end 30 --dt 0.005 --poincare docs/nonlinear_poincare.png \
         -o <tmp>/driven.csv
+    vib campbell examples/overhung_rotor.yaml --speed 0..10000rpm --harmonics 1,2 --plot docs/campbell.png
 """
 
 from __future__ import annotations
@@ -82,6 +83,7 @@ COMMANDS = [
     "--plot docs/nonlinear_jump.png",
     "vib response examples/duffing_driven.yaml --t-end 30 --dt 0.005 --poincare docs/nonlinear_poincare.png "
     "-o {tmp}/driven.csv",
+    "vib campbell examples/overhung_rotor.yaml --speed 0..10000rpm --harmonics 1,2 --plot docs/campbell.png",
 ]
 
 

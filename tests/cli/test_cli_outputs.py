@@ -66,6 +66,8 @@ CASES = {
     ("nfrf", "plot"): (_NFRF, "--plot", "png"),
     ("response", "phase_plot"): (_PHASE, "--phase-plot", "png"),
     ("response", "poincare"): (_PHASE, "--poincare", "png"),
+    ("campbell", "plot"): (["campbell", str(EXAMPLES / "overhung_rotor.yaml"), "--speed", "0..1000rpm",
+                            "--points", "3", "--modes", "2"], "--plot", "png"),
 }
 #: Other formats of vib animate's -o, each its own writer.
 ANIMATIONS = ["gif", "html"]

@@ -42,6 +42,8 @@ RECIPES: dict[str, tuple[list[str], dict[str, str]]] = {
     "fit": (["{frf}", "--method", "lscf", "--order", "2", "--model", "{system}", "--points", "a=m1,b=m2"],
             {"frf_file": "frf", "model_file": "system"}),
     "nfrf": (["{system}", "--amplitude", "1", "--f-min", "1", "--f-max", "2"], {"system": "system"}),
+    "campbell": (["{system}", "--speed", "0..1000rpm", "--points", "3", "--modes", "2"],
+                 {"system": "system"}),
 }
 
 SYSTEM = """masses: {m1: 1, m2: 1}
@@ -57,6 +59,14 @@ sections: {flat: {shape: rectangle, b: 50 mm, h: 10 mm}}
 beams: {arm: {from: A, to: B, material: steel, section: flat, elements: 2}}
 supports: {A: clamped}
 forces: {f: {on: B.y, table: load%s}, w: {on: arm, direction: y, step: -10 N/m}}
+""", ("campbell", "plot"): """nodes: {A: [0, 0, 0], B: [1, 0, 0]}
+materials: {steel: {E: 200 GPa, density: 7850, poisson: 0.3}}
+sections: {shaft: {shape: circle, d: 50 mm}}
+rotor: {axis: x, speed: 1000 rpm}
+shafts: {s: {from: A, to: B, material: steel, section: shaft, elements: 2}}
+discs: {d: {at: B, mass: 10, polar_inertia: 0.1, diametral_inertia: 0.06}}
+bearings: {b1: {at: A, k: 1.0e7}, b2: {at: B, k: 1.0e7}}
+forces: {f: {on: B.y, table: load%s}}
 """}
 #: vib nfrf takes a nonlinear model: the same with a Duffing spring.
 SYSTEMS.update({("nfrf", output): SYSTEM.replace("k: 100}, k2", "k: 100, cubic: 1e3}, k2")

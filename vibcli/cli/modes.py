@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import importlib
+
 import click
 
 import vibcli
@@ -78,8 +80,14 @@ def command(system: str | None, fmt: str, normalize: str, matrices: bool, count:
       vib modes examples/engine_mounts.yaml --participation rz
       vib modes hysteretic.yaml        # damping: {loss_factor: 0.02}: η and ω_r per complex mode
       vib modes examples/duffing.yaml --linearize   # the tangent about the static equilibrium
+      vib modes examples/overhung_rotor.yaml   # a rotor: its whirl modes at rotor.speed (forward, backward)
     """
     model = linearized_model(load_system(system), linearize, "the modal analysis")
+    if model.gyroscopic is not None and any(getattr(e, "section", "") == "rotor" for e in model.elements):
+        # a spinning rotor: its whirl modes (the rotor's modules loaded by name, only for a rotor)
+        importlib.import_module(f"{__package__}.rotor_modes").whirl(model, system, fmt, count, participation,
+                                                                    matrices, plot, digits, freq_unit)
+        return
     if matrices and model.n > 200:
         raise click.BadParameter(f"prints {model.n}×{model.n} matrices; limited to 200 DOF",
                                  param_hint="'--matrices'")
@@ -109,3 +117,4 @@ def command(system: str | None, fmt: str, normalize: str, matrices: bool, count:
     if part is not None:
         report = with_participation(report, part, digits, shown)
     emit(report, fmt, outputs())
+

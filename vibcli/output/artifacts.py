@@ -96,6 +96,7 @@ FIGURES: dict[str, str] = {
     "fitted_frf": "vibcli.output.plot_fit:fitted_frf_figure",
     "nfrf": "vibcli.output.plot_nonlinear:nfrf_figure",
     "phase": "vibcli.output.plot_nonlinear:phase_figure",
+    "campbell": "vibcli.output.rotor:campbell_figure",
 }
 
 
