@@ -13,7 +13,7 @@ from ..analysis.lscf import DEFAULT_ORDER, MAX_ORDER, lscf_fit
 from ..analysis.mac import ModePairs, pair_modes
 from ..analysis.modal_fit import KINDS, curve_fit_band, peak_pick, reconstruct
 from ..errors import VibError
-from ..io.frf_files import read_frf
+from ..io.frf_files import is_uff_path, read_frf, read_uff_frf
 from ..output.artifacts import KINDS as ARTIFACT_KINDS
 from ..output.artifacts import draw, write
 from ..output.figures import require_matplotlib
@@ -67,7 +67,7 @@ def _figure_path(ctx: click.Context, param: click.Parameter, value: str | None) 
 
 @click.command(cls=_FitCommand, context_settings=CONTEXT,
                short_help="Modal parameters from an FRF: peak, circle or LSCF.")
-@click.argument("frf_file", metavar="FRF.csv", type=INPUT_FILE)
+@click.argument("frf_file", metavar="FRF.csv|.uff", type=INPUT_FILE)
 @click.option("--method", type=click.Choice(["peak", "circle", "lscf"]), default="peak", show_default=True,
               help="peak: peak picking with each mode's half-power points (one mode per peak); circle: a "
                    "circle fit of each peak's mobility (Ewins); lscf: the least-squares complex-frequency "
@@ -106,7 +106,8 @@ def command(frf_file, method, kind, f_min, f_max, order, count, near, stability,
     """Natural frequencies, damping ratios and mode shapes from an FRF file.
 
     The file is a CSV as vib frf -o writes it (f_hz, NAME_mag, NAME_phase_deg) or vib frf --measured
-    -o (f_hz, re_NAME, im_NAME, coherence_NAME). peak: each peak of Σ|H|² in the band is a mode, its
+    -o (f_hz, re_NAME, im_NAME, coherence_NAME), or a UFF file (.uff, .unv) of type-58 FRFs (function
+    type 4, complex; needs pip install "vibcli[uff]"), one channel per FRF, named by its ID line 1. peak: each peak of Σ|H|² in the band is a mode, its
     half-power points give ωₙ and ζ (exact for one mode of the --type), each channel's imaginary part
     at the peak its shape component; closely spaced or heavily damped modes need a curve fit. circle:
     the points near each peak's resonance fitted by a circle in the mobility's Nyquist plane, ωₙ where
@@ -123,6 +124,7 @@ def command(frf_file, method, kind, f_min, f_max, order, count, near, stability,
       vib fit frf.csv --method lscf --order 20 --format json
       vib fit frf.csv --method lscf --stability chart.png --plot fitted.png
       vib fit frf.csv --method circle --plot fitted.png
+      vib fit test.uff --type accelerance --method lscf --order 30
       vib fit measured.csv --type accelerance --f-min 1 --f-max 10 --method lscf --near 2.2,4.5
     """
     name = source(frf_file)
@@ -135,7 +137,7 @@ def command(frf_file, method, kind, f_min, f_max, order, count, near, stability,
     if (model_file is None) != (points is None):
         raise click.UsageError("--model SYSTEM.yaml and --points NAME=DOF,… go together: the MAC compares "
                                "the channels with the model's DOFs")
-    measured = read_frf(frf_file)
+    measured = read_uff_frf(frf_file) if is_uff_path(frf_file) else read_frf(frf_file)
     if method == "lscf":
         order = order or DEFAULT_ORDER
         result = lscf_fit(measured.f_hz, measured.frf, order, f_min, f_max, count, near, kind)

@@ -5,6 +5,11 @@ A header row naming ``f_hz`` and, per channel, either ``re_NAME`` and ``im_NAME`
 and ``NAME_phase_deg``; one row per frequency, strictly increasing; ``#`` lines and blank lines are
 skipped.  Read in one pass (linear in the file's size, which is checked before it is read); every
 error is one line naming the file and its line.
+
+A UFF file (``.uff``, ``.unv``; pyuff, the optional extra ``vibcli[uff]``) gives its FRFs: the data
+sets of type 58 of function type 4 (frequency response function) with complex ordinates, one
+channel each (named by the set's ID line 1, else ``NODE:DIR`` of its response), sharing their
+frequencies (:func:`read_uff_frf`).
 """
 
 from __future__ import annotations
@@ -19,7 +24,7 @@ import numpy as np
 from ..errors import InputError
 from ..text import one_line, shown
 
-__all__ = ["MeasuredFrf", "read_frf", "MAX_FRF_BYTES"]
+__all__ = ["MeasuredFrf", "read_frf", "read_uff_frf", "is_uff_path", "MAX_FRF_BYTES"]
 
 #: The largest FRF file read.
 MAX_FRF_BYTES = 256 * 2**20
@@ -141,3 +146,72 @@ def _is_number(text: str) -> bool:
         return math.isfinite(float(text)) or True
     except ValueError:
         return False
+
+
+#: UFF data set 58's function type of an FRF, and its complex ordinate data types (single, double).
+_UFF_FRF = 4
+_UFF_COMPLEX = (5, 6)
+
+
+def is_uff_path(path: str) -> bool:
+    """Whether ``path`` names a UFF file (``.uff`` or ``.unv``, any case)."""
+    return os.path.splitext(path)[1].lower() in (".uff", ".unv")
+
+
+def _size_checked(path: str) -> None:
+    try:
+        size = os.path.getsize(path)
+    except OSError as e:
+        raise _fail(path, None, f"cannot read it: {e.strerror or e}") from None
+    if size > MAX_FRF_BYTES:
+        raise _fail(path, None, f"{size:,} bytes: larger than {MAX_FRF_BYTES:,} for an FRF file")
+
+
+def read_uff_frf(path: str) -> MeasuredFrf:
+    """The FRFs of a UFF file: its data sets 58 of function type 4 with complex ordinates.
+
+    Raises
+    ------
+    InputError
+        pyuff missing, the file missing, too large or not UFF, no FRF in it, an FRF of real
+        values, frequencies that differ between the FRFs or do not increase strictly, fewer than 3
+        of them, a value that is not finite.
+    """
+    name = one_line(path)
+    try:
+        import pyuff
+    except ImportError:
+        raise InputError(f"{name}: reading a UFF file needs pyuff: pip install \"vibcli[uff]\"") from None
+    _size_checked(path)
+    try:
+        uff = pyuff.UFF(path)
+        types = list(uff.get_set_types())
+        sets = [uff.read_sets(i) for i, kind in enumerate(types) if int(kind) == 58]
+    except Exception as e:  # pyuff raises bare Exceptions for what it cannot parse
+        raise InputError(f"{name}: not a UFF file vib reads: {shown(str(e), 120)}") from None
+    frfs = [(i, d) for i, d in enumerate(sets) if int(d.get("func_type", -1)) == _UFF_FRF]
+    if not frfs:
+        raise InputError(f"{name}: no FRF (a data set 58 of function type 4) among its {len(types)} data "
+                         "sets")
+    channels: list[str] = []
+    for i, d in frfs:
+        label = str(d.get("id1", "")).strip() or f"{d.get('rsp_node', i + 1)}:{d.get('rsp_dir', 0)}"
+        channels.append(label if label not in channels else f"{label}_{i + 1}")
+    f = np.asarray(frfs[0][1]["x"], dtype=float)
+    frf = np.empty((len(f), len(frfs)), dtype=complex)
+    for j, (_, d) in enumerate(frfs):
+        where = f"{name}: FRF {j + 1} ({channels[j]})"
+        if int(d.get("ord_data_type", 5)) not in _UFF_COMPLEX:
+            raise InputError(f"{where}: real values, not an FRF vib reads (complex ordinates)")
+        x = np.asarray(d["x"], dtype=float)
+        if x.shape != f.shape or not np.allclose(x, f, rtol=1e-9, atol=0.0):
+            raise InputError(f"{where}: its frequencies are not the first FRF's: the FRFs of a file share "
+                             "them")
+        frf[:, j] = np.asarray(d["data"], dtype=complex)
+    if len(f) < 3:
+        raise InputError(f"{name}: {len(f)} frequencies: a fit needs at least 3")
+    if np.any(np.diff(f) <= 0):
+        raise InputError(f"{name}: the frequencies do not increase strictly")
+    if not (np.isfinite(f).all() and np.isfinite(frf).all()):
+        raise InputError(f"{name}: a value is not finite (nan or inf)")
+    return MeasuredFrf(f, frf, tuple(channels), None)
