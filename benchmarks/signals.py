@@ -52,7 +52,7 @@ def write_record(path: str, seconds: float) -> int:
             x = rng.standard_normal((len(t), len(CHANNELS)))
             for i, hz in enumerate((31.0, 120.0, 447.0, 1210.0)):
                 x[:, i] += 3.0 * np.sin(2 * np.pi * hz * t)
-            np.savetxt(f, np.column_stack([t, x]), delimiter=",", fmt="%.6g")
+            np.savetxt(f, np.column_stack([t, x]), delimiter=",", fmt=["%.10g"] + ["%.6g"] * len(CHANNELS))
     return rows
 
 
