@@ -105,17 +105,17 @@ def command(frf_file, method, kind, f_min, f_max, order, count, near, stability,
             fmt, digits) -> None:
     """Natural frequencies, damping ratios and mode shapes from an FRF file.
 
-    The file is a CSV as vib frf -o writes it (f_hz, NAME_mag, NAME_phase_deg) or vib frf --measured
-    -o (f_hz, re_NAME, im_NAME, coherence_NAME), or a UFF file (.uff, .unv) of type-58 FRFs (function
-    type 4, complex; needs pip install "vibcli[uff]"), one channel per FRF, named by its ID line 1.
-    peak: each peak of Σ|H|² in the band is a mode, its half-power points give ωₙ and ζ (exact for
-    one mode of the --type), each channel's imaginary part at the peak its shape component; closely spaced or heavily damped modes need a curve fit. circle:
-    the points near each peak's resonance fitted by a circle in the mobility's Nyquist plane, ωₙ where
-    the angle sweeps fastest, ζ from the angle spacing, the modal constant from the diameter. lscf:
-    a common-denominator polynomial in the z-domain fitted to every channel at each order 1 … N, the
-    poles stable in frequency (1 %), damping (5 %) and shape (MAC ≥ 0.98) through the last 5 orders
-    chosen (or --modes K, --near F1,F2), their modal constants fitted by LSFD with upper and lower
-    residuals; each mode's shape its constants, the largest 1.
+    The file is a CSV as vib frf -o writes it (f_hz, NAME_mag, NAME_phase_deg) or vib frf --measured -o
+    (f_hz, re_NAME, im_NAME, coherence_NAME), or a UFF file (.uff, .unv) of type-58 FRFs (function type
+    4, complex; needs pip install "vibcli[uff]"), one channel per FRF, named by its ID line 1. peak:
+    each peak of Σ|H|² in the band is a mode, its half-power points give ωₙ and ζ (exact for one mode of
+    the --type), each channel's imaginary part at the peak its shape component; closely spaced or
+    heavily damped modes need a curve fit. circle: the points near each peak's resonance fitted by a
+    circle in the mobility's Nyquist plane, ωₙ where the angle sweeps fastest, ζ from the angle spacing,
+    the modal constant from the diameter. lscf: a common-denominator polynomial in the z-domain fitted
+    to every channel at each order 1 … N, the poles stable in frequency (1 %), damping (5 %) and shape
+    (MAC ≥ 0.98) through the last 5 orders chosen (or --modes K, --near F1,F2), their modal constants
+    fitted by LSFD with upper and lower residuals; each mode's shape its constants, the largest 1.
 
     \b
     Example:
