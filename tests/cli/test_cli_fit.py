@@ -205,3 +205,30 @@ def test_from_a_hammer_test_to_the_rigs_modes(run, tmp_path, examples):
     M = np.array(data["mac"])
     assert M[0, 0] >= 0.9999 and M[1, 1] >= 0.9999
     assert M[0, 1] == pytest.approx(0.1, abs=5e-3) and M[1, 0] == pytest.approx(0.1, abs=5e-3)
+
+
+def test_the_exponential_windows_damping_is_taken_off_exactly(run, tmp_path, assert_one_line_error):
+    """A noise-free FRF of two modes measured through e^(−t/τ): each pole s moved to s − 1/τ with its
+    residue kept (the window multiplies each mode's impulse response e^(st)); --window-tau gives
+    back the structure's ωₙ and ζ, not ζ + 1/(ωτ) (0.012 added to ζ = 0.01 at 13 Hz here)."""
+    tau = 1.0
+    structure = [(4.0, 0.02, 1.0 + 0.3j), (13.0, 0.01, 0.5 - 0.2j)]  # (f Hz, ζ, residue)
+    f = np.linspace(0.5, 25.0, 4001)
+    s = 2j * np.pi * f
+    h = np.zeros_like(s)
+    for fn, zeta, residue in structure:
+        wn = 2 * np.pi * fn
+        pole = complex(-zeta * wn, wn * np.sqrt(1 - zeta**2)) - 1.0 / tau
+        h += residue / (s - pole) + np.conj(residue) / (s - np.conj(pole))
+    path = tmp_path / "windowed.csv"
+    np.savetxt(path, np.column_stack([f, h.real, h.imag]), delimiter=",", header="f_hz,re_a,im_a",
+               comments="", fmt="%.17g")
+    plain = json.loads(run("fit", str(path), "--method", "lscf", "--order", "8", "--format", "json").stdout)
+    r = run("fit", str(path), "--method", "lscf", "--order", "8", "--window-tau", str(tau), "--format", "json")
+    assert r.exit_code == 0 and "1/τ = 1 1/s" in r.stderr, r.stderr
+    modes = json.loads(r.stdout)["modes"]
+    np.testing.assert_allclose([m["f_hz"] for m in modes], [4.0, 13.0], rtol=1e-7)
+    np.testing.assert_allclose([m["damping_ratio"] for m in modes], [0.02, 0.01], rtol=1e-5)
+    assert plain["modes"][1]["damping_ratio"] > 0.02  # without it: ζ + 1/(ωτ) ≈ 0.0222
+    assert_one_line_error(run("fit", str(path), "--method", "lscf", "--order", "8", "--window-tau", "0.001"),
+                          1, "mode 1", "not faster than the window's 1/τ")

@@ -20,14 +20,15 @@ tests' three-mode FRF at 5, 12 and 27 Hz).
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import ParameterError
+from ..errors import ParameterError, VibError
 
-__all__ = ["FittedModes", "peak_pick", "KINDS", "frequency_band", "curve_fit_band", "reconstruct",
-           "normalised_shapes"]
+__all__ = ["FittedModes", "peak_pick", "without_window", "KINDS", "frequency_band", "curve_fit_band",
+           "reconstruct", "normalised_shapes"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -239,3 +240,38 @@ def reconstruct(fit: FittedModes, f_hz, kind: str = "receptance") -> np.ndarray:
     if fit.lower_residual is not None:
         H = H - fit.lower_residual[None, :] / (2 * np.pi * f[:, None]) ** 2
     return H * (jw ** KINDS.index(kind))[:, None]
+
+
+def without_window(fit: FittedModes, tau: float) -> FittedModes:
+    """The modes of the structure from those fitted to an FRF measured with the exponential window
+    e^(−t/τ) (a hammer test's): the window multiplies each mode's impulse response e^(st) by e^(−t/τ),
+    so that every pole s = −ζωₙ + iω_d moves to s − 1/τ with its residue unchanged.  Taken off
+    exactly: σ = ζ'ωₙ' − 1/τ, ω_d = ωₙ'√(1 − ζ'²) (unchanged), ωₙ = √(σ² + ω_d²), ζ = σ/ωₙ; the
+    shapes and the modal constants C = 2iω_d·R stay.  (To first order Δζ = 1/(ωₙτ).)
+
+    >>> import numpy as np
+    >>> f = FittedModes(np.array([10.0]), np.array([0.05]), np.ones((1, 1)), np.ones((1, 1)))
+    >>> g = without_window(f, 1 / (0.03 * 2 * np.pi * 10.0))   # 1/τ = 0.03·ωₙ': ζ'ωₙ' − 1/τ = 0.02·ωₙ'
+    >>> round(float(g.damping_ratio[0]), 6), round(float(g.f_hz[0]), 6)
+    (0.020021, 9.989494)
+
+    Raises
+    ------
+    VibError
+        τ not positive and finite, or a mode whose fitted decay rate ζ'ωₙ' is not above 1/τ (the window
+        would leave it undamped or growing: τ is not the one the FRF was measured with).
+    """
+    if not (np.isfinite(tau) and tau > 0):
+        raise ParameterError("window_tau", f"must be positive and finite, got {tau!r}")
+    wn = 2 * np.pi * np.asarray(fit.f_hz, dtype=float)
+    zeta = np.asarray(fit.damping_ratio, dtype=float)
+    sigma = zeta * wn - 1.0 / tau
+    if np.any(sigma <= 0):
+        k = int(np.flatnonzero(sigma <= 0)[0])
+        raise VibError(f"mode {k + 1} ({fit.f_hz[k]:.6g} Hz) decays at ζωₙ = {zeta[k] * wn[k]:.4g} 1/s, "
+                       f"not faster than the window's 1/τ = {1 / tau:.4g} 1/s: it is not the τ the FRF was "
+                       "measured with")
+    wd = wn * np.sqrt(1.0 - zeta**2)
+    wn_true = np.hypot(sigma, wd)
+    poles = None if fit.poles is None else np.asarray(fit.poles) + 1.0 / tau
+    return dataclasses.replace(fit, f_hz=wn_true / (2 * np.pi), damping_ratio=sigma / wn_true, poles=poles)

@@ -11,7 +11,7 @@ import vibcli
 from ..analysis.circle_fit import circle_fit
 from ..analysis.lscf import DEFAULT_ORDER, MAX_ORDER, lscf_fit
 from ..analysis.mac import ModePairs, pair_modes
-from ..analysis.modal_fit import KINDS, curve_fit_band, peak_pick, reconstruct
+from ..analysis.modal_fit import KINDS, curve_fit_band, peak_pick, reconstruct, without_window
 from ..errors import VibError
 from ..io.frf_files import is_uff_path, read_frf, read_uff_frf
 from ..output.artifacts import KINDS as ARTIFACT_KINDS
@@ -88,6 +88,10 @@ def _figure_path(ctx: click.Context, param: click.Parameter, value: str | None) 
                    "e.g. --modes 3.")
 @click.option("--near", callback=_frequencies, default=None, metavar="F1,F2,…",
               help="lscf: the stable pole nearest to each frequency (Hz), e.g. --near 314,864.")
+@click.option("--window-tau", "window_tau", type=click.FloatRange(min=0, min_open=True), default=None,
+              metavar="S", help="The exponential window's time constant τ (s) the FRF was measured with (vib "
+              "frf --measured --window exponential states it): its damping is taken off each fitted mode "
+              "exactly (each pole's decay rate less 1/τ), e.g. --window-tau 2.224.")
 @click.option("--stability", default=None, metavar="FILE", callback=_figure_path,
               help="lscf: draw the stability chart (each order's poles against f, marked stable in f, ζ "
                    "and shape; Σ|H| behind) to FILE (.png, .svg or .pdf), e.g. --stability chart.png.")
@@ -101,8 +105,8 @@ def _figure_path(ctx: click.Context, param: click.Parameter, value: str | None) 
 @plot_option
 @format_option
 @digits_option
-def command(frf_file, method, kind, f_min, f_max, order, count, near, stability, model_file, points, plot,
-            fmt, digits) -> None:
+def command(frf_file, method, kind, f_min, f_max, order, count, near, window_tau, stability, model_file,
+            points, plot, fmt, digits) -> None:
     """Natural frequencies, damping ratios and mode shapes from an FRF file.
 
     The file is a CSV as vib frf -o writes it (f_hz, NAME_mag, NAME_phase_deg) or vib frf --measured -o
@@ -156,6 +160,7 @@ def command(frf_file, method, kind, f_min, f_max, order, count, near, stability,
                                                                  count, kind)
         if not len(fit.f_hz):
             outputs().warn("no peak in the band has both its half-power points: widen --f-min/--f-max")
+    windowed, fit = fit, _unwindowed(fit, window_tau)  # (windowed: what rebuilds the measured FRF)
     pairs, compared = (None, ()) if model_file is None else _against_model(fit, measured.channels, model_file,
                                                                             points)
     source(frf_file)  # errors from here on are the FRF file's again
@@ -165,8 +170,17 @@ def command(frf_file, method, kind, f_min, f_max, order, count, near, stability,
     if plot:
         f, H = curve_fit_band(measured.f_hz, measured.frf, f_min, f_max)
         write(outputs(), "figure", plot,
-              draw("fitted_frf", f, H, reconstruct(fit, f, kind), measured.channels,
+              draw("fitted_frf", f, H, reconstruct(windowed, f, kind), measured.channels,
                    title=f"{name}: measured and fitted ({fit.method}, {kind})"))
+
+
+def _unwindowed(fit, window_tau: float | None):
+    """The fitted modes with the exponential window's damping taken off (``window_tau``), said on stderr."""
+    if window_tau is None or not len(fit.f_hz):
+        return fit
+    outputs().warn(f"the exponential window's damping is taken off each mode: its decay rate less 1/τ = "
+                   f"{1 / window_tau:.6g} 1/s (τ = {window_tau:g} s)")
+    return without_window(fit, window_tau)
 
 
 def _points(text: str, channels: tuple[str, ...], dofs: tuple[str, ...]) -> dict[str, int]:
