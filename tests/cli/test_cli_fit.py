@@ -224,7 +224,8 @@ def test_the_exponential_windows_damping_is_taken_off_exactly(run, tmp_path, ass
     np.savetxt(path, np.column_stack([f, h.real, h.imag]), delimiter=",", header="f_hz,re_a,im_a",
                comments="", fmt="%.17g")
     plain = json.loads(run("fit", str(path), "--method", "lscf", "--order", "8", "--format", "json").stdout)
-    r = run("fit", str(path), "--method", "lscf", "--order", "8", "--window-tau", str(tau), "--format", "json")
+    r = run("fit", str(path), "--method", "lscf", "--order", "8", "--window-tau", str(tau),
+            "--format", "json")
     assert r.exit_code == 0 and "1/τ = 1 1/s" in r.stderr, r.stderr
     modes = json.loads(r.stdout)["modes"]
     np.testing.assert_allclose([m["f_hz"] for m in modes], [4.0, 13.0], rtol=1e-7)
