@@ -50,6 +50,7 @@ _API = {
     "mode_frames": "output.animation", "response_frames": "output.animation", "Frames": "output.animation",
     "sweep": "studies", "SweepResult": "analysis.sweep", "family": "io.vary", "Family": "io.vary",
     "tune": "studies", "TuneResult": "analysis.tune",
+    "linearized": "analysis.linearize", "Linearization": "analysis.linearize",
     "update_model": "analysis.updating", "UpdateResult": "analysis.updating",
     "MeasuredModes": "model.measured",
     "participation": "analysis.participation", "Participation": "analysis.participation",

@@ -59,6 +59,16 @@ def linearized(system: System) -> Linearization:
     open gap: 0) — refused on a breakpoint, where it has none; quadratic damping adds nothing at rest
     (∂f/∂v = 0 at v = 0); Coulomb friction is refused (at rest it sticks: no tangent).
 
+    Parameters
+    ----------
+    system : System
+        A model with nonlinear elements (``System.nonlinear``).
+
+    Returns
+    -------
+    Linearization
+        ``system`` (the linear model), ``equilibrium``, ``tangent``, ``elements``, ``notes``.
+
     Examples
     --------
     >>> import vibcli

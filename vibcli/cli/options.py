@@ -15,7 +15,6 @@ import click
 
 import vibcli
 
-from ..analysis.linearize import linearized
 from ..errors import ModelError, ParameterError, VibError
 from ..output.artifacts import KINDS
 from ..output.figures import require_matplotlib
@@ -86,7 +85,7 @@ def linearized_model(model: Any, linearize: bool, what: str) -> Any:
         raise ModelError(f"{what} needs a linear system; the {first.what} '{first.name}' is nonlinear "
                                 "(give --linearize for its tangent about the static equilibrium)",
                                 f"{first.section}.{first.name}")
-    lin = linearized(model)
+    lin = vibcli.linearized(model)  # (by the API's name: its module loads only for --linearize)
     where = ", ".join(f"{d} = {x:.6g}" for d, x in zip(model.dofs[:8], lin.equilibrium))
     more = f", … ({model.n} DOFs)" if model.n > 8 else ""
     outputs().warn(f"linearized about the static equilibrium ({where}{more} {model.units.coordinate}):")

@@ -63,9 +63,8 @@ of freedom than bodies: it is refused).
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any
+from typing import Any, NamedTuple
 
 from ..errors import ModelError
 from .system import GROUND
@@ -76,8 +75,7 @@ __all__ = ["Pivot", "Kinematics", "kinematics", "pose_rows", "mass_entries", "gr
 Number = Any  # float | Fraction
 
 
-@dataclass(frozen=True)
-class Pivot:
+class Pivot(NamedTuple):  # (a named tuple: a frozen dataclass costs vib modes' start-up 1.5 ms to create)
     """A pin about z at the point ``at`` (global, m) joining a body to ``on`` (a body's name, or
     ``"ground"``)."""
 
@@ -95,8 +93,7 @@ def _decimal(v: float) -> Fraction:
     return Fraction(repr(float(v)))
 
 
-@dataclass(frozen=True)
-class Kinematics:
+class Kinematics(NamedTuple):
     """The linear and second-order kinematics (1) of one body's reference point.
 
     Attributes
