@@ -102,3 +102,63 @@ def test_campbell_speed_not_a_range_is_a_usage_error(run, examples, assert_one_l
 def test_campbell_of_a_file_that_does_not_spin(run, examples, assert_one_line_error):
     result = run("campbell", str(examples / "two_dof.yaml"), "--speed", "0..100rpm")
     assert_one_line_error(result, 1, "is not a rotor")
+
+
+#: Every command that would drop a spinning rotor's Ω·G, with what it needs to reach the system.
+DROPS_G = {
+    "response": [], "spectrum": [], "estimate": [], "derive": [],
+    "random": ["--psd", "{examples}/random_base.csv", "--input", "C.y"],
+    "rsa": ["--spectrum", "{examples}/design_spectrum.csv"],
+    "sweep": ["--vary", "bearings.b2.k=1e6..1e8", "--points", "3"],
+    "tune": ["--vary", "bearings.b2.k=1e6..1e8", "--target", "omega_1=300"],
+    "report": ["-o", "{tmp}/report.html"], "animate": ["-o", "{tmp}/whirl.gif"],
+    "nfrf": ["--amplitude", "1", "--f-min", "1", "--f-max", "10"],
+    "fit": ["--points", "a=C.y"], "srs": ["--g", "--dof", "C.y"],
+}
+
+
+@pytest.mark.parametrize("command", sorted(DROPS_G))
+def test_commands_that_would_drop_the_gyroscopic_terms_refuse_a_spinning_rotor(
+        run, examples, tmp_path, command, assert_one_line_error):
+    rotor = str(examples / "overhung_rotor.yaml")
+    extra = [a.format(examples=examples, tmp=tmp_path) for a in DROPS_G[command]]
+    if command == "fit":
+        args = ["fit", str(examples / "hammer_frf.csv"), "--model", rotor, *extra]
+    elif command == "srs":
+        args = ["srs", str(examples / "el_centro_1940_ns.csv"), "--system", rotor, *extra]
+    else:
+        args = [command, rotor, *extra]
+    assert_one_line_error(run(*args), 1, "overhung_rotor.yaml", "rotor", "spins at 3000 rpm",
+                          f"vib {command} would drop its gyroscopic terms")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_rotor_at_zero_speed_runs_every_analysis(run, examples, tmp_path):
+    """Ω·G = 0 at zero speed: nothing is dropped, and vib response runs as for any structure."""
+    path = tmp_path / "still.yaml"
+    path.write_text((examples / "overhung_rotor.yaml").read_text().replace("speed: 3000 rpm", "speed: 0"))
+    result = run("response", str(path), "--format", "csv")
+    assert result.exit_code == 0, result.stderr
+
+
+def test_frf_of_a_spinning_rotor_is_formed_with_its_gyroscopic_matrix(run, examples):
+    """vib frf's CSV against H = (K − ω²M + iω(C + ΩG))⁻¹ formed from the matrices vib modes prints."""
+    path = str(examples / "overhung_rotor.yaml")
+    data = json.loads(run("modes", path, "--matrices", "--format", "json").stdout)
+    M, K, C, G = (np.array(data[f"{k}_matrix"]) for k in ("mass", "stiffness", "damping", "gyroscopic"))
+    speed = data["rotor"]["speed_rad_s"]
+    dofs = data["dofs"]
+    result = run("frf", path, "--input", "C.y", "--f-min", "5", "--f-max", "300", "--points", "60",
+                 "--format", "csv")
+    assert result.exit_code == 0, result.stderr
+    lines = result.stdout.splitlines()
+    header, rows = lines[0].split(","), np.array([[float(v) for v in r.split(",")] for r in lines[1:]])
+    unit = np.zeros(len(dofs))
+    unit[dofs.index("C.y")] = 1.0
+    for row in rows:
+        w = row[header.index("omega_rad_s")]
+        X = np.linalg.solve(K - w * w * M + 1j * w * (C + speed * G), unit)
+        for dof in ("C.y", "C.z", "B.ry"):
+            x = X[dofs.index(dof)]
+            assert row[header.index(f"{dof}_mag")] == pytest.approx(abs(x), rel=1e-9)
+            assert math.radians(row[header.index(f"{dof}_phase_deg")]) == pytest.approx(np.angle(x), abs=1e-9)

@@ -26,6 +26,7 @@ from .hysteretic import complex_stiffness_response, hysteretic_modes, is_hystere
 from .modal import modal_analysis
 from .numerics import solver_errors
 from .participation import influence_vector
+from .rotor import rotor_receptance, spinning
 
 __all__ = ["frf", "frequency_grid", "FrfExtrema", "frf_extrema", "FrfFeature", "frf_features",
            "undamped_zeros", "base_axis", "base_vectors", "FRF_TYPES", "frf_of_type", "MAX_POINTS",
@@ -348,6 +349,11 @@ def frf(system, input: str | int | None = None, f_hz: object = None, base: bool 
     D = structural_damping(system)  # hysteretic damping: the complex stiffness K + iD, no C
     C = damping_matrix(system) if D is None else None
     C = np.zeros_like(M) if C is None else C
+    if spinning(system) is not None:  # a rotor at its speed: H = (K − ω²M + iω(C + ΩG))⁻¹
+        if base:
+            raise ParameterError("base", "is not available for a spinning rotor (a force input only)")
+        i = 0 if input is None else system.dof_index(input, parameter="input")
+        return frf_of_type(rotor_receptance(system, i, omega, K=None if D is None else K + 1j * D), f, type)
     if base:
         if input is not None:
             raise ParameterError("input", "base excites the support; input goes with a force")
@@ -449,6 +455,8 @@ def frf_features(system, H: np.ndarray, f_hz: object, input: str | int | None = 
     lo, hi = float(omega[0]), float(omega[-1])
     which = range(system.n) if dofs is None else [int(i) for i in dofs]
     i_in = None if base else (0 if input is None else system.dof_index(input, parameter="input"))
+    if spinning(system) is not None:  # a rotor at its speed: its whirl is not M, K's modes; from the grid
+        return _grid_features(system, H, omega, which)
     load = _load_vector(system, i_in, base)
     K, M = system.stiffness_matrix, system.mass_matrix
     damping = structural_damping(system) if is_hysteretic(system) else damping_matrix(system)
@@ -489,6 +497,22 @@ def frf_features(system, H: np.ndarray, f_hz: object, input: str | int | None = 
             for w, m in zip(minima.omega, minima.magnitude):
                 if not (zeros.size and np.min(np.abs(zeros - w)) <= 1e-3 * w):
                     found.append(FrfFeature(dof, "minimum", float(w), float(m)))
+        out += sorted(found, key=lambda e: e.omega_rad_s)
+    return out
+
+
+def _grid_features(system, H: np.ndarray, omega: np.ndarray, which: Iterable[int]) -> list[FrfFeature]:
+    """The peaks and minima of each |H| on its grid (refined between points), named by kind only."""
+    out: list[FrfFeature] = []
+    reach = float(np.abs(H).max(initial=0.0))
+    for i in which:
+        if not np.abs(H[:, i]).max(initial=0.0) > 1e-12 * reach:
+            continue
+        peaks, minima = frf_extrema(omega, np.abs(H[:, i]))
+        found = [FrfFeature(system.dofs[i], "peak", float(w), float(m))
+                 for w, m in zip(peaks.omega, peaks.magnitude)]
+        found += [FrfFeature(system.dofs[i], "minimum", float(w), float(m))
+                  for w, m in zip(minima.omega, minima.magnitude)]
         out += sorted(found, key=lambda e: e.omega_rad_s)
     return out
 

@@ -42,7 +42,8 @@ from ..model.rotor import Spin, Unbalance, spin_of
 from .damped import damping_matrix
 
 __all__ = ["WhirlModes", "whirl_modes", "log_decrement", "rotor_matrices", "Campbell", "CriticalSpeed",
-           "campbell", "PLANAR_TOL", "VEERING_MAC", "UnbalanceResponse", "unbalance_response"]
+           "campbell", "PLANAR_TOL", "VEERING_MAC", "UnbalanceResponse", "unbalance_response", "spinning",
+           "rotor_receptance"]
 
 #: |Im(φₐφ̄_b)| below this fraction of the orbit's size: a planar (straight-line) orbit.
 PLANAR_TOL = 1e-6
@@ -128,6 +129,70 @@ def rotor_matrices(system) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarr
     C = np.zeros_like(M) if C is None else np.asarray(C, dtype=float)
     G = system.gyroscopic.dense() if system.gyroscopic is not None else np.zeros_like(M)
     return M, C, K, G
+
+
+def spinning(system) -> Spin | None:
+    """The :class:`~vibcli.model.rotor.Spin` of a rotor whose gyroscopic terms act (a speed ≠ 0 and
+    a G), else None: then M ẍ + C ẋ + K x = f holds as for any model."""
+    spin = spin_of(system)
+    if spin is None or system.gyroscopic is None or float(spin.speed) == 0:
+        return None
+    return spin
+
+
+def rotor_receptance(system, input_dof: int, omega: np.ndarray, speed: float | None = None,
+                     K: np.ndarray | None = None) -> np.ndarray:
+    """Column ``input_dof`` of H(ω) = (K − ω²M + iω(C + ΩG))⁻¹ of a rotor spinning at Ω.
+
+    Parameters
+    ----------
+    system : System
+        A rotor.
+    input_dof : int
+        0-based DOF of the unit harmonic force.
+    omega : ndarray, shape (N,)
+        Frequencies of the force, rad/s, ≥ 0 (not the speed: Ω is fixed).
+    speed : float, optional
+        Ω, rad/s (default the file's ``rotor.speed``).
+    K : ndarray, shape (n, n), optional
+        The stiffness to use (complex K + iD under hysteretic damping); default the system's.
+
+    Returns
+    -------
+    H : ndarray of complex, shape (N, n)
+        m/N (rad/(N·m)): x = Re(H F e^{iωt}).
+
+    Raises
+    ------
+    VibError
+        H singular at a frequency of the grid (an undamped whirl frequency at that speed).
+    """
+    spin = _spin(system)
+    Omega = float(spin.speed if speed is None else speed)
+    M, C, K0, G = rotor_matrices(system)
+    Z0 = (K0 if K is None else K).astype(complex)
+    D = C + Omega * G
+    w = np.asarray(omega, dtype=float)
+    unit = np.zeros(system.n, dtype=complex)
+    unit[input_dof] = 1.0
+    H = np.empty((len(w), system.n), dtype=complex)
+    chunk = max(1, 2_000_000 // (system.n * system.n))
+    for i in range(0, len(w), chunk):
+        ws = w[i:i + chunk]
+        Z = Z0[None] - (ws * ws)[:, None, None] * M[None] + 1j * ws[:, None, None] * D[None]
+        try:
+            with np.errstate(all="ignore"):
+                rhs = np.broadcast_to(unit, (len(ws), system.n))[..., None]
+                H[i:i + chunk] = np.linalg.solve(Z, rhs)[..., 0]
+        except np.linalg.LinAlgError:
+            H[i:i + chunk] = np.nan
+    bad = ~np.isfinite(H).all(axis=1)
+    if bad.any():
+        f = float(w[int(np.argmax(bad))]) / (2 * math.pi)
+        raise VibError(f"the rotor's dynamic stiffness K − ω²M + iω(C + ΩG) is singular at {f:.6g} Hz (an "
+                       f"undamped whirl frequency at {Omega * 30 / math.pi:.6g} rpm): move the grid or add "
+                       "damping")
+    return H
 
 
 class _Pairs:

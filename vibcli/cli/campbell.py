@@ -87,7 +87,7 @@ def command(system: str, speed: str, points: int, harmonics: str, count: int, da
     """
     lo, hi = speed_range(speed)
     orders = _harmonics(harmonics)
-    model = load_system(system)
+    model = load_system(system, spinning=True)
     import numpy as np
 
     one_blas_thread()  # an eigenproblem per speed: a second BLAS thread would spin between them

@@ -29,5 +29,5 @@ def command(system: str | None, fmt: str, units: str | None) -> None:
       vib check system.yaml --format json
       vib check examples/us_press.yaml           # in lbf, in, lbf/in (its units: {system: US})
     """
-    model = load_system(system)
+    model = load_system(system, spinning=True)
     emit(check_report(model, source=source(system), units=output_units(model, units)), fmt, outputs())

@@ -171,7 +171,7 @@ def command(system, input_dof, response_dof, base, along, f_min, f_max, points, 
         return
     _model_only(ctx, output_record, output, plot)
     output = output if output is not None else output_record
-    model = linearized_model(load_system(system), linearize, "the frequency response")
+    model = linearized_model(load_system(system, spinning=True), linearize, "the frequency response")
     dense_size(model, "the frequency response")  # before the modes that set the default grid
     dofs = model.dofs
     transmitted = transmitted or isolate is not None

@@ -82,7 +82,7 @@ def command(system: str | None, fmt: str, normalize: str, matrices: bool, count:
       vib modes examples/duffing.yaml --linearize   # the tangent about the static equilibrium
       vib modes examples/overhung_rotor.yaml   # a rotor: its whirl modes at rotor.speed (forward, backward)
     """
-    model = linearized_model(load_system(system), linearize, "the modal analysis")
+    model = linearized_model(load_system(system, spinning=True), linearize, "the modal analysis")
     if model.gyroscopic is not None and any(getattr(e, "section", "") == "rotor" for e in model.elements):
         # a spinning rotor: its whirl modes (the rotor's modules loaded by name, only for a rotor)
         importlib.import_module(f"{__package__}.rotor_modes").whirl(model, system, fmt, count, participation,

@@ -52,7 +52,7 @@ def command(system: str | None, at: float | None, fmt: str, digits: int, units: 
       vib static examples/portal_frame_static.yaml             # end forces and reactions
       vib static examples/portal_frame_static.yaml --plot bmd.png   # the bending-moment diagram
     """
-    model = load_system(system)
+    model = load_system(system, spinning=True)
     result = vibcli.static(model, at=at)
     if plot:
         write(outputs(), "figure", plot, draw("static", result, model.name))

@@ -18,6 +18,7 @@ from .options import (
     outputs,
     plot_option,
     protect_system,
+    refuse_spinning,
     source,
 )
 
@@ -139,6 +140,7 @@ def command(system, vary, values, points, log_spacing, what, input_dof, response
         model = None  # invalid only where the sweep varies it (k: 0 swept from 1): checked at a point
     else:
         protect_system(model)
+        refuse_spinning(model)
     dofs_of = None
     if what == "frf-peak":
         dofs_of = model.dofs
@@ -149,6 +151,7 @@ def command(system, vary, values, points, log_spacing, what, input_dof, response
     if model is None:
         model = fam.system({fam.path(p): float(v) for p, v in zip(result.parameters, result.values[0])})
         protect_system(model)
+        refuse_spinning(model)
     named = value_units(fam, model, [path for path, _ in items])
     magnitude = receptance_unit(model) if what == "frf-peak" else ""
     shown = ", ".join(f"{path} in {unit}" for (path, _), unit in zip(items, named) if unit)

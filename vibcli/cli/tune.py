@@ -15,7 +15,7 @@ from ..output.formats import emit
 from ..output.sweep import tune_report
 from ..output.updating import update_report
 from .app import CONTEXT, INPUT_FILE, VibCommand
-from .options import digits_option, dof_name, format_option, outputs, source
+from .options import digits_option, dof_name, format_option, outputs, refuse_spinning, source
 from .sweep import receptance_unit, value_units, vary_items, warn_si
 
 _TARGET = re.compile(r"omega_(\d+)=(.+)")
@@ -82,6 +82,7 @@ def command(system, vary, minimize, input_dof, target, match, points, mac_weight
     name = source(system)
     fam = vibcli.family(system)
     model = fam.system({})
+    refuse_spinning(model)
     [unit] = value_units(fam, model, [path])
     objective = receptance_unit(model) if minimize is not None else "rad/s"
     stays = f"|H| in {objective}" if minimize is not None else "ω in rad/s"
@@ -124,6 +125,7 @@ def _match(system, vary, match, points, mac_weight, fmt, digits) -> None:
     name = source(system)
     fam = vibcli.family(system)
     model = fam.system({})
+    refuse_spinning(model)
     if channels is not None:
         for dof in channels.values():
             dof_name(dof, model.dofs, "--points")
