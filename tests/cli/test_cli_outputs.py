@@ -68,6 +68,8 @@ CASES = {
     ("response", "poincare"): (_PHASE, "--poincare", "png"),
     ("campbell", "plot"): (["campbell", str(EXAMPLES / "overhung_rotor.yaml"), "--speed", "0..1000rpm",
                             "--points", "3", "--modes", "2"], "--plot", "png"),
+    ("unbalance", "output"): (["unbalance", str(EXAMPLES / "overhung_rotor.yaml"), "--speed", "0..1000rpm",
+                               "--points", "3"], "-o", "csv"),
 }
 #: Other formats of vib animate's -o, each its own writer.
 ANIMATIONS = ["gif", "html"]

@@ -44,6 +44,7 @@ RECIPES: dict[str, tuple[list[str], dict[str, str]]] = {
     "nfrf": (["{system}", "--amplitude", "1", "--f-min", "1", "--f-max", "2"], {"system": "system"}),
     "campbell": (["{system}", "--speed", "0..1000rpm", "--points", "3", "--modes", "2"],
                  {"system": "system"}),
+    "unbalance": (["{system}", "--speed", "0..1000rpm", "--points", "3"], {"system": "system"}),
 }
 
 SYSTEM = """masses: {m1: 1, m2: 1}
@@ -68,6 +69,9 @@ discs: {d: {at: B, mass: 10, polar_inertia: 0.1, diametral_inertia: 0.06}}
 bearings: {b1: {at: A, k: 1.0e7}, b2: {at: B, k: 1.0e7}}
 forces: {f: {on: B.y, table: load%s}}
 """}
+#: vib unbalance: the rotor with an unbalance.
+SYSTEMS[("unbalance", "output")] = SYSTEMS[("campbell", "plot")].replace(
+    "forces:", "unbalance: {u: {at: B, me: 0.001 kg*m}}\nforces:")
 #: vib nfrf takes a nonlinear model: the same with a Duffing spring.
 SYSTEMS.update({("nfrf", output): SYSTEM.replace("k: 100}, k2", "k: 100, cubic: 1e3}, k2")
                 for output in ("output", "plot")})

@@ -38,12 +38,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ModelError, VibError
-from ..model.rotor import Spin, Unbalance, spin_of
+from ..model.members import Node
+from ..model.rotor import AXES, Bearing, RotorShaft, Spin, Unbalance, spin_of
 from .damped import damping_matrix
 
 __all__ = ["WhirlModes", "whirl_modes", "log_decrement", "rotor_matrices", "Campbell", "CriticalSpeed",
            "campbell", "PLANAR_TOL", "VEERING_MAC", "UnbalanceResponse", "unbalance_response", "spinning",
-           "rotor_receptance"]
+           "rotor_receptance", "BearingForces", "bearing_forces", "DeflectedShape", "deflected_shape",
+           "orbit_axes"]
 
 #: |Im(φₐφ̄_b)| below this fraction of the orbit's size: a planar (straight-line) orbit.
 PLANAR_TOL = 1e-6
@@ -582,7 +584,141 @@ def unbalance_response(system, speeds: Sequence[float] | np.ndarray) -> Unbalanc
     pairs = _Pairs(system.dofs, spin)
     ia = np.array([p[1] for p in pairs.translations], dtype=int)
     ib = np.array([p[2] for p in pairs.translations], dtype=int)
-    qa, qb = Q[:, ia], Q[:, ib]
+    major, minor = orbit_axes(Q[:, ia], Q[:, ib])
+    return UnbalanceResponse(grid, tuple(system.dofs), Q, tuple(p[0] for p in pairs.translations), major,
+                             minor)
+
+
+def orbit_axes(qa: np.ndarray, qb: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(major, minor) semi-axes of the ellipses (Re(qa e^{iΩt}), Re(qb e^{iΩt})), shapes of ``qa``:
+    r_f + r_b and |r_f − r_b|, the forward and backward circular parts r_f = |qa + i qb|/2 and
+    r_b = |qa − i qb|/2 (a circle when one of them is zero)."""
     rf, rb = np.abs(qa + 1j * qb) / 2, np.abs(qa - 1j * qb) / 2
-    return UnbalanceResponse(grid, tuple(system.dofs), Q, tuple(p[0] for p in pairs.translations), rf + rb,
-                             np.abs(rf - rb))
+    return rf + rb, np.abs(rf - rb)
+
+
+@dataclass(frozen=True, eq=False)
+class BearingForces:
+    """The forces the bearings carry in the steady unbalance response.
+
+    Attributes
+    ----------
+    names, nodes : tuple of str, length p
+        Each bearing and its node.
+    force : ndarray of complex, shape (s, p, 2)
+        The force on the rotor's node from the journal, with its sign reversed (what the bearing
+        carries): F = (K_b + iΩC_b)·(Qa, Qb), N, 0-peak, per speed.
+    peak : ndarray, shape (s, p)
+        The largest magnitude of the force vector over a revolution (its orbit's major semi-axis), N.
+    minimum : ndarray, shape (s, p)
+        Its smallest (the minor semi-axis), N.
+    """
+
+    names: tuple[str, ...]
+    nodes: tuple[str, ...]
+    force: np.ndarray
+    peak: np.ndarray
+    minimum: np.ndarray
+
+
+def bearing_forces(system, response: UnbalanceResponse) -> BearingForces:
+    """The bearings' forces k·x + c·ẋ in ``response`` (:func:`unbalance_response` of ``system``):
+    per speed Ω, F = (K_b + iΩC_b)·(Qa, Qb) over the node's lateral translations (a held
+    coordinate moves by 0)."""
+    spin = _spin(system)
+    a, b = spin.lateral[:2]
+    index = {d: i for i, d in enumerate(response.dofs)}
+    bearings = [e for e in system.elements if isinstance(e, Bearing)]
+    s = len(response.speeds)
+    force = np.zeros((s, len(bearings), 2), dtype=complex)
+    for j, e in enumerate(bearings):
+        q = np.zeros((s, 2), dtype=complex)
+        for col, c in enumerate((a, b)):
+            i = index.get(f"{e.node}.{c}")
+            if i is not None:
+                q[:, col] = response.amplitude[:, i]
+        K, C = np.array(e.stiffness, dtype=float), np.array(e.damping, dtype=float)
+        force[:, j] = q @ K.T + 1j * response.speeds[:, None] * (q @ C.T)
+    peak, minimum = orbit_axes(force[..., 0], force[..., 1])
+    return BearingForces(tuple(e.name for e in bearings), tuple(e.node for e in bearings), force, peak,
+                         minimum)
+
+
+@dataclass(frozen=True, eq=False)
+class DeflectedShape:
+    """The unbalance response along the shaft at one speed.
+
+    Attributes
+    ----------
+    speed : float
+        Ω, rad/s.
+    nodes : tuple of str, length p
+        The nodes of the shafts, in ascending axial position (a held coordinate's amplitude is 0).
+    position : ndarray, shape (p,)
+        Their coordinate along the spin axis, m.
+    qa, qb : ndarray of complex, shape (p,)
+        The complex amplitudes (0-peak, m) of the two lateral translations.
+    major, minor : ndarray, shape (p,)
+        The orbit's semi-axes, m.
+    moment : ndarray, shape (p,)
+        The bending moment's largest magnitude over a revolution (its orbit's major semi-axis),
+        N·m, at each node from the shaft elements' end forces (the mean of the two sides where two
+        elements meet: they differ only by a concentrated moment, a disc's tilt inertia Id and Ip).
+    """
+
+    speed: float
+    nodes: tuple[str, ...]
+    position: np.ndarray
+    qa: np.ndarray
+    qb: np.ndarray
+    major: np.ndarray
+    minor: np.ndarray
+    moment: np.ndarray
+
+
+def deflected_shape(system, speed: float) -> DeflectedShape:
+    """The steady unbalance response at ``speed`` (rad/s) along the shaft, with the bending moment.
+
+    The moment at a shaft element's end is the rotation rows of its end forces
+    f = (K_e − Ω²M_e + iΩ·ΩG_e) q_e (the element's own inertia and gyroscopic moments included):
+    over (ra, rb) the moment vector, whose orbit's major semi-axis is reported.
+    """
+    spin = _spin(system)
+    response = unbalance_response(system, [speed])
+    Q = response.amplitude[0]
+    index = {d: i for i, d in enumerate(system.dofs)}
+    coordinates = spin.lateral
+    along = AXES.index(spin.axis)
+    where = {e.name: float(e.position[along]) for e in system.elements if isinstance(e, Node)}
+    positions = {}
+    sides: dict[str, list[np.ndarray]] = {}
+    for e in system.elements:
+        if not isinstance(e, RotorShaft):
+            continue
+        ends = sorted((where[name], name) for name in e.nodes)
+        length = ends[1][0] - ends[0][0]
+        q = np.array([Q[index[f"{n}.{c}"]] if f"{n}.{c}" in index else 0.0 for _, n in ends
+                      for c in coordinates], dtype=complex)
+        Me, Ke, Ge = e.matrices(length)
+        f = (Ke - speed * speed * Me + 1j * speed * speed * Ge) @ q
+        # the moment the element's end carries: at its first end the end force reversed (the section's
+        # internal moment on the part before it), at its second end as it is
+        sides.setdefault(ends[0][1], []).append(-f[2:4])
+        sides.setdefault(ends[1][1], []).append(f[6:8])
+        for x, n in ends:
+            positions[n] = x
+    nodes = sorted(positions, key=lambda n: positions[n])
+
+    def amplitude(n: str, c: str) -> complex:
+        i = index.get(f"{n}.{c}")
+        return 0j if i is None else complex(Q[i])  # a held coordinate does not move
+
+    qa = np.array([amplitude(n, coordinates[0]) for n in nodes], dtype=complex)
+    qb = np.array([amplitude(n, coordinates[1]) for n in nodes], dtype=complex)
+    major, minor = orbit_axes(qa, qb)
+    moment = np.empty(len(nodes))
+    for k, n in enumerate(nodes):
+        m = np.mean(sides[n], axis=0)
+        moment[k] = orbit_axes(m[0:1], m[1:2])[0][0]
+    return DeflectedShape(float(speed), tuple(nodes), np.array([positions[n] for n in nodes]), qa, qb,
+                          major, minor, moment)

@@ -10,14 +10,25 @@ from typing import Any
 
 import numpy as np
 
-from ..analysis.rotor import Campbell, WhirlModes, rotor_matrices
-from ..model.rotor import spin_of
+from ..analysis.rotor import (
+    BearingForces,
+    Campbell,
+    DeflectedShape,
+    UnbalanceResponse,
+    WhirlModes,
+    rotor_matrices,
+)
+from ..model.rotor import Unbalance, spin_of
 from ..text import one_line
 from .figures import FIGSIZE, escape_text, figure, suptitle
 from .reports import Report, matrix_data, system_fields
 from .table import render_matrix
 
-__all__ = ["whirl_report", "campbell_report", "FREQ_UNITS", "in_freq_unit"]
+__all__ = ["whirl_report", "campbell_report", "FREQ_UNITS", "in_freq_unit", "unbalance_report",
+           "shape_report", "AMPLITUDE"]
+
+#: How every amplitude of ``vib unbalance`` is measured (its header and help say so).
+AMPLITUDE = "0-peak"
 
 #: The frequency units of a table or a figure: a factor from rad/s and the name.
 FREQ_UNITS = {"hz": (1 / (2 * math.pi), "Hz"), "rpm": (30 / math.pi, "rpm"), "rad/s": (1.0, "rad/s")}
@@ -278,3 +289,156 @@ def campbell_figure(system: Any, result: Campbell, *, freq_unit: str = "hz") -> 
         ax.grid(True, linewidth=0.3)
         suptitle(fig, escape_text(f"{system.name}: Campbell diagram"))
         return fig
+
+
+# -- vib unbalance ---------------------------------------------------------------------------------
+
+def _unbalances(system: Any) -> list[dict[str, Any]]:
+    return [{"name": e.name, "node": e.node, "me_kg_m": float(e.me), "phase_deg": math.degrees(e.phase)}
+            for e in system.elements if isinstance(e, Unbalance)]
+
+
+def _deg(z: Any) -> Any:
+    return np.degrees(np.angle(z)) + 0.0  # (no −0)
+
+
+def _lists(a: np.ndarray) -> list[float | None]:
+    return [_json(float(v)) for v in a]
+
+
+def unbalance_report(system: Any, response: UnbalanceResponse, forces: BearingForces, *,
+                     source: str = "", digits: int = 4) -> Report:
+    """The report of ``vib unbalance --speed``: the steady response to the file's unbalance over speed.
+
+    Every amplitude is 0-peak (half the peak-to-peak), SI (m, N).  JSON keys: ``name``, ``source``,
+    ``rotor`` (``axis``, ``coordinates``), ``amplitude`` ("0-peak"), ``unbalance`` (each: ``name``,
+    ``node``, ``me_kg_m``, ``phase_deg``), ``speed_rpm`` (the grid), ``nodes`` (each: ``node``, then
+    per lateral coordinate ``A_amplitude_m`` and ``A_phase_deg`` — A the coordinate, y and z for a
+    spin about x —, the orbit's ``major_m`` and ``minor_m`` semi-axes, lists over speed),
+    ``bearings`` (each: ``name``, ``node``, ``force_n`` the largest magnitude of its force over a
+    revolution, ``force_min_n`` the smallest), ``peak`` (``node``, ``speed_rpm``, ``major_m``: the
+    largest orbit in the range), ``warnings``.  CSV: ``speed_rpm``, per node ``N.A_amp_m``,
+    ``N.A_phase_deg``, …, ``N_major_m``, ``N_minor_m``, then per bearing ``B_force_n``.  The phase
+    is that of the response to the rotor's angle Ωt (the unbalance at phase φ points along the first
+    lateral axis at Ωt + φ = 0): negative, it lags.
+    """
+    spin = spin_of(system)
+    assert spin is not None
+    a, b = spin.lateral[:2]
+    rpm = np.array([float(f"{v:.12g}") for v in response.speeds * _RPM])
+    index = {d: i for i, d in enumerate(response.dofs)}
+    Q = response.amplitude
+    nodes = []
+    header = ["speed_rpm"]
+    columns: list[np.ndarray] = [rpm]
+    for k, n in enumerate(response.nodes):
+        entry: dict[str, Any] = {"node": n}
+        for c in (a, b):
+            q = Q[:, index[f"{n}.{c}"]]
+            entry[f"{c}_amplitude_m"] = _lists(np.abs(q))
+            entry[f"{c}_phase_deg"] = _lists(_deg(q))
+            header += [f"{n}.{c}_amp_m", f"{n}.{c}_phase_deg"]
+            columns += [np.abs(q), _deg(q)]
+        entry["major_m"] = _lists(response.major[:, k])
+        entry["minor_m"] = _lists(response.minor[:, k])
+        header += [f"{n}_major_m", f"{n}_minor_m"]
+        columns += [response.major[:, k], response.minor[:, k]]
+        nodes.append(entry)
+    bearings = []
+    for j, (name, node) in enumerate(zip(forces.names, forces.nodes)):
+        bearings.append({"name": name, "node": node, "force_n": _lists(forces.peak[:, j]),
+                         "force_min_n": _lists(forces.minimum[:, j])})
+        header.append(f"{name}_force_n")
+        columns.append(forces.peak[:, j])
+    peak: dict[str, Any] | None = None
+    if response.major.size:
+        i, k = (int(v) for v in np.unravel_index(int(np.argmax(response.major)), response.major.shape))
+        peak = {"node": response.nodes[k], "speed_rpm": float(rpm[i]), "major_m": float(response.major[i, k])}
+    data: dict[str, Any] = {
+        "name": system.name, "source": source,
+        "rotor": {"axis": spin.axis, "coordinates": list(spin.lateral)},
+        "amplitude": AMPLITUDE, "unbalance": _unbalances(system), "speed_rpm": rpm.tolist(), "nodes": nodes,
+        "bearings": bearings, "peak": peak, "warnings": list(system.warnings),
+    }
+    rows = np.column_stack(columns).tolist()
+
+    def render(console: Any) -> None:
+        _title(console, system.name, f": unbalance response, {len(rpm)} speeds from {_speed(rpm[0])} to "
+               f"{_speed(rpm[-1])} rpm about {spin.axis}")
+        console.print(f"Amplitudes {AMPLITUDE} (half the peak-to-peak), SI: m and N. Unbalance: "
+                      + "; ".join(f"{u['name']} {_g(u['me_kg_m'], digits)} kg·m at {u['node']}, "
+                                  f"{_g(u['phase_deg'], digits)}°" for u in data["unbalance"]),
+                      highlight=False)
+        table = _table("speed (rpm)", "largest orbit (m)", "at", *(f"{n} (N)" for n in forces.names))
+        shown = range(len(rpm)) if len(rpm) <= 200 else np.unique(np.linspace(0, len(rpm) - 1, 200).round())
+        for r in shown:
+            r = int(r)
+            top = int(np.argmax(response.major[r])) if response.major.shape[1] else 0
+            largest = _g(float(response.major[r, top]), digits) if response.nodes else "—"
+            table.add_row(_speed(rpm[r]), largest,
+                          response.nodes[top] if response.nodes else "",
+                          *(_g(float(forces.peak[r, j]), digits) for j in range(len(forces.names))))
+        console.print(table)
+        if peak is not None:
+            console.print(f"Largest orbit: {_g(peak['major_m'], digits)} m (major semi-axis, {AMPLITUDE}) at "
+                          f"{peak['node']}, {_speed(peak['speed_rpm'])} rpm.", highlight=False)
+        console.print("Bearing forces: the largest magnitude of k·x + c·ẋ over a revolution. Every node's "
+                      "amplitude, phase and orbit: --format csv or json.", highlight=False)
+
+    return Report(data, header, rows, render, tuple(system.warnings))
+
+
+def shape_report(system: Any, shape: DeflectedShape, forces: BearingForces, *, source: str = "",
+                 digits: int = 4) -> Report:
+    """The report of ``vib unbalance --at SPEED``: the deflected shape along the shaft, 0-peak.
+
+    JSON keys: ``name``, ``source``, ``rotor``, ``amplitude`` ("0-peak"), ``unbalance``,
+    ``speed_rpm``, ``shape`` (per node in axial order: ``node``, ``position_m``, ``A_amplitude_m``,
+    ``A_phase_deg`` per lateral coordinate A, ``major_m``, ``minor_m``, ``moment_n_m`` the bending
+    moment's largest magnitude over a revolution), ``bearings`` (``name``, ``node``, ``force_n``,
+    ``force_min_n``), ``warnings``.  CSV: ``node, position_m, A_amp_m, A_phase_deg, B_amp_m,
+    B_phase_deg, major_m, minor_m, moment_n_m``.
+    """
+    spin = spin_of(system)
+    assert spin is not None
+    a, b = spin.lateral[:2]
+    rpm = float(f"{shape.speed * _RPM:.12g}")
+    rows: list[list[Any]] = []
+    out = []
+    for k, n in enumerate(shape.nodes):
+        row: list[Any] = [n, float(shape.position[k]), abs(shape.qa[k]), float(_deg(shape.qa[k])),
+                          abs(shape.qb[k]), float(_deg(shape.qb[k])), float(shape.major[k]),
+                          float(shape.minor[k]), float(shape.moment[k])]
+        rows.append(row)
+        out.append({"node": n, "position_m": row[1], f"{a}_amplitude_m": row[2], f"{a}_phase_deg": row[3],
+                    f"{b}_amplitude_m": row[4], f"{b}_phase_deg": row[5], "major_m": row[6],
+                    "minor_m": row[7], "moment_n_m": row[8]})
+    header = ["node", "position_m", f"{a}_amp_m", f"{a}_phase_deg", f"{b}_amp_m", f"{b}_phase_deg", "major_m",
+              "minor_m", "moment_n_m"]
+    bearings: list[dict[str, Any]] = [{"name": name, "node": node, "force_n": float(forces.peak[0, j]),
+                 "force_min_n": float(forces.minimum[0, j])}
+                for j, (name, node) in enumerate(zip(forces.names, forces.nodes))]
+    data: dict[str, Any] = {
+        "name": system.name, "source": source,
+        "rotor": {"axis": spin.axis, "coordinates": list(spin.lateral)},
+        "amplitude": AMPLITUDE, "unbalance": _unbalances(system), "speed_rpm": rpm, "shape": out,
+        "bearings": bearings, "warnings": list(system.warnings),
+    }
+
+    def render(console: Any) -> None:
+        _title(console, system.name, f": deflected shape at {_speed(rpm)} rpm about {spin.axis} (unbalance "
+               "response)")
+        console.print(f"Amplitudes {AMPLITUDE} (half the peak-to-peak), SI: m, N·m; phase to the rotor's "
+                      "angle (negative: lags).", highlight=False)
+        table = _table("node", f"{spin.axis} (m)", f"|{a}| (m)", f"{a} (°)", f"|{b}| (m)", f"{b} (°)",
+                       "major (m)", "minor (m)", "moment (N·m)")
+        for r in rows[:400]:
+            table.add_row(str(r[0]), *(_g(float(v), digits) for v in r[1:]))
+        console.print(table)
+        for e in bearings:
+            console.print(f"Bearing {e['name']} at {e['node']}: {_g(e['force_n'], digits)} N (largest over a "
+                          "revolution).", highlight=False)
+        console.print("Moment: the bending moment's largest magnitude over a revolution, from the shaft "
+                      "elements' end forces (their inertia included).", highlight=False)
+
+    return Report(data, header, rows, render, tuple(system.warnings))
