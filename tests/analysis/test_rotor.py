@@ -246,3 +246,23 @@ def test_jeffcott_unbalance_response_is_the_textbook_amplitude_and_phase():
     node = response.nodes.index("C")
     assert np.allclose(response.major[:, node], expected, rtol=1e-9, atol=0)   # a circle: its semi-axes
     assert np.allclose(response.minor[:, node], expected, rtol=1e-9, atol=0)   # are its radius
+
+
+def test_campbell_by_arnoldi_is_the_dense_eigenproblems(examples, monkeypatch):
+    """A large rotor's Campbell diagram takes its lowest whirl modes by shift-invert Arnoldi: on the
+    overhung rotor (forced onto that path) the same frequencies, damping and critical speeds as the
+    dense state-space eigenproblem at every speed."""
+    import vibcli.analysis.rotor as rotor
+
+    system = vibcli.load(str(examples / "overhung_rotor.yaml"))
+    grid = np.linspace(0.0, 10000 * RPM, 41)
+    dense = campbell(system, grid, 6, (1, 2))
+    monkeypatch.setattr(rotor, "ARNOLDI_DOFS", 10)
+    arnoldi = campbell(system, grid, 6, (1, 2))
+    assert np.allclose(np.sort(arnoldi.omega_d, axis=1), np.sort(dense.omega_d, axis=1), rtol=1e-9,
+                       atol=0)
+    assert np.allclose(np.sort(arnoldi.damping_ratio, axis=1), np.sort(dense.damping_ratio, axis=1),
+                       rtol=1e-7, atol=1e-12)
+    assert len(arnoldi.criticals) == len(dense.criticals) > 0
+    for a, d in zip(arnoldi.criticals, dense.criticals):
+        assert a.speed == pytest.approx(d.speed, rel=1e-9) and a.harmonic == d.harmonic and a.whirl == d.whirl

@@ -252,6 +252,48 @@ def _solve(M: np.ndarray, D: np.ndarray, K: np.ndarray, rigid: int) -> tuple[np.
     return lam[oscillating], Linv.T @ V[:n, oscillating], real
 
 
+class _Lowest:
+    """The lowest whirl modes by shift-invert Arnoldi at λ = 0, for a Campbell diagram of a large rotor:
+    A⁻¹[a; b] = [−K⁻¹(M b + D a); a] (A the state matrix of λ²M + λD + K), K factored once for every
+    speed (it does not depend on Ω); the ``count`` eigenvalues of A⁻¹ of largest modulus are A's of
+    smallest, computed by ARPACK to machine precision (tol 0) — the state matrix's dense eigenproblem,
+    O((2n)³) a speed, is what this saves."""
+
+    def __init__(self, M: np.ndarray, K: np.ndarray, count: int) -> None:
+        from scipy.linalg import lu_factor
+
+        self.M, self.n, self.count = M, M.shape[0], count
+        self.factor = lu_factor(K)
+
+    def solve(self, D: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
+        from scipy.linalg import lu_solve
+        from scipy.sparse.linalg import LinearOperator, eigs
+
+        n, M, factor = self.n, self.M, self.factor
+
+        def apply(z: np.ndarray) -> np.ndarray:
+            z = np.asarray(z).reshape(-1)
+            a, b = z[:n], z[n:]
+            return np.concatenate([-lu_solve(factor, M @ b + D @ a), a])
+
+        k = min(2 * self.count + 6, 2 * n - 2)
+        operator = LinearOperator((2 * n, 2 * n), matvec=apply, dtype=float)
+        mu, V = eigs(operator, k=k, which="LM", tol=0, ncv=min(2 * n, max(2 * k + 1, 40)),
+                     v0=np.ones(2 * n))
+        lam = 1.0 / mu
+        # the pairs cut at k: keep the roots below the largest of a complete set (the k-th may lack its twin)
+        order = np.argsort(np.abs(lam), kind="stable")
+        lam, V = lam[order][:-2], V[:, order][:, :-2]
+        scale = np.abs(lam)
+        oscillating = lam.imag > 1e-9 * scale
+        real = int(np.count_nonzero(np.abs(lam.imag) <= 1e-9 * scale))
+        return lam[oscillating], V[:n, oscillating], real
+
+
+#: Above this many DOFs a Campbell diagram takes its lowest whirl modes by Arnoldi (:class:`_Lowest`).
+ARNOLDI_DOFS = 60
+
+
 def _rayleigh(M: np.ndarray, K: np.ndarray, D: np.ndarray, w: np.ndarray, phi: np.ndarray) -> np.ndarray:
     """The whirl frequencies of a conservative rotor (C = 0, K symmetric) refined by their shapes:
     at λ = iω, Q = K − ω²M + iωD is Hermitian (D = ΩG skew), so φᴴQφ = 0, the real quadratic
@@ -295,9 +337,9 @@ def whirl_modes(system, speed: float | None = None) -> WhirlModes:
 
 
 def _modes(system, spin: Spin, M: np.ndarray, C: np.ndarray, K: np.ndarray, G: np.ndarray,
-           omega: float, pairs: _Pairs | None = None) -> WhirlModes:
+           omega: float, pairs: _Pairs | None = None, lowest: _Lowest | None = None) -> WhirlModes:
     D = C + omega * G
-    lam, phi, real = _solve(M, D, K, system.rigid_modes)
+    lam, phi, real = _solve(M, D, K, system.rigid_modes) if lowest is None else lowest.solve(D)
     conservative = not np.any(C) and np.array_equal(K, K.T)
     if conservative:
         lam = 1j * _rayleigh(M, K, omega * G, lam.imag, phi)
@@ -423,7 +465,10 @@ def campbell(system, speeds: Sequence[float] | np.ndarray, count: int = 6,
         raise VibError("the speeds of a Campbell diagram are ascending, two at least")
     M, C, K, G = rotor_matrices(system)
     pairs = _Pairs(system.dofs, spin)
-    first = _modes(system, spin, M, C, K, G, float(grid[0]), pairs)
+    lowest = None
+    if system.n > ARNOLDI_DOFS and not system.rigid_modes:
+        lowest = _Lowest(M, K, 2 * count + 4)
+    first = _modes(system, spin, M, C, K, G, float(grid[0]), pairs, lowest)
     m = min(count, len(first.omega_n))
     if m == 0:
         raise VibError("the rotor has no whirl mode")
@@ -437,7 +482,7 @@ def campbell(system, speeds: Sequence[float] | np.ndarray, count: int = 6,
     pick = np.arange(m)
     for i, speed in enumerate(grid):
         if i:
-            current = _modes(system, spin, M, C, K, G, float(speed), pairs)
+            current = _modes(system, spin, M, C, K, G, float(speed), pairs, lowest)
             k = min(pool, len(current.omega_n))
             mac = _mac(previous, current.mode_shapes[:, :k])
             pick = _assign(mac)
@@ -459,7 +504,7 @@ def campbell(system, speeds: Sequence[float] | np.ndarray, count: int = 6,
     for n in harmonics:
         for j in range(m):
             criticals += _criticals(system, spin, (M, C, K, G), pairs, grid, out["omega_d"][:, j], shapes, j,
-                                    int(n), whirl[:, j])
+                                    int(n), whirl[:, j], lowest)
     criticals.sort(key=lambda c: c.speed)
     notes = [f"{len(criticals)} critical speed{'s' if len(criticals) != 1 else ''} in the range"]
     return Campbell(speeds=grid, omega_d=out["omega_d"], omega_n=out["omega_n"], damping_ratio=out["zeta"],
@@ -493,7 +538,8 @@ def _rpm(omega: float) -> str:
 
 def _criticals(system, spin: Spin, matrices: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray],
                pairs: _Pairs, grid: np.ndarray, w: np.ndarray,
-               shapes: list, branch: int, n: int, whirl: np.ndarray) -> list[CriticalSpeed]:
+               shapes: list, branch: int, n: int, whirl: np.ndarray,
+               lowest: _Lowest | None = None) -> list[CriticalSpeed]:
     from scipy.optimize import brentq
 
     g = w - n * grid
@@ -508,7 +554,7 @@ def _criticals(system, spin: Spin, matrices: tuple[np.ndarray, np.ndarray, np.nd
 
             def gap(speed: float, reference: np.ndarray = reference) -> float:
                 M, C, K, G = matrices
-                modes = _modes(system, spin, M, C, K, G, speed, pairs)
+                modes = _modes(system, spin, M, C, K, G, speed, pairs, lowest)
                 j = int(np.argmax(_mac(reference, modes.mode_shapes)[0]))
                 return float(modes.omega_d[j] - n * speed)
 
