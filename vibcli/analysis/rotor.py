@@ -709,7 +709,8 @@ class DeflectedShape:
     moment : ndarray, shape (p,)
         The bending moment's largest magnitude over a revolution (its orbit's major semi-axis),
         N·m, at each node from the shaft elements' end forces (the mean of the two sides where two
-        elements meet: they differ only by a concentrated moment, a disc's tilt inertia Id and Ip).
+        elements meet: they differ only by a concentrated moment, a disc's tilt inertia Id and Ip);
+        below 10⁻¹² of the largest (the rounding at a free end) it is 0.
     """
 
     speed: float
@@ -766,5 +767,6 @@ def deflected_shape(system, speed: float) -> DeflectedShape:
     for k, n in enumerate(nodes):
         m = np.mean(sides[n], axis=0)
         moment[k] = orbit_axes(m[0:1], m[1:2])[0][0]
+    moment[moment <= 1e-12 * moment.max(initial=0.0)] = 0.0  # a free end's: rounding, not a moment
     return DeflectedShape(float(speed), tuple(nodes), np.array([positions[n] for n in nodes]), qa, qb,
                           major, minor, moment)
