@@ -119,7 +119,7 @@ def main(argv: list[str] | None = None) -> list[tuple]:
             print(f"no ROSS interpreter at {python}: vib alone")
             return rows
         ross_time, text = _timed([python, str(script)], env)
-        theirs = json.loads(text)
+        theirs = json.loads(text.strip().splitlines()[-1])   # (ROSS prints its own lines before)
         times.append(_timed(vib, env)[0])          # one more vib run right after ROSS's (the same load)
     worst, compared, other = compare(ours, theirs)
     print(f"vib: {len(ours['modes'])} tracked whirl modes, runs {', '.join(f'{t:.3f}' for t in times)} s; "
