@@ -38,11 +38,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ModelError, VibError
-from ..model.rotor import Spin, Unbalance, spin_of
+from ..model.members import Node
+from ..model.rotor import AXES, Bearing, RotorShaft, Spin, Unbalance, spin_of
 from .damped import damping_matrix
 
 __all__ = ["WhirlModes", "whirl_modes", "log_decrement", "rotor_matrices", "Campbell", "CriticalSpeed",
-           "campbell", "PLANAR_TOL", "VEERING_MAC", "UnbalanceResponse", "unbalance_response"]
+           "campbell", "PLANAR_TOL", "VEERING_MAC", "UnbalanceResponse", "unbalance_response", "spinning",
+           "rotor_receptance", "BearingForces", "bearing_forces", "DeflectedShape", "deflected_shape",
+           "orbit_axes"]
 
 #: |Im(φₐφ̄_b)| below this fraction of the orbit's size: a planar (straight-line) orbit.
 PLANAR_TOL = 1e-6
@@ -130,6 +133,70 @@ def rotor_matrices(system) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarr
     return M, C, K, G
 
 
+def spinning(system) -> Spin | None:
+    """The :class:`~vibcli.model.rotor.Spin` of a rotor whose gyroscopic terms act (a speed ≠ 0 and
+    a G), else None: then M ẍ + C ẋ + K x = f holds as for any model."""
+    spin = spin_of(system)
+    if spin is None or system.gyroscopic is None or float(spin.speed) == 0:
+        return None
+    return spin
+
+
+def rotor_receptance(system, input_dof: int, omega: np.ndarray, speed: float | None = None,
+                     K: np.ndarray | None = None) -> np.ndarray:
+    """Column ``input_dof`` of H(ω) = (K − ω²M + iω(C + ΩG))⁻¹ of a rotor spinning at Ω.
+
+    Parameters
+    ----------
+    system : System
+        A rotor.
+    input_dof : int
+        0-based DOF of the unit harmonic force.
+    omega : ndarray, shape (N,)
+        Frequencies of the force, rad/s, ≥ 0 (not the speed: Ω is fixed).
+    speed : float, optional
+        Ω, rad/s (default the file's ``rotor.speed``).
+    K : ndarray, shape (n, n), optional
+        The stiffness to use (complex K + iD under hysteretic damping); default the system's.
+
+    Returns
+    -------
+    H : ndarray of complex, shape (N, n)
+        m/N (rad/(N·m)): x = Re(H F e^{iωt}).
+
+    Raises
+    ------
+    VibError
+        H singular at a frequency of the grid (an undamped whirl frequency at that speed).
+    """
+    spin = _spin(system)
+    Omega = float(spin.speed if speed is None else speed)
+    M, C, K0, G = rotor_matrices(system)
+    Z0 = (K0 if K is None else K).astype(complex)
+    D = C + Omega * G
+    w = np.asarray(omega, dtype=float)
+    unit = np.zeros(system.n, dtype=complex)
+    unit[input_dof] = 1.0
+    H = np.empty((len(w), system.n), dtype=complex)
+    chunk = max(1, 2_000_000 // (system.n * system.n))
+    for i in range(0, len(w), chunk):
+        ws = w[i:i + chunk]
+        Z = Z0[None] - (ws * ws)[:, None, None] * M[None] + 1j * ws[:, None, None] * D[None]
+        try:
+            with np.errstate(all="ignore"):
+                rhs = np.broadcast_to(unit, (len(ws), system.n))[..., None]
+                H[i:i + chunk] = np.linalg.solve(Z, rhs)[..., 0]
+        except np.linalg.LinAlgError:
+            H[i:i + chunk] = np.nan
+    bad = ~np.isfinite(H).all(axis=1)
+    if bad.any():
+        f = float(w[int(np.argmax(bad))]) / (2 * math.pi)
+        raise VibError(f"the rotor's dynamic stiffness K − ω²M + iω(C + ΩG) is singular at {f:.6g} Hz (an "
+                       f"undamped whirl frequency at {Omega * 30 / math.pi:.6g} rpm): move the grid or add "
+                       "damping")
+    return H
+
+
 class _Pairs:
     """Each node's DOF indices of (a, b) and of (ra, rb), where both are free."""
 
@@ -185,6 +252,48 @@ def _solve(M: np.ndarray, D: np.ndarray, K: np.ndarray, rigid: int) -> tuple[np.
     return lam[oscillating], Linv.T @ V[:n, oscillating], real
 
 
+class _Lowest:
+    """The lowest whirl modes by shift-invert Arnoldi at λ = 0, for a Campbell diagram of a large rotor:
+    A⁻¹[a; b] = [−K⁻¹(M b + D a); a] (A the state matrix of λ²M + λD + K), K factored once for every
+    speed (it does not depend on Ω); the ``count`` eigenvalues of A⁻¹ of largest modulus are A's of
+    smallest, computed by ARPACK to machine precision (tol 0) — the state matrix's dense eigenproblem,
+    O((2n)³) a speed, is what this saves."""
+
+    def __init__(self, M: np.ndarray, K: np.ndarray, count: int) -> None:
+        from scipy.linalg import lu_factor
+
+        self.M, self.n, self.count = M, M.shape[0], count
+        self.factor = lu_factor(K)
+
+    def solve(self, D: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
+        from scipy.linalg import lu_solve
+        from scipy.sparse.linalg import LinearOperator, eigs
+
+        n, M, factor = self.n, self.M, self.factor
+
+        def apply(z: np.ndarray) -> np.ndarray:
+            z = np.asarray(z).reshape(-1)
+            a, b = z[:n], z[n:]
+            return np.concatenate([-lu_solve(factor, M @ b + D @ a), a])
+
+        k = min(2 * self.count + 6, 2 * n - 2)
+        operator = LinearOperator((2 * n, 2 * n), matvec=apply, dtype=float)
+        mu, V = eigs(operator, k=k, which="LM", tol=0, ncv=min(2 * n, max(2 * k + 1, 40)),
+                     v0=np.ones(2 * n))
+        lam = 1.0 / mu
+        # the pairs cut at k: keep the roots below the largest of a complete set (the k-th may lack its twin)
+        order = np.argsort(np.abs(lam), kind="stable")
+        lam, V = lam[order][:-2], V[:, order][:, :-2]
+        scale = np.abs(lam)
+        oscillating = lam.imag > 1e-9 * scale
+        real = int(np.count_nonzero(np.abs(lam.imag) <= 1e-9 * scale))
+        return lam[oscillating], V[:n, oscillating], real
+
+
+#: Above this many DOFs a Campbell diagram takes its lowest whirl modes by Arnoldi (:class:`_Lowest`).
+ARNOLDI_DOFS = 60
+
+
 def _rayleigh(M: np.ndarray, K: np.ndarray, D: np.ndarray, w: np.ndarray, phi: np.ndarray) -> np.ndarray:
     """The whirl frequencies of a conservative rotor (C = 0, K symmetric) refined by their shapes:
     at λ = iω, Q = K − ω²M + iωD is Hermitian (D = ΩG skew), so φᴴQφ = 0, the real quadratic
@@ -228,9 +337,9 @@ def whirl_modes(system, speed: float | None = None) -> WhirlModes:
 
 
 def _modes(system, spin: Spin, M: np.ndarray, C: np.ndarray, K: np.ndarray, G: np.ndarray,
-           omega: float, pairs: _Pairs | None = None) -> WhirlModes:
+           omega: float, pairs: _Pairs | None = None, lowest: _Lowest | None = None) -> WhirlModes:
     D = C + omega * G
-    lam, phi, real = _solve(M, D, K, system.rigid_modes)
+    lam, phi, real = _solve(M, D, K, system.rigid_modes) if lowest is None else lowest.solve(D)
     conservative = not np.any(C) and np.array_equal(K, K.T)
     if conservative:
         lam = 1j * _rayleigh(M, K, omega * G, lam.imag, phi)
@@ -356,7 +465,10 @@ def campbell(system, speeds: Sequence[float] | np.ndarray, count: int = 6,
         raise VibError("the speeds of a Campbell diagram are ascending, two at least")
     M, C, K, G = rotor_matrices(system)
     pairs = _Pairs(system.dofs, spin)
-    first = _modes(system, spin, M, C, K, G, float(grid[0]), pairs)
+    lowest = None
+    if system.n > ARNOLDI_DOFS and not system.rigid_modes:
+        lowest = _Lowest(M, K, 2 * count + 4)
+    first = _modes(system, spin, M, C, K, G, float(grid[0]), pairs, lowest)
     m = min(count, len(first.omega_n))
     if m == 0:
         raise VibError("the rotor has no whirl mode")
@@ -370,7 +482,7 @@ def campbell(system, speeds: Sequence[float] | np.ndarray, count: int = 6,
     pick = np.arange(m)
     for i, speed in enumerate(grid):
         if i:
-            current = _modes(system, spin, M, C, K, G, float(speed), pairs)
+            current = _modes(system, spin, M, C, K, G, float(speed), pairs, lowest)
             k = min(pool, len(current.omega_n))
             mac = _mac(previous, current.mode_shapes[:, :k])
             pick = _assign(mac)
@@ -392,7 +504,7 @@ def campbell(system, speeds: Sequence[float] | np.ndarray, count: int = 6,
     for n in harmonics:
         for j in range(m):
             criticals += _criticals(system, spin, (M, C, K, G), pairs, grid, out["omega_d"][:, j], shapes, j,
-                                    int(n), whirl[:, j])
+                                    int(n), whirl[:, j], lowest)
     criticals.sort(key=lambda c: c.speed)
     notes = [f"{len(criticals)} critical speed{'s' if len(criticals) != 1 else ''} in the range"]
     return Campbell(speeds=grid, omega_d=out["omega_d"], omega_n=out["omega_n"], damping_ratio=out["zeta"],
@@ -426,7 +538,8 @@ def _rpm(omega: float) -> str:
 
 def _criticals(system, spin: Spin, matrices: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray],
                pairs: _Pairs, grid: np.ndarray, w: np.ndarray,
-               shapes: list, branch: int, n: int, whirl: np.ndarray) -> list[CriticalSpeed]:
+               shapes: list, branch: int, n: int, whirl: np.ndarray,
+               lowest: _Lowest | None = None) -> list[CriticalSpeed]:
     from scipy.optimize import brentq
 
     g = w - n * grid
@@ -441,7 +554,7 @@ def _criticals(system, spin: Spin, matrices: tuple[np.ndarray, np.ndarray, np.nd
 
             def gap(speed: float, reference: np.ndarray = reference) -> float:
                 M, C, K, G = matrices
-                modes = _modes(system, spin, M, C, K, G, speed, pairs)
+                modes = _modes(system, spin, M, C, K, G, speed, pairs, lowest)
                 j = int(np.argmax(_mac(reference, modes.mode_shapes)[0]))
                 return float(modes.omega_d[j] - n * speed)
 
@@ -517,7 +630,143 @@ def unbalance_response(system, speeds: Sequence[float] | np.ndarray) -> Unbalanc
     pairs = _Pairs(system.dofs, spin)
     ia = np.array([p[1] for p in pairs.translations], dtype=int)
     ib = np.array([p[2] for p in pairs.translations], dtype=int)
-    qa, qb = Q[:, ia], Q[:, ib]
+    major, minor = orbit_axes(Q[:, ia], Q[:, ib])
+    return UnbalanceResponse(grid, tuple(system.dofs), Q, tuple(p[0] for p in pairs.translations), major,
+                             minor)
+
+
+def orbit_axes(qa: np.ndarray, qb: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(major, minor) semi-axes of the ellipses (Re(qa e^{iΩt}), Re(qb e^{iΩt})), shapes of ``qa``:
+    r_f + r_b and |r_f − r_b|, the forward and backward circular parts r_f = |qa + i qb|/2 and
+    r_b = |qa − i qb|/2 (a circle when one of them is zero)."""
     rf, rb = np.abs(qa + 1j * qb) / 2, np.abs(qa - 1j * qb) / 2
-    return UnbalanceResponse(grid, tuple(system.dofs), Q, tuple(p[0] for p in pairs.translations), rf + rb,
-                             np.abs(rf - rb))
+    return rf + rb, np.abs(rf - rb)
+
+
+@dataclass(frozen=True, eq=False)
+class BearingForces:
+    """The forces the bearings carry in the steady unbalance response.
+
+    Attributes
+    ----------
+    names, nodes : tuple of str, length p
+        Each bearing and its node.
+    force : ndarray of complex, shape (s, p, 2)
+        The force on the rotor's node from the journal, with its sign reversed (what the bearing
+        carries): F = (K_b + iΩC_b)·(Qa, Qb), N, 0-peak, per speed.
+    peak : ndarray, shape (s, p)
+        The largest magnitude of the force vector over a revolution (its orbit's major semi-axis), N.
+    minimum : ndarray, shape (s, p)
+        Its smallest (the minor semi-axis), N.
+    """
+
+    names: tuple[str, ...]
+    nodes: tuple[str, ...]
+    force: np.ndarray
+    peak: np.ndarray
+    minimum: np.ndarray
+
+
+def bearing_forces(system, response: UnbalanceResponse) -> BearingForces:
+    """The bearings' forces k·x + c·ẋ in ``response`` (:func:`unbalance_response` of ``system``):
+    per speed Ω, F = (K_b + iΩC_b)·(Qa, Qb) over the node's lateral translations (a held
+    coordinate moves by 0)."""
+    spin = _spin(system)
+    a, b = spin.lateral[:2]
+    index = {d: i for i, d in enumerate(response.dofs)}
+    bearings = [e for e in system.elements if isinstance(e, Bearing)]
+    s = len(response.speeds)
+    force = np.zeros((s, len(bearings), 2), dtype=complex)
+    for j, e in enumerate(bearings):
+        q = np.zeros((s, 2), dtype=complex)
+        for col, c in enumerate((a, b)):
+            i = index.get(f"{e.node}.{c}")
+            if i is not None:
+                q[:, col] = response.amplitude[:, i]
+        K, C = np.array(e.stiffness, dtype=float), np.array(e.damping, dtype=float)
+        force[:, j] = q @ K.T + 1j * response.speeds[:, None] * (q @ C.T)
+    peak, minimum = orbit_axes(force[..., 0], force[..., 1])
+    return BearingForces(tuple(e.name for e in bearings), tuple(e.node for e in bearings), force, peak,
+                         minimum)
+
+
+@dataclass(frozen=True, eq=False)
+class DeflectedShape:
+    """The unbalance response along the shaft at one speed.
+
+    Attributes
+    ----------
+    speed : float
+        Ω, rad/s.
+    nodes : tuple of str, length p
+        The nodes of the shafts, in ascending axial position (a held coordinate's amplitude is 0).
+    position : ndarray, shape (p,)
+        Their coordinate along the spin axis, m.
+    qa, qb : ndarray of complex, shape (p,)
+        The complex amplitudes (0-peak, m) of the two lateral translations.
+    major, minor : ndarray, shape (p,)
+        The orbit's semi-axes, m.
+    moment : ndarray, shape (p,)
+        The bending moment's largest magnitude over a revolution (its orbit's major semi-axis),
+        N·m, at each node from the shaft elements' end forces (the mean of the two sides where two
+        elements meet: they differ only by a concentrated moment, a disc's tilt inertia Id and Ip);
+        below 10⁻¹² of the largest (the rounding at a free end) it is 0.
+    """
+
+    speed: float
+    nodes: tuple[str, ...]
+    position: np.ndarray
+    qa: np.ndarray
+    qb: np.ndarray
+    major: np.ndarray
+    minor: np.ndarray
+    moment: np.ndarray
+
+
+def deflected_shape(system, speed: float) -> DeflectedShape:
+    """The steady unbalance response at ``speed`` (rad/s) along the shaft, with the bending moment.
+
+    The moment at a shaft element's end is the rotation rows of its end forces
+    f = (K_e − Ω²M_e + iΩ·ΩG_e) q_e (the element's own inertia and gyroscopic moments included):
+    over (ra, rb) the moment vector, whose orbit's major semi-axis is reported.
+    """
+    spin = _spin(system)
+    response = unbalance_response(system, [speed])
+    Q = response.amplitude[0]
+    index = {d: i for i, d in enumerate(system.dofs)}
+    coordinates = spin.lateral
+    along = AXES.index(spin.axis)
+    where = {e.name: float(e.position[along]) for e in system.elements if isinstance(e, Node)}
+    positions = {}
+    sides: dict[str, list[np.ndarray]] = {}
+    for e in system.elements:
+        if not isinstance(e, RotorShaft):
+            continue
+        ends = sorted((where[name], name) for name in e.nodes)
+        length = ends[1][0] - ends[0][0]
+        q = np.array([Q[index[f"{n}.{c}"]] if f"{n}.{c}" in index else 0.0 for _, n in ends
+                      for c in coordinates], dtype=complex)
+        Me, Ke, Ge = e.matrices(length)
+        f = (Ke - speed * speed * Me + 1j * speed * speed * Ge) @ q
+        # the moment the element's end carries: at its first end the end force reversed (the section's
+        # internal moment on the part before it), at its second end as it is
+        sides.setdefault(ends[0][1], []).append(-f[2:4])
+        sides.setdefault(ends[1][1], []).append(f[6:8])
+        for x, n in ends:
+            positions[n] = x
+    nodes = sorted(positions, key=lambda n: positions[n])
+
+    def amplitude(n: str, c: str) -> complex:
+        i = index.get(f"{n}.{c}")
+        return 0j if i is None else complex(Q[i])  # a held coordinate does not move
+
+    qa = np.array([amplitude(n, coordinates[0]) for n in nodes], dtype=complex)
+    qb = np.array([amplitude(n, coordinates[1]) for n in nodes], dtype=complex)
+    major, minor = orbit_axes(qa, qb)
+    moment = np.empty(len(nodes))
+    for k, n in enumerate(nodes):
+        m = np.mean(sides[n], axis=0)
+        moment[k] = orbit_axes(m[0:1], m[1:2])[0][0]
+    moment[moment <= 1e-12 * moment.max(initial=0.0)] = 0.0  # a free end's: rounding, not a moment
+    return DeflectedShape(float(speed), tuple(nodes), np.array([positions[n] for n in nodes]), qa, qb,
+                          major, minor, moment)
