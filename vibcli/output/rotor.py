@@ -276,11 +276,20 @@ def campbell_figure(system: Any, result: Campbell, *, freq_unit: str = "hz") -> 
             ax.plot(rpm, n * result.speeds * factor, color="0.4", linewidth=0.9, linestyle=":")
             ax.annotate(f"{n}×", (rpm[-1], min(n * result.speeds[-1] * factor, top)), fontsize=8,
                         color="0.3", ha="right", va="bottom")
-        for c in result.criticals:
-            ax.plot([c.speed * _RPM], [c.omega_d * factor], marker="o", markersize=6, markerfacecolor="none",
-                    color="k")
-            ax.annotate(f"{c.speed * _RPM:.0f}", (c.speed * _RPM, c.omega_d * factor), fontsize=7,
-                        xytext=(3, -10), textcoords="offset points")
+        span = (rpm[-1] - rpm[0]) or 1.0
+        placed: list[tuple[float, float]] = []  # the labels below-right so far, as fractions of the axes
+        for c in sorted(result.criticals, key=lambda c: c.speed):
+            x, y = c.speed * _RPM, c.omega_d * factor
+            ax.plot([x], [y], marker="o", markersize=6, markerfacecolor="none", color="k")
+            here = ((x - rpm[0]) / span, y / top)
+            # a label beside a close one goes above-left of its marker instead, so that the two do not overlap
+            crowded = any(abs(here[0] - px) < 0.06 and abs(here[1] - py) < 0.05 for px, py in placed)
+            if crowded:
+                ax.annotate(f"{x:.0f}", (x, y), fontsize=7, xytext=(-3, 5), textcoords="offset points",
+                            ha="right")
+            else:
+                ax.annotate(f"{x:.0f}", (x, y), fontsize=7, xytext=(3, -10), textcoords="offset points")
+                placed.append(here)
         ax.set_ylim(0, top)
         ax.set_xlim(rpm[0], rpm[-1])
         ax.set_xlabel("speed (rpm)")

@@ -1,0 +1,27 @@
+"""The Campbell figure: the labels of two close critical speeds do not overlap."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import vibcli
+from vibcli.analysis.rotor import campbell
+from vibcli.output.rotor import campbell_figure
+
+pytest.importorskip("matplotlib")
+
+
+def test_close_criticals_labels_do_not_overlap(examples):
+    system = vibcli.load(str(examples / "overhung_rotor.yaml"))
+    result = campbell(system, np.linspace(0.0, 10000 * np.pi / 30, 41), harmonics=(1, 2))
+    fig = campbell_figure(system, result)
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    ax = fig.axes[0]
+    labels = [t for t in ax.texts if t.get_text().isdigit()]
+    assert len(labels) == len(result.criticals) >= 2
+    boxes = [t.get_window_extent(renderer) for t in labels]
+    for i in range(len(boxes)):
+        for j in range(i + 1, len(boxes)):
+            assert not boxes[i].overlaps(boxes[j]), (labels[i].get_text(), labels[j].get_text())
