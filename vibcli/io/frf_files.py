@@ -23,6 +23,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..text import one_line, shown
+from .uff import uff_data_sets
 
 __all__ = ["MeasuredFrf", "read_frf", "read_uff_frf", "is_uff_path", "MAX_FRF_BYTES"]
 
@@ -178,21 +179,8 @@ def read_uff_frf(path: str) -> MeasuredFrf:
         of them, a value that is not finite.
     """
     name = one_line(path)
-    try:
-        import pyuff
-    except ImportError:
-        raise InputError(f"{name}: reading a UFF file needs pyuff: pip install \"vibcli[uff]\"") from None
     _size_checked(path)
-    try:
-        uff = pyuff.UFF(path)
-        types = list(uff.get_set_types())
-        sets = [uff.read_sets(i) for i, kind in enumerate(types) if int(kind) == 58]
-    except Exception as e:  # pyuff raises bare Exceptions for what it cannot parse
-        raise InputError(f"{name}: not a UFF file vib reads: {shown(str(e), 120)}") from None
-    frfs = [(i, d) for i, d in enumerate(sets) if int(d.get("func_type", -1)) == _UFF_FRF]
-    if not frfs:
-        raise InputError(f"{name}: no FRF (a data set 58 of function type 4) among its {len(types)} data "
-                         "sets")
+    frfs = uff_data_sets(path, name, _UFF_FRF, "FRF")
     channels: list[str] = []
     for i, d in frfs:
         label = str(d.get("id1", "")).strip() or f"{d.get('rsp_node', i + 1)}:{d.get('rsp_dir', 0)}"

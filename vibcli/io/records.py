@@ -30,6 +30,7 @@ import numpy as np
 from ..errors import InputError
 from ..text import shown as one_line
 from . import tables
+from .uff import uff_data_sets
 from .values import SchemaError
 
 __all__ = ["Record", "read_record", "read_csv_record", "read_wav_record", "read_uff_record", "is_record_path",
@@ -282,21 +283,8 @@ def read_uff_record(path: str, columns: Sequence[str] = ()) -> Record:
         The signals to keep, by their ID line 1 (all when empty).
     """
     shown = one_line(path)
-    try:
-        import pyuff
-    except ImportError:
-        raise InputError(f"{shown}: reading a UFF file needs pyuff: pip install \"vibcli[uff]\"") from None
     _size_checked(path, shown)
-    try:
-        uff = pyuff.UFF(path)
-        types = list(uff.get_set_types())
-        sets = [uff.read_sets(i) for i, kind in enumerate(types) if int(kind) == 58]
-    except Exception as e:  # pyuff raises bare Exceptions for what it cannot parse
-        raise InputError(f"{shown}: not a UFF file vib reads: {one_line(str(e), 120)}") from None
-    records = [(i, d) for i, d in enumerate(sets) if int(d.get("func_type", -1)) == _UFF_TIME]
-    if not records:
-        raise InputError(f"{shown}: no time record (a data set 58 of function type 1) among its "
-                         f"{len(types)} data sets")
+    records = uff_data_sets(path, shown, _UFF_TIME, "time record")
     names: list[str] = []
     for i, d in records:
         name = str(d.get("id1", "")).strip() or f"set{i + 1}"
