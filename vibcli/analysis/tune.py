@@ -18,7 +18,7 @@ from .batched import mass_scaled
 from .sweep import Evaluator, sweep_values
 from .sweep_response import frf_peaks
 
-__all__ = ["TuneResult", "tune"]
+__all__ = ["TuneResult", "tune", "value_range"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -54,6 +54,19 @@ class TuneResult:
     notes: tuple[str, ...] = ()
 
 
+def value_range(fam: Any, path: Any, bounds: Any) -> tuple[tuple, float, float]:
+    """(key path, a, b): the range of the value at ``path`` to search, ``"A..B"`` as the file writes
+    values or two values (SI), increasing (ParameterError otherwise)."""
+    key = fam.path(path)
+    if isinstance(bounds, str):
+        a, b = (float(x) for x in sweep_values(fam, key, bounds, points=2))
+    else:
+        a, b = (fam.value(key, x) for x in bounds)
+    if not a < b:
+        raise ParameterError("vary", f"the range of {key_text(key)} must be increasing, got {a:g}..{b:g}")
+    return key, a, b
+
+
 def tune(fam: Any, path: Any, bounds: Any, *, peak: Any = None, input: Any = None,
          target: tuple[int, float] | None = None) -> TuneResult:
     """The value of one input in a range that minimises an FRF peak or gives a natural frequency.
@@ -71,13 +84,7 @@ def tune(fam: Any, path: Any, bounds: Any, *, peak: Any = None, input: Any = Non
     """
     if (peak is None) == (target is None):
         raise ParameterError("minimize", "give one goal: a peak to minimize, or a target frequency")
-    key = fam.path(path)
-    if isinstance(bounds, str):
-        a, b = (float(x) for x in sweep_values(fam, key, bounds, points=2))
-    else:
-        a, b = (fam.value(key, x) for x in bounds)
-    if not a < b:
-        raise ParameterError("vary", f"the range of {key_text(key)} must be increasing, got {a:g}..{b:g}")
+    key, a, b = value_range(fam, path, bounds)
     evaluator = Evaluator(fam, [key], [a], [b], damping=target is None)
     model = evaluator.system
     count = [0]

@@ -33,7 +33,8 @@ from ..model.measured import MeasuredModes
 from ..text import key_text
 from .batched import mass_scaled
 from .mac import mac
-from .sweep import Evaluator, sweep_values
+from .sweep import Evaluator
+from .tune import value_range
 
 __all__ = ["MeasuredModes", "UpdateResult", "update_model"]
 
@@ -108,13 +109,7 @@ def _ranges(fam: Any, vary: Sequence[tuple[Any, Any]]) -> tuple[list[tuple], np.
         raise ParameterError("vary", "give the values to fit: --vary PATH=A..B (one or more)")
     keys, lows, highs = [], [], []
     for path, bounds in vary:
-        key = fam.path(path)
-        if isinstance(bounds, str):
-            a, b = (float(x) for x in sweep_values(fam, key, bounds, points=2))
-        else:
-            a, b = (fam.value(key, x) for x in bounds)
-        if not a < b:
-            raise ParameterError("vary", f"the range of {key_text(key)} must be increasing, got {a:g}..{b:g}")
+        key, a, b = value_range(fam, path, bounds)
         if key in keys:
             raise ParameterError("vary", f"{key_text(key)} is given twice")
         keys.append(key)
